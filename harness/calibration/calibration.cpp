@@ -1,0 +1,65 @@
+#include "harness/calibration/calibration.h"
+
+#include <chrono>
+#include <vector>
+
+#include "scenes/tessellate.h"
+
+namespace shadebench {
+namespace {
+constexpr int kRings = 72;  // 4R(R-1) = 20,448 triangles: fixed forever, or runs stop being comparable
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+Calibration::Calibration() {
+  auto t0 = std::chrono::steady_clock::now();
+  flat_ = ShaderProgram("harness/calibration/fullscreen.vert", "harness/calibration/flat.frag", {});
+  mesh_ = ShaderProgram("harness/calibration/mesh.vert", "harness/calibration/mesh.frag", {});
+  glFinish();
+  compile_ms_ = ms_since(t0);
+
+  Mesh sphere = tessellate_sphere(glm::vec3(0.0f), 0.8f, kRings);
+  std::vector<float> data;  // position, normal; unindexed
+  for (uint32_t i : sphere.indices)
+    for (int k = 0; k < 3; ++k) data.push_back(sphere.positions[i][k]);
+  for (uint32_t i : sphere.indices)
+    for (int k = 0; k < 3; ++k) data.push_back(sphere.normals[i][k]);
+  vertex_count_ = static_cast<GLsizei>(sphere.indices.size());
+  t0 = std::chrono::steady_clock::now();
+  glGenVertexArrays(1, &vao_);
+  glGenVertexArrays(1, &empty_vao_);
+  glGenBuffers(1, &buffer_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<const void*>(static_cast<size_t>(vertex_count_) * 12));
+  glBindVertexArray(0);
+  glFinish();
+  upload_ms_ = ms_since(t0);
+}
+
+Calibration::~Calibration() {
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteBuffers(1, &buffer_);
+}
+
+void Calibration::draw() const {
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(flat_.id());
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(mesh_.id());
+  glBindVertexArray(vao_);
+  glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+}
+
+}  // namespace shadebench

@@ -1,0 +1,148 @@
+#include "harness/cli/run_options.h"
+
+#include <set>
+
+#include "harness/input_error.h"
+#include "variants/variant.h"
+
+namespace shadebench {
+namespace {
+struct Preset {
+  const char* name;
+  std::vector<std::string> scenes;
+  std::vector<size_t> triangles, lights;
+  std::vector<Size> sizes;
+  size_t rounds;
+};
+// design.md, Command line: quick = 24 cases, default = 48, ci = quick with more rounds, full = default
+// over every built-in scene.
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> p = {
+      {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 3},
+      {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3},
+      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 9},
+      {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3},
+  };
+  return p;
+}
+}  // namespace
+
+std::string run_usage() {
+  return R"(usage: shadebench run [options]
+Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
+rounds, renders its scored frame, and writes a run folder (results.csv, frames.csv, meta.json, images/).
+  --preset NAME        quick (24 cases), default (48), ci (quick, 9 rounds), full (default, every scene)
+  --scene LIST         built-in scene names (spheres, bunny), scene files (.json) or OBJ files
+  --variants LIST      simple,vertex,pixel,lightmap (default: all)
+  --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10
+  --lights LIST        point lights, 1 to 1024, e.g. 1,8,64 or 1..1024x4
+  --size LIST          WIDTHxHEIGHT, e.g. 640x360,1280x720
+  --frames N           measured frames per case over all rounds, at least (default 20)
+  --min-time S         measured seconds per case over all rounds, at least (default 0.5)
+  --max-time S         cap on measured seconds per case (default 10)
+  --warmup N           unmeasured frames per case and round (default 3)
+  --rounds N           interleaved rounds (default 3)
+  --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
+  --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
+  --draw PATH          arrays (unindexed, default: 3x faster on llvmpipe) or elements (indexed)
+  --backend B          egl (default, no display), osmesa, glfw (needs an X display)
+  --out DIR            run folder (default results/<UTC time>-<id>)
+  --no-error           skip the scored frame and its images
+  --no-timing          skip the timed frames
+  --quiet              no progress line
+Lists are comma-separated; explicit options override the preset's values.
+)";
+}
+
+RunOptions parse_run_options(const std::vector<std::string>& args) {
+  RunOptions o;
+  // First pass: the preset, whose values the other options override.
+  for (size_t i = 0; i < args.size(); ++i)
+    if (args[i] == "--preset") {
+      if (i + 1 >= args.size()) throw InputError("--preset: missing value");
+      o.preset = args[i + 1];
+    }
+  const Preset* preset = nullptr;
+  for (const auto& p : presets())
+    if (o.preset == p.name) preset = &p;
+  if (!preset) throw InputError("--preset: unknown preset '" + o.preset + "' (known: quick, default, ci, full)");
+  o.scenes = preset->scenes;
+  o.triangles = preset->triangles;
+  o.lights = preset->lights;
+  o.sizes = preset->sizes;
+  o.rounds = preset->rounds;
+  bool triangles_given = false;
+  for (const auto& v : variant_registry()) o.variants.push_back(v.name);
+
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--preset") value();
+    else if (a == "--scene") o.scenes = parse_name_list(a, value());
+    else if (a == "--variants") o.variants = parse_name_list(a, value());
+    else if (a == "--triangles") o.triangles = parse_count_list(a, value()), triangles_given = true;
+    else if (a == "--lights") o.lights = parse_count_list(a, value());
+    else if (a == "--size") o.sizes = parse_size_list(a, value());
+    else if (a == "--frames") o.frames = parse_count(a, value());
+    else if (a == "--min-time") o.min_time_s = parse_number(a, value());
+    else if (a == "--max-time") o.max_time_s = parse_number(a, value());
+    else if (a == "--warmup") o.warmup_frames = parse_count(a, value());
+    else if (a == "--rounds") o.rounds = parse_count(a, value());
+    else if (a == "--clock") o.clock = parse_clock_mode(value());
+    else if (a == "--color-format") o.color_format = parse_color_format(value());
+    else if (a == "--draw") o.draw_path = parse_draw_path(value());
+    else if (a == "--backend") o.backend = parse_backend(value());
+    else if (a == "--out") o.out_dir = value();
+    else if (a == "--no-error") o.no_error = true;
+    else if (a == "--no-timing") o.no_timing = true;
+    else if (a == "--quiet") o.quiet = true;
+    else throw InputError("run: unknown option '" + a + "' (see shadebench run --help)");
+  }
+
+  for (const auto& v : o.variants)
+    if (!find_variant(v)) {
+      std::string known;
+      for (const auto& r : variant_registry()) known += " " + r.name;
+      throw InputError("--variants: unknown variant '" + v + "' (known:" + known + ")");
+    }
+  for (size_t t : o.triangles)
+    if (t < 2) throw InputError("--triangles: " + std::to_string(t) + " is below the minimum of 2");
+  for (size_t l : o.lights)
+    if (l < 1 || l > 1024) throw InputError("--lights: " + std::to_string(l) + " is out of range [1, 1024]");
+  if (o.frames < 1) throw InputError("--frames: must be at least 1");
+  if (o.rounds < 1) throw InputError("--rounds: must be at least 1");
+  if (o.min_time_s < 0) throw InputError("--min-time: must not be negative");
+  if (o.max_time_s <= 0) throw InputError("--max-time: must be positive");
+  if (o.no_error && o.no_timing) throw InputError("--no-error and --no-timing together leave nothing to do");
+  // Duplicates in a list would make two identical cases; drop them, keeping the first.
+  auto dedupe = [](auto& v) {
+    std::vector<std::decay_t<decltype(v[0])>> out;
+    for (const auto& x : v) {
+      bool seen = false;
+      for (const auto& y : out) seen = seen || x == y;
+      if (!seen) out.push_back(x);
+    }
+    v = out;
+  };
+  dedupe(o.scenes), dedupe(o.variants), dedupe(o.triangles), dedupe(o.lights), dedupe(o.sizes);
+  (void)triangles_given;
+  return o;
+}
+
+nlohmann::json RunOptions::to_json() const {
+  nlohmann::json sizes_json = nlohmann::json::array();
+  for (const auto& s : sizes) sizes_json.push_back(std::to_string(s.width) + "x" + std::to_string(s.height));
+  return {{"preset", preset}, {"scenes", scenes}, {"variants", variants}, {"triangles", triangles},
+          {"lights", lights}, {"sizes", sizes_json}, {"frames", frames}, {"min_time_s", min_time_s},
+          {"max_time_s", max_time_s}, {"max_frames", max_frames}, {"warmup_frames", warmup_frames},
+          {"rounds", rounds},
+          {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
+          {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
+          {"draw_path", to_string(draw_path)}, {"out_dir", out_dir}, {"no_error", no_error},
+          {"no_timing", no_timing}};
+}
+
+}  // namespace shadebench

@@ -1,0 +1,43 @@
+#pragma once
+// The resolved configuration of `shadebench run`: a preset's values, overridden by explicit options.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/cli/parse.h"
+#include "harness/gl/context.h"
+#include "harness/gl/gpu_scene.h"
+#include "harness/gl/render_target.h"
+#include "harness/timing/frame_clock.h"
+
+namespace shadebench {
+
+struct RunOptions {
+  std::string preset = "default";
+  std::vector<std::string> scenes = {"spheres"};
+  std::vector<std::string> variants;
+  std::vector<size_t> triangles;   // empty: the scene's own (a mesh's file count)
+  std::vector<size_t> lights;
+  std::vector<Size> sizes;
+  size_t frames = 20;        // measured frames per case, over all rounds (at least)
+  double min_time_s = 0.5;   // measured time per case, over all rounds (at least)
+  double max_time_s = 10.0;  // cap per case: stop adding frames past this
+  size_t max_frames = 20000; // cap per case
+  size_t warmup_frames = 3;  // per case and round, not measured
+  size_t rounds = 3;
+  ClockMode clock = ClockMode::Auto;
+  ColorFormat color_format = ColorFormat::Rgba8;
+  Backend backend = Backend::Egl;
+  DrawPath draw_path = DrawPath::Arrays;
+  std::string out_dir;       // empty: results/<UTC timestamp>-<short id>
+  bool no_error = false, no_timing = false, quiet = false;
+  std::vector<std::string> command_line;
+  nlohmann::json to_json() const;
+};
+
+// Parses `shadebench run` arguments (after "run"). Throws InputError.
+RunOptions parse_run_options(const std::vector<std::string>& args);
+std::string run_usage();
+
+}  // namespace shadebench

@@ -1,0 +1,38 @@
+#pragma once
+// GL contexts: EGL surfaceless (default, no display), OSMesa, or a GLFW window (needs an X display).
+// Every backend renders into offscreen framebuffers (render_target.h); the context only makes GL current.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace shadebench {
+
+enum class Backend { Egl, OsMesa, Glfw };
+std::string to_string(Backend b);
+// Throws InputError for an unknown name.
+Backend parse_backend(const std::string& name);
+
+// A backend that cannot start: the message says why and what to try.
+class ContextError : public std::runtime_error {
+ public:
+  explicit ContextError(const std::string& m) : std::runtime_error(m) {}
+};
+
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  virtual Backend backend() const = 0;
+  // Makes this context current and (re)loads the GL entry points through its own getProcAddress.
+  virtual void make_current() = 0;
+  int major_version() const { return major_; }
+  int minor_version() const { return minor_; }
+
+ protected:
+  int major_ = 0, minor_ = 0;
+};
+
+// A core-profile context, 4.5 where available, else at least 3.3. Throws ContextError.
+std::unique_ptr<GlContext> create_context(Backend backend);
+
+}  // namespace shadebench

@@ -1,0 +1,83 @@
+#pragma once
+// A scene's GL buffers, shared by every variant of a case: the vertex buffer (unindexed or indexed),
+// per-object materials and the lights, as SSBOs whose std430 layouts variants/common/scene.glsl mirrors.
+#include <cstdint>
+#include <string>
+
+#include <glad/gl.h>
+#include <glm/glm.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadebench {
+
+enum class DrawPath { Arrays, Elements };
+std::string to_string(DrawPath p);
+DrawPath parse_draw_path(const std::string& name);  // throws InputError
+
+// Vertex attribute locations, as the vertex shaders declare them.
+enum Attribute : unsigned { kPosition = 0, kNormal = 1, kUv = 2, kChartUv = 3, kObject = 4 };
+enum AttributeMask : unsigned {
+  kUsePosition = 1u << kPosition, kUseNormal = 1u << kNormal, kUseUv = 1u << kUv,
+  kUseChartUv = 1u << kChartUv, kUseObject = 1u << kObject,
+};
+// SSBO binding points.
+constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1;
+
+class GpuGeometry {
+ public:
+  GpuGeometry(const Scene& scene, DrawPath path);
+  ~GpuGeometry();
+  GpuGeometry(const GpuGeometry&) = delete;
+  GpuGeometry& operator=(const GpuGeometry&) = delete;
+
+  // Points the attributes in `mask` of `vao` at this geometry (a variant enables only what it reads).
+  void bind_attributes(GLuint vao, unsigned mask) const;
+  void bind_materials() const;
+  void draw() const;  // with a VAO from bind_attributes bound
+
+  double upload_ms() const { return upload_ms_; }
+  size_t bytes() const { return bytes_; }
+  size_t triangles() const { return triangles_; }
+  int object_count() const { return object_count_; }
+  DrawPath path() const { return path_; }
+
+ private:
+  DrawPath path_;
+  GLuint vertices_ = 0, indices_ = 0, materials_ = 0;
+  GLsizei vertex_count_ = 0, index_count_ = 0;
+  size_t bytes_ = 0, triangles_ = 0;
+  int object_count_ = 0;
+  double upload_ms_ = 0.0;
+};
+
+class GpuLights {
+ public:
+  explicit GpuLights(const std::vector<Light>& lights);
+  ~GpuLights();
+  GpuLights(const GpuLights&) = delete;
+  GpuLights& operator=(const GpuLights&) = delete;
+  void bind() const;
+  int count() const { return count_; }
+  bool any_directional() const { return any_directional_; }
+  double upload_ms() const { return upload_ms_; }
+
+ private:
+  GLuint buffer_ = 0;
+  int count_ = 0;
+  bool any_directional_ = false;
+  double upload_ms_ = 0.0;
+};
+
+// Everything a variant reads of the scene on the GPU, plus the camera.
+struct SceneGpu {
+  const Scene& scene;                     // geometry, materials, camera, G (its `lights` unused)
+  const std::vector<Light>& light_list;   // this case's lights
+  const GpuGeometry& geometry;
+  const GpuLights& lights;
+  glm::mat4 view_projection;
+};
+
+glm::mat4 view_projection(const Camera& camera, int width, int height);
+
+}  // namespace shadebench

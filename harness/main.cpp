@@ -1,0 +1,69 @@
+// shadebench: how much image quality each shading technique buys, and at what cost.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "harness/cli/info_command.h"
+#include "harness/cli/run_options.h"
+#include "harness/gl/context.h"
+#include "harness/input_error.h"
+#include "harness/sweep/runner.h"
+
+namespace {
+const char* kUsage = R"(usage: shadebench COMMAND [options]
+  info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
+  run  [options]                     a sweep of cases into a run folder (shadebench run --help)
+  --version                          the version
+Exit status: 0 ok, 1 a case failed or rendered NaN/Inf, 2 bad usage or input (one line on stderr).
+)";
+
+bool wants_help(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace shadebench;
+  std::vector<std::string> all(argv, argv + argc);
+  std::vector<std::string> args(all.begin() + (argc > 1 ? 2 : 1), all.end());
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    if (command.empty() || command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return command.empty() ? 2 : 0;
+    }
+    if (command == "--version") {
+      std::cout << "shadebench " << SHADEBENCH_VERSION << "\n";
+      return 0;
+    }
+    if (command == "info") {
+      if (wants_help(args)) {
+        std::cout << info_usage();
+        return 0;
+      }
+      return run_info(args);
+    }
+    if (command == "run") {
+      if (wants_help(args)) {
+        std::cout << run_usage();
+        return 0;
+      }
+      RunOptions options = parse_run_options(args);
+      options.command_line = all;
+      return run_sweep(options);
+    }
+    throw InputError("unknown command '" + command + "' (known: info, run; see shadebench --help)");
+  } catch (const InputError& e) {
+    std::cerr << "shadebench: " << e.what() << "\n";
+    return 2;
+  } catch (const ContextError& e) {
+    std::cerr << "shadebench: no GL context: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "shadebench: error: " << e.what() << "\n";
+    return 2;
+  }
+}

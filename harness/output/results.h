@@ -1,0 +1,37 @@
+#pragma once
+// The rows of results.csv (design.md, Output) and frames.csv. One CaseRecord per case; cells that do
+// not apply stay empty.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/output/csv.h"
+
+namespace shadebench {
+
+// Column order of results.csv: design.md's list, then shadebench's additions.
+const std::vector<std::string>& results_columns();
+
+struct FrameSample {
+  uint32_t round, frame;  // frame: index within the case, over all rounds
+  double ms;
+};
+
+struct CaseRecord {
+  std::string id, scene, variant, backend, renderer, clock, color_format, draw_path;
+  size_t triangles = 0, requested_triangles = 0, lights = 0;
+  int width = 0, height = 0;
+  std::vector<FrameSample> frames;        // measured frames, all rounds
+  std::vector<double> gpu_ms;             // timer-query results where the gpu clock ran
+  std::optional<double> compile_ms, upload_ms, bake_ms;
+  std::optional<size_t> texture_bytes, geometry_bytes;
+  std::optional<double> lights_shaded_avg, coverage;
+  std::optional<size_t> nan_pixels, inf_pixels;
+  std::string status = "ok", note;
+};
+
+CsvTable results_table(const std::vector<CaseRecord>& records);
+CsvTable frames_table(const std::vector<CaseRecord>& records);
+
+}  // namespace shadebench

@@ -1,0 +1,324 @@
+#include "harness/sweep/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include "harness/calibration/calibration.h"
+#include "harness/gl/context.h"
+#include "harness/gl/gl_info.h"
+#include "harness/input_error.h"
+#include "harness/output/atomic_file.h"
+#include "harness/output/images.h"
+#include "harness/output/meta.h"
+#include "harness/output/results.h"
+#include "harness/sweep/case_plan.h"
+#include "harness/sweep/progress.h"
+#include "harness/timing/frame_loop.h"
+#include "scenes/generators.h"
+#include "variants/variant.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+namespace {
+
+struct Targets {
+  std::unique_ptr<RenderTarget> timed, scored;
+};
+
+struct SceneGeometry {  // one per (scene, requested triangles), shared by the cases that use it
+  Scene scene;
+  std::unique_ptr<GpuGeometry> gpu;
+};
+
+struct CaseState {
+  PlannedCase plan;
+  CaseRecord record;
+  std::unique_ptr<GpuLights> lights;
+  std::vector<Light> light_list;
+  std::unique_ptr<Variant> variant;
+  std::unique_ptr<SceneGpu> scene_gpu;
+  CaseTiming timing;
+  bool active = false;  // prepared and not failed
+};
+
+std::string default_out_dir() {
+  std::random_device rd;
+  char id[16];
+  std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
+  return (fs::path("results") / (utc_timestamp_compact() + "-" + id)).string();
+}
+
+RoundBudget budget_for_round(const RunOptions& o, size_t round) {
+  const double share = static_cast<double>(round) / static_cast<double>(o.rounds);
+  RoundBudget b;
+  b.frames_at_least = static_cast<size_t>(std::ceil(static_cast<double>(o.frames) * share - 1e-9));
+  b.ms_at_least = o.min_time_s * 1000.0 * share;
+  b.frames_cap = std::max(b.frames_at_least, static_cast<size_t>(static_cast<double>(o.max_frames) * share));
+  b.ms_cap = o.max_time_s * 1000.0 * share;
+  b.warmup = o.warmup_frames;
+  return b;
+}
+
+std::string gl_error_text() {
+  std::string errors;
+  for (GLenum e; (e = glGetError()) != GL_NO_ERROR;) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s0x%04x", errors.empty() ? "" : ",", e);
+    errors += buf;
+  }
+  return errors;
+}
+
+class Sweep {
+ public:
+  Sweep(const RunOptions& o, SweepPlan plan) : o_(o), plan_(std::move(plan)) {}
+
+  int run() {
+    context_ = create_context(o_.backend);  // ContextError: exit 2, nothing written
+    info_ = query_gl_info();
+    const int max_size = info_.max_framebuffer_size();
+    for (const Size& s : o_.sizes)
+      if (s.width > max_size || s.height > max_size)
+        throw InputError("--size: " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                         " exceeds this context's maximum framebuffer size of " + std::to_string(max_size));
+    clock_ = resolve_clock(o_.clock, info_.software_rasteriser);
+
+    out_dir_ = o_.out_dir.empty() ? default_out_dir() : o_.out_dir;
+    std::error_code ec;
+    fs::create_directories(fs::path(out_dir_) / "images", ec);
+    if (ec) throw InputError("--out: cannot create '" + out_dir_ + "': " + ec.message());
+    write_meta();
+
+    for (const Size& s : o_.sizes) {
+      auto& t = targets_[{s.width, s.height}];
+      t.timed = std::make_unique<RenderTarget>(s.width, s.height, o_.color_format, false);
+      t.scored = std::make_unique<RenderTarget>(s.width, s.height, ColorFormat::Rgba32f, true);
+    }
+    calibration_ = std::make_unique<Calibration>();
+    calibration_record_ = make_calibration_record();
+    for (const auto& c : plan_.cases) {
+      CaseState st;
+      st.plan = c;
+      states_.push_back(std::move(st));
+    }
+
+    Progress progress(o_.rounds * (states_.size() + 1), !o_.quiet);
+    size_t step = 0;
+    for (size_t round = 1; round <= o_.rounds; ++round) {
+      const RoundBudget budget = budget_for_round(o_, round);
+      progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " calibration");
+      if (!o_.no_timing) {
+        measure_round(*targets_.begin()->second.timed, [&](int) { calibration_->draw(); }, clock_, budget,
+                      static_cast<uint32_t>(round), calibration_timing_);
+        calibration_record_.frames = calibration_timing_.frames;
+        calibration_record_.gpu_ms = calibration_timing_.gpu_ms;
+      }
+      for (auto& st : states_) {
+        progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
+        if (round == 1) set_up(st);
+        if (!st.active || o_.no_timing) continue;
+        try {
+          const Size& s = st.plan.size;
+          Variant* v = st.variant.get();
+          measure_round(*targets_.at({s.width, s.height}).timed, [v](int frame) { v->draw(Pass::Timed, frame); },
+                        clock_, budget, static_cast<uint32_t>(round), st.timing);
+          st.record.frames = st.timing.frames;
+          st.record.gpu_ms = st.timing.gpu_ms;
+          std::string err = gl_error_text();
+          if (!err.empty()) fail(st, "GL error during timed frames: " + err);
+        } catch (const std::exception& e) {
+          fail(st, e.what());
+        }
+      }
+      write_results();  // after every round: an interrupted run keeps what it measured
+    }
+    progress.finish();
+    for (auto& st : states_) note_caps(st);
+    write_results();
+
+    size_t ok = 0, skipped = 0, failed = 0, nonfinite = 0;
+    for (const auto& st : states_) {
+      ok += st.record.status == "ok";
+      skipped += st.record.status == "skipped";
+      failed += st.record.status == "failed";
+      nonfinite += st.record.nan_pixels.value_or(0) + st.record.inf_pixels.value_or(0) > 0;
+    }
+    std::cout << "shadebench: " << states_.size() << " cases (" << ok << " ok, " << skipped << " skipped, " << failed
+              << " failed) on " << info_.renderer << ", clock " << to_string(clock_) << "\n"
+              << "run folder: " << fs::absolute(out_dir_).lexically_normal().string() << "\n";
+    if (nonfinite) std::cerr << "shadebench: " << nonfinite << " case(s) rendered NaN or Inf pixels (see nan_pixels, inf_pixels)\n";
+    return failed || nonfinite ? 1 : 0;
+  }
+
+ private:
+  void write_meta() {
+    nlohmann::json meta = environment_json(info_);
+    meta["date"] = utc_timestamp_iso();
+    meta["command_line"] = o_.command_line;
+    meta["config"] = o_.to_json();
+    meta["config"]["clock_resolved"] = to_string(clock_);
+    meta["cases"] = plan_.cases.size();
+    write_file_atomic((fs::path(out_dir_) / "meta.json").string(), meta.dump(2) + "\n");
+  }
+
+  CaseRecord base_record(const PlannedCase& c) const {
+    CaseRecord r;
+    r.id = c.id;
+    r.scene = plan_.scenes[c.scene_index].name;
+    r.variant = c.variant;
+    r.backend = to_string(o_.backend);
+    r.renderer = info_.renderer;
+    r.clock = to_string(clock_);
+    r.color_format = to_string(o_.color_format);
+    r.draw_path = to_string(o_.draw_path);
+    r.requested_triangles = c.requested_triangles;
+    r.triangles = c.requested_triangles;
+    r.lights = c.lights;
+    r.width = c.size.width;
+    r.height = c.size.height;
+    return r;
+  }
+
+  CaseRecord make_calibration_record() const {
+    PlannedCase c{0, calibration_->triangles(), 0, o_.sizes.front(), "calibration", "calibration"};
+    CaseRecord r = base_record(c);
+    r.scene = "calibration";
+    r.draw_path = "arrays";
+    r.compile_ms = calibration_->compile_ms();
+    r.upload_ms = calibration_->upload_ms();
+    return r;
+  }
+
+  SceneGeometry& geometry_for(const PlannedCase& c) {
+    auto key = std::make_pair(c.scene_index, c.requested_triangles);
+    auto it = geometry_.find(key);
+    if (it != geometry_.end()) return it->second;
+    SceneGeometry g;
+    g.scene = build_scene(plan_.scenes[c.scene_index], c.requested_triangles, 1);
+    g.scene.lights.clear();  // each case brings its own
+    g.gpu = std::make_unique<GpuGeometry>(g.scene, o_.draw_path);
+    return geometry_.emplace(key, std::move(g)).first->second;
+  }
+
+  void fail(CaseState& st, const std::string& why) {
+    st.active = false;
+    st.record.status = "failed";
+    st.record.note = why;
+  }
+
+  void set_up(CaseState& st) {
+    st.record = base_record(st.plan);
+    try {
+      const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
+      SceneGeometry& g = geometry_for(st.plan);
+      st.record.triangles = g.scene.triangle_count();
+      // A mesh rounds requests to subdivision levels: a second request landing on the same mesh would
+      // repeat a case, so it is skipped.
+      for (const auto& other : states_) {
+        if (&other == &st) break;
+        if (other.plan.scene_index == st.plan.scene_index && other.plan.variant == st.plan.variant &&
+            other.plan.lights == st.plan.lights && other.plan.size == st.plan.size &&
+            other.record.triangles == st.record.triangles && other.record.status != "skipped") {
+          st.record.status = "skipped";
+          st.record.note = "same " + std::to_string(st.record.triangles) + "-triangle mesh as case " + other.plan.id;
+          return;
+        }
+      }
+      const VariantInfo* info = find_variant(st.plan.variant);
+      st.variant = info->make();
+      std::string why = st.variant->unsupported_reason(g.scene);
+      if (!why.empty()) {
+        st.record.status = "skipped";
+        st.record.note = why;
+        st.variant.reset();
+        return;
+      }
+      st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
+      st.lights = std::make_unique<GpuLights>(st.light_list);
+      st.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{g.scene, st.light_list, *g.gpu, *st.lights,
+                                                         view_projection(g.scene.camera, st.plan.size.width, st.plan.size.height)});
+      PrepareStats stats;
+      st.variant->prepare(*st.scene_gpu, stats);
+      std::string err = gl_error_text();
+      if (!err.empty()) throw std::runtime_error("GL error while preparing: " + err);
+      st.record.compile_ms = stats.compile_ms;
+      st.record.upload_ms = g.gpu->upload_ms() + st.lights->upload_ms() + stats.upload_ms;
+      if (stats.bake_ms >= 0) st.record.bake_ms = stats.bake_ms;
+      st.record.texture_bytes = stats.texture_bytes;
+      st.record.geometry_bytes = g.gpu->bytes() + stats.geometry_bytes;
+      st.record.lights_shaded_avg = static_cast<double>(st.plan.lights);  // no culling yet
+      st.active = true;
+      if (!o_.no_error) render_scored(st);
+    } catch (const std::bad_alloc&) {
+      fail(st, "out of memory");
+    } catch (const std::exception& e) {
+      fail(st, e.what());
+    }
+  }
+
+  // Frame 0 into the RGBA32F target with object ids, outside the timed loop (design.md, Image error).
+  void render_scored(CaseState& st) {
+    const RenderTarget& target = *targets_.at({st.plan.size.width, st.plan.size.height}).scored;
+    const float background[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    target.bind();
+    target.clear(background);
+    st.variant->draw(Pass::Scored, 0);
+    glFinish();
+    std::string err = gl_error_text();
+    if (!err.empty()) throw std::runtime_error("GL error in the scored frame: " + err);
+    ImageRgbaF color = target.read_color();
+    ImageIds ids = target.read_ids();
+    NonFiniteCount nf = count_non_finite(color);  // before anything clamps
+    st.record.nan_pixels = nf.nan_pixels;
+    st.record.inf_pixels = nf.inf_pixels;
+    size_t covered = 0;
+    for (int32_t id : ids.ids) covered += id != 0;
+    st.record.coverage = static_cast<double>(covered) / static_cast<double>(ids.ids.size());
+    const fs::path images = fs::path(out_dir_) / "images";
+    save_png_srgb(color, (images / (st.plan.id + ".png")).string());
+    save_exr(color, (images / (st.plan.id + ".exr")).string());
+    save_ids_exr(ids, (images / (st.plan.id + ".ids.exr")).string());
+  }
+
+  void note_caps(CaseState& st) {
+    if (st.record.status != "ok" || o_.no_timing) return;
+    if (st.record.frames.size() < o_.frames)
+      st.record.note = "measured " + std::to_string(st.record.frames.size()) + " of " + std::to_string(o_.frames) +
+                       " frames: capped by --max-time";
+  }
+
+  void write_results() {
+    std::vector<CaseRecord> records;
+    records.push_back(calibration_record_);
+    for (const auto& st : states_)
+      if (!st.record.id.empty()) records.push_back(st.record);
+    write_file_atomic((fs::path(out_dir_) / "results.csv").string(), to_csv(results_table(records)));
+    write_file_atomic((fs::path(out_dir_) / "frames.csv").string(), to_csv(frames_table(records)));
+  }
+
+  const RunOptions& o_;
+  SweepPlan plan_;
+  std::unique_ptr<GlContext> context_;
+  GlInfo info_;
+  ClockKind clock_ = ClockKind::Wall;
+  std::string out_dir_;
+  std::map<std::pair<int, int>, Targets> targets_;
+  std::map<std::pair<size_t, size_t>, SceneGeometry> geometry_;
+  std::unique_ptr<Calibration> calibration_;
+  CaseRecord calibration_record_;
+  CaseTiming calibration_timing_;
+  std::vector<CaseState> states_;
+};
+}  // namespace
+
+int run_sweep(const RunOptions& options) {
+  SweepPlan plan = plan_sweep(options);  // every scene file and option checked before any GL or output
+  Sweep sweep(options, std::move(plan));
+  return sweep.run();
+}
+
+}  // namespace shadebench

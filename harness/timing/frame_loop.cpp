@@ -1,0 +1,56 @@
+#include "harness/timing/frame_loop.h"
+
+#include <chrono>
+#include <memory>
+
+namespace shadebench {
+namespace {
+constexpr float kBackground[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // the reference's background too
+}
+
+void measure_round(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
+                   const RoundBudget& budget, uint32_t round, CaseTiming& timing) {
+  using Clock = std::chrono::steady_clock;
+  target.bind();
+  for (size_t i = 0; i < budget.warmup; ++i) {
+    target.clear(kBackground);
+    draw(static_cast<int>(timing.next_frame++));
+    glFinish();
+  }
+  std::unique_ptr<GpuTimerRing> ring;
+  std::vector<double> gpu_round;
+  if (clock == ClockKind::Gpu) {
+    ring = std::make_unique<GpuTimerRing>();
+    gpu_round.reserve(budget.frames_cap);
+    ring->results = &gpu_round;
+  }
+  timing.frames.reserve(budget.frames_cap);
+  std::vector<double> wall_round;
+  wall_round.reserve(budget.frames_cap);
+  auto total_frames = [&] { return timing.frames.size() + wall_round.size(); };
+  double wall_total = timing.measured_ms;
+  while (total_frames() < budget.frames_cap && wall_total < budget.ms_cap &&
+         (total_frames() < budget.frames_at_least || wall_total < budget.ms_at_least)) {
+    auto t0 = Clock::now();
+    if (ring) ring->begin();
+    target.clear(kBackground);
+    draw(static_cast<int>(timing.next_frame++));
+    if (ring) ring->end();
+    glFinish();
+    double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    wall_round.push_back(ms);
+    wall_total += ms;
+  }
+  if (ring) ring->drain();
+  // The frame time comes from the selected clock; the wall clock bounds the loop either way.
+  const std::vector<double>& chosen = clock == ClockKind::Gpu ? gpu_round : wall_round;
+  uint32_t first = static_cast<uint32_t>(timing.frames.size());
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    timing.frames.push_back(FrameSample{round, first + static_cast<uint32_t>(i), chosen[i]});
+  }
+  if (clock == ClockKind::Gpu) timing.gpu_ms.insert(timing.gpu_ms.end(), gpu_round.begin(), gpu_round.end());
+  // Budgets are in wall time (what the user waits for), whatever clock the samples come from.
+  timing.measured_ms = wall_total;
+}
+
+}  // namespace shadebench

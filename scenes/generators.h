@@ -1,0 +1,42 @@
+#pragma once
+// Scene generators: each turns a SceneSpec and a triangle budget into objects and a camera.
+// Adding a generator is one .cpp file with a make_*_generator() function and one line in generators.cpp.
+#include <string>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "scenes/scene_spec.h"
+
+namespace shadebench {
+
+struct Generator {
+  std::string name;
+  // Checks (and normalises, e.g. resolves relative paths in) the generator's params; throws InputError.
+  void (*validate)(SceneSpec& spec, const std::string& base_dir);
+  // Bytes of CPU and GPU memory a build with `triangles` needs (checked before anything is allocated).
+  size_t (*estimate_bytes)(const SceneSpec& spec, size_t triangles);
+  // Fills scene.objects and scene.camera (lights, G and a camera override are applied by build_scene).
+  void (*build)(const SceneSpec& spec, size_t triangles, Scene& scene);
+};
+
+const Generator* find_generator(const std::string& name);
+std::vector<std::string> generator_names();
+
+Generator make_spheres_generator();
+Generator make_mesh_generator();
+
+// The whole scene for one case: geometry at `triangles`, `lights` lights from the seeded layout.
+Scene build_scene(const SceneSpec& spec, size_t triangles, int lights);
+
+// Seeded, deterministic light layout (light i is the same whatever the count), colours scaled by 1/N.
+std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene);
+
+// Unit-length sphere-around-the-scene helpers shared by generators and layouts.
+struct Bounds {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  glm::vec3 center() const { return 0.5f * (lo + hi); }
+  float radius() const { return 0.5f * glm::length(hi - lo); }
+};
+Bounds scene_bounds(const Scene& scene);
+
+}  // namespace shadebench

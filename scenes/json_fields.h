@@ -1,0 +1,27 @@
+#pragma once
+// Typed, validated reads of scene-file fields; every failure names the file, the field and the value.
+#include <string>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadebench::json_fields {
+
+// Throws InputError if any number anywhere in `j` is NaN or infinite (JSON has no such literals, but
+// an overflowing one such as 1e999 parses to infinity).
+void require_finite(const nlohmann::json& j, const std::string& source, const std::string& path = "");
+// Throws InputError for fields of `j` not in `allowed` (catches typos such as "shinyness").
+void require_known_fields(const nlohmann::json& j, const std::string& source, const std::string& where,
+                          std::initializer_list<const char*> allowed);
+
+double number(const nlohmann::json& j, const char* field, const std::string& source, double lo, double hi);
+glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& source, float lo, float hi);
+std::string string(const nlohmann::json& j, const char* field, const std::string& source);
+
+Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
+                  const Material& defaults);
+Camera camera(const nlohmann::json& j, const std::string& source);
+
+}  // namespace shadebench::json_fields

@@ -1,0 +1,154 @@
+#include "scenes/obj_loader.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+
+#include "harness/input_error.h"
+
+namespace shadebench {
+namespace {
+[[noreturn]] void fail(const std::string& path, size_t line, const std::string& what) {
+  throw InputError(path + ":" + std::to_string(line) + ": " + what);
+}
+
+int resolve(long idx, size_t count, const std::string& path, size_t line, const char* kind) {
+  long n = static_cast<long>(count);
+  long i = idx > 0 ? idx - 1 : n + idx;
+  if (idx == 0 || i < 0 || i >= n)
+    fail(path, line, std::string("face refers to ") + kind + " " + std::to_string(idx) + " of " + std::to_string(n));
+  return static_cast<int>(i);
+}
+}  // namespace
+
+Mesh load_obj(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open OBJ file (no such file or not readable)");
+  std::vector<glm::vec3> vs, vns;
+  std::vector<glm::vec2> vts;
+  Mesh mesh;
+  std::map<std::tuple<int, int, int>, uint32_t> merged;
+  bool any_missing_normal = false;
+  std::string text;
+  size_t line_no = 0;
+  while (std::getline(in, text)) {
+    ++line_no;
+    std::istringstream ls(text);
+    std::string tag;
+    if (!(ls >> tag) || tag[0] == '#') continue;
+    auto read_floats = [&](int count, float* out) {
+      for (int i = 0; i < count; ++i)
+        if (!(ls >> out[i]) || !std::isfinite(out[i])) fail(path, line_no, "malformed or non-finite '" + tag + "' statement");
+    };
+    if (tag == "v") {
+      glm::vec3 p;
+      read_floats(3, &p.x);
+      vs.push_back(p);
+    } else if (tag == "vn") {
+      glm::vec3 n;
+      read_floats(3, &n.x);
+      vns.push_back(n);
+    } else if (tag == "vt") {
+      glm::vec2 t;
+      read_floats(2, &t.x);
+      vts.push_back(t);
+    } else if (tag == "f") {
+      std::vector<uint32_t> poly;
+      std::string corner;
+      while (ls >> corner) {
+        long vi = 0, ti = 0, ni = 0;
+        char* end = nullptr;
+        const char* s = corner.c_str();
+        vi = std::strtol(s, &end, 10);
+        if (end == s) fail(path, line_no, "malformed face corner '" + corner + "'");
+        if (*end == '/') {
+          s = end + 1;
+          if (*s != '/') ti = std::strtol(s, &end, 10); else end = const_cast<char*>(s);
+          if (*end == '/') ni = std::strtol(end + 1, &end, 10);
+        }
+        int v = resolve(vi, vs.size(), path, line_no, "vertex");
+        int t = ti ? resolve(ti, vts.size(), path, line_no, "texture coordinate") : -1;
+        int n = ni ? resolve(ni, vns.size(), path, line_no, "normal") : -1;
+        any_missing_normal = any_missing_normal || n < 0;
+        auto key = std::make_tuple(v, t, n);
+        auto it = merged.find(key);
+        if (it == merged.end()) {
+          uint32_t id = static_cast<uint32_t>(mesh.positions.size());
+          mesh.positions.push_back(vs[v]);
+          mesh.uvs.push_back(t >= 0 ? vts[t] : glm::vec2(0.0f));
+          mesh.normals.push_back(n >= 0 ? vns[n] : glm::vec3(0.0f));
+          it = merged.emplace(key, id).first;
+        }
+        poly.push_back(it->second);
+      }
+      if (poly.size() < 3) fail(path, line_no, "face with fewer than 3 corners");
+      for (size_t k = 1; k + 1 < poly.size(); ++k) mesh.indices.insert(mesh.indices.end(), {poly[0], poly[k], poly[k + 1]});
+    }
+    // Other statements (o, g, s, usemtl, mtllib, l) do not change the geometry.
+  }
+  if (mesh.indices.empty()) throw InputError(path + ": OBJ file has no faces");
+  if (any_missing_normal) compute_smooth_normals(mesh);
+  for (auto& n : mesh.normals) {
+    float len = glm::length(n);
+    n = len > 0.0f ? n / len : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+  return mesh;
+}
+
+void compute_smooth_normals(Mesh& mesh) {
+  // Accumulate over vertices sharing a position, so that uv seams do not crease the shading.
+  struct Hash {
+    size_t operator()(const glm::vec3& p) const {
+      size_t h = std::hash<float>()(p.x);
+      h ^= std::hash<float>()(p.y) * 31 + 0x9e3779b9 + (h << 6);
+      return h ^ (std::hash<float>()(p.z) * 131 + (h >> 2));
+    }
+  };
+  std::unordered_map<glm::vec3, glm::dvec3, Hash> sum;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    glm::dvec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]], c = mesh.positions[mesh.indices[t + 2]];
+    glm::dvec3 area_normal = glm::cross(b - a, c - a);  // length = twice the area: area weighting
+    for (int k = 0; k < 3; ++k) sum[mesh.positions[mesh.indices[t + k]]] += area_normal;
+  }
+  mesh.normals.resize(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    glm::dvec3 n = sum[mesh.positions[i]];
+    double len = glm::length(n);
+    mesh.normals[i] = len > 0.0 ? glm::vec3(n / len) : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+}
+
+Mesh subdivide(const Mesh& in, int levels) {
+  Mesh m = in;
+  for (int level = 0; level < levels; ++level) {
+    Mesh out;
+    out.positions = m.positions;
+    out.normals = m.normals;
+    out.uvs = m.uvs;
+    std::unordered_map<uint64_t, uint32_t> midpoint;
+    auto mid = [&](uint32_t a, uint32_t b) {
+      uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      uint32_t id = static_cast<uint32_t>(out.positions.size());
+      out.positions.push_back(0.5f * (m.positions[a] + m.positions[b]));
+      out.normals.push_back(glm::normalize(m.normals[a] + m.normals[b] + glm::vec3(1e-12f)));
+      out.uvs.push_back(0.5f * (m.uvs[a] + m.uvs[b]));
+      midpoint.emplace(key, id);
+      return id;
+    };
+    out.indices.reserve(m.indices.size() * 4);
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+      uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      out.indices.insert(out.indices.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
+    }
+    m = std::move(out);
+  }
+  return m;
+}
+
+}  // namespace shadebench

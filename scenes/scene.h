@@ -1,0 +1,85 @@
+#pragma once
+// CPU-side scene data: meshes, materials, lights, camera, and the exact analytic surfaces the
+// reference renderer needs. Scenes know no GL; variants turn this into GL resources.
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace shadebench {
+
+struct Material {
+  glm::vec3 ambient{0.2f};   // Ma
+  glm::vec3 diffuse{0.8f};   // Md
+  glm::vec3 specular{0.0f};  // Ms
+  float shininess = 0.0f;    // s in [0, 128]; 0 means pow(x, 0) = 1 for x >= 0
+};
+
+struct Light {
+  enum class Type { Point, Directional };
+  Type type = Type::Point;
+  glm::vec3 position{0.0f};   // point: world position; directional: direction towards the light
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2 (point lights only)
+  glm::vec3 ambient{0.0f};    // La
+  glm::vec3 diffuse{1.0f};    // Ld
+  glm::vec3 specular{1.0f};   // Ls
+};
+
+struct Camera {
+  glm::vec3 position{0.0f, 0.0f, 5.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_y_degrees = 45.0f;
+  float near_plane = 0.1f;
+  float far_plane = 100.0f;
+};
+
+// Exact surfaces handed to the reference renderer alongside the tessellation.
+struct AnalyticSphere {
+  glm::dvec3 center;
+  double radius;
+};
+struct AnalyticRectangle {  // a finite plane piece: center + s*axis_u + t*axis_v, |s|,|t| <= half sizes
+  glm::dvec3 center, normal, axis_u, axis_v;
+  double half_u, half_v;
+};
+struct NoAnalyticSurface {};
+using AnalyticSurface = std::variant<NoAnalyticSurface, AnalyticSphere, AnalyticRectangle>;
+
+// Indexed triangle mesh of one object. `chart_uv` is the object's own lightmap chart in [0,1]^2.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   // unit length
+  std::vector<glm::vec2> uvs;       // albedo texture coordinates
+  std::vector<glm::vec2> chart_uvs; // lightmap chart coordinates (empty: no chart)
+  std::vector<uint32_t> indices;    // 3 per triangle
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// How a chart coordinate maps back onto the exact surface (used by lightmap bakers).
+enum class ChartKind { None, LatitudeLongitude, Planar };
+
+struct SceneObject {
+  std::string name;
+  Mesh mesh;
+  Material material;
+  AnalyticSurface surface;
+  ChartKind chart = ChartKind::None;
+  // For LatitudeLongitude charts: chart u wraps around (periodic), v runs pole to pole.
+};
+
+struct Scene {
+  std::string name;            // scene name (built-in name or file stem)
+  std::string generator;       // "spheres", "mesh"
+  std::vector<SceneObject> objects;
+  std::vector<Light> lights;
+  glm::vec3 global_ambient{0.0f};  // G
+  Camera camera;
+  bool cull_back_faces = true;
+  size_t triangle_count() const;
+  size_t vertex_count() const;
+};
+
+}  // namespace shadebench

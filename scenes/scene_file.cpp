@@ -1,0 +1,114 @@
+// Scene files: JSON naming a generator and its parameters, plus lighting and an optional camera.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness/embedded_files.h"
+#include "harness/input_error.h"
+#include "scenes/generators.h"
+#include "scenes/json_fields.h"
+#include "scenes/scene_spec.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::vector<std::string> builtin_scene_names() {
+  std::vector<std::string> names;
+  for (const auto& f : embedded_file_names())
+    if (f.rfind("scenes/", 0) == 0 && fs::path(f).extension() == ".json") names.push_back(fs::path(f).stem());
+  return names;
+}
+
+SceneSpec parse_scene_spec(const std::string& text, const std::string& source, const std::string& base_dir) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports a byte offset; turn it into a line number for the user.
+    size_t line = 1;
+    for (size_t i = 0; i < std::min(e.byte, text.size()); ++i) line += text[i] == '\n';
+    std::string what = e.what();
+    auto colon = what.find("parse error");
+    throw InputError(source + ":" + std::to_string(line) + ": malformed JSON: " +
+                     (colon == std::string::npos ? what : what.substr(colon)));
+  }
+  using namespace json_fields;
+  require_finite(j, source);
+  require_known_fields(j, source, "",
+                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "params"});
+  SceneSpec spec;
+  spec.source = source;
+  spec.name = j.contains("name") ? string(j, "name", source) : fs::path(source).stem().string();
+  if (!j.contains("generator")) throw InputError(source + ": field 'generator': missing");
+  spec.generator = string(j, "generator", source);
+  const Generator* gen = find_generator(spec.generator);
+  if (!gen) {
+    std::string known;
+    for (const auto& g : generator_names()) known += " " + g;
+    throw InputError(source + ": field 'generator': unknown generator '" + spec.generator + "' (known:" + known + ")");
+  }
+  if (j.contains("triangles"))
+    spec.default_triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
+  if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
+  if (j.contains("lights")) {
+    const json& l = j.at("lights");
+    require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular"});
+    auto prefixed = [&](auto read) {
+      try {
+        return read();
+      } catch (const InputError& e) {
+        std::string msg = e.what();
+        auto at = msg.find("field '");
+        if (at != std::string::npos) msg.insert(at + 7, "lights.");
+        throw InputError(msg);
+      }
+    };
+    if (l.contains("count"))
+      spec.default_lights = prefixed([&] { return static_cast<int>(number(l, "count", source, 1, kMaxLights)); });
+    if (l.contains("seed"))
+      spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
+    if (l.contains("attenuation")) {
+      glm::vec3 k = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
+      if (k.x == 0.0f && k.y == 0.0f && k.z == 0.0f)
+        throw InputError(source + ": field 'lights.attenuation': k0 = k1 = k2 = 0 (the light would be infinitely bright)");
+      spec.light_rig.attenuation = k;
+    }
+    if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return vec3(l, "ambient", source, 0.0f, 1e4f); });
+    if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return vec3(l, "diffuse", source, 0.0f, 1e4f); });
+    if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
+  }
+  if (j.contains("camera")) spec.camera = camera(j.at("camera"), source);
+  if (j.contains("params")) {
+    spec.generator_params = j.at("params");
+    if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");
+  }
+  gen->validate(spec, base_dir);
+  return spec;
+}
+
+SceneSpec load_scene_spec(const std::string& name_or_path) {
+  fs::path p(name_or_path);
+  std::string ext = p.extension().string();
+  if (ext == ".obj" || ext == ".OBJ") {
+    if (!fs::exists(p)) throw InputError(name_or_path + ": no such file");
+    json params = {{"file", fs::absolute(p).string()}};
+    std::string text = json{{"name", p.stem().string()}, {"generator", "mesh"}, {"params", params}}.dump();
+    return parse_scene_spec(text, name_or_path, fs::absolute(p).parent_path().string());
+  }
+  if (ext == ".json" || name_or_path.find('/') != std::string::npos) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError(name_or_path + ": cannot open scene file (no such file or not readable)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parse_scene_spec(ss.str(), name_or_path, fs::absolute(p).parent_path().string());
+  }
+  if (auto text = embedded_file("scenes/" + name_or_path + ".json"))
+    return parse_scene_spec(std::string(*text), "built-in scene '" + name_or_path + "'", SHADEBENCH_SOURCE_DIR "/scenes");
+  std::string known;
+  for (const auto& n : builtin_scene_names()) known += " " + n;
+  throw InputError("--scene: unknown scene '" + name_or_path + "' (built-in:" + known +
+                   "; or give a .json scene file or an .obj mesh)");
+}
+
+}  // namespace shadebench

@@ -1,0 +1,42 @@
+#pragma once
+// A parsed, validated scene file: which generator, its parameters and the lighting set-up. The sweep
+// turns a spec plus a triangle count and a light count into a Scene (build_scene).
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadebench {
+
+struct LightRig {        // what the seeded layout places, before scaling by 1/N
+  unsigned seed = 1;
+  glm::vec3 attenuation{1.0f, 0.05f, 0.01f};
+  glm::vec3 ambient{0.05f};
+  glm::vec3 diffuse{1.6f};
+  glm::vec3 specular{1.6f};
+};
+
+struct SceneSpec {
+  std::string name;         // built-in name or the file's stem
+  std::string source;       // where it came from (file path or "built-in NAME"), for error messages
+  std::string generator;    // "spheres" or "mesh"
+  size_t default_triangles = 100000;
+  int default_lights = 1;
+  LightRig light_rig;
+  glm::vec3 global_ambient{0.05f};
+  std::optional<Camera> camera;                 // overrides the generator's framing
+  nlohmann::json generator_params = nlohmann::json::object();  // the generator's own fields
+};
+
+// Loads `name_or_path`: a built-in scene name, a scene file (.json) or an OBJ file (.obj).
+// Throws InputError naming the file, field and value at fault.
+SceneSpec load_scene_spec(const std::string& name_or_path);
+SceneSpec parse_scene_spec(const std::string& json_text, const std::string& source, const std::string& base_dir);
+std::vector<std::string> builtin_scene_names();
+
+// Largest supported light count (the light buffer is sized for it).
+constexpr int kMaxLights = 1024;
+
+}  // namespace shadebench

@@ -1,0 +1,60 @@
+// The lecture's lighting terms (shading-models.md), shared by the variants so that they differ only in
+// where (vertex or fragment) and what they evaluate.
+
+// Unit vector towards light `light` from `p`, and the distance d (0 for directional lights).
+vec3 light_vector(Light light, vec3 p, out float d) {
+#ifdef HAS_DIRECTIONAL_LIGHTS
+  if (light.position.w == 0.0) {
+    d = 0.0;
+    return normalize(light.position.xyz);
+  }
+#endif
+  vec3 to_light = light.position.xyz - p;
+  d = length(to_light);
+  return to_light / d;
+}
+
+// att = 1 / (k0 + k1 d + k2 d^2); 1 for directional lights (fixed-function OpenGL does the same).
+float attenuation(Light light, float d) {
+#ifdef HAS_DIRECTIONAL_LIGHTS
+  if (light.position.w == 0.0) return 1.0;
+#endif
+  return 1.0 / (light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z));
+}
+
+// max(N.H, 0)^s with s = 0 meaning 1 (design.md, Conventions: GLSL leaves pow(0, 0) undefined).
+float specular_power(float n_dot_h, float shininess) {
+  return shininess == 0.0 ? 1.0 : pow(max(n_dot_h, 0.0), shininess);
+}
+
+// G Ma + sum att (La Ma + Ld Md max(N.L, 0)): ambient plus Lambert, no specular.
+vec3 shade_lambert(vec3 p, vec3 n, Material m) {
+  vec3 c = u_global_ambient * m.ambient.rgb;
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
+    float d;
+    vec3 l = light_vector(u_lights[i], p, d);
+    float att = attenuation(u_lights[i], d);
+    c += att * (u_lights[i].ambient.rgb * m.ambient.rgb + u_lights[i].diffuse.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
+  }
+  return c;
+}
+
+// The full model: Lambert plus Blinn-Phong specular with the exact local viewer e (unit, towards the
+// camera) and H = normalize(L + E), specular only where N.L > 0 (shading-models.md, section 4).
+vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
+  vec3 c = u_global_ambient * m.ambient.rgb;
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
+    float d;
+    vec3 l = light_vector(u_lights[i], p, d);
+    float att = attenuation(u_lights[i], d);
+    float n_dot_l = dot(n, l);
+    vec3 lit = u_lights[i].ambient.rgb * m.ambient.rgb;
+    if (n_dot_l > 0.0) {
+      vec3 h = normalize(l + e);
+      lit += u_lights[i].diffuse.rgb * m.diffuse.rgb * n_dot_l +
+             u_lights[i].specular.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
+    }
+    c += att * lit;
+  }
+  return c;
+}

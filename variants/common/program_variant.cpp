@@ -1,0 +1,54 @@
+#include "variants/common/program_variant.h"
+
+#include <chrono>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace shadebench {
+
+ProgramVariant::~ProgramVariant() {
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
+  scene_ = &scene;
+  cull_ = scene.scene.cull_back_faces;
+  ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(scene.lights.count())},
+                           {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
+  if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
+  add_defines(scene, defines);
+
+  glFinish();
+  auto t0 = std::chrono::steady_clock::now();
+  timed_ = ShaderProgram(vert_, frag_, defines);
+  glFinish();
+  stats.compile_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ShaderDefines scored_defines = defines;
+  scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
+  scored_ = ShaderProgram(vert_, frag_, scored_defines);
+
+  for (const ShaderProgram* p : {&timed_, &scored_}) {
+    glUseProgram(p->id());
+    glUniformMatrix4fv(p->uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(scene.view_projection));
+    glUniform3fv(p->uniform("u_camera_position"), 1, glm::value_ptr(scene.scene.camera.position));
+    glUniform3fv(p->uniform("u_global_ambient"), 1, glm::value_ptr(scene.scene.global_ambient));
+    set_uniforms(*p);
+  }
+  glUseProgram(0);
+  glGenVertexArrays(1, &vao_);
+  scene.geometry.bind_attributes(vao_, attributes_);
+  prepare_extra(scene, stats);
+}
+
+void ProgramVariant::draw(Pass pass, int /*frame_index*/) {
+  glUseProgram(pass == Pass::Timed ? timed_.id() : scored_.id());
+  glBindVertexArray(vao_);
+  scene_->lights.bind();
+  scene_->geometry.bind_materials();
+  bind_extra();
+  glEnable(GL_DEPTH_TEST);
+  if (cull_) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+  scene_->geometry.draw();
+}
+
+}  // namespace shadebench

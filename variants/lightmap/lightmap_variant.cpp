@@ -1,0 +1,62 @@
+// The lightmap variant: bakes once per case (bake_ms), uploads an RGBA16F texture array with one layer
+// per object (texture_bytes), and draws with a single lookup per fragment.
+#include <chrono>
+
+#include "variants/common/program_variant.h"
+#include "variants/lightmap/lightmap_baker.h"
+
+namespace shadebench {
+namespace {
+constexpr int kTexelsPerSide = 256;  // per object chart; the later atlas issue makes this a choice
+constexpr GLuint kChartBinding = 2;
+
+class LightmapVariant : public ProgramVariant {
+ public:
+  LightmapVariant()
+      : ProgramVariant("variants/lightmap/lightmap.vert", "variants/lightmap/lightmap.frag",
+                       kUsePosition | kUseChartUv | kUseObject),
+        baker_(make_chart_baker(kTexelsPerSide)) {}
+  ~LightmapVariant() override {
+    if (texture_) glDeleteTextures(1, &texture_);
+    if (charts_) glDeleteBuffers(1, &charts_);
+  }
+  std::string unsupported_reason(const Scene& scene) const override { return baker_->unsupported_reason(scene); }
+
+ protected:
+  void prepare_extra(const SceneGpu& scene, PrepareStats& stats) override {
+    auto t0 = std::chrono::steady_clock::now();
+    BakedLightmap map = baker_->bake(scene.scene, scene.light_list);
+    auto t1 = std::chrono::steady_clock::now();
+    stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA16F, map.texels_u, map.texels_v, map.layers);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, map.texels_u, map.texels_v, map.layers, GL_RGBA, GL_FLOAT, map.rgba.data());
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);  // latitude-longitude charts wrap in u
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenBuffers(1, &charts_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, charts_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(map.chart_transform.size() * sizeof(glm::vec4)),
+                 map.chart_transform.data(), GL_STATIC_DRAW);
+    glFinish();
+    stats.upload_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    stats.texture_bytes = static_cast<size_t>(map.texels_u) * map.texels_v * map.layers * 8;  // RGBA16F
+  }
+  void bind_extra() const override {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kChartBinding, charts_);
+  }
+
+ private:
+  std::unique_ptr<LightmapBaker> baker_;
+  GLuint texture_ = 0, charts_ = 0;
+};
+}  // namespace
+
+std::unique_ptr<Variant> make_lightmap_variant() { return std::make_unique<LightmapVariant>(); }
+
+}  // namespace shadebench

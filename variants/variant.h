@@ -1,0 +1,46 @@
+#pragma once
+// The one interface between the harness and a shading variant. A variant owns its shaders and GL
+// objects; the harness owns the scene's buffers (SceneGpu), the render targets and the clock.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "harness/gl/gpu_scene.h"
+
+namespace shadebench {
+
+struct PrepareStats {
+  double compile_ms = 0.0;     // compile + link of the timed program
+  double upload_ms = 0.0;      // the variant's own uploads (textures); the harness adds the scene's
+  double bake_ms = -1.0;       // < 0: not applicable
+  size_t texture_bytes = 0;
+  size_t geometry_bytes = 0;   // the variant's own extra vertex data
+};
+
+enum class Pass {
+  Timed,   // into the timed target (--color-format), colour only
+  Scored,  // into the RGBA32F target, also writing object ids (location 1)
+};
+
+class Variant {
+ public:
+  virtual ~Variant() = default;
+  // Empty when the variant can draw `scene`; else why not (the case becomes a `skipped` row).
+  virtual std::string unsupported_reason(const Scene&) const { return {}; }
+  // Builds programs and resources. Throws std::runtime_error (the case becomes a `failed` row).
+  virtual void prepare(const SceneGpu& scene, PrepareStats& stats) = 0;
+  // Issues this frame's draws; the harness has bound and cleared the target. The hot path: no
+  // allocation, no GL queries, no state the frame does not need.
+  virtual void draw(Pass pass, int frame_index) = 0;
+};
+
+struct VariantInfo {
+  std::string name;
+  std::string summary;
+  std::function<std::unique_ptr<Variant>()> make;
+};
+const std::vector<VariantInfo>& variant_registry();
+const VariantInfo* find_variant(const std::string& name);
+
+}  // namespace shadebench
