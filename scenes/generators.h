@@ -17,6 +17,11 @@ struct Generator {
   size_t (*estimate_bytes)(const SceneSpec& spec, size_t triangles);
   // Fills scene.objects and scene.camera (lights, G and a camera override are applied by build_scene).
   void (*build)(const SceneSpec& spec, size_t triangles, Scene& scene);
+  // The exact triangle count that build() gives for a request (0: the generator's own, e.g. a file's).
+  size_t (*exact_triangles)(const SceneSpec& spec, size_t requested);
+  // True when the scene's own geometry sets the count (a mesh file): the sweep's triangle list then
+  // applies only when given explicitly.
+  bool own_triangle_count;
 };
 
 const Generator* find_generator(const std::string& name);

@@ -62,7 +62,7 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   Bounds b = scene_bounds(scene);
   float r = b.radius();
   float fov = 45.0f;
-  float k = p.contains("view_distance") ? p.at("view_distance").get<float>() : 1.0f;
+  float k = p.contains("view_distance") ? p.at("view_distance").get<float>() : 0.92f;
   float d = k * r / std::sin(glm::radians(fov) / 2.0f);
   glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
   scene.camera.position = b.center() + dir * d;
@@ -73,8 +73,13 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   scene.camera.far_plane = d + 1.5f * r;
   scene.cull_back_faces = true;
 }
+
+size_t exact_triangles(const SceneSpec& spec, size_t requested) {
+  size_t base = load_obj(spec.generator_params.at("file").get<std::string>()).triangle_count();
+  return base << (2 * subdivision_level(base, requested));
+}
 }  // namespace
 
-Generator make_mesh_generator() { return Generator{"mesh", validate, estimate_bytes, build}; }
+Generator make_mesh_generator() { return Generator{"mesh", validate, estimate_bytes, build, exact_triangles, true}; }
 
 }  // namespace shadebench

@@ -74,16 +74,20 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
       scene.objects.push_back(std::move(s));
     }
   // From above and in front: the whole grid and ground in view at 16:9.
-  scene.camera.position = glm::vec3(0.0f, 8.0f, 11.5f);
-  scene.camera.target = glm::vec3(0.0f, 0.0f, 0.5f);
+  scene.camera.position = glm::vec3(0.0f, 7.5f, 10.0f);
+  scene.camera.target = glm::vec3(0.0f, 0.0f, 0.4f);
   scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
   scene.camera.fov_y_degrees = 45.0f;
   scene.camera.near_plane = 1.0f;
   scene.camera.far_plane = 40.0f;
 }
+
+size_t exact_triangles(const SceneSpec&, size_t requested) {
+  return choose_spheres_tessellation(requested).total_triangles;
+}
 }  // namespace
 
-Generator make_spheres_generator() { return Generator{"spheres", validate, estimate_bytes, build}; }
+Generator make_spheres_generator() { return Generator{"spheres", validate, estimate_bytes, build, exact_triangles, false}; }
 
 SpheresTessellation choose_spheres_tessellation(size_t target) {
   const double t = static_cast<double>(std::max<size_t>(target, 2));

@@ -71,7 +71,6 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   o.lights = preset->lights;
   o.sizes = preset->sizes;
   o.rounds = preset->rounds;
-  bool triangles_given = false;
   for (const auto& v : variant_registry()) o.variants.push_back(v.name);
 
   for (size_t i = 0; i < args.size(); ++i) {
@@ -83,7 +82,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     if (a == "--preset") value();
     else if (a == "--scene") o.scenes = parse_name_list(a, value());
     else if (a == "--variants") o.variants = parse_name_list(a, value());
-    else if (a == "--triangles") o.triangles = parse_count_list(a, value()), triangles_given = true;
+    else if (a == "--triangles") o.triangles = parse_count_list(a, value()), o.triangles_given = true;
     else if (a == "--lights") o.lights = parse_count_list(a, value());
     else if (a == "--size") o.sizes = parse_size_list(a, value());
     else if (a == "--frames") o.frames = parse_count(a, value());
@@ -128,14 +127,13 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     v = out;
   };
   dedupe(o.scenes), dedupe(o.variants), dedupe(o.triangles), dedupe(o.lights), dedupe(o.sizes);
-  (void)triangles_given;
   return o;
 }
 
 nlohmann::json RunOptions::to_json() const {
   nlohmann::json sizes_json = nlohmann::json::array();
   for (const auto& s : sizes) sizes_json.push_back(std::to_string(s.width) + "x" + std::to_string(s.height));
-  return {{"preset", preset}, {"scenes", scenes}, {"variants", variants}, {"triangles", triangles},
+  return {{"preset", preset}, {"scenes", scenes}, {"variants", variants}, {"triangles", triangles}, {"triangles_given", triangles_given},
           {"lights", lights}, {"sizes", sizes_json}, {"frames", frames}, {"min_time_s", min_time_s},
           {"max_time_s", max_time_s}, {"max_frames", max_frames}, {"warmup_frames", warmup_frames},
           {"rounds", rounds},

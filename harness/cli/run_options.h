@@ -17,7 +17,8 @@ struct RunOptions {
   std::string preset = "default";
   std::vector<std::string> scenes = {"spheres"};
   std::vector<std::string> variants;
-  std::vector<size_t> triangles;   // empty: the scene's own (a mesh's file count)
+  std::vector<size_t> triangles;
+  bool triangles_given = false;    // false: mesh scenes use their file's own triangle count
   std::vector<size_t> lights;
   std::vector<Size> sizes;
   size_t frames = 20;        // measured frames per case, over all rounds (at least)

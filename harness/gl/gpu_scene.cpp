@@ -91,10 +91,11 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
   vertex_count_ = static_cast<GLsizei>(vertices.size());
   bytes_ = vertices.size() * sizeof(GpuVertex);
   if (path == DrawPath::Elements) {
+    // Uploaded through GL_ARRAY_BUFFER: binding GL_ELEMENT_ARRAY_BUFFER here would rebind the index
+    // buffer of whatever VAO is bound (another case's), and buffers are typeless anyway.
     glGenBuffers(1, &indices_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ARRAY_BUFFER, indices_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
     index_count_ = static_cast<GLsizei>(indices.size());
     bytes_ += indices.size() * 4;
   }

@@ -1,6 +1,8 @@
 #include "harness/sweep/case_plan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "harness/input_error.h"
@@ -42,11 +44,22 @@ SweepPlan plan_sweep(const RunOptions& o) {
       for (size_t t : o.triangles) list += (list.empty() ? "" : ",") + std::to_string(t);
       throw InputError("--triangles: " + list + " " + msg);
     }
-    for (size_t t : o.triangles)
+    std::vector<size_t> requests = o.triangles;
+    if (gen->own_triangle_count && !o.triangles_given) requests = {0};
+    std::vector<size_t> exact_seen;
+    for (size_t t : requests) {
+      size_t exact = gen->exact_triangles(spec, t);
+      if (std::find(exact_seen.begin(), exact_seen.end(), exact) != exact_seen.end()) {
+        std::fprintf(stderr, "shadebench: scene '%s': --triangles %zu gives the same %zu-triangle mesh as an earlier value; dropped\n",
+                     spec.name.c_str(), t, exact);
+        continue;
+      }
+      exact_seen.push_back(exact);
       for (size_t l : o.lights)
         for (const Size& size : o.sizes)
           for (const auto& v : o.variants)
-            plan.cases.push_back(PlannedCase{s, t, l, size, v, case_id(spec.name, t, l, v, size)});
+            plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, case_id(spec.name, t ? t : exact, l, v, size)});
+    }
   }
   return plan;
 }

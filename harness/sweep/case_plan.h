@@ -11,6 +11,7 @@ namespace shadebench {
 struct PlannedCase {
   size_t scene_index;          // into SweepPlan::scenes
   size_t requested_triangles;  // what the user asked for (0: the scene's own)
+  size_t triangles;            // what the generator makes of it
   size_t lights;
   Size size;
   std::string variant;

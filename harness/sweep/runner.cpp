@@ -176,7 +176,7 @@ class Sweep {
     r.color_format = to_string(o_.color_format);
     r.draw_path = to_string(o_.draw_path);
     r.requested_triangles = c.requested_triangles;
-    r.triangles = c.requested_triangles;
+    r.triangles = c.triangles;
     r.lights = c.lights;
     r.width = c.size.width;
     r.height = c.size.height;
@@ -184,7 +184,7 @@ class Sweep {
   }
 
   CaseRecord make_calibration_record() const {
-    PlannedCase c{0, calibration_->triangles(), 0, o_.sizes.front(), "calibration", "calibration"};
+    PlannedCase c{0, calibration_->triangles(), calibration_->triangles(), 0, o_.sizes.front(), "calibration", "calibration"};
     CaseRecord r = base_record(c);
     r.scene = "calibration";
     r.draw_path = "arrays";
@@ -216,18 +216,6 @@ class Sweep {
       const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
       SceneGeometry& g = geometry_for(st.plan);
       st.record.triangles = g.scene.triangle_count();
-      // A mesh rounds requests to subdivision levels: a second request landing on the same mesh would
-      // repeat a case, so it is skipped.
-      for (const auto& other : states_) {
-        if (&other == &st) break;
-        if (other.plan.scene_index == st.plan.scene_index && other.plan.variant == st.plan.variant &&
-            other.plan.lights == st.plan.lights && other.plan.size == st.plan.size &&
-            other.record.triangles == st.record.triangles && other.record.status != "skipped") {
-          st.record.status = "skipped";
-          st.record.note = "same " + std::to_string(st.record.triangles) + "-triangle mesh as case " + other.plan.id;
-          return;
-        }
-      }
       const VariantInfo* info = find_variant(st.plan.variant);
       st.variant = info->make();
       std::string why = st.variant->unsupported_reason(g.scene);
