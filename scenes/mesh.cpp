@@ -62,7 +62,7 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   Bounds b = scene_bounds(scene);
   float r = b.radius();
   float fov = 45.0f;
-  float k = p.contains("view_distance") ? p.at("view_distance").get<float>() : 0.92f;
+  float k = p.contains("view_distance") ? p.at("view_distance").get<float>() : 1.0f;
   float d = k * r / std::sin(glm::radians(fov) / 2.0f);
   glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
   scene.camera.position = b.center() + dir * d;

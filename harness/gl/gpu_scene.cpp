@@ -9,44 +9,43 @@
 
 namespace shadebench {
 namespace {
-struct GpuVertex {  // 44 bytes, interleaved
-  float position[3];
-  float normal[3];
-  float uv[2];
-  float chart_uv[2];
-  uint32_t object;
+// Vertex data is stored attribute by attribute (one tightly packed block each) in one buffer: a
+// variant that reads only positions and normals fetches 24 bytes a vertex, not the whole 44.
+struct AttributeBlocks {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs, chart_uvs;
+  std::vector<uint32_t> objects;
+  void reserve(size_t n) {
+    positions.reserve(n), normals.reserve(n), uvs.reserve(n), chart_uvs.reserve(n), objects.reserve(n);
+  }
+  void add(const SceneObject& o, uint32_t i, uint32_t object) {
+    const Mesh& m = o.mesh;
+    positions.push_back(m.positions[i]);
+    normals.push_back(m.normals[i]);
+    uvs.push_back(m.uvs.empty() ? glm::vec2(0.0f) : m.uvs[i]);
+    chart_uvs.push_back(m.chart_uvs.empty() ? glm::vec2(0.0f) : m.chart_uvs[i]);
+    objects.push_back(object);
+  }
 };
-static_assert(sizeof(GpuVertex) == 44, "GpuVertex layout");
+constexpr size_t kBytesPerVertex = 12 + 12 + 8 + 8 + 4;
 
-struct GpuMaterial {  // std430: three vec4
+struct GpuMaterial {  // std140: three vec4
   float ambient[4];
   float diffuse[4];
   float specular_shininess[4];
 };
-struct GpuLight {  // std430: five vec4 = 80 bytes
+struct GpuLight {  // std140: four vec4 = 64 bytes (1024 lights fill the guaranteed 64 KiB block)
   float position[4];     // w = 1 point, 0 directional (xyz = direction towards the light)
-  float attenuation[4];  // k0, k1, k2
-  float ambient[4];
-  float diffuse[4];
-  float specular[4];
+  float ambient_k0[4];   // La, k0
+  float diffuse_k1[4];   // Ld, k1
+  float specular_k2[4];  // Ls, k2
 };
+static_assert(sizeof(GpuLight) == 64, "GpuLight layout");
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-GpuVertex vertex_of(const SceneObject& o, uint32_t i, uint32_t object) {
-  const Mesh& m = o.mesh;
-  GpuVertex v{};
-  for (int k = 0; k < 3; ++k) {
-    v.position[k] = m.positions[i][k];
-    v.normal[k] = m.normals[i][k];
-  }
-  if (!m.uvs.empty()) v.uv[0] = m.uvs[i].x, v.uv[1] = m.uvs[i].y;
-  if (!m.chart_uvs.empty()) v.chart_uv[0] = m.chart_uvs[i].x, v.chart_uv[1] = m.chart_uvs[i].y;
-  v.object = object;
-  return v;
-}
 }  // namespace
 
 std::string to_string(DrawPath p) { return p == DrawPath::Arrays ? "arrays" : "elements"; }
@@ -58,21 +57,21 @@ DrawPath parse_draw_path(const std::string& name) {
 }
 
 GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
-  std::vector<GpuVertex> vertices;
+  AttributeBlocks v;
   std::vector<uint32_t> indices;
   object_count_ = static_cast<int>(scene.objects.size());
   triangles_ = scene.triangle_count();
   if (path == DrawPath::Arrays) {
-    vertices.reserve(triangles_ * 3);
+    v.reserve(triangles_ * 3);
     for (size_t o = 0; o < scene.objects.size(); ++o)
-      for (uint32_t i : scene.objects[o].mesh.indices) vertices.push_back(vertex_of(scene.objects[o], i, static_cast<uint32_t>(o)));
+      for (uint32_t i : scene.objects[o].mesh.indices) v.add(scene.objects[o], i, static_cast<uint32_t>(o));
   } else {
-    vertices.reserve(scene.vertex_count());
+    v.reserve(scene.vertex_count());
     indices.reserve(triangles_ * 3);
     for (size_t o = 0; o < scene.objects.size(); ++o) {
       const Mesh& m = scene.objects[o].mesh;
-      uint32_t base = static_cast<uint32_t>(vertices.size());
-      for (uint32_t i = 0; i < m.positions.size(); ++i) vertices.push_back(vertex_of(scene.objects[o], i, static_cast<uint32_t>(o)));
+      uint32_t base = static_cast<uint32_t>(v.positions.size());
+      for (uint32_t i = 0; i < m.positions.size(); ++i) v.add(scene.objects[o], i, static_cast<uint32_t>(o));
       for (uint32_t i : m.indices) indices.push_back(base + i);
     }
   }
@@ -85,11 +84,22 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
   }
   glFinish();
   auto t0 = std::chrono::steady_clock::now();
+  const size_t n = v.positions.size();
+  vertex_count_ = static_cast<GLsizei>(n);
+  bytes_ = n * kBytesPerVertex;
+  offsets_[kPosition] = 0;
+  offsets_[kNormal] = n * 12;
+  offsets_[kUv] = n * 24;
+  offsets_[kChartUv] = n * 32;
+  offsets_[kObject] = n * 40;
   glGenBuffers(1, &vertices_);
   glBindBuffer(GL_ARRAY_BUFFER, vertices_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)), vertices.data(), GL_STATIC_DRAW);
-  vertex_count_ = static_cast<GLsizei>(vertices.size());
-  bytes_ = vertices.size() * sizeof(GpuVertex);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes_), nullptr, GL_STATIC_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offsets_[kPosition]), static_cast<GLsizeiptr>(n * 12), v.positions.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offsets_[kNormal]), static_cast<GLsizeiptr>(n * 12), v.normals.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offsets_[kUv]), static_cast<GLsizeiptr>(n * 8), v.uvs.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offsets_[kChartUv]), static_cast<GLsizeiptr>(n * 8), v.chart_uvs.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offsets_[kObject]), static_cast<GLsizeiptr>(n * 4), v.objects.data());
   if (path == DrawPath::Elements) {
     // Uploaded through GL_ARRAY_BUFFER: binding GL_ELEMENT_ARRAY_BUFFER here would rebind the index
     // buffer of whatever VAO is bound (another case's), and buffers are typeless anyway.
@@ -100,8 +110,8 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
     bytes_ += indices.size() * 4;
   }
   glGenBuffers(1, &materials_);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, materials_);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, materials_);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
   glFinish();
   upload_ms_ = ms_since(t0);
   if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("GL out of memory uploading " + std::to_string(bytes_) + " bytes");
@@ -116,25 +126,24 @@ GpuGeometry::~GpuGeometry() {
 void GpuGeometry::bind_attributes(GLuint vao, unsigned mask) const {
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vertices_);
-  const GLsizei stride = sizeof(GpuVertex);
-  auto floats = [&](Attribute a, int n, size_t offset) {
+  auto floats = [&](Attribute a, int n) {
     if (!(mask & (1u << a))) return;
     glEnableVertexAttribArray(a);
-    glVertexAttribPointer(a, n, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+    glVertexAttribPointer(a, n, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<const void*>(offsets_[a]));
   };
-  floats(kPosition, 3, offsetof(GpuVertex, position));
-  floats(kNormal, 3, offsetof(GpuVertex, normal));
-  floats(kUv, 2, offsetof(GpuVertex, uv));
-  floats(kChartUv, 2, offsetof(GpuVertex, chart_uv));
+  floats(kPosition, 3);
+  floats(kNormal, 3);
+  floats(kUv, 2);
+  floats(kChartUv, 2);
   if (mask & kUseObject) {
     glEnableVertexAttribArray(kObject);
-    glVertexAttribIPointer(kObject, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, object)));
+    glVertexAttribIPointer(kObject, 1, GL_UNSIGNED_INT, 0, reinterpret_cast<const void*>(offsets_[kObject]));
   }
   if (indices_) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
   glBindVertexArray(0);
 }
 
-void GpuGeometry::bind_materials() const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialsBinding, materials_); }
+void GpuGeometry::bind_materials() const { glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materials_); }
 
 void GpuGeometry::draw() const {
   if (path_ == DrawPath::Arrays)
@@ -149,15 +158,14 @@ GpuLights::GpuLights(const std::vector<Light>& lights) : count_(static_cast<int>
     bool point = l.type == Light::Type::Point;
     any_directional_ = any_directional_ || !point;
     data.push_back(GpuLight{{l.position.x, l.position.y, l.position.z, point ? 1.0f : 0.0f},
-                            {l.attenuation.x, l.attenuation.y, l.attenuation.z, 0},
-                            {l.ambient.x, l.ambient.y, l.ambient.z, 0},
-                            {l.diffuse.x, l.diffuse.y, l.diffuse.z, 0},
-                            {l.specular.x, l.specular.y, l.specular.z, 0}});
+                            {l.ambient.x, l.ambient.y, l.ambient.z, l.attenuation.x},
+                            {l.diffuse.x, l.diffuse.y, l.diffuse.z, l.attenuation.y},
+                            {l.specular.x, l.specular.y, l.specular.z, l.attenuation.z}});
   }
   auto t0 = std::chrono::steady_clock::now();
   glGenBuffers(1, &buffer_);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer_);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, data.size()) * sizeof(GpuLight)),
+  glBindBuffer(GL_UNIFORM_BUFFER, buffer_);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, data.size()) * sizeof(GpuLight)),
                data.empty() ? nullptr : data.data(), GL_STATIC_DRAW);
   glFinish();
   upload_ms_ = ms_since(t0);
@@ -165,7 +173,7 @@ GpuLights::GpuLights(const std::vector<Light>& lights) : count_(static_cast<int>
 
 GpuLights::~GpuLights() { glDeleteBuffers(1, &buffer_); }
 
-void GpuLights::bind() const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightsBinding, buffer_); }
+void GpuLights::bind() const { glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, buffer_); }
 
 glm::mat4 view_projection(const Camera& c, int width, int height) {
   glm::mat4 view = glm::lookAt(c.position, c.target, c.up);

@@ -1,6 +1,7 @@
 #pragma once
 // A scene's GL buffers, shared by every variant of a case: the vertex buffer (unindexed or indexed),
-// per-object materials and the lights, as SSBOs whose std430 layouts variants/common/scene.glsl mirrors.
+// per-object materials and the lights, as uniform blocks whose std140 layouts
+// variants/common/scene.glsl mirrors.
 #include <cstdint>
 #include <string>
 
@@ -21,7 +22,7 @@ enum AttributeMask : unsigned {
   kUsePosition = 1u << kPosition, kUseNormal = 1u << kNormal, kUseUv = 1u << kUv,
   kUseChartUv = 1u << kChartUv, kUseObject = 1u << kObject,
 };
-// SSBO binding points.
+// Uniform block binding points.
 constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1;
 
 class GpuGeometry {
@@ -46,6 +47,7 @@ class GpuGeometry {
   DrawPath path_;
   GLuint vertices_ = 0, indices_ = 0, materials_ = 0;
   GLsizei vertex_count_ = 0, index_count_ = 0;
+  size_t offsets_[5] = {0, 0, 0, 0, 0};  // byte offset of each attribute's block
   size_t bytes_ = 0, triangles_ = 0;
   int object_count_ = 0;
   double upload_ms_ = 0.0;

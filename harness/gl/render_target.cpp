@@ -75,9 +75,13 @@ void RenderTarget::bind() const {
 }
 
 void RenderTarget::clear(const float rgba[4]) const {
-  glClearBufferfv(GL_COLOR, 0, rgba);
-  const GLfloat depth = 1.0f;
-  glClearBufferfv(GL_DEPTH, 0, &depth);
+  // One glClear for colour and depth: drivers (llvmpipe among them) fold a whole-target clear into
+  // the frame's tile initialisation.
+  glClearColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (with_ids_) {
     const GLint zero[4] = {0, 0, 0, 0};
     glClearBufferiv(GL_COLOR, 1, zero);

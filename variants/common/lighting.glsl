@@ -19,7 +19,7 @@ float attenuation(Light light, float d) {
 #ifdef HAS_DIRECTIONAL_LIGHTS
   if (light.position.w == 0.0) return 1.0;
 #endif
-  return 1.0 / (light.attenuation.x + d * (light.attenuation.y + d * light.attenuation.z));
+  return 1.0 / (light.ambient_k0.w + d * (light.diffuse_k1.w + d * light.specular_k2.w));
 }
 
 // max(N.H, 0)^s with s = 0 meaning 1 (design.md, Conventions: GLSL leaves pow(0, 0) undefined).
@@ -34,7 +34,7 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
     float d;
     vec3 l = light_vector(u_lights[i], p, d);
     float att = attenuation(u_lights[i], d);
-    c += att * (u_lights[i].ambient.rgb * m.ambient.rgb + u_lights[i].diffuse.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
+    c += att * (u_lights[i].ambient_k0.rgb * m.ambient.rgb + u_lights[i].diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
   }
   return c;
 }
@@ -48,11 +48,11 @@ vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
     vec3 l = light_vector(u_lights[i], p, d);
     float att = attenuation(u_lights[i], d);
     float n_dot_l = dot(n, l);
-    vec3 lit = u_lights[i].ambient.rgb * m.ambient.rgb;
+    vec3 lit = u_lights[i].ambient_k0.rgb * m.ambient.rgb;
     if (n_dot_l > 0.0) {
       vec3 h = normalize(l + e);
-      lit += u_lights[i].diffuse.rgb * m.diffuse.rgb * n_dot_l +
-             u_lights[i].specular.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
+      lit += u_lights[i].diffuse_k1.rgb * m.diffuse.rgb * n_dot_l +
+             u_lights[i].specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
     }
     c += att * lit;
   }

@@ -36,7 +36,8 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   }
   glUseProgram(0);
   glGenVertexArrays(1, &vao_);
-  scene.geometry.bind_attributes(vao_, attributes_);
+  // A single-object scene compiles the object index away (variants/common/object_vert.glsl).
+  scene.geometry.bind_attributes(vao_, scene.geometry.object_count() > 1 ? attributes_ : attributes_ & ~kUseObject);
   prepare_extra(scene, stats);
 }
 

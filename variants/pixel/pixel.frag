@@ -4,11 +4,11 @@
 #include "../common/scene.glsl"
 #include "../common/lighting.glsl"
 #include "../common/output.glsl"
+#include "../common/object_frag.glsl"
 in vec3 v_position;
 in vec3 v_normal;
-flat in uint v_object;
 void main() {
   vec3 n = normalize(v_normal);
   vec3 e = normalize(u_camera_position - v_position);
-  WRITE_OUTPUTS(shade_blinn_phong(v_position, n, e, u_materials[v_object]), v_object);
+  WRITE_OUTPUTS(shade_blinn_phong(v_position, n, e, u_materials[OBJECT_INDEX]), OBJECT_INDEX);
 }

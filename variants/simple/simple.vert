@@ -1,14 +1,13 @@
 #version 450 core
 // Simple shading: ambient + attenuated Lambert at each vertex, interpolated (shading-models.md, 1).
 #include "../common/scene.glsl"
+#include "../common/object_vert.glsl"
 #include "../common/lighting.glsl"
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-layout(location = 4) in uint a_object;
 out vec3 v_color;
-flat out uint v_object;
 void main() {
-  v_color = shade_lambert(a_position, normalize(a_normal), u_materials[a_object]);
-  v_object = a_object;
+  v_color = shade_lambert(a_position, normalize(a_normal), u_materials[OBJECT_INDEX]);
+  PASS_OBJECT_INDEX();
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -2,15 +2,14 @@
 // Per-vertex (Gouraud) Blinn-Phong: the full model at each vertex, with the exact local viewer and the
 // exact distance to each light at the vertex; the colour is interpolated (shading-models.md, 4).
 #include "../common/scene.glsl"
+#include "../common/object_vert.glsl"
 #include "../common/lighting.glsl"
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-layout(location = 4) in uint a_object;
 out vec3 v_color;
-flat out uint v_object;
 void main() {
   vec3 e = normalize(u_camera_position - a_position);
-  v_color = shade_blinn_phong(a_position, normalize(a_normal), e, u_materials[a_object]);
-  v_object = a_object;
+  v_color = shade_blinn_phong(a_position, normalize(a_normal), e, u_materials[OBJECT_INDEX]);
+  PASS_OBJECT_INDEX();
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
