@@ -71,6 +71,7 @@ target_compile_options(shadebench PRIVATE -Wall -Wextra -Wpedantic)
 enable_testing()
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(shadebench_tests ${TEST_SOURCES})
+target_include_directories(shadebench_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadebench_tests PRIVATE shadebench_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(shadebench_tests PRIVATE
   SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>"

@@ -32,6 +32,14 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     auto colon = what.find("parse error");
     throw InputError(source + ":" + std::to_string(line) + ": malformed JSON: " +
                      (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const json::out_of_range& e) {
+    // A number beyond double range (1e999): nlohmann names the token, not the position; find it.
+    std::string what = e.what();
+    auto q1 = what.find('\''), q2 = what.rfind('\'');
+    std::string token = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    size_t at = token.empty() ? std::string::npos : text.find(token), line = 1;
+    for (size_t i = 0; at != std::string::npos && i < at; ++i) line += text[i] == '\n';
+    throw InputError(source + ":" + std::to_string(line) + ": number '" + token + "' is not finite (beyond double range)");
   }
   using namespace json_fields;
   require_finite(j, source);

@@ -96,21 +96,26 @@ SpheresTessellation choose_spheres_tessellation(size_t target) {
   // total nearest the target (its share moves off 10% only at tiny budgets, where rings are coarse).
   const double per_sphere = 0.9 * t / (kGrid * kGrid);
   int rings = std::max(2, static_cast<int>(std::lround(0.5 + std::sqrt(0.25 + per_sphere / 4.0))));
-  SpheresTessellation best{};
-  double best_err = 1e300;
-  for (int r = std::max(2, rings - 1); r <= rings + 1; ++r) {
+  // Prefer the ring count nearest the 90% share; try its neighbours only if the ground cannot bring
+  // the total within 5% (small budgets), so that the ground keeps its 10% wherever it can.
+  auto best_ground = [&](int r) {
     double spheres = static_cast<double>(kGrid * kGrid) * 4.0 * r * (r - 1);
     double rest = std::max(2.0, t - spheres);
     int n0 = std::max(1, static_cast<int>(std::lround(std::sqrt(rest / 2.0))));
+    SpheresTessellation b{r, n0, 0};
+    double b_err = 1e300;
     for (int n = std::max(1, n0 - 1); n <= n0 + 1; ++n) {
       double total = spheres + 2.0 * n * n;
-      double err = std::abs(total - t);
-      if (err < best_err) {
-        best_err = err;
-        best = {r, n, static_cast<size_t>(total)};
-      }
+      if (std::abs(total - t) < b_err) b_err = std::abs(total - t), b = {r, n, static_cast<size_t>(total)};
     }
-  }
+    return b;
+  };
+  SpheresTessellation best = best_ground(rings);
+  if (std::abs(static_cast<double>(best.total_triangles) - t) > 0.05 * t)
+    for (int r = std::max(2, rings - 1); r <= rings + 1; ++r) {
+      SpheresTessellation c = best_ground(r);
+      if (std::abs(static_cast<double>(c.total_triangles) - t) < std::abs(static_cast<double>(best.total_triangles) - t)) best = c;
+    }
   return best;
 }
 

@@ -60,6 +60,9 @@ class EglContext : public GlContext {
   }
   Backend backend() const override { return Backend::Egl; }
   void make_current() override {
+    // Release first: if another API (OSMesa) took the thread's GL dispatch since, EGL would otherwise
+    // see its context as still current and not rebind it.
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       throw ContextError("egl: cannot make the context current without a surface (" + egl_error_name(eglGetError()) +
                          "); try --backend osmesa");
