@@ -43,7 +43,7 @@ size_t estimate_bytes(const SceneSpec& spec, size_t triangles) {
   // The file's size bounds its triangle count from above (a face line is at least 6 bytes).
   size_t base = static_cast<size_t>(fs::file_size(spec.generator_params.at("file").get<std::string>()) / 6 + 1);
   size_t t = std::max(base, triangles) * 2;  // subdivision rounds to the nearest level: at most 2x
-  return t * (20 + 12 + 2 * 3 * 44) + (1u << 20);
+  return t * (20 + 12 + 2 * (3 * 44 + 34)) + (1u << 20);
 }
 
 void build(const SceneSpec& spec, size_t triangles, Scene& scene) {

@@ -42,8 +42,8 @@ void validate(SceneSpec& spec, const std::string&) {
 
 size_t estimate_bytes(const SceneSpec&, size_t triangles) {
   // CPU mesh (~0.5 vertex of 40 bytes and 12 index bytes per triangle), the unindexed upload staging
-  // (3 vertices of 44 bytes), and the driver's copy of it.
-  return triangles * (20 + 12 + 2 * 3 * 44) + (1u << 20);
+  // of both draw paths (3 vertices of 44 bytes; ~0.5 vertex and 12 index bytes), and the driver's copy.
+  return triangles * (20 + 12 + 2 * (3 * 44 + 34)) + (1u << 20);
 }
 
 void build(const SceneSpec& spec, size_t triangles, Scene& scene) {

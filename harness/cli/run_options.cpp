@@ -27,6 +27,10 @@ const std::vector<Preset>& presets() {
 }
 }  // namespace
 
+std::string to_string(DrawChoice c) {
+  return c == DrawChoice::Arrays ? "arrays" : c == DrawChoice::Elements ? "elements" : "auto";
+}
+
 std::string run_usage() {
   return R"(usage: shadebench run [options]
 Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
@@ -44,7 +48,8 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
   --rounds N           interleaved rounds (default 3)
   --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
   --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
-  --draw PATH          arrays (unindexed, default: 3x faster on llvmpipe) or elements (indexed)
+  --draw PATH          auto (default: per case, the faster in a short interleaved probe), arrays
+                       (unindexed) or elements (indexed); the draw_path column says which ran
   --backend B          egl (default, no display), osmesa, glfw (needs an X display)
   --out DIR            run folder (default results/<UTC time>-<id>)
   --no-error           skip the scored frame and its images
@@ -92,7 +97,11 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--rounds") o.rounds = parse_count(a, value());
     else if (a == "--clock") o.clock = parse_clock_mode(value());
     else if (a == "--color-format") o.color_format = parse_color_format(value());
-    else if (a == "--draw") o.draw_path = parse_draw_path(value());
+    else if (a == "--draw") {
+      const std::string& d = value();
+      if (d == "auto") o.draw_choice = DrawChoice::Auto;
+      else o.draw_choice = parse_draw_path(d) == DrawPath::Arrays ? DrawChoice::Arrays : DrawChoice::Elements;
+    }
     else if (a == "--backend") o.backend = parse_backend(value());
     else if (a == "--out") o.out_dir = value();
     else if (a == "--no-error") o.no_error = true;
@@ -139,7 +148,7 @@ nlohmann::json RunOptions::to_json() const {
           {"rounds", rounds},
           {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
           {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
-          {"draw_path", to_string(draw_path)}, {"out_dir", out_dir}, {"no_error", no_error},
+          {"draw_path", to_string(draw_choice)}, {"out_dir", out_dir}, {"no_error", no_error},
           {"no_timing", no_timing}};
 }
 

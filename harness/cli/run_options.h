@@ -13,6 +13,10 @@
 
 namespace shadebench {
 
+// The draw path of the timed frames: one for all cases, or chosen per case by a short probe.
+enum class DrawChoice { Arrays, Elements, Auto };
+std::string to_string(DrawChoice c);
+
 struct RunOptions {
   std::string preset = "default";
   std::vector<std::string> scenes = {"spheres"};
@@ -30,7 +34,7 @@ struct RunOptions {
   ClockMode clock = ClockMode::Auto;
   ColorFormat color_format = ColorFormat::Rgba8;
   Backend backend = Backend::Egl;
-  DrawPath draw_path = DrawPath::Arrays;
+  DrawChoice draw_choice = DrawChoice::Auto;
   std::string out_dir;       // empty: results/<UTC timestamp>-<short id>
   bool no_error = false, no_timing = false, quiet = false;
   std::vector<std::string> command_line;

@@ -53,7 +53,7 @@ std::string to_string(DrawPath p) { return p == DrawPath::Arrays ? "arrays" : "e
 DrawPath parse_draw_path(const std::string& name) {
   if (name == "arrays") return DrawPath::Arrays;
   if (name == "elements") return DrawPath::Elements;
-  throw InputError("--draw: unknown draw path '" + name + "' (known: arrays, elements)");
+  throw InputError("--draw: unknown draw path '" + name + "' (known: auto, arrays, elements)");
 }
 
 GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {

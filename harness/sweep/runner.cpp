@@ -1,5 +1,6 @@
 #include "harness/sweep/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -31,7 +32,14 @@ struct Targets {
 
 struct SceneGeometry {  // one per (scene, requested triangles), shared by the cases that use it
   Scene scene;
-  std::unique_ptr<GpuGeometry> gpu;
+  std::unique_ptr<GpuGeometry> arrays, elements;  // uploaded on first use
+};
+
+struct Prepared {  // a variant made ready on one draw path
+  std::unique_ptr<Variant> variant;
+  std::unique_ptr<SceneGpu> scene_gpu;
+  PrepareStats stats;
+  const GpuGeometry* geometry = nullptr;
 };
 
 struct CaseState {
@@ -39,8 +47,7 @@ struct CaseState {
   CaseRecord record;
   std::unique_ptr<GpuLights> lights;
   std::vector<Light> light_list;
-  std::unique_ptr<Variant> variant;
-  std::unique_ptr<SceneGpu> scene_gpu;
+  Prepared prepared;
   CaseTiming timing;
   bool active = false;  // prepared and not failed
 };
@@ -123,7 +130,7 @@ class Sweep {
         if (!st.active || o_.no_timing) continue;
         try {
           const Size& s = st.plan.size;
-          Variant* v = st.variant.get();
+          Variant* v = st.prepared.variant.get();
           measure_round(*targets_.at({s.width, s.height}).timed, [v](int frame) { v->draw(Pass::Timed, frame); },
                         clock_, budget, static_cast<uint32_t>(round), st.timing);
           st.record.frames = st.timing.frames;
@@ -174,7 +181,7 @@ class Sweep {
     r.renderer = info_.renderer;
     r.clock = to_string(clock_);
     r.color_format = to_string(o_.color_format);
-    r.draw_path = to_string(o_.draw_path);
+    r.draw_path = to_string(o_.draw_choice);
     r.requested_triangles = c.requested_triangles;
     r.triangles = c.triangles;
     r.lights = c.lights;
@@ -200,8 +207,52 @@ class Sweep {
     SceneGeometry g;
     g.scene = build_scene(plan_.scenes[c.scene_index], c.requested_triangles, 1);
     g.scene.lights.clear();  // each case brings its own
-    g.gpu = std::make_unique<GpuGeometry>(g.scene, o_.draw_path);
     return geometry_.emplace(key, std::move(g)).first->second;
+  }
+
+  const GpuGeometry& upload(SceneGeometry& g, DrawPath path) {
+    auto& slot = path == DrawPath::Arrays ? g.arrays : g.elements;
+    if (!slot) slot = std::make_unique<GpuGeometry>(g.scene, path);
+    return *slot;
+  }
+
+  Prepared prepare_on(const CaseState& st, const Scene& scene, const GpuGeometry& geometry) {
+    Prepared p;
+    p.geometry = &geometry;
+    p.variant = find_variant(st.plan.variant)->make();
+    p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, st.light_list, geometry, *st.lights,
+                                                      view_projection(scene.camera, st.plan.size.width, st.plan.size.height)});
+    p.variant->prepare(*p.scene_gpu, p.stats);
+    std::string err = gl_error_text();
+    if (!err.empty()) throw std::runtime_error("GL error while preparing: " + err);
+    return p;
+  }
+
+  // --draw auto: time a few interleaved frames of the case on both draw paths and keep the faster
+  // (llvmpipe draws the bunny's indices slower than unindexed triangles, the spheres' grids faster).
+  Prepared choose_draw_path(CaseState& st, SceneGeometry& g) {
+    Prepared a = prepare_on(st, g.scene, upload(g, DrawPath::Arrays));
+    Prepared e = prepare_on(st, g.scene, upload(g, DrawPath::Elements));
+    const RenderTarget& target = *targets_.at({st.plan.size.width, st.plan.size.height}).timed;
+    CaseTiming ta, te;
+    for (uint32_t k = 1; k <= 3; ++k) {
+      RoundBudget b{2 * k, 0.0, 2 * k, 1e9, 1};
+      Variant* va = a.variant.get();
+      Variant* ve = e.variant.get();
+      measure_round(target, [va](int f) { va->draw(Pass::Timed, f); }, ClockKind::Wall, b, k, ta);
+      measure_round(target, [ve](int f) { ve->draw(Pass::Timed, f); }, ClockKind::Wall, b, k, te);
+    }
+    auto median = [](const CaseTiming& t) {
+      std::vector<double> ms;
+      for (const auto& f : t.frames) ms.push_back(f.ms);
+      std::sort(ms.begin(), ms.end());
+      return ms[ms.size() / 2];
+    };
+    double ma = median(ta), me = median(te);
+    char note[128];
+    std::snprintf(note, sizeof note, "draw auto: arrays %.3g ms, elements %.3g ms (6-frame probe)", ma, me);
+    st.record.note = note;
+    return ma <= me ? std::move(a) : std::move(e);
   }
 
   void fail(CaseState& st, const std::string& why) {
@@ -216,28 +267,26 @@ class Sweep {
       const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
       SceneGeometry& g = geometry_for(st.plan);
       st.record.triangles = g.scene.triangle_count();
-      const VariantInfo* info = find_variant(st.plan.variant);
-      st.variant = info->make();
-      std::string why = st.variant->unsupported_reason(g.scene);
+      std::string why = find_variant(st.plan.variant)->make()->unsupported_reason(g.scene);
       if (!why.empty()) {
         st.record.status = "skipped";
         st.record.note = why;
-        st.variant.reset();
         return;
       }
       st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
       st.lights = std::make_unique<GpuLights>(st.light_list);
-      st.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{g.scene, st.light_list, *g.gpu, *st.lights,
-                                                         view_projection(g.scene.camera, st.plan.size.width, st.plan.size.height)});
-      PrepareStats stats;
-      st.variant->prepare(*st.scene_gpu, stats);
-      std::string err = gl_error_text();
-      if (!err.empty()) throw std::runtime_error("GL error while preparing: " + err);
+      if (o_.draw_choice == DrawChoice::Auto)
+        st.prepared = choose_draw_path(st, g);
+      else
+        st.prepared = prepare_on(st, g.scene, upload(g, o_.draw_choice == DrawChoice::Arrays ? DrawPath::Arrays : DrawPath::Elements));
+      const PrepareStats& stats = st.prepared.stats;
+      const GpuGeometry& geometry = *st.prepared.geometry;
+      st.record.draw_path = to_string(geometry.path());
       st.record.compile_ms = stats.compile_ms;
-      st.record.upload_ms = g.gpu->upload_ms() + st.lights->upload_ms() + stats.upload_ms;
+      st.record.upload_ms = geometry.upload_ms() + st.lights->upload_ms() + stats.upload_ms;
       if (stats.bake_ms >= 0) st.record.bake_ms = stats.bake_ms;
       st.record.texture_bytes = stats.texture_bytes;
-      st.record.geometry_bytes = g.gpu->bytes() + stats.geometry_bytes;
+      st.record.geometry_bytes = geometry.bytes() + stats.geometry_bytes;
       st.record.lights_shaded_avg = static_cast<double>(st.plan.lights);  // no culling yet
       st.active = true;
       if (!o_.no_error) render_scored(st);
@@ -254,7 +303,7 @@ class Sweep {
     const float background[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     target.bind();
     target.clear(background);
-    st.variant->draw(Pass::Scored, 0);
+    st.prepared.variant->draw(Pass::Scored, 0);
     glFinish();
     std::string err = gl_error_text();
     if (!err.empty()) throw std::runtime_error("GL error in the scored frame: " + err);
@@ -275,7 +324,7 @@ class Sweep {
   void note_caps(CaseState& st) {
     if (st.record.status != "ok" || o_.no_timing) return;
     if (st.record.frames.size() < o_.frames)
-      st.record.note = "measured " + std::to_string(st.record.frames.size()) + " of " + std::to_string(o_.frames) +
+      st.record.note += std::string(st.record.note.empty() ? "" : "; ") + "measured " + std::to_string(st.record.frames.size()) + " of " + std::to_string(o_.frames) +
                        " frames: capped by --max-time";
   }
 
