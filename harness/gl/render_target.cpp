@@ -48,9 +48,10 @@ RenderTarget::RenderTarget(int width, int height, ColorFormat format, bool with_
     glRenderbufferStorage(GL_RENDERBUFFER, GL_R32I, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, ids_);
   }
+  // 32-bit depth, as glmark2's off-screen target (its --debug log: DepthFormat GL_DEPTH_COMPONENT32).
   glGenRenderbuffers(1, &depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   GLenum err = glGetError();

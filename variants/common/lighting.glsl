@@ -1,25 +1,21 @@
 // The lecture's lighting terms (shading-models.md), shared by the variants so that they differ only in
 // where (vertex or fragment) and what they evaluate.
 
-// Unit vector towards light `light` from `p`, and the distance d (0 for directional lights).
-vec3 light_vector(Light light, vec3 p, out float d) {
+// Unit vector towards light `light` from `p`, and the attenuation att = 1 / (k0 + k1 d + k2 d^2)
+// (1 for directional lights, as fixed-function OpenGL does). d^2 comes straight from the dot product
+// and d from one inverse square root: the same model with one sqrt and one division fewer.
+vec3 light_vector(Light light, vec3 p, out float att) {
 #ifdef HAS_DIRECTIONAL_LIGHTS
   if (light.position.w == 0.0) {
-    d = 0.0;
+    att = 1.0;
     return normalize(light.position.xyz);
   }
 #endif
   vec3 to_light = light.position.xyz - p;
-  d = length(to_light);
-  return to_light / d;
-}
-
-// att = 1 / (k0 + k1 d + k2 d^2); 1 for directional lights (fixed-function OpenGL does the same).
-float attenuation(Light light, float d) {
-#ifdef HAS_DIRECTIONAL_LIGHTS
-  if (light.position.w == 0.0) return 1.0;
-#endif
-  return 1.0 / (light.ambient_k0.w + d * (light.diffuse_k1.w + d * light.specular_k2.w));
+  float d2 = dot(to_light, to_light);
+  float inv_d = inversesqrt(d2);
+  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (d2 * inv_d) + light.specular_k2.w * d2);
+  return to_light * inv_d;
 }
 
 // max(N.H, 0)^s with s = 0 meaning 1 (design.md, Conventions: GLSL leaves pow(0, 0) undefined).
@@ -31,9 +27,8 @@ float specular_power(float n_dot_h, float shininess) {
 vec3 shade_lambert(vec3 p, vec3 n, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
-    float d;
-    vec3 l = light_vector(u_lights[i], p, d);
-    float att = attenuation(u_lights[i], d);
+    float att;
+    vec3 l = light_vector(u_lights[i], p, att);
     c += att * (u_lights[i].ambient_k0.rgb * m.ambient.rgb + u_lights[i].diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
   }
   return c;
@@ -44,9 +39,8 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
 vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
-    float d;
-    vec3 l = light_vector(u_lights[i], p, d);
-    float att = attenuation(u_lights[i], d);
+    float att;
+    vec3 l = light_vector(u_lights[i], p, att);
     float n_dot_l = dot(n, l);
     vec3 lit = u_lights[i].ambient_k0.rgb * m.ambient.rgb;
     if (n_dot_l > 0.0) {
