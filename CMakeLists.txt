@@ -19,6 +19,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+find_package(embree 3 REQUIRED)  # the reference renderer's ray casting of meshes
 
 # --- GL loader: glad2, generated at build time (never committed; libepoxy crashes under OSMesa) ---
 find_program(GLAD_EXECUTABLE glad PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -55,7 +56,7 @@ add_library(shadebench_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
 target_include_directories(shadebench_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadebench_core PUBLIC
   glad PkgConfig::EGL PkgConfig::OSMESA glfw PkgConfig::OIIO nlohmann_json::nlohmann_json
-  glm::glm Threads::Threads ${CMAKE_DL_LIBS})
+  glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(shadebench_core PUBLIC
   GLM_FORCE_CXX17
   SHADEBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

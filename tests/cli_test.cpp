@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A small, fast sweep (the options every run below shares).
-const std::string kSmall = "--triangles 1e3 --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet ";
+const std::string kSmall = "--triangles 1e3 --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet --ref-cache none ";
 
 struct BadInput {
   const char* name;
@@ -100,7 +100,9 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
   auto cell = [&](int row, const char* col) { return results.rows[row][results.column(col)]; };
   EXPECT_EQ(cell(1, "case"), "spheres-t1000-l1-simple-64x36");
   EXPECT_EQ(cell(1, "triangles"), "1008");
-  EXPECT_EQ(cell(1, "rmse"), "");
+  EXPECT_NE(cell(1, "rmse"), "");            // scored against the reference
+  EXPECT_GT(std::stod(cell(2, "interior_psnr_db")), std::stod(cell(1, "interior_psnr_db")));  // pixel beats simple
+  EXPECT_EQ(cell(1, "ref_spp"), "1");
   EXPECT_EQ(cell(1, "nan_pixels"), "0");
   EXPECT_GT(std::stod(cell(1, "coverage")), 0.3);
   EXPECT_NE(cell(3, "bake_ms"), "");        // the lightmap bakes
@@ -113,7 +115,7 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
     EXPECT_TRUE(meta.contains(key)) << key;
   EXPECT_EQ(meta["config"]["clock_resolved"], "wall");
   for (const char* v : {"simple", "pixel", "lightmap"})
-    for (const char* ext : {".png", ".exr", ".ids.exr"})
+    for (const char* ext : {".png", ".exr", ".ids.exr", ".ref.png", ".ref.exr", ".ref.ids.exr", ".heat.png"})
       EXPECT_TRUE(fs::exists(out + "/images/spheres-t1000-l1-" + std::string(v) + "-64x36" + ext)) << v << ext;
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();

@@ -113,7 +113,7 @@ TEST(ResultsCsv, StatisticsOfTheFramesLandInTheRow) {
   EXPECT_EQ(cell("frame_ms_median"), "5.5");
   EXPECT_EQ(cell("frame_ms_ci_lo"), "2");
   EXPECT_EQ(cell("frame_ms_ci_hi"), "9");
-  EXPECT_EQ(cell("rmse"), "");  // image error: empty until the reference fills it
+  EXPECT_EQ(cell("rmse"), "");  // image error: empty when the case was not scored
   CsvTable f = frames_table({r});
   EXPECT_EQ(f.header, (std::vector<std::string>{"case", "round", "frame", "ms"}));
   EXPECT_EQ(f.rows.size(), 10u);

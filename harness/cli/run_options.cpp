@@ -52,7 +52,10 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
                        (unindexed) or elements (indexed); the draw_path column says which ran
   --backend B          egl (default, no display), osmesa, glfw (needs an X display)
   --out DIR            run folder (default results/<UTC time>-<id>)
-  --no-error           skip the scored frame and its images
+  --ref-spp N          reference supersampling: N x N stratified samples per pixel (default 1)
+  --ref-cache DIR      where references are cached by content hash (default results/.cache/reference;
+                       none: no disk cache)
+  --no-error           skip the reference and the image metrics (the scored frame is still saved)
   --no-timing          skip the timed frames
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
@@ -107,6 +110,11 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--no-error") o.no_error = true;
     else if (a == "--no-timing") o.no_timing = true;
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--ref-spp") o.ref_spp = parse_count(a, value());
+    else if (a == "--ref-cache") {
+      o.ref_cache_dir = value();
+      if (o.ref_cache_dir == "none") o.ref_cache_dir.clear();
+    }
     else throw InputError("run: unknown option '" + a + "' (see shadebench run --help)");
   }
 
@@ -121,6 +129,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   for (size_t l : o.lights)
     if (l < 1 || l > 1024) throw InputError("--lights: " + std::to_string(l) + " is out of range [1, 1024]");
   if (o.frames < 1) throw InputError("--frames: must be at least 1");
+  if (o.ref_spp < 1 || o.ref_spp > 16)
+    throw InputError("--ref-spp: " + std::to_string(o.ref_spp) + " is out of range [1, 16] (N gives N x N samples)");
   if (o.rounds < 1) throw InputError("--rounds: must be at least 1");
   if (o.min_time_s < 0) throw InputError("--min-time: must not be negative");
   if (o.max_time_s <= 0) throw InputError("--max-time: must be positive");
@@ -149,7 +159,7 @@ nlohmann::json RunOptions::to_json() const {
           {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
           {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
           {"draw_path", to_string(draw_choice)}, {"out_dir", out_dir}, {"no_error", no_error},
-          {"no_timing", no_timing}};
+          {"no_timing", no_timing}, {"ref_spp", ref_spp}, {"ref_cache", ref_cache_dir}};
 }
 
 }  // namespace shadebench

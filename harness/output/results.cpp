@@ -17,7 +17,8 @@ const std::vector<std::string>& results_columns() {
       "max_abs_err_x", "max_abs_err_y", "interior_rmse", "interior_psnr_db", "coverage_mismatch_pixels",
       "nan_pixels", "inf_pixels", "status", "note",
       // shadebench's additions
-      "draw_path", "requested_triangles", "rounds_measured", "frame_ms_ci_coverage"};
+      "draw_path", "requested_triangles", "rounds_measured", "frame_ms_ci_coverage", "interior_pixels",
+      "ref_spp", "reference_ms", "reference_cached"};
   return columns;
 }
 
@@ -69,6 +70,26 @@ CsvTable results_table(const std::vector<CaseRecord>& records) {
       cell["rounds_measured"] = std::to_string(rounds);
     }
     if (!r.gpu_ms.empty()) cell["gpu_ms_median"] = num(summarize(r.gpu_ms).median);
+    if (r.error) {
+      const ErrorMetrics& e = *r.error;
+      cell["rmse"] = num(e.rmse);
+      cell["psnr_db"] = num(e.psnr_db);
+      cell["mae"] = num(e.mae);
+      cell["ssim"] = num(e.ssim);
+      cell["flip_mean"] = num(e.flip_mean);
+      cell["max_abs_err"] = num(e.max_abs_err);
+      cell["max_abs_err_x"] = std::to_string(e.max_abs_err_x);
+      cell["max_abs_err_y"] = std::to_string(e.max_abs_err_y);
+      if (e.interior_pixels > 0) {
+        cell["interior_rmse"] = num(e.interior_rmse);
+        cell["interior_psnr_db"] = num(e.interior_psnr_db);
+      }
+      cell["interior_pixels"] = std::to_string(e.interior_pixels);
+      cell["coverage_mismatch_pixels"] = std::to_string(e.coverage_mismatch_pixels);
+      cell["ref_spp"] = std::to_string(r.ref_spp);
+    }
+    if (r.reference_ms) cell["reference_ms"] = num(*r.reference_ms);
+    if (r.reference_cached) cell["reference_cached"] = *r.reference_cached ? "1" : "0";
     std::vector<std::string> row;
     for (const auto& c : t.header) row.push_back(cell.count(c) ? cell[c] : "");
     t.rows.push_back(std::move(row));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/metrics/image_metrics.h"
 #include "harness/output/csv.h"
 
 namespace shadebench {
@@ -28,6 +29,10 @@ struct CaseRecord {
   std::optional<size_t> texture_bytes, geometry_bytes;
   std::optional<double> lights_shaded_avg, coverage;
   std::optional<size_t> nan_pixels, inf_pixels;
+  std::optional<ErrorMetrics> error;       // against the reference
+  std::optional<double> reference_ms;      // rendering (or loading) the reference
+  std::optional<bool> reference_cached;
+  size_t ref_spp = 0;
   std::string status = "ok", note;
 };
 

@@ -13,7 +13,9 @@
 #include "harness/gl/gl_info.h"
 #include "harness/input_error.h"
 #include "harness/output/atomic_file.h"
+#include "harness/output/heatmap.h"
 #include "harness/output/images.h"
+#include "harness/reference/reference_cache.h"
 #include "harness/output/meta.h"
 #include "harness/output/results.h"
 #include "harness/sweep/case_plan.h"
@@ -275,10 +277,10 @@ class Sweep {
       }
       st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
       st.lights = std::make_unique<GpuLights>(st.light_list);
-      if (o_.draw_choice == DrawChoice::Auto)
+      if (o_.draw_choice == DrawChoice::Auto && !o_.no_timing)
         st.prepared = choose_draw_path(st, g);
       else
-        st.prepared = prepare_on(st, g.scene, upload(g, o_.draw_choice == DrawChoice::Arrays ? DrawPath::Arrays : DrawPath::Elements));
+        st.prepared = prepare_on(st, g.scene, upload(g, o_.draw_choice == DrawChoice::Elements ? DrawPath::Elements : DrawPath::Arrays));
       const PrepareStats& stats = st.prepared.stats;
       const GpuGeometry& geometry = *st.prepared.geometry;
       st.record.draw_path = to_string(geometry.path());
@@ -289,7 +291,7 @@ class Sweep {
       st.record.geometry_bytes = geometry.bytes() + stats.geometry_bytes;
       st.record.lights_shaded_avg = static_cast<double>(st.plan.lights);  // no culling yet
       st.active = true;
-      if (!o_.no_error) render_scored(st);
+      render_scored(st, g.scene);
     } catch (const std::bad_alloc&) {
       fail(st, "out of memory");
     } catch (const std::exception& e) {
@@ -298,7 +300,7 @@ class Sweep {
   }
 
   // Frame 0 into the RGBA32F target with object ids, outside the timed loop (design.md, Image error).
-  void render_scored(CaseState& st) {
+  void render_scored(CaseState& st, const Scene& scene) {
     const RenderTarget& target = *targets_.at({st.plan.size.width, st.plan.size.height}).scored;
     const float background[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     target.bind();
@@ -319,6 +321,45 @@ class Sweep {
     save_png_srgb(color, (images / (st.plan.id + ".png")).string());
     save_exr(color, (images / (st.plan.id + ".exr")).string());
     save_ids_exr(ids, (images / (st.plan.id + ".ids.exr")).string());
+    if (o_.no_error) return;
+    bool cached = false;
+    double ms = 0.0;
+    std::shared_ptr<const ReferenceImage> ref = reference_for(scene, st.light_list, st.plan.size, cached, ms);
+    st.record.error = compare_images(color, ids, ref->color, ref->ids);
+    st.record.reference_ms = ms;
+    st.record.reference_cached = cached;
+    st.record.ref_spp = o_.ref_spp;
+    save_png_srgb(ref->color, (images / (st.plan.id + ".ref.png")).string());
+    save_exr(ref->color, (images / (st.plan.id + ".ref.exr")).string());
+    save_ids_exr(ref->ids, (images / (st.plan.id + ".ref.ids.exr")).string());
+    save_error_heatmap(color, ref->color, (images / (st.plan.id + ".heat.png")).string());
+  }
+
+  // One reference per scene configuration: from memory, else the disk cache, else rendered (and cached).
+  std::shared_ptr<const ReferenceImage> reference_for(const Scene& scene, const std::vector<Light>& lights, Size size,
+                                                      bool& cached, double& ms) {
+    const int spp = static_cast<int>(o_.ref_spp);
+    const uint64_t key = reference_key(scene, lights, size.width, size.height, spp);
+    auto it = references_.find(key);
+    if (it != references_.end()) {
+      cached = true;
+      return it->second;
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    std::optional<ReferenceImage> img = reference_cache_.load(key, size.width, size.height);
+    cached = img.has_value();
+    if (!img) {
+      img = render_reference(scene, lights, size.width, size.height, spp);
+      try {
+        reference_cache_.store(key, *img);
+      } catch (const std::exception& e) {
+        std::cerr << "shadebench: warning: " << e.what() << " (the reference is not cached)\n";
+      }
+    }
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    auto shared = std::make_shared<const ReferenceImage>(std::move(*img));
+    references_.emplace(key, shared);
+    return shared;
   }
 
   void note_caps(CaseState& st) {
@@ -349,6 +390,8 @@ class Sweep {
   CaseRecord calibration_record_;
   CaseTiming calibration_timing_;
   std::vector<CaseState> states_;
+  ReferenceCache reference_cache_{o_.ref_cache_dir};
+  std::map<uint64_t, std::shared_ptr<const ReferenceImage>> references_;
 };
 }  // namespace
 
