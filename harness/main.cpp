@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/cli/diff_command.h"
 #include "harness/cli/info_command.h"
 #include "harness/cli/run_options.h"
 #include "harness/gl/context.h"
@@ -14,6 +15,7 @@ namespace {
 const char* kUsage = R"(usage: shadebench COMMAND [options]
   info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
   run  [options]                     a sweep of cases into a run folder (shadebench run --help)
+  diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   --version                          the version
 Exit status: 0 ok, 1 a case failed or rendered NaN/Inf, 2 bad usage or input (one line on stderr).
 )";
@@ -55,7 +57,14 @@ int main(int argc, char** argv) {
       options.command_line = all;
       return run_sweep(options);
     }
-    throw InputError("unknown command '" + command + "' (known: info, run; see shadebench --help)");
+    if (command == "diff") {
+      if (wants_help(args)) {
+        std::cout << diff_usage();
+        return 0;
+      }
+      return run_diff(args);
+    }
+    throw InputError("unknown command '" + command + "' (known: info, run, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

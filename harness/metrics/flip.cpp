@@ -79,23 +79,31 @@ void parallel_rows(int rows, F f) {
   for (auto& th : pool) th.join();
 }
 
-// Separable convolution with clamp-to-edge borders: rows with kx, then columns with ky.
+// Separable convolution with clamp-to-edge borders: rows with kx, then columns with ky. Loops run along
+// rows (contiguous, so the compiler vectorises them); only the r border columns clamp.
+void convolve_row(const double* in, double* out, int w, const std::vector<double>& k) {
+  const int r = static_cast<int>(k.size() / 2);
+  for (int x = 0; x < w; ++x) out[x] = 0.0;
+  for (int t = -r; t <= r; ++t) {
+    const double wt = k[t + r];
+    const int lo = std::max(0, -t), hi = std::min(w, w - t);  // x + t stays inside for x in [lo, hi)
+    for (int x = 0; x < lo; ++x) out[x] += wt * in[0];
+    for (int x = lo; x < hi; ++x) out[x] += wt * in[x + t];
+    for (int x = std::max(hi, lo); x < w; ++x) out[x] += wt * in[w - 1];
+  }
+}
+
 std::vector<double> convolve(const std::vector<double>& in, int w, int h, const std::vector<double>& kx,
                              const std::vector<double>& ky) {
-  const int rx = static_cast<int>(kx.size() / 2), ry = static_cast<int>(ky.size() / 2);
-  std::vector<double> tmp(in.size()), out(in.size());
+  const int ry = static_cast<int>(ky.size() / 2);
+  std::vector<double> tmp(in.size()), out(in.size(), 0.0);
+  parallel_rows(h, [&](int y) { convolve_row(&in[static_cast<size_t>(y) * w], &tmp[static_cast<size_t>(y) * w], w, kx); });
   parallel_rows(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      double s = 0.0;
-      for (int k = -rx; k <= rx; ++k) s += kx[k + rx] * in[static_cast<size_t>(y) * w + std::clamp(x + k, 0, w - 1)];
-      tmp[static_cast<size_t>(y) * w + x] = s;
-    }
-  });
-  parallel_rows(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      double s = 0.0;
-      for (int k = -ry; k <= ry; ++k) s += ky[k + ry] * tmp[static_cast<size_t>(std::clamp(y + k, 0, h - 1)) * w + x];
-      out[static_cast<size_t>(y) * w + x] = s;
+    double* o = &out[static_cast<size_t>(y) * w];
+    for (int t = -ry; t <= ry; ++t) {
+      const double wt = ky[t + ry];
+      const double* src = &tmp[static_cast<size_t>(std::clamp(y + t, 0, h - 1)) * w];
+      for (int x = 0; x < w; ++x) o[x] += wt * src[x];
     }
   });
   return out;
@@ -113,7 +121,8 @@ Prepared prepare(const ImageRgbaF& img, double ppd) {
   for (auto& c : ch) c.resize(n);
   Prepared p;
   p.luminance.resize(n);
-  for (size_t i = 0; i < n; ++i) {
+  parallel_rows(h, [&](int row) {
+  for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
     Vec3 rgb{{std::clamp<double>(img.pixels[i * 4], 0.0, 1.0), std::clamp<double>(img.pixels[i * 4 + 1], 0.0, 1.0),
               std::clamp<double>(img.pixels[i * 4 + 2], 0.0, 1.0)}};
     if (std::isnan(img.pixels[i * 4]) || std::isnan(img.pixels[i * 4 + 1]) || std::isnan(img.pixels[i * 4 + 2]))
@@ -122,6 +131,7 @@ Prepared prepare(const ImageRgbaF& img, double ppd) {
     for (int k = 0; k < 3; ++k) ch[k][i] = c.v[k];
     p.luminance[i] = (c.v[0] + 16.0) / 116.0;
   }
+  });
   // CSF: S(r) = a1 sqrt(pi/b1) exp(-pi^2 r^2 / b1) + a2 sqrt(pi/b2) exp(-pi^2 r^2 / b2), r in degrees,
   // taps 1/ppd apart. Each Gaussian term is separable; the 2-D kernel is normalised to sum 1.
   const int radius = static_cast<int>(std::ceil(3.0 * std::sqrt(kCsfBMax / (2.0 * kPi * kPi)) * ppd));
@@ -147,11 +157,13 @@ Prepared prepare(const ImageRgbaF& img, double ppd) {
   double xyz_to_rgb[3][3];
   invert3(kRgbToXyz, xyz_to_rgb);
   p.hunt_lab.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    Vec3 rgb = mul(xyz_to_rgb, ycxcz_to_xyz({{ch[0][i], ch[1][i], ch[2][i]}}));
-    for (double& v : rgb.v) v = std::clamp(v, 0.0, 1.0);
-    p.hunt_lab[i] = xyz_to_hunt_lab(mul(kRgbToXyz, rgb));
-  }
+  parallel_rows(h, [&](int row) {
+    for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
+      Vec3 rgb = mul(xyz_to_rgb, ycxcz_to_xyz({{ch[0][i], ch[1][i], ch[2][i]}}));
+      for (double& v : rgb.v) v = std::clamp(v, 0.0, 1.0);
+      p.hunt_lab[i] = xyz_to_hunt_lab(mul(kRgbToXyz, rgb));
+    }
+  });
   return p;
 }
 
@@ -203,9 +215,11 @@ double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double ppd,
     point[im][0] = convolve(lum, w, h, k.ddg, k.g);
     point[im][1] = convolve(lum, w, h, k.g, k.ddg);
   }
-  double sum = 0.0;
   if (error_map) error_map->assign(n, 0.0f);
-  for (size_t i = 0; i < n; ++i) {
+  std::vector<double> row_sum(h, 0.0);
+  parallel_rows(h, [&](int row) {
+  double sum = 0.0;
+  for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
     double e = std::pow(hyab(ref.hunt_lab[i], tst.hunt_lab[i]), kQc);
     double dec = e < pccmax ? (kPt / pccmax) * e : kPt + ((e - pccmax) / (cmax - pccmax)) * (1.0 - kPt);
     double edge_r = std::hypot(edge[0][0][i], edge[0][1][i]), edge_t = std::hypot(edge[1][0][i], edge[1][1][i]);
@@ -215,6 +229,10 @@ double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double ppd,
     sum += flip;
     if (error_map) (*error_map)[i] = static_cast<float>(flip);
   }
+  row_sum[row] = sum;
+  });
+  double sum = 0.0;
+  for (double v : row_sum) sum += v;
   return sum / static_cast<double>(n);
 }
 
