@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harness/metrics/image_metrics.h"
+#include "harness/parallel.h"
 
 namespace shadebench {
 namespace {
@@ -68,16 +69,6 @@ double hyab(const Vec3& p, const Vec3& q) {
   return std::abs(p.v[0] - q.v[0]) + std::sqrt(da * da + db * db);
 }
 
-template <class F>
-void parallel_rows(int rows, F f) {
-  unsigned n = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < n; ++t)
-    pool.emplace_back([&, t] {
-      for (int r = static_cast<int>(t); r < rows; r += static_cast<int>(n)) f(r);
-    });
-  for (auto& th : pool) th.join();
-}
 
 // Separable convolution with clamp-to-edge borders: rows with kx, then columns with ky. Loops run along
 // rows (contiguous, so the compiler vectorises them); only the r border columns clamp.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/metrics/image_metrics.h"
+#include "harness/parallel.h"
 #include "harness/output/images.h"
 
 namespace shadebench {
@@ -18,16 +19,6 @@ constexpr double kSigma = 1.5;             // circular-symmetric Gaussian, sigma
 
 // Rec. 709 luma weights on the sRGB-encoded channels (metrics.md).
 
-template <class F>
-void parallel_rows(int rows, F f) {
-  unsigned n = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < n; ++t)
-    pool.emplace_back([&, t] {
-      for (int r = static_cast<int>(t); r < rows; r += static_cast<int>(n)) f(r);
-    });
-  for (auto& th : pool) th.join();
-}
 // Rec. 709 luma weights on the sRGB-encoded channels (metrics.md).
 std::vector<double> srgb_luma(const ImageRgbaF& img) {
   std::vector<double> y(static_cast<size_t>(img.width) * img.height);

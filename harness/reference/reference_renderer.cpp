@@ -4,8 +4,8 @@
 #include <cstring>
 #include <limits>
 #include <memory>
-#include <thread>
 
+#include "harness/parallel.h"
 #include "harness/reference/mesh_caster.h"
 
 namespace shadebench {
@@ -149,11 +149,7 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
   const CameraRays rays = camera_rays(scene.camera, width, height);
   const SceneCaster caster(scene);
   const glm::dvec3 g(scene.global_ambient);
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (int j = static_cast<int>(t); j < height; j += static_cast<int>(threads))
+  parallel_rows(height, [&](int j) {
         for (int i = 0; i < width; ++i) {
           glm::dvec3 sum(0.0);
           int centre_object = -1;
@@ -175,8 +171,7 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
           if (spp != 1) centre_object = caster.cast(rays.origin, rays.direction(i + 0.5, j + 0.5)).object;
           out.ids.ids[static_cast<size_t>(j) * width + i] = centre_object + 1;
         }
-    });
-  for (auto& th : pool) th.join();
+  });
   return out;
 }
 

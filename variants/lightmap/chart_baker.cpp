@@ -1,5 +1,5 @@
 #include <cmath>
-#include <thread>
+#include "harness/parallel.h"
 
 #include "variants/lightmap/lightmap_baker.h"
 
@@ -37,14 +37,7 @@ class ChartBaker : public LightmapBaker {
       double ou = o.chart == ChartKind::LatitudeLongitude ? 0.0 : 0.5 / w;
       out.chart_transform.push_back(glm::vec4(su, (w - 1.0) / w, ou, 0.5 / w));
     }
-    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    const size_t rows = static_cast<size_t>(out.layers) * texels_;
-    for (unsigned t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        for (size_t row = t; row < rows; row += threads) bake_row(scene, lights, row, out);
-      });
-    for (auto& th : pool) th.join();
+    parallel_rows(out.layers * texels_, [&](int row) { bake_row(scene, lights, static_cast<size_t>(row), out); });
     return out;
   }
 
