@@ -8,7 +8,9 @@
 
 #include "harness/output/csv.h"
 #include "harness/reference/reference_cache.h"
+#include "harness/metrics/image_metrics.h"
 #include "harness/reference/reference_renderer.h"
+#include "scenes/tessellate.h"
 #include "scenes/generators.h"
 #include "scenes/scene_spec.h"
 #include "tests/test_support.h"
@@ -18,20 +20,19 @@ namespace {
 
 TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
   // Unit sphere at the origin, one light at (0, 0, 3), camera at (0, 0, 5). At the sphere's point
-  // nearest the light, p = (0, 0, 1): N = L = E = H = (0, 0, 1), d = 2.
-  // k = (1, 0.5, 0.25): att = 1 / (1 + 1 + 1) = 1/3. Ma = 0.2, Md = 0.6, Ms = 0.5, s = 16, G = 0.1,
-  // La = 0.3, Ld = 0.9, Ls = 0.6: C = 0.02 + (0.06 + 0.54 + 0.30) / 3 = 0.32 exactly.
+  // nearest the light, p = (0, 0, 1): N = L = E = H = (0, 0, 1), d = 2, k = (1, 0.5, 0.25):
+  // att = 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3. With values exact in float (G = 0.125, Ma = 0.25,
+  // Md = 0.5, Ms = 0.5, s = 16, La = 0.25, Ld = 0.75, Ls = 0.5), by hand:
+  // C = G Ma + att (La Ma + Ld Md N.L + Ls Ms (N.H)^s) = 0.03125 + (0.0625 + 0.375 + 0.25) / 3
+  //   = 0.03125 + 0.6875 / 3 = 0.260416666666666...
   Material m;
-  m.ambient = glm::vec3(0.2f), m.diffuse = glm::vec3(0.6f), m.specular = glm::vec3(0.5f), m.shininess = 16;
+  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
   Light l;
   l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
-  l.ambient = glm::vec3(0.3f), l.diffuse = glm::vec3(0.9f), l.specular = glm::vec3(0.6f);
-  // The float inputs are not exactly 0.2, 0.6, ...: the closed form uses the same float values.
-  const double ma = 0.2f, md = 0.6f, ms = 0.5f, la = 0.3f, ld = 0.9f, ls = 0.6f, g = 0.1f;
-  const double expected = g * ma + (la * ma + ld * md + ls * ms) / (1.0 + 0.5 * 2.0 + 0.25 * 4.0);
-  glm::dvec3 c = shade_exact({0, 0, 1}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(g), {l});
-  EXPECT_NEAR(c.x, expected, 1e-9);
-  EXPECT_NEAR(c.x, 0.32, 1e-7);  // float inputs: 0.32 to float precision
+  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  const double expected = 0.26041666666666667;
+  glm::dvec3 c = shade_exact({0, 0, 1}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(0.125), {l});
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected, 1e-9);
 
   // The same through the ray caster: the centre pixel of an odd-sized image looks at (0, 0, 1).
   Scene s;
@@ -40,11 +41,11 @@ TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
   o.material = m;
   o.surface = AnalyticSphere{glm::dvec3(0), 1.0};
   s.objects.push_back(o);
-  s.global_ambient = glm::vec3(0.1f);
+  s.global_ambient = glm::vec3(0.125f);
   s.camera.position = glm::vec3(0, 0, 5), s.camera.target = glm::vec3(0), s.camera.fov_y_degrees = 30;
   ReferenceImage img = render_reference(s, {l}, 33, 33, 1);
   const float* centre = &img.color.pixels[(16 * 33 + 16) * 4];
-  EXPECT_NEAR(centre[0], expected, 1e-7);  // stored as float
+  EXPECT_NEAR(centre[0], expected, 3e-8);  // stored as float: within half an ulp of 0.26
   EXPECT_EQ(img.ids.ids[16 * 33 + 16], 1);
   EXPECT_EQ(img.ids.ids[0], 0);
   EXPECT_EQ(img.color.pixels[0], 0.0f);
@@ -70,6 +71,41 @@ TEST(Reference, SupersamplingAveragesStratifiedSamples) {
   for (size_t i = 0; i < one.color.pixels.size(); ++i) diff = std::max(diff, std::abs(double(one.color.pixels[i]) - four.color.pixels[i]));
   EXPECT_GT(diff, 0.01);                // edges differ
   EXPECT_EQ(one.ids.ids, four.ids.ids);  // ids come from the pixel centre either way
+}
+
+TEST(Reference, MeshesAreCastWithEmbreeAndAgreeWithTheExactSphere) {
+  // A tessellated sphere handed over as a plain mesh (no analytic surface) against the exact sphere:
+  // the same picture up to the tessellation's own error.
+  Scene exact;
+  SceneObject o;
+  o.name = "sphere";
+  o.material.ambient = glm::vec3(0.2f), o.material.diffuse = glm::vec3(0.7f), o.material.specular = glm::vec3(0.3f);
+  o.material.shininess = 8;
+  o.mesh = tessellate_sphere(glm::vec3(0), 1.0f, 128);
+  o.surface = AnalyticSphere{glm::dvec3(0), 1.0};
+  exact.objects.push_back(o);
+  exact.camera.position = glm::vec3(0, 0, 4), exact.camera.target = glm::vec3(0), exact.camera.fov_y_degrees = 40;
+  Scene mesh = exact;
+  mesh.objects[0].surface = NoAnalyticSurface{};
+  auto lights = layout_lights(LightRig{}, 2, exact);
+  ReferenceImage a = render_reference(exact, lights, 96, 96, 1), b = render_reference(mesh, lights, 96, 96, 1);
+  ErrorMetrics e = compare_images(b.color, b.ids, a.color, a.ids);
+  EXPECT_GT(e.interior_pixels, 3000u);
+  EXPECT_GT(e.interior_psnr_db, 60.0);           // 128 rings: normals interpolated to ~1e-4
+  EXPECT_LT(e.coverage_mismatch_pixels, 40u);    // only along the polygonal silhouette
+}
+
+TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
+  std::string out = test::temp_dir("bunnyref") + "/run";
+  auto r = test::run_shadebench("run --scene bunny --variants pixel --lights 2 --size 200x150 --no-timing --quiet "
+                                "--ref-cache none --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  CsvTable t = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  // The reference casts the very mesh GL draws, with the same interpolated normals: float arithmetic
+  // and the exact local viewer remain.
+  EXPECT_GT(std::stod(t.rows[1][t.column("interior_psnr_db")]), 70.0);
+  EXPECT_EQ(t.rows[1][t.column("nan_pixels")], "0");
 }
 
 TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {
