@@ -76,7 +76,7 @@ target_include_directories(shadebench_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadebench_tests PRIVATE shadebench_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(shadebench_tests PRIVATE
   SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>"
-  SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/../shared/fixtures")
+  SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")  # copied from the project's shared/fixtures
 add_dependencies(shadebench_tests shadebench)
 # Everything but the window path runs headless (EGL surfaceless, OSMesa).
 add_test(NAME headless COMMAND shadebench_tests --gtest_filter=-Glfw*)
