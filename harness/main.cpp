@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/cli/compare_command.h"
 #include "harness/cli/diff_command.h"
 #include "harness/cli/info_command.h"
 #include "harness/cli/run_options.h"
@@ -15,9 +16,10 @@ namespace {
 const char* kUsage = R"(usage: shadebench COMMAND [options]
   info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
   run  [options]                     a sweep of cases into a run folder (shadebench run --help)
+  compare BASELINE_DIR NEW_DIR       a CI gate: timing and quality regressions between two runs
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   --version                          the version
-Exit status: 0 ok, 1 a case failed or rendered NaN/Inf, 2 bad usage or input (one line on stderr).
+Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on stderr).
 )";
 
 bool wants_help(const std::vector<std::string>& args) {
@@ -57,6 +59,13 @@ int main(int argc, char** argv) {
       options.command_line = all;
       return run_sweep(options);
     }
+    if (command == "compare") {
+      if (wants_help(args)) {
+        std::cout << compare_usage();
+        return 0;
+      }
+      return run_compare(args);
+    }
     if (command == "diff") {
       if (wants_help(args)) {
         std::cout << diff_usage();
@@ -64,7 +73,7 @@ int main(int argc, char** argv) {
       }
       return run_diff(args);
     }
-    throw InputError("unknown command '" + command + "' (known: info, run, diff; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, compare, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

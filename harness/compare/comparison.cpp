@@ -1,0 +1,167 @@
+#include "harness/compare/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "harness/compare/rank_tests.h"
+#include "harness/input_error.h"
+#include "harness/timing/stats.h"
+
+namespace shadebench {
+
+std::string to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Unchanged: return "unchanged";
+    case Verdict::Regression: return "REGRESSION";
+    case Verdict::Improvement: return "improvement";
+    case Verdict::Unreliable: return "unreliable";
+  }
+  return "?";
+}
+
+std::vector<double> round_medians(const std::vector<FrameSample>& frames) {
+  std::map<uint32_t, std::vector<double>> by_round;
+  for (const auto& f : frames) by_round[f.round].push_back(f.ms);
+  std::vector<double> out;
+  for (auto& [round, ms] : by_round) out.push_back(summarize(ms).median);
+  return out;
+}
+
+namespace {
+std::map<uint32_t, double> calibration_by_round(const RunData& run) {
+  std::map<uint32_t, std::vector<double>> by_round;
+  auto it = run.frames.find("calibration");
+  if (it != run.frames.end())
+    for (const auto& f : it->second) by_round[f.round].push_back(f.ms);
+  std::map<uint32_t, double> out;
+  for (auto& [round, ms] : by_round) out[round] = summarize(ms).median;
+  return out;
+}
+
+// Per-round medians divided by the same round's calibration median.
+std::vector<double> samples(const RunData& run, const std::string& case_id, const std::map<uint32_t, double>& calibration,
+                            bool calibrate) {
+  std::map<uint32_t, std::vector<double>> by_round;
+  auto it = run.frames.find(case_id);
+  if (it == run.frames.end()) return {};
+  for (const auto& f : it->second) by_round[f.round].push_back(f.ms);
+  std::vector<double> out;
+  for (auto& [round, ms] : by_round) {
+    double m = summarize(ms).median;
+    if (calibrate) {
+      auto c = calibration.find(round);
+      if (c == calibration.end() || !(c->second > 0)) continue;
+      m /= c->second;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+double median_of(std::vector<double> v) { return v.empty() ? NAN : summarize(std::move(v)).median; }
+
+double number_or_nan(const std::string& s) {
+  if (s.empty()) return NAN;
+  try {
+    return std::stod(s);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+}  // namespace
+
+Comparison compare_runs(const RunData& base, const RunData& fresh, const CompareOptions& o) {
+  Comparison cmp;
+  auto base_cal = calibration_by_round(base), new_cal = calibration_by_round(fresh);
+  if (o.calibrate && (base_cal.empty() || new_cal.empty()))
+    throw InputError(std::string(base_cal.empty() ? base.dir : fresh.dir) +
+                     ": no calibration frames (use --no-calibration to compare raw times)");
+  {
+    auto b = base.frames.find("calibration"), n = fresh.frames.find("calibration");
+    if (b != base.frames.end() && n != fresh.frames.end()) {
+      std::vector<double> bm, nm;
+      for (const auto& f : b->second) bm.push_back(f.ms);
+      for (const auto& f : n->second) nm.push_back(f.ms);
+      cmp.calibration_ratio = median_of(nm) / median_of(bm);
+    }
+  }
+  // Match by configuration.
+  std::map<std::string, const std::vector<std::string>*> base_rows, new_rows;
+  for (const auto& r : base.results.rows)
+    if (base.cell(r, "variant") != "calibration") base_rows[case_key(base, r)] = &r;
+  for (const auto& r : fresh.results.rows)
+    if (fresh.cell(r, "variant") != "calibration") new_rows[case_key(fresh, r)] = &r;
+  for (const auto& [key, row] : base_rows)
+    if (!new_rows.count(key)) cmp.only_in_baseline.push_back(base.cell(*row, "case"));
+  for (const auto& [key, row] : new_rows)
+    if (!base_rows.count(key)) cmp.only_in_new.push_back(fresh.cell(*row, "case"));
+
+  double log_sum = 0.0;
+  size_t log_n = 0;
+  for (const auto& [key, brow] : base_rows) {
+    auto nit = new_rows.find(key);
+    if (nit == new_rows.end()) continue;
+    const auto& nrow = *nit->second;
+    if (base.cell(*brow, "status") != "ok" || fresh.cell(nrow, "status") != "ok") continue;
+    CaseComparison c;
+    c.case_id = base.cell(*brow, "case");
+    c.key = key;
+    const std::string new_id = fresh.cell(nrow, "case");
+    std::vector<double> bs = samples(base, c.case_id, base_cal, o.calibrate), ns = samples(fresh, new_id, new_cal, o.calibrate);
+    c.n_base = bs.size();
+    c.n_new = ns.size();
+    {
+      std::vector<double> braw, nraw;
+      if (auto it = base.frames.find(c.case_id); it != base.frames.end())
+        for (const auto& f : it->second) braw.push_back(f.ms);
+      if (auto it = fresh.frames.find(new_id); it != fresh.frames.end())
+        for (const auto& f : it->second) nraw.push_back(f.ms);
+      c.raw_ratio = median_of(nraw) / median_of(braw);
+    }
+    if (!bs.empty() && !ns.empty()) {
+      std::vector<double> lb, ln;
+      for (double v : bs) lb.push_back(std::log(v));
+      for (double v : ns) ln.push_back(std::log(v));
+      ShiftEstimate hl = hodges_lehmann(lb, ln);
+      c.ratio = std::exp(hl.estimate);
+      c.ratio_lo = std::exp(hl.lo);
+      c.ratio_hi = std::exp(hl.hi);
+      MannWhitney mw = mann_whitney(bs, ns);
+      c.p_value = mw.p_two_sided;
+      c.exact_p = mw.exact;
+      log_sum += std::log(c.ratio);
+      ++log_n;
+      if (c.n_base < o.min_samples || c.n_new < o.min_samples) c.verdict = Verdict::Unreliable;
+      else if (c.p_value < o.alpha && c.ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
+      else if (c.p_value < o.alpha && c.ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
+    } else {
+      c.verdict = Verdict::Unreliable;
+    }
+    // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
+    double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
+    if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {
+      c.quality_regression = true;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "interior_rmse %.3g -> %.3g", rb, rn);
+      c.quality_note = buf;
+    }
+    for (const char* col : {"nan_pixels", "inf_pixels"}) {
+      double b = number_or_nan(base.cell(*brow, col)), n = number_or_nan(fresh.cell(nrow, col));
+      if (std::isfinite(n) && n > (std::isfinite(b) ? b : 0.0)) {
+        c.quality_regression = true;
+        c.quality_note += std::string(c.quality_note.empty() ? "" : "; ") + col + " " +
+                          (std::isfinite(b) ? std::to_string(static_cast<long>(b)) : "?") + " -> " + std::to_string(static_cast<long>(n));
+      }
+    }
+    cmp.regressions += c.verdict == Verdict::Regression;
+    cmp.improvements += c.verdict == Verdict::Improvement;
+    cmp.unreliable += c.verdict == Verdict::Unreliable;
+    cmp.quality_regressions += c.quality_regression;
+    cmp.cases.push_back(std::move(c));
+  }
+  cmp.geomean_ratio = log_n ? std::exp(log_sum / static_cast<double>(log_n)) : NAN;
+  return cmp;
+}
+
+}  // namespace shadebench

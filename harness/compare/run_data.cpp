@@ -1,0 +1,77 @@
+#include "harness/compare/run_data.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness/input_error.h"
+
+namespace shadebench {
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read (missing or not a run folder)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+std::string RunData::renderer() const {
+  if (!meta.contains("gl")) return "unknown";
+  return meta["gl"].value("renderer", "?") + " / " + meta["gl"].value("version", "?");
+}
+
+const std::vector<std::string>* RunData::row(const std::string& case_id) const {
+  int c = results.column("case");
+  for (const auto& r : results.rows)
+    if (r[c] == case_id) return &r;
+  return nullptr;
+}
+
+std::string RunData::cell(const std::vector<std::string>& row, const std::string& column) const {
+  int c = results.column(column);
+  return c < 0 ? "" : row[c];
+}
+
+std::string case_key(const RunData& run, const std::vector<std::string>& row) {
+  std::string key;
+  for (const char* col : {"scene", "triangles", "lights", "variant", "width", "height", "backend", "color_format"})
+    key += run.cell(row, col) + "|";
+  return key;
+}
+
+RunData load_run(const std::string& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such run folder");
+  RunData run;
+  run.dir = dir;
+  const std::string meta_path = dir + "/meta.json", results_path = dir + "/results.csv", frames_path = dir + "/frames.csv";
+  try {
+    run.meta = nlohmann::json::parse(slurp(meta_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(meta_path + ": malformed JSON: " + e.what());
+  }
+  try {
+    run.results = parse_csv(slurp(results_path), results_path);
+    CsvTable frames = parse_csv(slurp(frames_path), frames_path);
+    for (const char* col : {"case", "scene", "triangles", "lights", "variant", "width", "height", "backend",
+                            "color_format", "status"})
+      if (run.results.column(col) < 0) throw InputError(results_path + ": no '" + col + "' column");
+    int fc = frames.column("case"), fr = frames.column("round"), ff = frames.column("frame"), fm = frames.column("ms");
+    if (fc < 0 || fr < 0 || ff < 0 || fm < 0) throw InputError(frames_path + ": needs the columns case,round,frame,ms");
+    for (size_t i = 0; i < frames.rows.size(); ++i) {
+      const auto& r = frames.rows[i];
+      try {
+        run.frames[r[fc]].push_back({static_cast<uint32_t>(std::stoul(r[fr])), static_cast<uint32_t>(std::stoul(r[ff])), std::stod(r[fm])});
+      } catch (const std::exception&) {
+        throw InputError(frames_path + ": row " + std::to_string(i + 2) + ": not a number");
+      }
+    }
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError(e.what());
+  }
+  return run;
+}
+
+}  // namespace shadebench
