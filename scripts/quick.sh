@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, and the quick sweep (24 cases at 640x360), writing a run folder under
-# results/ and saying where it is. Extra arguments go to `shadebench run`.
+# The main job: set-up, build, the quick sweep (24 cases at 640x360, timed and scored), and its HTML
+# report. Prints the run folder and the report's path. Extra arguments go to `shadebench run`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
-build/shadebench run --preset quick "$@"
+status=0
+log=$(build/shadebench run --preset quick "$@") || status=$?
+echo "$log"
+run=$(printf '%s\n' "$log" | sed -n 's/^run folder: //p')
+[ -n "$run" ] || exit "${status:-2}"
+/usr/bin/python3 scripts/report.py "$run" | sed 's/^/report: /'
+exit "$status"

@@ -1,0 +1,313 @@
+#!/usr/bin/python3
+"""Turns a shadebench run folder into report.html and plots/ (PNG and SVG).
+
+Usage: /usr/bin/python3 scripts/report.py RUN_DIR
+(/usr/bin/python3: the pyenv python3 on PATH cannot see Debian's matplotlib.)
+
+The report opens from disk with no network: plots and images are files beside it.
+"""
+import csv
+import html
+import json
+import math
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+VARIANT_STYLE = {  # fixed colours and markers, so that plots of different runs read alike
+    "simple": ("#1f77b4", "o"),
+    "vertex": ("#ff7f0e", "s"),
+    "pixel": ("#2ca02c", "^"),
+    "lightmap": ("#d62728", "D"),
+}
+
+
+def style(variant):
+    return VARIANT_STYLE.get(variant, ("#7f7f7f", "x"))
+
+
+def num(row, col):
+    try:
+        v = float(row.get(col, ""))
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def load(run):
+    try:
+        rows = list(csv.DictReader(open(os.path.join(run, "results.csv"))))
+        meta = json.load(open(os.path.join(run, "meta.json")))
+    except (OSError, json.JSONDecodeError) as e:
+        sys.exit(f"report.py: {run}: {e}")
+    frames = defaultdict(list)
+    path = os.path.join(run, "frames.csv")
+    if os.path.exists(path):
+        for f in csv.DictReader(open(path)):
+            frames[f["case"]].append(float(f["ms"]))
+    return rows, meta, frames
+
+
+class Plots:
+    def __init__(self, run, meta):
+        self.dir = os.path.join(run, "plots")
+        os.makedirs(self.dir, exist_ok=True)
+        self.caption = f'{meta.get("gl", {}).get("renderer", "?")}, {meta.get("date", "?")}'
+        self.files = []  # (title, png name, what it shows)
+
+    def save(self, fig, name, title, text):
+        fig.text(0.5, 0.005, self.caption, ha="center", fontsize=8, color="#555555")
+        fig.tight_layout(rect=(0, 0.03, 1, 1))
+        for ext in ("png", "svg"):
+            tmp = os.path.join(self.dir, f"{name}.tmp.{ext}")
+            fig.savefig(tmp, dpi=100)
+            os.replace(tmp, os.path.join(self.dir, f"{name}.{ext}"))
+        plt.close(fig)
+        self.files.append((title, f"plots/{name}.png", text))
+
+
+def pareto(points):
+    """Points (time, error, ...) on the lower-left front: no other point is both faster and better."""
+    front, best = [], float("inf")
+    for p in sorted(points, key=lambda p: (p[0], p[1])):
+        if p[1] < best:
+            front.append(p)
+            best = p[1]
+    return front
+
+
+def plot_time_vs_error(plots, rows, scene):
+    """One column per light count (the error of different lightings is not comparable), interior RMSE
+    above and 1 - SSIM below; the Pareto front of each panel dashed."""
+    cases = [r for r in rows if r["scene"] == scene and num(r, "frame_ms_median") and num(r, "interior_rmse")]
+    if not cases:
+        return
+    lights = sorted({int(r["lights"]) for r in cases})
+    fig, axes = plt.subplots(2, len(lights), figsize=(6 * len(lights), 9), squeeze=False)
+    for col, n in enumerate(lights):
+        group = [r for r in cases if int(r["lights"]) == n]
+        for row_i, (metric, label) in enumerate((("interior_rmse", "interior RMSE (linear, log)"),
+                                                 ("one_minus_ssim", "1 - SSIM (log)"))):
+            ax = axes[row_i][col]
+            pts = []
+            for r in group:
+                t = num(r, "frame_ms_median")
+                ssim = num(r, "ssim")
+                e = num(r, "interior_rmse") if metric == "interior_rmse" else (1.0 - ssim if ssim is not None else None)
+                if e is None or e <= 0:
+                    continue
+                lo, hi = num(r, "frame_ms_ci_lo") or t, num(r, "frame_ms_ci_hi") or t
+                colour, marker = style(r["variant"])
+                ax.errorbar([t], [e], xerr=[[t - lo], [hi - t]], fmt=marker, color=colour, capsize=2, ms=6)
+                ax.annotate(f'{int(r["triangles"]):,}', (t, e), textcoords="offset points", xytext=(4, 3),
+                            fontsize=7, color="#333333")
+                pts.append((t, e))
+            front = pareto(pts)
+            if front:
+                ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", lw=1, ls="--",
+                        label="Pareto front")
+            for v in dict.fromkeys(r["variant"] for r in group):
+                colour, marker = style(v)
+                ax.plot([], [], marker, color=colour, label=v)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_title(f"{n} light{'s' if n > 1 else ''}")
+            ax.set_xlabel("median frame time (ms, log); bars: 95% CI of the median")
+            ax.set_ylabel(label)
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=8)
+    fig.suptitle(f"Time against error, scene {scene} (labels: triangles)")
+    plots.save(fig, f"time_vs_error_{scene}", f"Time against error: {scene}",
+               "Each marker is a case; lower left is better. The dashed line is the Pareto front: the cases "
+               "that no other case with the same lights beats on both time and error.")
+
+
+def panels(plots, rows, name, title, x_col, panel_col, y_fn, ylabel, xlabel, text, logy=True):
+    cases = [r for r in rows if y_fn(r) is not None and num(r, x_col)]
+    if not cases:
+        return
+    keys = sorted({int(r[panel_col]) for r in cases})
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.6 * len(keys), 4.2), squeeze=False, sharey=True)
+    for ax, k in zip(axes[0], keys):
+        for v in dict.fromkeys(r["variant"] for r in cases):
+            pts = sorted((num(r, x_col), y_fn(r)) for r in cases if r["variant"] == v and int(r[panel_col]) == k)
+            if pts:
+                colour, marker = style(v)
+                ax.plot(*zip(*pts), marker=marker, color=colour, label=v)
+        ax.set_xscale("log")
+        if logy:
+            ax.set_yscale("log")
+        ax.set_title(f"{panel_col} = {k}")
+        ax.set_xlabel(xlabel)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel(ylabel)
+    axes[0][-1].legend(fontsize=8)
+    fig.suptitle(title)
+    plots.save(fig, name, title, text)
+
+
+def plot_distributions(plots, rows, frames):
+    cases = [r for r in rows if frames.get(r["case"])]
+    if not cases:
+        return
+    fig, ax = plt.subplots(figsize=(11, 0.32 * len(cases) + 1.5))
+    data = [frames[r["case"]] for r in cases]
+    box = ax.boxplot(data, vert=False, whis=1.5, patch_artist=True, flierprops={"markersize": 2})
+    for patch, r in zip(box["boxes"], cases):
+        patch.set_facecolor(style(r["variant"])[0] if r["variant"] != "calibration" else "#bbbbbb")
+        patch.set_alpha(0.6)
+    ax.set_yticks(range(1, len(cases) + 1))
+    ax.set_yticklabels([r["case"] for r in cases], fontsize=7)
+    ax.set_xscale("log")
+    ax.set_xlabel("frame time (ms, log); box: quartiles, whiskers: 1.5 IQR, dots: Tukey outliers")
+    ax.grid(True, axis="x", which="both", alpha=0.3)
+    fig.suptitle("Frame-time distribution of each case (every measured frame, all rounds)")
+    plots.save(fig, "distributions", "Frame-time distributions",
+               "One box per case from frames.csv. Outliers are flagged, never dropped.")
+
+
+def plot_lightmap_cost(plots, rows):
+    cases = [r for r in rows if r["variant"] == "lightmap" and num(r, "interior_rmse") and num(r, "texture_bytes")]
+    if not cases:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, col, label in ((axes[0], "texture_bytes", "lightmap texture memory (MiB)"), (axes[1], "bake_ms", "bake time (ms)")):
+        for r in cases:
+            x = num(r, col) / (1 << 20) if col == "texture_bytes" else num(r, col)
+            ax.plot([x], [num(r, "interior_rmse")], "D", color=style("lightmap")[0])
+            ax.annotate(f't{r["triangles"]} l{r["lights"]}', (x, num(r, "interior_rmse")), textcoords="offset points",
+                        xytext=(4, 3), fontsize=6.5)
+        ax.set_xlabel(label)
+        ax.set_ylabel("interior RMSE (linear)")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle("Lightmap: error against texture memory and bake time")
+    plots.save(fig, "lightmap_cost", "Lightmap cost",
+               "The lightmap's preparation costs. Its error is dominated by the specular it cannot store.")
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return ""
+    if v == 0:
+        return "0"
+    if abs(v) >= 1e5 or abs(v) < 1e-3:
+        return f"{v:.{digits}g}"
+    return f"{v:.{digits}g}" if abs(v) < 1 else f"{v:.{max(0, digits - 1 - int(math.log10(abs(v))))}f}"
+
+
+def table(rows, cols):
+    out = ["<table><tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in cols) + "</tr>"]
+    for r in rows:
+        cells = []
+        for c in cols:
+            v = r.get(c, "")
+            n = num(r, c)
+            text = v if n is None or c in ("case", "triangles", "lights", "width", "height", "frames") else fmt(n)
+            cells.append(f"<td>{html.escape(text)}</td>")
+        out.append("<tr>" + "".join(cells) + "</tr>")
+    return "\n".join(out + ["</table>"])
+
+
+def image_grid(run, rows):
+    parts = []
+    by_config = defaultdict(list)
+    for r in rows:
+        if r["variant"] != "calibration" and r["status"] == "ok":
+            by_config[(r["scene"], r["triangles"], r["lights"], r["width"], r["height"])].append(r)
+    for (scene, tri, lights, w, h), cases in sorted(by_config.items(), key=lambda kv: (kv[0][0], int(kv[0][1]), int(kv[0][2]))):
+        first = cases[0]["case"]
+        ref = f"images/{first}.ref.png"
+        cells_top = [f'<td><img src="{ref}" alt="reference"><br>reference</td>' if os.path.exists(os.path.join(run, ref)) else "<td></td>"]
+        cells_bottom = ["<td></td>"]
+        for r in cases:
+            img, heat = f'images/{r["case"]}.png', f'images/{r["case"]}.heat.png'
+            psnr = num(r, "interior_psnr_db")
+            label = f'{html.escape(r["variant"])}' + (f", {psnr:.1f} dB" if psnr is not None else "")
+            cells_top.append(f'<td><img src="{img}" alt="{html.escape(r["case"])}"><br>{label}</td>')
+            cells_bottom.append(f'<td><img src="{heat}" alt="heatmap"></td>' if os.path.exists(os.path.join(run, heat)) else "<td></td>")
+        parts.append(f"<h3>{html.escape(scene)}, {int(tri):,} triangles, {lights} lights, {w}x{h}</h3>"
+                     f'<table class="grid"><tr>{"".join(cells_top)}</tr><tr>{"".join(cells_bottom)}</tr></table>')
+    return "\n".join(parts)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: report.py RUN_DIR")
+    run = sys.argv[1]
+    rows, meta, frames = load(run)
+    plots = Plots(run, meta)
+    ok = [r for r in rows if r["status"] == "ok" and r["variant"] != "calibration"]
+    for scene in dict.fromkeys(r["scene"] for r in ok):
+        plot_time_vs_error(plots, rows, scene)
+    ms = lambda r: num(r, "frame_ms_median")  # noqa: E731
+    panels(plots, ok, "time_vs_triangles", "Frame time against triangles", "triangles", "lights", ms,
+           "median frame time (ms, log)", "triangles (log)",
+           "Per-vertex variants pay per vertex; per-pixel shading pays per covered pixel and light.")
+    panels(plots, ok, "time_vs_lights", "Frame time against lights", "lights", "triangles", ms,
+           "median frame time (ms, log)", "lights (log)",
+           "The lightmap's frame cost does not depend on the number of lights: it pays at bake time.")
+    panels(plots, ok, "error_vs_triangles", "Error against triangles (convergence)", "triangles", "lights",
+           lambda r: num(r, "interior_rmse"), "interior RMSE (linear, log)", "triangles (log)",
+           "Interpolating variants converge as O(h^2) (a slope of -1 per decade of triangles in RMSE); "
+           "simple and lightmap flatten where the missing specular dominates.")
+    plot_distributions(plots, rows, frames)
+    plot_lightmap_cost(plots, rows)
+
+    skipped = [r for r in rows if r["status"] != "ok"]
+    env = {
+        "date": meta.get("date"), "host": meta.get("host"), "cpu": meta.get("cpu"),
+        "GL": meta.get("gl"), "Mesa": meta.get("mesa_version"), "environment": meta.get("environment"),
+        "git": meta.get("git"), "build": meta.get("build"), "command line": " ".join(meta.get("command_line", [])),
+        "configuration": meta.get("config"),
+    }
+    cols = ["case", "triangles", "lights", "frames", "frame_ms_median", "frame_ms_ci_lo", "frame_ms_ci_hi",
+            "frame_ms_p99", "frame_ms_cv", "outliers", "draw_path", "compile_ms", "upload_ms", "bake_ms",
+            "interior_psnr_db", "psnr_db", "ssim", "flip_mean", "coverage_mismatch_pixels", "nan_pixels"]
+    plot_html = "\n".join(f'<figure><img src="{p}" alt="{html.escape(t)}"><figcaption><b>{html.escape(t)}.</b> '
+                          f'{html.escape(x)} (<a href="{p[:-4]}.svg">SVG</a>)</figcaption></figure>'
+                          for t, p, x in plots.files)
+    body = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>shadebench report</title>
+<style>
+body {{ font-family: sans-serif; margin: 2em; max-width: 1500px; color: #222; }}
+table {{ border-collapse: collapse; font-size: 12px; margin-bottom: 1em; }}
+td, th {{ border: 1px solid #ccc; padding: 2px 6px; text-align: right; }}
+th {{ background: #f0f0f0; }} td:first-child {{ text-align: left; }}
+table.grid td {{ text-align: center; border: none; font-size: 12px; }}
+table.grid img {{ width: 260px; }}
+figure {{ margin: 1em 0; }} figure img {{ max-width: 100%; }}
+pre {{ background: #f6f6f6; padding: 1em; font-size: 12px; overflow-x: auto; }}
+</style></head><body>
+<h1>shadebench report</h1>
+<p>Run folder <code>{html.escape(os.path.abspath(run))}</code>: {len(ok)} cases ok, {len(skipped)} skipped or failed,
+on {html.escape(meta.get("gl", {}).get("renderer", "?"))}, {html.escape(str(meta.get("date")))}.
+Frame times are the {html.escape(ok[0]["clock"] if ok else "?")} clock (clear + draw + glFinish); errors are against the
+double-precision reference; interior metrics exclude silhouettes.</p>
+<h2>Plots</h2>
+{plot_html}
+<h2>Images</h2>
+<p>Reference, each variant's scored frame (interior PSNR), and beneath it the error heatmap: max |render - reference|
+over R, G, B, viridis from 0 to 0.1.</p>
+{image_grid(run, rows)}
+<h2>Results</h2>
+{table([r for r in rows if r["status"] == "ok"], cols)}
+<h2>Skipped and failed cases</h2>
+{table(skipped, ["case", "status", "note"]) if skipped else "<p>None.</p>"}
+<h2>Environment</h2>
+<pre>{html.escape(json.dumps(env, indent=2))}</pre>
+</body></html>
+"""
+    out = os.path.join(run, "report.html")
+    with open(out + ".tmp", "w") as f:
+        f.write(body)
+    os.replace(out + ".tmp", out)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
