@@ -202,3 +202,22 @@ TEST(CompareCli, ExitStatusesAndTheRendererGuard) {
 
 }  // namespace
 }  // namespace shadebench
+
+namespace shadebench {
+namespace {
+TEST(Compare, HolmCorrectionTestsTheSmallestPValueAtAlphaOverM) {
+  // Three cases, one slowed by 20%: the corrected level of the first tested case is alpha / 3.
+  RunData base = make_run({{"a", 10.0}, {"b", 5.0}, {"c", 7.0}}, 12, 2.0, 1);
+  Comparison c = compare_runs(base, make_run({{"a", 12.0}, {"b", 5.0}, {"c", 7.0}}, 12, 2.0, 2), {});
+  ASSERT_EQ(c.cases.size(), 3u);
+  for (const auto& k : c.cases) {
+    if (k.case_id == "a") {
+      EXPECT_EQ(k.verdict, Verdict::Regression);
+      EXPECT_DOUBLE_EQ(k.alpha_used, 0.01 / 3);
+    } else {
+      EXPECT_EQ(k.verdict, Verdict::Unchanged);
+    }
+  }
+}
+}  // namespace
+}  // namespace shadebench

@@ -16,8 +16,8 @@ namespace shadebench {
 std::string compare_usage() {
   return R"(usage: shadebench compare BASELINE_DIR NEW_DIR [options]
 Matches the cases of two run folders by configuration and judges each one:
-  regression   p < alpha (Mann-Whitney U, two-sided) and the calibrated median ratio new/baseline
-               exceeds 1 + threshold; improvement likewise below 1 - threshold; else unchanged;
+  regression   significant (Mann-Whitney U, two-sided, Holm-corrected) and the calibrated median ratio
+               new/baseline exceeds 1 + threshold; improvement likewise below 1 - threshold; else unchanged;
                unreliable with fewer than 9 samples on a side (use --preset ci, 9 rounds)
   quality      interior RMSE grown by more than 1% relative, or NaN/Inf pixels gained: a regression
                whatever the time
@@ -27,6 +27,8 @@ cancels the machine's drift). The ratio's 95% interval is Hodges-Lehmann on the 
   --threshold PCT          default 5
   --alpha P                default 0.01
   --no-calibration         raw per-round medians
+  --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
+                           alpha bounds the chance of any false alarm in the whole comparison)
   --allow-renderer-change  compare runs on different GL renderers or versions
   --json FILE              also write the comparison as JSON
 Exit status: 0 nothing regressed, 1 a case regressed, 2 bad input.
@@ -51,6 +53,7 @@ int run_compare(const std::vector<std::string>& args) {
       o.alpha = parse_number(a, value());
       if (!(o.alpha > 0 && o.alpha < 1)) throw InputError("--alpha: must lie in (0, 1)");
     } else if (a == "--no-calibration") o.calibrate = false;
+    else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
     else if (a == "--json") json_path = value();
     else if (!a.empty() && a[0] == '-') throw InputError("compare: unknown option '" + a + "'");
@@ -65,8 +68,9 @@ int run_compare(const std::vector<std::string>& args) {
 
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
-  std::printf("samples: per-round medians%s; calibration ratio new/baseline %.3f\n\n",
-              o.calibrate ? " / the round's calibration median" : " (raw)", c.calibration_ratio);
+  std::printf("samples: per-round medians%s; calibration ratio new/baseline %.3f; alpha %.3g%s, threshold %.3g%%\n\n",
+              o.calibrate ? " / the round's calibration median" : " (raw)", c.calibration_ratio, o.alpha,
+              o.family_wise ? " over all cases (Holm)" : " per case", o.threshold * 100);
   std::printf("%-44s %4s %4s %9s %9s %19s %9s  %s\n", "case", "n_b", "n_n", "raw", "ratio", "95% interval", "p", "verdict");
   for (const auto& k : c.cases) {
     std::string verdict = to_string(k.verdict);
@@ -92,7 +96,7 @@ int run_compare(const std::vector<std::string>& args) {
     for (const auto& k : c.cases)
       j["cases"].push_back({{"case", k.case_id}, {"n_baseline", k.n_base}, {"n_new", k.n_new}, {"raw_ratio", k.raw_ratio},
                             {"ratio", k.ratio}, {"ratio_lo", k.ratio_lo}, {"ratio_hi", k.ratio_hi}, {"p", k.p_value},
-                            {"p_exact", k.exact_p}, {"verdict", to_string(k.verdict)},
+                            {"p_exact", k.exact_p}, {"alpha_used", k.alpha_used}, {"significant", k.significant}, {"verdict", to_string(k.verdict)},
                             {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}});
     write_file_atomic(json_path, j.dump(2) + "\n");
   }

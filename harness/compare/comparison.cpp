@@ -1,5 +1,6 @@
 #include "harness/compare/comparison.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -133,8 +134,6 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
       log_sum += std::log(c.ratio);
       ++log_n;
       if (c.n_base < o.min_samples || c.n_new < o.min_samples) c.verdict = Verdict::Unreliable;
-      else if (c.p_value < o.alpha && c.ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
-      else if (c.p_value < o.alpha && c.ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
     } else {
       c.verdict = Verdict::Unreliable;
     }
@@ -154,11 +153,28 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
                           (std::isfinite(b) ? std::to_string(static_cast<long>(b)) : "?") + " -> " + std::to_string(static_cast<long>(n));
       }
     }
+    cmp.cases.push_back(std::move(c));
+  }
+  // Significance, with Holm's step-down over the cases that have samples: the k-th smallest of m
+  // p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
+  std::vector<CaseComparison*> tested;
+  for (auto& c : cmp.cases)
+    if (c.verdict != Verdict::Unreliable) tested.push_back(&c);
+  std::sort(tested.begin(), tested.end(), [](const auto* a, const auto* b) { return a->p_value < b->p_value; });
+  bool still = true;
+  for (size_t k = 0; k < tested.size(); ++k) {
+    CaseComparison& c = *tested[k];
+    c.alpha_used = o.family_wise ? o.alpha / static_cast<double>(tested.size() - k) : o.alpha;
+    still = still && c.p_value < c.alpha_used;
+    c.significant = o.family_wise ? still : c.p_value < o.alpha;
+    if (c.significant && c.ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
+    else if (c.significant && c.ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
+  }
+  for (const auto& c : cmp.cases) {
     cmp.regressions += c.verdict == Verdict::Regression;
     cmp.improvements += c.verdict == Verdict::Improvement;
     cmp.unreliable += c.verdict == Verdict::Unreliable;
     cmp.quality_regressions += c.quality_regression;
-    cmp.cases.push_back(std::move(c));
   }
   cmp.geomean_ratio = log_n ? std::exp(log_sum / static_cast<double>(log_n)) : NAN;
   return cmp;

@@ -20,6 +20,9 @@ struct CompareOptions {
   bool calibrate = true;
   size_t min_samples = 9;   // fewer per side: the verdict is unreliable
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
+  // Holm's step-down correction over the matched cases keeps the chance of any false alarm in a whole
+  // comparison at alpha (24 cases tested each at 0.01 would raise one in about a fifth of A/A pairs).
+  bool family_wise = true;
 };
 
 enum class Verdict { Unchanged, Regression, Improvement, Unreliable };
@@ -33,6 +36,8 @@ struct CaseComparison {
   double ratio_lo = 0, ratio_hi = 0;  // its 95% interval
   double p_value = 1;
   bool exact_p = false;
+  double alpha_used = 0;     // the per-case level after Holm's correction
+  bool significant = false;
   Verdict verdict = Verdict::Unchanged;
   bool quality_regression = false;
   std::string quality_note;
