@@ -7,6 +7,7 @@
 #include "harness/cli/compare_command.h"
 #include "harness/cli/diff_command.h"
 #include "harness/cli/info_command.h"
+#include "harness/cli/merge_command.h"
 #include "harness/cli/run_options.h"
 #include "harness/gl/context.h"
 #include "harness/input_error.h"
@@ -17,6 +18,7 @@ const char* kUsage = R"(usage: shadebench COMMAND [options]
   info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
   run  [options]                     a sweep of cases into a run folder (shadebench run --help)
   compare BASELINE_DIR NEW_DIR       a CI gate: timing and quality regressions between two runs
+  merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   --version                          the version
 Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on stderr).
@@ -66,6 +68,13 @@ int main(int argc, char** argv) {
       }
       return run_compare(args);
     }
+    if (command == "merge") {
+      if (wants_help(args)) {
+        std::cout << merge_usage();
+        return 0;
+      }
+      return run_merge(args);
+    }
     if (command == "diff") {
       if (wants_help(args)) {
         std::cout << diff_usage();
@@ -73,7 +82,7 @@ int main(int argc, char** argv) {
       }
       return run_diff(args);
     }
-    throw InputError("unknown command '" + command + "' (known: info, run, compare, diff; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, compare, merge, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

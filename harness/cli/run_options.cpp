@@ -56,6 +56,9 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
   --ref-cache DIR      where references are cached by content hash (default results/.cache/reference;
                        none: no disk cache)
   --no-error           skip the reference and the image metrics (the scored frame is still saved)
+  --shard I/N          run a deterministic 1/N of the cases (index % N == I - 1); join with merge
+  --resume             continue the interrupted run in --out DIR (same configuration): finished
+                       cases and rounds are kept, only what is missing runs
   --no-timing          skip the timed frames
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
@@ -111,6 +114,16 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--no-timing") o.no_timing = true;
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--ref-spp") o.ref_spp = parse_count(a, value());
+    else if (a == "--resume") o.resume = true;
+    else if (a == "--shard") {
+      const std::string& v = value();
+      auto slash = v.find('/');
+      if (slash == std::string::npos) throw InputError("--shard: '" + v + "': expected I/N, e.g. 2/4");
+      o.shard_index = parse_count(a, v.substr(0, slash));
+      o.shard_count = parse_count(a, v.substr(slash + 1));
+      if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
+        throw InputError("--shard: '" + v + "': needs 1 <= I <= N");
+    }
     else if (a == "--ref-cache") {
       o.ref_cache_dir = value();
       if (o.ref_cache_dir == "none") o.ref_cache_dir.clear();
@@ -135,6 +148,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   if (o.min_time_s < 0) throw InputError("--min-time: must not be negative");
   if (o.max_time_s <= 0) throw InputError("--max-time: must be positive");
   if (o.no_error && o.no_timing) throw InputError("--no-error and --no-timing together leave nothing to do");
+  if (o.resume && o.out_dir.empty()) throw InputError("--resume: needs --out DIR, the folder of the interrupted run");
   // Duplicates in a list would make two identical cases; drop them, keeping the first.
   auto dedupe = [](auto& v) {
     std::vector<std::decay_t<decltype(v[0])>> out;
@@ -159,7 +173,8 @@ nlohmann::json RunOptions::to_json() const {
           {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
           {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
           {"draw_path", to_string(draw_choice)}, {"out_dir", out_dir}, {"no_error", no_error},
-          {"no_timing", no_timing}, {"ref_spp", ref_spp}, {"ref_cache", ref_cache_dir}};
+          {"no_timing", no_timing}, {"ref_spp", ref_spp}, {"ref_cache", ref_cache_dir},
+          {"shard", std::to_string(shard_index) + "/" + std::to_string(shard_count)}};
 }
 
 }  // namespace shadebench

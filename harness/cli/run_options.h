@@ -37,6 +37,8 @@ struct RunOptions {
   DrawChoice draw_choice = DrawChoice::Auto;
   std::string out_dir;       // empty: results/<UTC timestamp>-<short id>
   bool no_error = false, no_timing = false, quiet = false;
+  size_t shard_index = 1, shard_count = 1;  // --shard I/N: run the cases with index % N == I - 1
+  bool resume = false;                      // continue the interrupted run in --out
   size_t ref_spp = 1;                                 // N x N stratified samples per reference pixel
   std::string ref_cache_dir = "results/.cache/reference";  // "" (--ref-cache none): no disk cache
   std::vector<std::string> command_line;

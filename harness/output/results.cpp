@@ -36,6 +36,10 @@ CsvTable results_table(const std::vector<CaseRecord>& records) {
   CsvTable t;
   t.header = results_columns();
   for (const auto& r : records) {
+    if (!r.verbatim_row.empty()) {
+      t.rows.push_back(r.verbatim_row);
+      continue;
+    }
     std::map<std::string, std::string> cell = {
         {"case", r.id}, {"scene", r.scene}, {"triangles", std::to_string(r.triangles)},
         {"lights", std::to_string(r.lights)}, {"variant", r.variant}, {"width", std::to_string(r.width)},

@@ -34,6 +34,7 @@ struct CaseRecord {
   std::optional<bool> reference_cached;
   size_t ref_spp = 0;
   std::string status = "ok", note;
+  std::vector<std::string> verbatim_row;  // a finished case kept from an interrupted run (--resume)
 };
 
 CsvTable results_table(const std::vector<CaseRecord>& records);

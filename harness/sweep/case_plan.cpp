@@ -61,6 +61,13 @@ SweepPlan plan_sweep(const RunOptions& o) {
             plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, case_id(spec.name, t ? t : exact, l, v, size)});
     }
   }
+  // --shard I/N: a deterministic slice by case index, the same on every machine.
+  if (o.shard_count > 1) {
+    std::vector<PlannedCase> kept;
+    for (size_t i = 0; i < plan.cases.size(); ++i)
+      if (i % o.shard_count == o.shard_index - 1) kept.push_back(plan.cases[i]);
+    plan.cases = std::move(kept);
+  }
   return plan;
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "harness/calibration/calibration.h"
+#include "harness/compare/run_data.h"
 #include "harness/gl/context.h"
 #include "harness/gl/gl_info.h"
 #include "harness/input_error.h"
@@ -97,6 +98,9 @@ class Sweep {
     clock_ = resolve_clock(o_.clock, info_.software_rasteriser);
 
     out_dir_ = o_.out_dir.empty() ? default_out_dir() : o_.out_dir;
+    if (o_.resume) load_previous_run();
+    else if (fs::exists(fs::path(out_dir_) / "results.csv"))
+      throw InputError("--out: '" + out_dir_ + "' already holds a run (--resume continues it; or choose another --out)");
     std::error_code ec;
     fs::create_directories(fs::path(out_dir_) / "images", ec);
     if (ec) throw InputError("--out: cannot create '" + out_dir_ + "': " + ec.message());
@@ -109,6 +113,11 @@ class Sweep {
     }
     calibration_ = std::make_unique<Calibration>();
     calibration_record_ = make_calibration_record();
+    if (auto it = previous_frames_.find("calibration"); it != previous_frames_.end()) {
+      calibration_timing_.frames = it->second;
+      for (const auto& f : it->second) calibration_timing_.measured_ms += f.ms;
+      calibration_record_.frames = it->second;
+    }
     for (const auto& c : plan_.cases) {
       CaseState st;
       st.plan = c;
@@ -120,7 +129,7 @@ class Sweep {
     for (size_t round = 1; round <= o_.rounds; ++round) {
       const RoundBudget budget = budget_for_round(o_, round);
       progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " calibration");
-      if (!o_.no_timing) {
+      if (!o_.no_timing && !has_round(calibration_timing_, round)) {
         measure_round(*targets_.begin()->second.timed, [&](int) { calibration_->draw(); }, clock_, budget,
                       static_cast<uint32_t>(round), calibration_timing_);
         calibration_record_.frames = calibration_timing_.frames;
@@ -128,8 +137,8 @@ class Sweep {
       }
       for (auto& st : states_) {
         progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
-        if (round == 1) set_up(st);
-        if (!st.active || o_.no_timing) continue;
+        if (round == 1) set_up_or_restore(st);
+        if (!st.active || o_.no_timing || has_round(st.timing, round)) continue;
         try {
           const Size& s = st.plan.size;
           Variant* v = st.prepared.variant.get();
@@ -142,8 +151,9 @@ class Sweep {
         } catch (const std::exception& e) {
           fail(st, e.what());
         }
+        write_results();  // after every case and round: an interruption loses at most this one
       }
-      write_results();  // after every round: an interrupted run keeps what it measured
+      write_results();
     }
     progress.finish();
     for (auto& st : states_) note_caps(st);
@@ -164,6 +174,61 @@ class Sweep {
   }
 
  private:
+  static bool has_round(const CaseTiming& t, size_t round) {
+    for (const auto& f : t.frames)
+      if (f.round == round) return true;
+    return false;
+  }
+
+  // --resume: the interrupted run in --out must have been started with this very configuration.
+  void load_previous_run() {
+    RunData prev = load_run(out_dir_);
+    nlohmann::json then = prev.meta.value("config", nlohmann::json::object()), now = o_.to_json();
+    for (const char* k : {"clock_resolved", "out_dir"}) then.erase(k), now.erase(k);  // a run folder may move
+    for (auto it = now.begin(); it != now.end(); ++it)
+      if (!then.contains(it.key()) || then[it.key()] != it.value())
+        throw InputError("--resume: '" + out_dir_ + "' was run with another configuration (" + it.key() + ": " +
+                         (then.contains(it.key()) ? then[it.key()].dump() : "absent") + " there, " + it.value().dump() + " now)");
+    if (prev.results.header != results_columns())
+      throw InputError("--resume: '" + out_dir_ + "/results.csv' comes from another version of shadebench");
+    for (const auto& row : prev.results.rows) previous_rows_[row[0]] = row;
+    previous_frames_ = prev.frames;
+    std::cerr << "shadebench: resuming " << out_dir_ << ": " << previous_rows_.size() << " case rows and "
+              << previous_frames_.size() << " timed cases found\n";
+  }
+
+  // A case the interrupted run finished is kept as it was; one it had started is set up again (its
+  // scored frame and reference are recomputed, the reference from the cache) and keeps its rounds.
+  void set_up_or_restore(CaseState& st) {
+    auto row = previous_rows_.find(st.plan.id);
+    auto frames = previous_frames_.find(st.plan.id);
+    if (row != previous_rows_.end()) {
+      const auto& cols = results_columns();
+      const std::string status = row->second[std::find(cols.begin(), cols.end(), "status") - cols.begin()];
+      size_t rounds_done = 0;
+      if (frames != previous_frames_.end())
+        for (size_t r = 1; r <= o_.rounds; ++r) {
+          bool found = false;
+          for (const auto& f : frames->second) found = found || f.round == r;
+          rounds_done += found;
+        }
+      if (status != "ok" || o_.no_timing || rounds_done == o_.rounds) {
+        st.record = base_record(st.plan);
+        st.record.status = status;
+        st.record.verbatim_row = row->second;
+        if (frames != previous_frames_.end()) st.record.frames = frames->second;
+        return;
+      }
+    }
+    set_up(st);
+    if (st.active && frames != previous_frames_.end()) {
+      st.timing.frames = frames->second;
+      for (const auto& f : frames->second) st.timing.measured_ms += f.ms;
+      st.timing.next_frame = static_cast<uint32_t>(frames->second.size());
+      st.record.frames = st.timing.frames;
+    }
+  }
+
   void write_meta() {
     nlohmann::json meta = environment_json(info_);
     meta["date"] = utc_timestamp_iso();
@@ -363,7 +428,7 @@ class Sweep {
   }
 
   void note_caps(CaseState& st) {
-    if (st.record.status != "ok" || o_.no_timing) return;
+    if (st.record.status != "ok" || o_.no_timing || !st.record.verbatim_row.empty()) return;
     if (st.record.frames.size() < o_.frames)
       st.record.note += std::string(st.record.note.empty() ? "" : "; ") + "measured " + std::to_string(st.record.frames.size()) + " of " + std::to_string(o_.frames) +
                        " frames: capped by --max-time";
@@ -391,6 +456,8 @@ class Sweep {
   CaseTiming calibration_timing_;
   std::vector<CaseState> states_;
   ReferenceCache reference_cache_{o_.ref_cache_dir};
+  std::map<std::string, std::vector<std::string>> previous_rows_;
+  std::map<std::string, std::vector<FrameSample>> previous_frames_;
   std::map<uint64_t, std::shared_ptr<const ReferenceImage>> references_;
 };
 }  // namespace
