@@ -140,6 +140,10 @@ def panels(plots, rows, name, title, x_col, panel_col, y_fn, ylabel, xlabel, tex
                 colour, marker = style(v)
                 ax.plot(*zip(*pts), marker=marker, color=colour, label=v)
         ax.set_xscale("log")
+        xs = sorted({num(r, x_col) for r in cases})
+        ax.set_xticks(xs)
+        ax.set_xticklabels([f"{int(x):,}" for x in xs], fontsize=8)
+        ax.minorticks_off()
         if logy:
             ax.set_yscale("log")
         ax.set_title(f"{panel_col} = {k}")
@@ -207,7 +211,9 @@ def table(rows, cols):
         for c in cols:
             v = r.get(c, "")
             n = num(r, c)
-            text = v if n is None or c in ("case", "triangles", "lights", "width", "height", "frames") else fmt(n)
+            integer = ("case", "triangles", "lights", "width", "height", "frames", "outliers", "coverage_mismatch_pixels",
+                       "nan_pixels", "inf_pixels", "interior_pixels")
+            text = v if n is None or c in integer else fmt(n)
             cells.append(f"<td>{html.escape(text)}</td>")
         out.append("<tr>" + "".join(cells) + "</tr>")
     return "\n".join(out + ["</table>"])
