@@ -70,6 +70,7 @@ RoundBudget budget_for_round(const RunOptions& o, size_t round) {
   b.frames_cap = std::max(b.frames_at_least, static_cast<size_t>(static_cast<double>(o.max_frames) * share));
   b.ms_cap = o.max_time_s * 1000.0 * share;
   b.warmup = o.warmup_frames;
+  b.frames_this_round_at_least = std::max<size_t>(1, o.frames / o.rounds);
   return b;
 }
 

@@ -30,7 +30,8 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
   auto total_frames = [&] { return timing.frames.size() + wall_round.size(); };
   double wall_total = timing.measured_ms;
   while (total_frames() < budget.frames_cap && wall_total < budget.ms_cap &&
-         (total_frames() < budget.frames_at_least || wall_total < budget.ms_at_least)) {
+         (total_frames() < budget.frames_at_least || wall_total < budget.ms_at_least ||
+          wall_round.size() < budget.frames_this_round_at_least)) {
     auto t0 = Clock::now();
     if (ring) ring->begin();
     target.clear(kBackground);

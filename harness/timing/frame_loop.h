@@ -15,6 +15,9 @@ struct RoundBudget {  // the case's running totals must reach these by the end o
   size_t frames_cap = 0;  // never more frames than this in total
   double ms_cap = 0.0;    // stop once the case has measured this much in total
   size_t warmup = 0;
+  // Every round measures at least this many frames, even when earlier rounds already met the totals
+  // (a slow frame can overshoot a round's share): per-round medians are compare's samples.
+  size_t frames_this_round_at_least = 1;
 };
 
 struct CaseTiming {
