@@ -28,8 +28,8 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(u_lights[i], p, att);
-    c += att * (u_lights[i].ambient_k0.rgb * m.ambient.rgb + u_lights[i].diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
+    vec3 l = light_vector(LIGHT(i), p, att);
+    c += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb + LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
   }
   return c;
 }
@@ -40,13 +40,13 @@ vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(u_lights[i], p, att);
+    vec3 l = light_vector(LIGHT(i), p, att);
     float n_dot_l = dot(n, l);
-    vec3 lit = u_lights[i].ambient_k0.rgb * m.ambient.rgb;
+    vec3 lit = LIGHT(i).ambient_k0.rgb * m.ambient.rgb;
     if (n_dot_l > 0.0) {
       vec3 h = normalize(l + e);
-      lit += u_lights[i].diffuse_k1.rgb * m.diffuse.rgb * n_dot_l +
-             u_lights[i].specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
+      lit += LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l +
+             LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
     }
     c += att * lit;
   }

@@ -1,10 +1,14 @@
 #include "variants/common/program_variant.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include <glm/gtc/type_ptr.hpp>
 
 namespace shadebench {
+namespace {
+constexpr size_t kMaxConstantLights = 8;  // beyond this the constant array costs compile time for little
+}  // namespace
 
 ProgramVariant::~ProgramVariant() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
@@ -16,6 +20,33 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(scene.lights.count())},
                            {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
   if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
+  if (scene.light_list.size() <= kMaxConstantLights) {
+    std::string list;
+    auto v4 = [](const glm::vec3& v, float w) {
+      char buf[160];  // %.9g round-trips a float exactly
+      std::snprintf(buf, sizeof buf, "vec4(%.9g, %.9g, %.9g, %.9g)", v.x, v.y, v.z, w);
+      return std::string(buf);
+    };
+    for (const Light& l : scene.light_list) {
+      bool point = l.type == Light::Type::Point;
+      list += std::string(list.empty() ? "" : ", ") + "Light(" + v4(l.position, point ? 1.0f : 0.0f) + ", " +
+              v4(l.ambient, l.attenuation.x) + ", " + v4(l.diffuse, l.attenuation.y) + ", " + v4(l.specular, l.attenuation.z) + ")";
+    }
+    defines.push_back({"LIGHTS_CONSTANT", list});
+  }
+  if (scene.scene.objects.size() == 1) {
+    const Material& m = scene.scene.objects[0].material;
+    auto vec3_literal = [](const glm::vec3& v) {
+      char buf[128];  // %.9g round-trips a float exactly
+      std::snprintf(buf, sizeof buf, "vec3(%.9g, %.9g, %.9g)", v.x, v.y, v.z);
+      return std::string(buf);
+    };
+    char shininess[32];
+    std::snprintf(shininess, sizeof shininess, "%.9g", m.shininess);
+    defines.insert(defines.end(), {{"MATERIAL_CONSTANT", "1"}, {"MATERIAL_AMBIENT", vec3_literal(m.ambient)},
+                                   {"MATERIAL_DIFFUSE", vec3_literal(m.diffuse)}, {"MATERIAL_SPECULAR", vec3_literal(m.specular)},
+                                   {"MATERIAL_SHININESS", shininess}});
+  }
   add_defines(scene, defines);
 
   glFinish();

@@ -8,14 +8,32 @@ struct Light {
   vec4 diffuse_k1;   // Ld, k1
   vec4 specular_k2;  // Ls, k2
 };
+#ifdef LIGHTS_CONSTANT
+// Few static lights are compiled in as constants (LIGHTS_CONSTANT holds their initialiser list, added
+// by ProgramVariant), so that the compiler folds light and material products; more lights, or lights
+// that move, come from the uniform block.
+const Light c_lights[NUM_LIGHTS] = Light[NUM_LIGHTS](LIGHTS_CONSTANT);
+#define LIGHT(i) c_lights[i]
+#else
 layout(std140, binding = 0) uniform LightBlock { Light u_lights[NUM_LIGHTS]; };
+#define LIGHT(i) u_lights[i]
+#endif
 
 struct Material {
   vec4 ambient;             // Ma
   vec4 diffuse;             // Md
   vec4 specular_shininess;  // Ms, s
 };
+#ifdef MATERIAL_CONSTANT
+// A single-object scene gets its material as compile-time constants (ProgramVariant adds the defines),
+// which the compiler folds into the lighting: one feature the case does not need, a buffer read.
+const Material c_material = Material(vec4(MATERIAL_AMBIENT, 0.0), vec4(MATERIAL_DIFFUSE, 0.0),
+                                     vec4(MATERIAL_SPECULAR, MATERIAL_SHININESS));
+#define MATERIAL_OF(object) c_material
+#else
 layout(std140, binding = 1) uniform MaterialBlock { Material u_materials[NUM_OBJECTS]; };
+#define MATERIAL_OF(object) u_materials[object]
+#endif
 
 uniform mat4 u_view_projection;
 uniform vec3 u_camera_position;

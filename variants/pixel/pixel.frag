@@ -10,5 +10,5 @@ in vec3 v_normal;
 void main() {
   vec3 n = normalize(v_normal);
   vec3 e = normalize(u_camera_position - v_position);
-  WRITE_OUTPUTS(shade_blinn_phong(v_position, n, e, u_materials[OBJECT_INDEX]), OBJECT_INDEX);
+  WRITE_OUTPUTS(shade_blinn_phong(v_position, n, e, MATERIAL_OF(OBJECT_INDEX)), OBJECT_INDEX);
 }

@@ -7,7 +7,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 out vec3 v_color;
 void main() {
-  v_color = shade_lambert(a_position, normalize(a_normal), u_materials[OBJECT_INDEX]);
+  v_color = shade_lambert(a_position, normalize(a_normal), MATERIAL_OF(OBJECT_INDEX));
   PASS_OBJECT_INDEX();
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -9,7 +9,7 @@ layout(location = 1) in vec3 a_normal;
 out vec3 v_color;
 void main() {
   vec3 e = normalize(u_camera_position - a_position);
-  v_color = shade_blinn_phong(a_position, normalize(a_normal), e, u_materials[OBJECT_INDEX]);
+  v_color = shade_blinn_phong(a_position, normalize(a_normal), e, MATERIAL_OF(OBJECT_INDEX));
   PASS_OBJECT_INDEX();
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
