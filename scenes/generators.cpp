@@ -60,6 +60,8 @@ Scene build_scene(const SceneSpec& spec, size_t triangles, int lights) {
   gen->build(spec, triangles, scene);
   if (spec.camera) scene.camera = *spec.camera;
   scene.global_ambient = spec.global_ambient;
+  for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
+    if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);
   scene.lights = layout_lights(spec.light_rig, lights, scene);
   return scene;
 }

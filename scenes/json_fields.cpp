@@ -81,7 +81,7 @@ std::string string(const nlohmann::json& j, const char* field, const std::string
 
 Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
                   const Material& defaults) {
-  require_known_fields(j, source, where, {"ambient", "diffuse", "specular", "shininess"});
+  require_known_fields(j, source, where, {"ambient", "diffuse", "specular", "shininess", "albedo_texture"});
   Material m = defaults;
   try {
     if (j.contains("ambient")) m.ambient = vec3(j, "ambient", source, 0.0f, 1e3f);
@@ -89,6 +89,7 @@ Material material(const nlohmann::json& j, const std::string& source, const std:
     if (j.contains("specular")) m.specular = vec3(j, "specular", source, 0.0f, 1e3f);
     // Fixed-function OpenGL accepts shininess in [0, 128] (shading-models.md, section 2).
     if (j.contains("shininess")) m.shininess = static_cast<float>(number(j, "shininess", source, 0.0, 128.0));
+    if (j.contains("albedo_texture")) m.albedo_path = string(j, "albedo_texture", source);
   } catch (const InputError& e) {
     // Re-say the field with its full path (material fields are nested).
     std::string msg = e.what();

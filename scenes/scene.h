@@ -2,6 +2,7 @@
 // CPU-side scene data: meshes, materials, lights, camera, and the exact analytic surfaces the
 // reference renderer needs. Scenes know no GL; variants turn this into GL resources.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -15,7 +16,21 @@ struct Material {
   glm::vec3 diffuse{0.8f};   // Md
   glm::vec3 specular{0.0f};  // Ms
   float shininess = 0.0f;    // s in [0, 128]; 0 means pow(x, 0) = 1 for x >= 0
+  std::string albedo_path;   // optional albedo texture: multiplies Ma and Md (design.md, Scenes)
 };
+
+// An albedo texture as stored (8-bit sRGB, RGB, row 0 first). GL and the reference both decode sRGB,
+// then filter bilinearly with texel centres at (i + 0.5) / width, repeat wrap, no mipmaps.
+struct AlbedoTexture {
+  std::string path;
+  int width = 0, height = 0;
+  std::vector<unsigned char> srgb8;  // width * height * 3
+  std::vector<float> linear;         // the same, sRGB-decoded exactly (what GL is given: drivers'
+                                     // own sRGB decoding is approximate, llvmpipe's by ~0.4%)
+  glm::dvec3 sample_linear(double u, double v) const;
+};
+// Throws InputError naming the file.
+std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path);
 
 struct Light {
   enum class Type { Point, Directional };
@@ -76,6 +91,7 @@ struct Scene {
   std::vector<SceneObject> objects;
   std::vector<Light> lights;
   glm::vec3 global_ambient{0.0f};  // G
+  std::shared_ptr<const AlbedoTexture> albedo;  // the scene's one albedo texture, if a material uses it
   Camera camera;
   bool cull_back_faces = true;
   size_t triangle_count() const;

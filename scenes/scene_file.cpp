@@ -20,6 +20,32 @@ std::vector<std::string> builtin_scene_names() {
   return names;
 }
 
+namespace {
+// Every "albedo_texture" in the generator's params: resolved against the scene file's folder, loaded
+// once to prove it readable, and at most one distinct texture per scene (one sampler for one draw).
+void check_albedo_textures(json& params, const std::string& source, const std::string& base_dir, const std::string& where,
+                           std::string* first = nullptr) {
+  std::string local;
+  if (!first) first = &local;
+  if (!params.is_object()) return;
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const std::string field = where + "." + it.key();
+    if (it.key() == "albedo_texture" && it.value().is_string()) {
+      fs::path p = it.value().get<std::string>();
+      if (p.is_relative()) p = fs::path(base_dir) / p;
+      if (!fs::exists(p)) throw InputError(source + ": field '" + field + "': no such file '" + p.string() + "'");
+      load_albedo_texture(p.string());
+      it.value() = p.lexically_normal().string();
+      if (!first->empty() && *first != it.value().get<std::string>())
+        throw InputError(source + ": field '" + field + "': a second albedo texture (this version supports one per scene)");
+      *first = it.value().get<std::string>();
+    } else if (it.value().is_object()) {
+      check_albedo_textures(it.value(), source, base_dir, field, first);
+    }
+  }
+}
+}  // namespace
+
 SceneSpec parse_scene_spec(const std::string& text, const std::string& source, const std::string& base_dir) {
   json j;
   try {
@@ -92,6 +118,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");
   }
   gen->validate(spec, base_dir);
+  check_albedo_textures(spec.generator_params, spec.source, base_dir, "params");
   return spec;
 }
 

@@ -18,8 +18,8 @@ std::string merge_usage() {
   return "usage: shadebench merge OUT_DIR RUN_DIR...\n"
          "  Joins shard run folders (shadebench run --shard I/N) into OUT_DIR. Every run must have the same\n"
          "  configuration (but its shard) and renderer, and no case may appear twice. Each shard's rounds are\n"
-         "  renumbered (shard k: round + 1000 k) so that compare still divides every case by the calibration\n"
-         "  of its own shard and round.\n";
+         "  renumbered (shard k: round + 1000 k) so that they stay distinct; the calibration row pools every\n"
+         "  shard's calibration frames.\n";
 }
 
 int run_merge(const std::vector<std::string>& args) {

@@ -30,33 +30,14 @@ std::vector<double> round_medians(const std::vector<FrameSample>& frames) {
 }
 
 namespace {
-std::map<uint32_t, double> calibration_by_round(const RunData& run) {
-  std::map<uint32_t, std::vector<double>> by_round;
-  auto it = run.frames.find("calibration");
-  if (it != run.frames.end())
-    for (const auto& f : it->second) by_round[f.round].push_back(f.ms);
-  std::map<uint32_t, double> out;
-  for (auto& [round, ms] : by_round) out[round] = summarize(ms).median;
-  return out;
-}
-
-// Per-round medians divided by the same round's calibration median.
-std::vector<double> samples(const RunData& run, const std::string& case_id, const std::map<uint32_t, double>& calibration,
-                            bool calibrate) {
+// Per-round medians of a case, each divided by `scale` (the run's calibration ratio, or 1).
+std::vector<double> samples(const RunData& run, const std::string& case_id, double scale) {
   std::map<uint32_t, std::vector<double>> by_round;
   auto it = run.frames.find(case_id);
   if (it == run.frames.end()) return {};
   for (const auto& f : it->second) by_round[f.round].push_back(f.ms);
   std::vector<double> out;
-  for (auto& [round, ms] : by_round) {
-    double m = summarize(ms).median;
-    if (calibrate) {
-      auto c = calibration.find(round);
-      if (c == calibration.end() || !(c->second > 0)) continue;
-      m /= c->second;
-    }
-    out.push_back(m);
-  }
+  for (auto& [round, ms] : by_round) out.push_back(summarize(ms).median / scale);
   return out;
 }
 
@@ -74,12 +55,10 @@ double number_or_nan(const std::string& s) {
 
 Comparison compare_runs(const RunData& base, const RunData& fresh, const CompareOptions& o) {
   Comparison cmp;
-  auto base_cal = calibration_by_round(base), new_cal = calibration_by_round(fresh);
-  if (o.calibrate && (base_cal.empty() || new_cal.empty()))
-    throw InputError(std::string(base_cal.empty() ? base.dir : fresh.dir) +
-                     ": no calibration frames (use --no-calibration to compare raw times)");
   {
     auto b = base.frames.find("calibration"), n = fresh.frames.find("calibration");
+    if (o.calibrate && (b == base.frames.end() || n == fresh.frames.end()))
+      throw InputError((b == base.frames.end() ? base.dir : fresh.dir) + ": no calibration frames (use --no-calibration to compare raw times)");
     if (b != base.frames.end() && n != fresh.frames.end()) {
       std::vector<double> bm, nm;
       for (const auto& f : b->second) bm.push_back(f.ms);
@@ -87,6 +66,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
       cmp.calibration_ratio = median_of(nm) / median_of(bm);
     }
   }
+  const double scale = o.calibrate ? cmp.calibration_ratio : 1.0;
   // Match by configuration.
   std::map<std::string, const std::vector<std::string>*> base_rows, new_rows;
   for (const auto& r : base.results.rows)
@@ -109,7 +89,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.case_id = base.cell(*brow, "case");
     c.key = key;
     const std::string new_id = fresh.cell(nrow, "case");
-    std::vector<double> bs = samples(base, c.case_id, base_cal, o.calibrate), ns = samples(fresh, new_id, new_cal, o.calibrate);
+    std::vector<double> bs = samples(base, c.case_id, 1.0), ns = samples(fresh, new_id, scale);
     c.n_base = bs.size();
     c.n_new = ns.size();
     {

@@ -2,11 +2,13 @@
 // `compare`'s judgement: per matched case, the calibrated median ratio new/baseline with a 95%
 // interval, a Mann-Whitney U p-value, a verdict, and the quality gate.
 //
-// Samples: per-round medians, each divided by the calibration's median of the same round. Frames within
-// a round are serially correlated (caches, clocks, the other tenant of the machine), so they are not
-// independent samples; the per-round medians of interleaved rounds are much closer to independent, and
-// dividing by the same round's calibration cancels the machine's drift both within a run and between
-// runs (--no-calibration uses the raw per-round medians).
+// Samples: per-round medians. Frames within a round are serially correlated (caches, clocks, the other
+// tenant of the machine), so they are not independent samples; the per-round medians of interleaved
+// rounds are much closer to independent. The new run's samples are divided by the calibration ratio
+// (median calibration frame new / baseline), which cancels the machine's drift between the two runs
+// (--no-calibration: raw). Dividing each round by its own calibration was tried and rejected: measured
+// seconds apart from the case, a round's calibration added more noise than it removed (on this
+// machine a 20% slowdown then went unflagged; with the run-level ratio it is flagged at 5 to 8%).
 #include <string>
 #include <vector>
 

@@ -78,7 +78,8 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
   std::vector<GpuMaterial> materials;
   for (const auto& o : scene.objects) {
     const Material& m = o.material;
-    materials.push_back(GpuMaterial{{m.ambient.x, m.ambient.y, m.ambient.z, 0},
+    const float textured = m.albedo_path.empty() ? 0.0f : 1.0f;  // ambient.w: multiply by the albedo
+    materials.push_back(GpuMaterial{{m.ambient.x, m.ambient.y, m.ambient.z, textured},
                                     {m.diffuse.x, m.diffuse.y, m.diffuse.z, 0},
                                     {m.specular.x, m.specular.y, m.specular.z, m.shininess}});
   }
@@ -112,6 +113,20 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
   glGenBuffers(1, &materials_);
   glBindBuffer(GL_UNIFORM_BUFFER, materials_);
   glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
+  if (scene.albedo) {
+    // Decoded on the CPU and filtered as linear floats, as the reference does: a driver's own sRGB8
+    // decoding is approximate (llvmpipe's is off by ~0.4%), which would show up as shading error.
+    const AlbedoTexture& a = *scene.albedo;
+    glGenTextures(1, &albedo_);
+    glBindTexture(GL_TEXTURE_2D, albedo_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, a.width, a.height, 0, GL_RGB, GL_FLOAT, a.linear.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // no mipmaps (design.md, Scenes)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    texture_bytes_ = static_cast<size_t>(a.width) * a.height * 12;
+  }
   glFinish();
   upload_ms_ = ms_since(t0);
   if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("GL out of memory uploading " + std::to_string(bytes_) + " bytes");
@@ -121,6 +136,7 @@ GpuGeometry::~GpuGeometry() {
   glDeleteBuffers(1, &vertices_);
   if (indices_) glDeleteBuffers(1, &indices_);
   glDeleteBuffers(1, &materials_);
+  if (albedo_) glDeleteTextures(1, &albedo_);
 }
 
 void GpuGeometry::bind_attributes(GLuint vao, unsigned mask) const {
@@ -143,7 +159,13 @@ void GpuGeometry::bind_attributes(GLuint vao, unsigned mask) const {
   glBindVertexArray(0);
 }
 
-void GpuGeometry::bind_materials() const { glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materials_); }
+void GpuGeometry::bind_materials() const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materials_);
+  if (albedo_) {
+    glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
+    glBindTexture(GL_TEXTURE_2D, albedo_);
+  }
+}
 
 void GpuGeometry::draw() const {
   if (path_ == DrawPath::Arrays)

@@ -24,6 +24,7 @@ enum AttributeMask : unsigned {
 };
 // Uniform block binding points.
 constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1;
+constexpr GLuint kAlbedoUnit = 1;  // texture unit of the albedo (unit 0 is the lightmap's)
 
 class GpuGeometry {
  public:
@@ -34,7 +35,9 @@ class GpuGeometry {
 
   // Points the attributes in `mask` of `vao` at this geometry (a variant enables only what it reads).
   void bind_attributes(GLuint vao, unsigned mask) const;
-  void bind_materials() const;
+  void bind_materials() const;  // and the albedo texture, if the scene has one
+  bool has_albedo() const { return albedo_ != 0; }
+  size_t texture_bytes() const { return texture_bytes_; }
   void draw() const;  // with a VAO from bind_attributes bound
 
   double upload_ms() const { return upload_ms_; }
@@ -45,7 +48,8 @@ class GpuGeometry {
 
  private:
   DrawPath path_;
-  GLuint vertices_ = 0, indices_ = 0, materials_ = 0;
+  GLuint vertices_ = 0, indices_ = 0, materials_ = 0, albedo_ = 0;
+  size_t texture_bytes_ = 0;
   GLsizei vertex_count_ = 0, index_count_ = 0;
   size_t offsets_[5] = {0, 0, 0, 0, 0};  // byte offset of each attribute's block
   size_t bytes_ = 0, triangles_ = 0;

@@ -97,6 +97,8 @@ MeshHit MeshCaster::cast(const glm::dvec3& o, const glm::dvec3& d, double t_max)
   hit.p = w * p0 + u * p1 + v * p2;
   hit.t = glm::dot(hit.p - o, d);
   hit.n = glm::normalize(w * glm::dvec3(m.normals[tri[0]]) + u * glm::dvec3(m.normals[tri[1]]) + v * glm::dvec3(m.normals[tri[2]]));
+  if (!m.uvs.empty())
+    hit.uv = w * glm::dvec2(m.uvs[tri[0]]) + u * glm::dvec2(m.uvs[tri[1]]) + v * glm::dvec2(m.uvs[tri[2]]);
   return hit;
 }
 

@@ -12,6 +12,7 @@ struct MeshHit {
   int object = -1;
   double t = 0.0;
   glm::dvec3 p, n;
+  glm::dvec2 uv{0.0};
 };
 
 class MeshCaster {

@@ -1,5 +1,6 @@
 #include "harness/reference/reference_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,6 +17,7 @@ struct Hit {
   double t = std::numeric_limits<double>::infinity();
   int object = -1;
   glm::dvec3 p, n;
+  glm::dvec2 uv{0.0};  // the albedo texture coordinate at the hit
 };
 
 struct CameraRays {
@@ -53,6 +55,10 @@ void intersect_sphere(const AnalyticSphere& s, const glm::dvec3& o, const glm::d
   hit.object = object;
   hit.p = o + t * d;
   hit.n = (hit.p - s.center) / s.radius;
+  // The latitude-longitude parametrisation of scenes/tessellate.cpp: u = phi / 2 pi, v = theta / pi.
+  const double pi = 3.14159265358979323846;
+  double phi = std::atan2(hit.n.z, hit.n.x);
+  hit.uv = glm::dvec2((phi < 0 ? phi + 2 * pi : phi) / (2 * pi), std::acos(std::clamp(hit.n.y, -1.0, 1.0)) / pi);
 }
 
 void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3& o, const glm::dvec3& d, int object,
@@ -67,6 +73,7 @@ void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3
   hit.object = object;
   hit.p = p;
   hit.n = r.normal;
+  hit.uv = glm::dvec2((glm::dot(q, r.axis_u) / r.half_u + 1.0) / 2.0, (glm::dot(q, r.axis_v) / r.half_v + 1.0) / 2.0);
 }
 
 class SceneCaster {
@@ -91,6 +98,7 @@ class SceneCaster {
         hit.object = m.object;
         hit.p = m.p;
         hit.n = m.n;
+        hit.uv = m.uv;
       }
     }
     return hit;
@@ -112,8 +120,8 @@ void hash_value(uint64_t& h, const T& v) {
 }  // namespace
 
 glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m,
-                       const glm::dvec3& global_ambient, const std::vector<Light>& lights) {
-  const glm::dvec3 ma(m.ambient), md(m.diffuse), ms(m.specular);
+                       const glm::dvec3& global_ambient, const std::vector<Light>& lights, const glm::dvec3& albedo) {
+  const glm::dvec3 ma = glm::dvec3(m.ambient) * albedo, md = glm::dvec3(m.diffuse) * albedo, ms(m.specular);
   const double s = m.shininess;
   const glm::dvec3 e = glm::normalize(eye - p);
   glm::dvec3 c = global_ambient * ma;
@@ -158,8 +166,12 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
               glm::dvec3 d = rays.direction(i + (sx + 0.5) / spp, j + (sy + 0.5) / spp);
               Hit hit = caster.cast(rays.origin, d);
               if (spp == 1) centre_object = hit.object;
-              if (hit.object >= 0)
-                sum += shade_exact(hit.p, hit.n, rays.origin, scene.objects[hit.object].material, g, lights);
+              if (hit.object >= 0) {
+                const Material& m = scene.objects[hit.object].material;
+                glm::dvec3 albedo(1.0);
+                if (scene.albedo && !m.albedo_path.empty()) albedo = scene.albedo->sample_linear(hit.uv.x, hit.uv.y);
+                sum += shade_exact(hit.p, hit.n, rays.origin, m, g, lights, albedo);
+              }
             }
           sum /= static_cast<double>(spp * spp);
           float* px = &out.color.pixels[(static_cast<size_t>(j) * width + i) * 4];
@@ -186,6 +198,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
   const Camera& c = scene.camera;
   for (const auto& v : {c.position, c.target, c.up}) hash_value(h, v);
   hash_value(h, c.fov_y_degrees);
+  if (scene.albedo) hash_bytes(h, scene.albedo->srgb8.data(), scene.albedo->srgb8.size());
   for (const Light& l : lights) {
     hash_value(h, l.type);
     for (const auto& v : {l.position, l.attenuation, l.ambient, l.diffuse, l.specular}) hash_value(h, v);
@@ -194,6 +207,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
     const Material& m = o.material;
     for (const auto& v : {m.ambient, m.diffuse, m.specular}) hash_value(h, v);
     hash_value(h, m.shininess);
+    hash_bytes(h, m.albedo_path.data(), m.albedo_path.size());
     hash_value(h, o.surface.index());
     if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) {
       hash_value(h, s->center);

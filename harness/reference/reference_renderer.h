@@ -22,8 +22,10 @@ struct ReferenceImage {
 ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& lights, int width, int height, int spp);
 
 // The lit colour at a surface point: shared by the ray caster and its closed-form tests.
+// `albedo` multiplies Ma and Md (the albedo texture's value at the point; 1 without one).
 glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m,
-                       const glm::dvec3& global_ambient, const std::vector<Light>& lights);
+                       const glm::dvec3& global_ambient, const std::vector<Light>& lights,
+                       const glm::dvec3& albedo = glm::dvec3(1.0));
 
 // Content hash of everything the reference depends on (surfaces or mesh, materials, lights, camera,
 // size, spp, and the renderer's version), for the on-disk cache.

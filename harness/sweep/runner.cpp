@@ -353,7 +353,7 @@ class Sweep {
       st.record.compile_ms = stats.compile_ms;
       st.record.upload_ms = geometry.upload_ms() + st.lights->upload_ms() + stats.upload_ms;
       if (stats.bake_ms >= 0) st.record.bake_ms = stats.bake_ms;
-      st.record.texture_bytes = stats.texture_bytes;
+      st.record.texture_bytes = stats.texture_bytes + geometry.texture_bytes();  // + the scene's albedo
       st.record.geometry_bytes = geometry.bytes() + stats.geometry_bytes;
       st.record.lights_shaded_avg = static_cast<double>(st.plan.lights);  // no culling yet
       st.active = true;

@@ -36,19 +36,25 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
 
 // The full model: Lambert plus Blinn-Phong specular with the exact local viewer e (unit, towards the
 // camera) and H = normalize(L + E), specular only where N.L > 0 (shading-models.md, section 4).
-vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
-  vec3 c = u_global_ambient * m.ambient.rgb;
+// The ambient + diffuse part (which an albedo multiplies) and the specular part come back apart.
+void shade_blinn_phong_terms(vec3 p, vec3 n, vec3 e, Material m, out vec3 ambient_diffuse, out vec3 specular) {
+  ambient_diffuse = u_global_ambient * m.ambient.rgb;
+  specular = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
     vec3 l = light_vector(LIGHT(i), p, att);
     float n_dot_l = dot(n, l);
-    vec3 lit = LIGHT(i).ambient_k0.rgb * m.ambient.rgb;
+    ambient_diffuse += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb);
     if (n_dot_l > 0.0) {
       vec3 h = normalize(l + e);
-      lit += LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l +
-             LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w);
+      ambient_diffuse += att * (LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l);
+      specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w));
     }
-    c += att * lit;
   }
-  return c;
+}
+
+vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
+  vec3 ambient_diffuse, specular;
+  shade_blinn_phong_terms(p, n, e, m, ambient_diffuse, specular);
+  return ambient_diffuse + specular;
 }

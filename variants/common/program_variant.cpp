@@ -20,6 +20,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(scene.lights.count())},
                            {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
   if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
+  if (scene.geometry.has_albedo()) defines.push_back({"HAS_ALBEDO", "1"});
   if (scene.light_list.size() <= kMaxConstantLights) {
     std::string list;
     auto v4 = [](const glm::vec3& v, float w) {
@@ -44,6 +45,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
     char shininess[32];
     std::snprintf(shininess, sizeof shininess, "%.9g", m.shininess);
     defines.insert(defines.end(), {{"MATERIAL_CONSTANT", "1"}, {"MATERIAL_AMBIENT", vec3_literal(m.ambient)},
+                                   {"MATERIAL_TEXTURED", m.albedo_path.empty() ? "0.0" : "1.0"},
                                    {"MATERIAL_DIFFUSE", vec3_literal(m.diffuse)}, {"MATERIAL_SPECULAR", vec3_literal(m.specular)},
                                    {"MATERIAL_SHININESS", shininess}});
   }
@@ -66,6 +68,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
     set_uniforms(*p);
   }
   glUseProgram(0);
+  if (scene.geometry.has_albedo()) attributes_ |= kUseUv;
   glGenVertexArrays(1, &vao_);
   // A single-object scene compiles the object index away (variants/common/object_vert.glsl).
   scene.geometry.bind_attributes(vao_, scene.geometry.object_count() > 1 ? attributes_ : attributes_ & ~kUseObject);

@@ -27,12 +27,18 @@ struct Material {
 #ifdef MATERIAL_CONSTANT
 // A single-object scene gets its material as compile-time constants (ProgramVariant adds the defines),
 // which the compiler folds into the lighting: one feature the case does not need, a buffer read.
-const Material c_material = Material(vec4(MATERIAL_AMBIENT, 0.0), vec4(MATERIAL_DIFFUSE, 0.0),
+const Material c_material = Material(vec4(MATERIAL_AMBIENT, MATERIAL_TEXTURED), vec4(MATERIAL_DIFFUSE, 0.0),
                                      vec4(MATERIAL_SPECULAR, MATERIAL_SHININESS));
 #define MATERIAL_OF(object) c_material
 #else
 layout(std140, binding = 1) uniform MaterialBlock { Material u_materials[NUM_OBJECTS]; };
 #define MATERIAL_OF(object) u_materials[object]
+#endif
+
+#ifdef HAS_ALBEDO
+// The albedo multiplies Ma and Md (design.md, Scenes); ambient.w says whether a material uses it.
+layout(binding = 1) uniform sampler2D u_albedo;
+vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albedo, uv).rgb : vec3(1.0); }
 #endif
 
 uniform mat4 u_view_projection;

@@ -1,11 +1,18 @@
 #version 450 core
 // Lightmap: one bilinear lookup of the baked light (ambient + attenuated diffuse), times the albedo
-// (1 until scenes carry albedo textures). No specular: a plain lightmap cannot store it.
+// texture where the scene has one. No specular: a plain lightmap cannot store it.
+#include "../common/scene.glsl"
 #include "../common/output.glsl"
 #include "../common/object_frag.glsl"
 layout(binding = 0) uniform sampler2DArray u_lightmap;
 in vec2 v_lightmap_uv;
+#ifdef HAS_ALBEDO
+in vec2 v_uv;
+#endif
 void main() {
   vec3 light = texture(u_lightmap, vec3(v_lightmap_uv, float(OBJECT_INDEX))).rgb;
+#ifdef HAS_ALBEDO
+  light *= albedo_of(MATERIAL_OF(OBJECT_INDEX), v_uv);
+#endif
   WRITE_OUTPUTS(light, OBJECT_INDEX);
 }

@@ -1,0 +1,54 @@
+// Albedo textures: loaded once (OpenImageIO), sampled by the reference exactly as GL samples them.
+#include <cmath>
+#include <filesystem>
+
+#include <OpenImageIO/imageio.h>
+
+#include "harness/input_error.h"
+#include "scenes/scene.h"
+
+namespace shadebench {
+namespace {
+double srgb_decode(unsigned char c) {  // IEC 61966-2-1
+  double x = c / 255.0;
+  return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+}
+}  // namespace
+
+std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such albedo texture");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(path + ": cannot read the albedo texture: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
+    throw InputError(path + ": albedo texture size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is out of range");
+  std::vector<unsigned char> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
+    throw InputError(path + ": cannot read the albedo texture: " + in->geterror());
+  auto tex = std::make_shared<AlbedoTexture>();
+  tex->path = path;
+  tex->width = spec.width;
+  tex->height = spec.height;
+  tex->srgb8.resize(static_cast<size_t>(spec.width) * spec.height * 3);
+  for (size_t i = 0; i < tex->srgb8.size() / 3; ++i)
+    for (int c = 0; c < 3; ++c) tex->srgb8[i * 3 + c] = raw[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  tex->linear.resize(tex->srgb8.size());
+  for (size_t i = 0; i < tex->srgb8.size(); ++i) tex->linear[i] = static_cast<float>(srgb_decode(tex->srgb8[i]));
+  return tex;
+}
+
+glm::dvec3 AlbedoTexture::sample_linear(double u, double v) const {
+  // GL_LINEAR with GL_REPEAT: texel centres at (i + 0.5) / width; sRGB decoded before filtering.
+  double x = u * width - 0.5, y = v * height - 0.5;
+  double fx = std::floor(x), fy = std::floor(y);
+  double ax = x - fx, ay = y - fy;
+  auto wrap = [](long i, int n) { return static_cast<int>(((i % n) + n) % n); };
+  auto texel = [&](long i, long j) {
+    const unsigned char* t = &srgb8[(static_cast<size_t>(wrap(j, height)) * width + wrap(i, width)) * 3];
+    return glm::dvec3(srgb_decode(t[0]), srgb_decode(t[1]), srgb_decode(t[2]));
+  };
+  long i = static_cast<long>(fx), j = static_cast<long>(fy);
+  return (1 - ay) * ((1 - ax) * texel(i, j) + ax * texel(i + 1, j)) + ay * ((1 - ax) * texel(i, j + 1) + ax * texel(i + 1, j + 1));
+}
+
+}  // namespace shadebench
