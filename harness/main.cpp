@@ -1,5 +1,6 @@
 // shadebench: how much image quality each shading technique buys, and at what cost.
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -45,43 +46,32 @@ int main(int argc, char** argv) {
       std::cout << "shadebench " << SHADEBENCH_VERSION << "\n";
       return 0;
     }
-    if (command == "info") {
-      if (wants_help(args)) {
-        std::cout << info_usage();
-        return 0;
+    // One row per command: its usage text and how it runs (the run command also records its argv).
+    struct Command {
+      const char* name;
+      std::string (*usage)();
+      std::function<int(const std::vector<std::string>&)> run;
+    };
+    const Command commands[] = {
+        {"info", info_usage, run_info},
+        {"run", run_usage,
+         [&](const std::vector<std::string>& a) {
+           RunOptions options = parse_run_options(a);
+           options.command_line = all;
+           return run_sweep(options);
+         }},
+        {"compare", compare_usage, run_compare},
+        {"merge", merge_usage, run_merge},
+        {"diff", diff_usage, run_diff},
+    };
+    for (const auto& c : commands)
+      if (command == c.name) {
+        if (wants_help(args)) {
+          std::cout << c.usage();
+          return 0;
+        }
+        return c.run(args);
       }
-      return run_info(args);
-    }
-    if (command == "run") {
-      if (wants_help(args)) {
-        std::cout << run_usage();
-        return 0;
-      }
-      RunOptions options = parse_run_options(args);
-      options.command_line = all;
-      return run_sweep(options);
-    }
-    if (command == "compare") {
-      if (wants_help(args)) {
-        std::cout << compare_usage();
-        return 0;
-      }
-      return run_compare(args);
-    }
-    if (command == "merge") {
-      if (wants_help(args)) {
-        std::cout << merge_usage();
-        return 0;
-      }
-      return run_merge(args);
-    }
-    if (command == "diff") {
-      if (wants_help(args)) {
-        std::cout << diff_usage();
-        return 0;
-      }
-      return run_diff(args);
-    }
     throw InputError("unknown command '" + command + "' (known: info, run, compare, merge, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
