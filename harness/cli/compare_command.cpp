@@ -22,9 +22,9 @@ Matches the cases of two run folders by configuration and judges each one:
   quality      interior RMSE grown by more than 1% relative, or NaN/Inf pixels gained: a regression
                whatever the time
 Samples are the per-round medians (frames within a round are serially correlated; interleaved rounds
-are close to independent); the new run's are divided by the calibration ratio new/baseline, which
-cancels the machine's drift between the runs. The ratio's 95% interval is Hodges-Lehmann on the log
-samples.
+are close to independent). The ratio (Hodges-Lehmann on the log samples, with its 95% interval) is
+shown raw and divided by the calibration ratio new/baseline; a regression needs both past the
+threshold, so that drift of the whole machine, or of the calibration alone, is not one.
   --threshold PCT          default 5
   --alpha P                default 0.01
   --no-calibration         raw per-round medians
@@ -70,7 +70,7 @@ int run_compare(const std::vector<std::string>& args) {
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
   std::printf("samples: per-round medians%s; calibration ratio new/baseline %.3f; alpha %.3g%s, threshold %.3g%%\n\n",
-              o.calibrate ? ", new ones / the calibration ratio" : " (raw)", c.calibration_ratio, o.alpha,
+              o.calibrate ? "; ratio = raw / calibration ratio" : " (raw)", c.calibration_ratio, o.alpha,
               o.family_wise ? " over all cases (Holm)" : " per case", o.threshold * 100);
   std::printf("%-44s %4s %4s %9s %9s %19s %9s  %s\n", "case", "n_b", "n_n", "raw", "ratio", "95% interval", "p", "verdict");
   for (const auto& k : c.cases) {
@@ -92,7 +92,7 @@ int run_compare(const std::vector<std::string>& args) {
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
-    j["samples"] = o.calibrate ? "per-round medians; the new run's divided by the calibration ratio" : "per-round medians";
+    j["samples"] = "per-round medians (the test runs on raw samples; ratio = raw ratio / calibration ratio)";
     j["cases"] = nlohmann::json::array();
     for (const auto& k : c.cases)
       j["cases"].push_back({{"case", k.case_id}, {"n_baseline", k.n_base}, {"n_new", k.n_new}, {"raw_ratio", k.raw_ratio},

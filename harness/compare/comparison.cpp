@@ -89,25 +89,18 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.case_id = base.cell(*brow, "case");
     c.key = key;
     const std::string new_id = fresh.cell(nrow, "case");
-    std::vector<double> bs = samples(base, c.case_id, 1.0), ns = samples(fresh, new_id, scale);
+    std::vector<double> bs = samples(base, c.case_id, 1.0), ns = samples(fresh, new_id, 1.0);
     c.n_base = bs.size();
     c.n_new = ns.size();
-    {
-      std::vector<double> braw, nraw;
-      if (auto it = base.frames.find(c.case_id); it != base.frames.end())
-        for (const auto& f : it->second) braw.push_back(f.ms);
-      if (auto it = fresh.frames.find(new_id); it != fresh.frames.end())
-        for (const auto& f : it->second) nraw.push_back(f.ms);
-      c.raw_ratio = median_of(nraw) / median_of(braw);
-    }
     if (!bs.empty() && !ns.empty()) {
       std::vector<double> lb, ln;
       for (double v : bs) lb.push_back(std::log(v));
       for (double v : ns) ln.push_back(std::log(v));
       ShiftEstimate hl = hodges_lehmann(lb, ln);
-      c.ratio = std::exp(hl.estimate);
-      c.ratio_lo = std::exp(hl.lo);
-      c.ratio_hi = std::exp(hl.hi);
+      c.raw_ratio = std::exp(hl.estimate);
+      c.ratio = c.raw_ratio / scale;
+      c.ratio_lo = std::exp(hl.lo) / scale;
+      c.ratio_hi = std::exp(hl.hi) / scale;
       MannWhitney mw = mann_whitney(bs, ns);
       c.p_value = mw.p_two_sided;
       c.exact_p = mw.exact;
@@ -147,8 +140,10 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.alpha_used = o.family_wise ? o.alpha / static_cast<double>(tested.size() - k) : o.alpha;
     still = still && c.p_value < c.alpha_used;
     c.significant = o.family_wise ? still : c.p_value < o.alpha;
-    if (c.significant && c.ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
-    else if (c.significant && c.ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
+    // Both the raw and the calibrated ratio must pass the threshold: the calibration vetoes a change
+    // that the whole machine shows, the raw ratio a change that only the calibration workload shows.
+    if (c.significant && c.ratio > 1.0 + o.threshold && c.raw_ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
+    else if (c.significant && c.ratio < 1.0 - o.threshold && c.raw_ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
   }
   for (const auto& c : cmp.cases) {
     cmp.regressions += c.verdict == Verdict::Regression;

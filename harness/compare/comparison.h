@@ -4,11 +4,12 @@
 //
 // Samples: per-round medians. Frames within a round are serially correlated (caches, clocks, the other
 // tenant of the machine), so they are not independent samples; the per-round medians of interleaved
-// rounds are much closer to independent. The new run's samples are divided by the calibration ratio
-// (median calibration frame new / baseline), which cancels the machine's drift between the two runs
-// (--no-calibration: raw). Dividing each round by its own calibration was tried and rejected: measured
-// seconds apart from the case, a round's calibration added more noise than it removed (on this
-// machine a 20% slowdown then went unflagged; with the run-level ratio it is flagged at 5 to 8%).
+// rounds are much closer to independent. The Mann-Whitney test runs on the raw samples. The ratio is
+// reported raw and calibrated (divided by the calibration ratio new/baseline), and a regression needs
+// both past the threshold: the calibration vetoes a slowdown the whole machine shows, the raw ratio one
+// that only the calibration shows. Measured on this machine (scripts/bench_compare.sh): dividing every
+// round by its own calibration median let a 20% slowdown through, and trusting the calibrated ratio
+// alone flagged A/A pairs whenever the calibration workload drifted differently from the cases.
 #include <string>
 #include <vector>
 
@@ -33,8 +34,8 @@ std::string to_string(Verdict v);
 struct CaseComparison {
   std::string case_id, key;
   size_t n_base = 0, n_new = 0;
-  double raw_ratio = 0;      // median new / median baseline of the raw frame times
-  double ratio = 0;          // calibrated (or raw with --no-calibration): exp(Hodges-Lehmann of log samples)
+  double raw_ratio = 0;      // new / baseline: exp(Hodges-Lehmann shift of the log per-round medians)
+  double ratio = 0;          // raw_ratio / calibration ratio (= raw_ratio with --no-calibration)
   double ratio_lo = 0, ratio_hi = 0;  // its 95% interval
   double p_value = 1;
   bool exact_p = false;
