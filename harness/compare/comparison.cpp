@@ -1,6 +1,5 @@
 #include "harness/compare/comparison.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -30,15 +29,10 @@ std::vector<double> round_medians(const std::vector<FrameSample>& frames) {
 }
 
 namespace {
-// Per-round medians of a case, each divided by `scale` (the run's calibration ratio, or 1).
-std::vector<double> samples(const RunData& run, const std::string& case_id, double scale) {
-  std::map<uint32_t, std::vector<double>> by_round;
+const std::vector<FrameSample>& frames_of(const RunData& run, const std::string& case_id) {
+  static const std::vector<FrameSample> none;
   auto it = run.frames.find(case_id);
-  if (it == run.frames.end()) return {};
-  for (const auto& f : it->second) by_round[f.round].push_back(f.ms);
-  std::vector<double> out;
-  for (auto& [round, ms] : by_round) out.push_back(summarize(ms).median / scale);
-  return out;
+  return it == run.frames.end() ? none : it->second;
 }
 
 double median_of(std::vector<double> v) { return v.empty() ? NAN : summarize(std::move(v)).median; }
@@ -89,7 +83,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.case_id = base.cell(*brow, "case");
     c.key = key;
     const std::string new_id = fresh.cell(nrow, "case");
-    std::vector<double> bs = samples(base, c.case_id, 1.0), ns = samples(fresh, new_id, 1.0);
+    std::vector<double> bs = round_medians(frames_of(base, c.case_id)), ns = round_medians(frames_of(fresh, new_id));
     c.n_base = bs.size();
     c.n_new = ns.size();
     if (!bs.empty() && !ns.empty()) {
