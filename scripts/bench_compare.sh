@@ -2,23 +2,38 @@
 # How trustworthy is `compare` as a CI gate on this (noisy) machine?
 #  1. Ten A/A pairs: the same build, `--preset ci`, back to back; counts the pairs compare flags
 #     (target: none of ten).
-#  2. Sensitivity: the second run of the first pairs with every case's frame times but the
+#  2. Sensitivity: the second run of each pair with every case's frame times (ms and cpu_ms) but the
 #     calibration's scaled by 1 + s; reports the smallest s that compare flags (target: at most the
 #     threshold plus 3 points, 8% at the default 5%).
+#  3. Sensitivity to a slowdown of one case alone (the first matched case), the same way.
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
+#   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
+#   REUSE=DIR  judge the run folders already in DIR instead of running new ones
 set -euo pipefail
 pairs=${1:-10}
 build=${2:-build}
 sb="$build/shadebench"
 [ -x "$sb" ] || { echo "bench_compare: $sb not built (run the README's test command first)" >&2; exit 2; }
+if [ -n "${REUSE:-}" ]; then
+  runs=$REUSE
+elif [ -n "${KEEP:-}" ]; then
+  runs=$KEEP
+  mkdir -p "$runs"
+else
+  runs=$(mktemp -d)
+  trap 'rm -rf "$runs"' EXIT
+fi
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp"; [ -n "${REUSE:-}${KEEP:-}" ] || rm -rf "$runs"' EXIT
 false_alarms=0
 for i in $(seq 1 "$pairs"); do
-  "$sb" run --preset ci --quiet --out "$tmp/a$i" >/dev/null
-  "$sb" run --preset ci --quiet --out "$tmp/b$i" >/dev/null
+  if [ -z "${REUSE:-}" ]; then
+    rm -rf "$runs/a$i" "$runs/b$i"
+    "$sb" run --preset ci --quiet --out "$runs/a$i" >/dev/null
+    "$sb" run --preset ci --quiet --out "$runs/b$i" >/dev/null
+  fi
   set +e
-  "$sb" compare "$tmp/a$i" "$tmp/b$i" >"$tmp/cmp$i.txt"
+  "$sb" compare "$runs/a$i" "$runs/b$i" >"$tmp/cmp$i.txt"
   rc=$?
   set -e
   summary=$(grep 'matched cases' "$tmp/cmp$i.txt")
@@ -27,33 +42,47 @@ for i in $(seq 1 "$pairs"); do
 done
 echo "A/A: compare flagged $false_alarms of $pairs pairs (target 0)"
 
-scale() {  # scale SRC DST FACTOR: every case's frame times but the calibration's times FACTOR
+scale() {  # scale SRC DST FACTOR [CASE]: the frame times (ms and cpu_ms) of every case but the
+           # calibration, or of CASE alone, times FACTOR
   rm -rf "$2"
-  cp -r "$1" "$2"
-  /usr/bin/python3 - "$1/frames.csv" "$2/frames.csv" "$3" <<'PY'
+  mkdir -p "$2"
+  cp "$1/meta.json" "$1/results.csv" "$2/"  # all compare reads, besides frames.csv
+  /usr/bin/python3 - "$1/frames.csv" "$2/frames.csv" "$3" "${4:-}" <<'PY'
 import csv, sys
-src, dst, f = sys.argv[1], sys.argv[2], float(sys.argv[3])
+src, dst, f, only = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
 rows = list(csv.reader(open(src)))
+cols = [rows[0].index(c) for c in ("ms", "cpu_ms") if c in rows[0]]
 with open(dst, "w", newline="") as out:
     w = csv.writer(out)
     w.writerow(rows[0])
     for r in rows[1:]:
-        if r[0] != "calibration":
-            r[3] = repr(float(r[3]) * f)
+        if r[0] != "calibration" and (not only or r[0] == only):
+            for c in cols:
+                if r[c]:
+                    r[c] = repr(float(r[c]) * f)
         w.writerow(r)
 PY
 }
-for i in 1 2 3; do
-  [ "$i" -le "$pairs" ] || break
-  found=""
+smallest_flagged() {  # smallest_flagged PAIR [CASE]
+  local found="" s
   for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20; do
-    scale "$tmp/b$i" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')"
+    scale "$runs/b$1" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${2:-}"
     set +e
-    "$sb" compare "$tmp/a$i" "$tmp/s" >"$tmp/scmp.txt"
+    "$sb" compare "$runs/a$1" "$tmp/s" >"$tmp/scmp.txt"
     rc=$?
     set -e
-    flagged=$(grep -c 'REGRESSION' "$tmp/scmp.txt" || true)
-    if [ "$rc" = 1 ] && [ -z "$found" ]; then found="$s ($flagged of 24 cases flagged)"; fi
+    if [ "$rc" = 1 ]; then
+      found="$s ($(grep -c 'REGRESSION' "$tmp/scmp.txt" || true) of $(grep -c '^spheres-' "$tmp/scmp.txt" || true) cases flagged)"
+      break
+    fi
   done
-  echo "sensitivity, pair $i: smallest slowdown flagged: ${found:-none up to 20%}"
+  unreliable=$(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* unreliable')
+  echo "${found:-none up to 20%} [$unreliable at the last step]"
+}
+for i in $(seq 1 "$pairs"); do
+  echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$i")"
+done
+one=$(awk -F, 'NR > 1 && $1 != "calibration" {print $1; exit}' "$runs/b1/results.csv")
+for i in $(seq 1 "$pairs"); do
+  echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$i" "$one")"
 done

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "harness/compare/comparison.h"
 #include "harness/compare/rank_tests.h"
@@ -135,6 +136,16 @@ TEST(Compare, MachineDriftCancelsButOneSlowCaseDoesNot) {
   EXPECT_FALSE(drift.any_regression());
   EXPECT_NEAR(drift.calibration_ratio, 1.3, 0.02);
   for (const auto& k : drift.cases) EXPECT_NEAR(k.raw_ratio, 1.3, 0.03) << k.case_id;
+  // By default no round of one run ran in the other's machine state: unreliable, not judged. Keeping
+  // every round (infinite state tolerance) divides by the calibration ratio: unchanged.
+  for (const auto& k : drift.cases) EXPECT_EQ(k.verdict, Verdict::Unreliable) << k.case_id;
+  CompareOptions every_round;
+  every_round.state_tolerance = std::numeric_limits<double>::infinity();
+  Comparison divided = compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 6.5}}, 30, 2.6, 2), every_round);
+  for (const auto& k : divided.cases) {
+    EXPECT_EQ(k.verdict, Verdict::Unchanged) << k.case_id;
+    EXPECT_NEAR(k.ratio, 1.0, 0.03) << k.case_id;
+  }
   // The same slowdown of one case alone is a regression.
   Comparison one = compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 5.0}}, 30, 2.0, 2), {});
   EXPECT_EQ(one.regressions, 1u);

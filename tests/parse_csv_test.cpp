@@ -115,9 +115,12 @@ TEST(ResultsCsv, StatisticsOfTheFramesLandInTheRow) {
   EXPECT_EQ(cell("frame_ms_ci_hi"), "9");
   EXPECT_EQ(cell("rmse"), "");  // image error: empty when the case was not scored
   CsvTable f = frames_table({r});
-  EXPECT_EQ(f.header, (std::vector<std::string>{"case", "round", "frame", "ms"}));
+  EXPECT_EQ(f.header, (std::vector<std::string>{"case", "round", "frame", "ms", "cpu_ms", "t_s"}));
   EXPECT_EQ(f.rows.size(), 10u);
-  EXPECT_EQ(f.rows[9], (std::vector<std::string>{"x", "2", "9", "10"}));
+  EXPECT_EQ(f.rows[9], (std::vector<std::string>{"x", "2", "9", "10", "", ""}));  // CPU time, start: unknown here
+  r.frames[9].cpu_ms = 19.5;
+  r.frames[9].t_s = 0.25;
+  EXPECT_EQ(frames_table({r}).rows[9], (std::vector<std::string>{"x", "2", "9", "10", "19.5", "0.25"}));
 }
 
 }  // namespace

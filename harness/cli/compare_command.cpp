@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -18,16 +19,24 @@ std::string compare_usage() {
 Matches the cases of two run folders by configuration and judges each one:
   regression   significant (Mann-Whitney U, two-sided, Holm-corrected) and the calibrated median ratio
                new/baseline exceeds 1 + threshold; improvement likewise below 1 - threshold; else unchanged;
-               unreliable with fewer than 9 samples on a side (use --preset ci, 9 rounds)
+               unreliable with fewer than 9 samples on a side (use --preset ci: 15 rounds)
   quality      interior RMSE grown by more than 1% relative, or NaN/Inf pixels gained: a regression
                whatever the time
-Samples are the per-round medians (frames within a round are serially correlated; interleaved rounds
-are close to independent). The ratio (Hodges-Lehmann on the log samples, with its 95% interval) is
-shown raw and divided by the calibration ratio new/baseline; a regression needs both past the
-threshold, so that drift of the whole machine, or of the calibration alone, is not one.
+Samples are per-round medians (frames within a round are serially correlated; interleaved rounds are
+close to independent): of the process's CPU time per frame (cpu_ms) on a software renderer timed by
+the wall clock, since there the other tenants of the cores stretch the wall time but not the work;
+else of the frame times. Only the rounds that ran in a common machine state are compared: the state
+of a round is the median of its calibration frames (a burst before every case), and rounds within the state tolerance
+of a level both runs share are kept (the cases respond to a change of state very differently, so no
+calibration ratio cancels one). The ratio (Hodges-Lehmann on the log samples, with its 95% interval)
+is shown raw and divided by the calibration ratio over the same rounds; a regression needs both past
+the threshold. A case with fewer than 9 rounds a side in a common state is shown but unreliable.
   --threshold PCT          default 5
   --alpha P                default 0.01
-  --no-calibration         raw per-round medians
+  --samples WHICH          auto (default), cpu (cpu_ms) or frame (ms, the run's clock)
+  --state-tolerance PCT    how far apart two rounds' calibrations may lie and still count as one
+                           machine state (default 8; inf keeps every round, dividing by the calibration)
+  --no-calibration         raw per-round medians of every round
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
   --allow-renderer-change  compare runs on different GL renderers or versions
@@ -53,6 +62,16 @@ int run_compare(const std::vector<std::string>& args) {
     } else if (a == "--alpha") {
       o.alpha = parse_number(a, value());
       if (!(o.alpha > 0 && o.alpha < 1)) throw InputError("--alpha: must lie in (0, 1)");
+    } else if (a == "--samples") {
+      const std::string& v = value();
+      if (v == "auto") o.samples = SampleChoice::Auto;
+      else if (v == "cpu") o.samples = SampleChoice::Cpu;
+      else if (v == "frame") o.samples = SampleChoice::Frame;
+      else throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
+    } else if (a == "--state-tolerance") {
+      const std::string& v = value();
+      o.state_tolerance = v == "inf" ? std::numeric_limits<double>::infinity() : parse_number(a, v) / 100.0;
+      if (!(o.state_tolerance >= 0)) throw InputError("--state-tolerance: must not be negative");
     } else if (a == "--no-calibration") o.calibrate = false;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
@@ -69,21 +88,31 @@ int run_compare(const std::vector<std::string>& args) {
 
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
-  std::printf("samples: per-round medians%s; calibration ratio new/baseline %.3f; alpha %.3g%s, threshold %.3g%%\n\n",
-              o.calibrate ? "; ratio = raw / calibration ratio" : " (raw)", c.calibration_ratio, o.alpha,
-              o.family_wise ? " over all cases (Holm)" : " per case", o.threshold * 100);
-  std::printf("%-44s %4s %4s %9s %9s %19s %9s  %s\n", "case", "n_b", "n_n", "raw", "ratio", "95% interval", "p", "verdict");
+  const char* samples = c.clock == SampleClock::Cpu ? "per-round medians of cpu_ms (the process's CPU time per frame)"
+                                                     : "per-round medians of ms (the run's frame times)";
+  std::printf("samples: %s; %s; alpha %.3g%s, threshold %.3g%%\n", samples,
+              o.calibrate ? "rounds in a common machine state, ratio = raw / their calibration ratio" : "every round, raw",
+              o.alpha, o.family_wise ? " over all cases (Holm)" : " per case", o.threshold * 100);
+  std::printf("calibration ratio new/baseline over the whole runs: %.3f\n\n", c.calibration_ratio);
+  std::printf("%-44s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "n_b", "n_n", "frame", "raw", "ratio", "95% interval",
+              "p", "verdict");
   for (const auto& k : c.cases) {
     std::string verdict = to_string(k.verdict);
     if (k.quality_regression) verdict += " + QUALITY (" + k.quality_note + ")";
-    std::printf("%-44s %4zu %4zu %9.4f %9.4f [%8.4f, %8.4f] %9.2g  %s\n", k.case_id.c_str(), k.n_base, k.n_new, k.raw_ratio,
-                k.ratio, k.ratio_lo, k.ratio_hi, k.p_value, verdict.c_str());
+    if (!k.note.empty()) verdict += " (" + k.note + ")";
+    const std::string nb = std::to_string(k.n_base) + "/" + std::to_string(k.rounds_base);
+    const std::string nn = std::to_string(k.n_new) + "/" + std::to_string(k.rounds_new);
+    std::printf("%-44s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", k.case_id.c_str(), nb.c_str(), nn.c_str(),
+                k.frame_ratio, k.raw_ratio, k.ratio, k.ratio_lo, k.ratio_hi, k.p_value, verdict.c_str());
   }
   for (const auto& id : c.only_in_baseline) std::printf("only in baseline: %s\n", id.c_str());
   for (const auto& id : c.only_in_new) std::printf("only in new:      %s\n", id.c_str());
   std::printf("\n%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable\n",
               c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable);
-  if (c.unreliable) std::printf("note: %zu case(s) have fewer than %zu samples a side: their verdicts are unreliable\n", c.unreliable, o.min_samples);
+  std::printf("n_b, n_n: rounds compared / measured; frame: the same ratio on frame times; raw: on the samples\n");
+  if (c.unreliable)
+    std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable\n",
+                c.unreliable, o.min_samples);
 
   if (!json_path.empty()) {
     nlohmann::json j = {{"baseline", dirs[0]}, {"new", dirs[1]}, {"renderer_baseline", base.renderer()},
@@ -92,10 +121,13 @@ int run_compare(const std::vector<std::string>& args) {
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
-    j["samples"] = "per-round medians (the test runs on raw samples; ratio = raw ratio / calibration ratio)";
+    j["samples"] = c.clock == SampleClock::Cpu ? "cpu_ms per-round medians" : "ms per-round medians";
+    j["state_tolerance"] = std::isinf(o.state_tolerance) ? nlohmann::json("inf") : nlohmann::json(o.state_tolerance);
     j["cases"] = nlohmann::json::array();
     for (const auto& k : c.cases)
-      j["cases"].push_back({{"case", k.case_id}, {"n_baseline", k.n_base}, {"n_new", k.n_new}, {"raw_ratio", k.raw_ratio},
+      j["cases"].push_back({{"case", k.case_id}, {"n_baseline", k.n_base}, {"n_new", k.n_new}, {"rounds_baseline", k.rounds_base},
+                            {"rounds_new", k.rounds_new}, {"frame_ratio", k.frame_ratio}, {"calibration_ratio", k.calibration_ratio},
+                            {"note", k.note}, {"raw_ratio", k.raw_ratio},
                             {"ratio", k.ratio}, {"ratio_lo", k.ratio_lo}, {"ratio_hi", k.ratio_hi}, {"p", k.p_value},
                             {"p_exact", k.exact_p}, {"alpha_used", k.alpha_used}, {"significant", k.significant}, {"verdict", to_string(k.verdict)},
                             {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}});

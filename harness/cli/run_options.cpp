@@ -13,15 +13,19 @@ struct Preset {
   std::vector<size_t> triangles, lights;
   std::vector<Size> sizes;
   size_t rounds;
+  DrawChoice draw;
+  size_t frames = 20;  // measured frames per case over all rounds, at least
 };
 // design.md, Command line: quick = 24 cases, default = 48, ci = quick with more rounds, full = default
-// over every built-in scene.
+// over every built-in scene. ci pins the draw path: a gate compares like with like, and the auto probe,
+// however long, still picks different paths in two runs of one build where they are close (measured:
+// 1-2 of 24 cases a run), which `compare` then sees as a change of 10-70%.
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> p = {
-      {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 3},
-      {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3},
-      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 9},
-      {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3},
+      {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 3, DrawChoice::Auto},
+      {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
+      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 15, DrawChoice::Elements, 45},
+      {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
   };
   return p;
 }
@@ -35,7 +39,8 @@ std::string run_usage() {
   return R"(usage: shadebench run [options]
 Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
 rounds, renders its scored frame, and writes a run folder (results.csv, frames.csv, meta.json, images/).
-  --preset NAME        quick (24 cases), default (48), ci (quick, 9 rounds), full (default, every scene)
+  --preset NAME        quick (24 cases), default (48), ci (quick, 15 rounds, --frames 45,
+                       --draw elements), full (default, every scene)
   --scene LIST         built-in scene names (spheres, bunny), scene files (.json) or OBJ files
   --variants LIST      simple,vertex,pixel,lightmap (default: all)
   --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10
@@ -82,6 +87,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   o.lights = preset->lights;
   o.sizes = preset->sizes;
   o.rounds = preset->rounds;
+  o.draw_choice = preset->draw;
+  o.frames = preset->frames;
   for (const auto& v : variant_registry()) o.variants.push_back(v.name);
 
   for (size_t i = 0; i < args.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "harness/compare/rank_tests.h"
@@ -45,22 +46,71 @@ double number_or_nan(const std::string& s) {
     return NAN;
   }
 }
+
+bool has_cpu_times(const RunData& run) {
+  for (const auto& [id, frames] : run.frames)
+    for (const auto& f : frames)
+      if (!std::isfinite(f.cpu_ms)) return false;
+  return !run.frames.empty();
+}
+
+bool software_wall_clock(const RunData& run) {
+  const auto& m = run.meta;
+  return m.contains("gl") && m["gl"].value("software_rasteriser", false) && m.contains("config") &&
+         m["config"].value("clock_resolved", "") == "wall";
+}
+}  // namespace
+
+SampleClock resolve_samples(const RunData& base, const RunData& fresh, SampleChoice choice) {
+  if (choice == SampleChoice::Frame) return SampleClock::Frame;
+  const bool cpu = has_cpu_times(base) && has_cpu_times(fresh);
+  if (choice == SampleChoice::Cpu) {
+    if (!cpu) throw InputError((has_cpu_times(base) ? fresh.dir : base.dir) + "/frames.csv: no cpu_ms for every frame (--samples cpu needs them)");
+    return SampleClock::Cpu;
+  }
+  return cpu && software_wall_clock(base) && software_wall_clock(fresh) ? SampleClock::Cpu : SampleClock::Frame;
+}
+
+namespace {
+double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, ShiftEstimate* out = nullptr) {
+  std::vector<double> lb, ln;
+  for (double v : b) lb.push_back(std::log(v));
+  for (double v : n) ln.push_back(std::log(v));
+  ShiftEstimate hl = hodges_lehmann(lb, ln);
+  if (out) *out = hl;
+  return std::exp(hl.estimate);
+}
+
+// The compared rounds' values and states.
+struct Kept {
+  std::vector<double> values, frame_values, states;
+};
+Kept kept(const std::vector<RoundSample>& samples, const std::vector<RoundSample>& frame_samples, const std::vector<bool>& keep) {
+  Kept k;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (!keep[i]) continue;
+    k.values.push_back(samples[i].value);
+    if (i < frame_samples.size()) k.frame_values.push_back(frame_samples[i].value);
+    if (std::isfinite(samples[i].state)) k.states.push_back(samples[i].state);
+  }
+  return k;
+}
 }  // namespace
 
 Comparison compare_runs(const RunData& base, const RunData& fresh, const CompareOptions& o) {
   Comparison cmp;
-  {
-    auto b = base.frames.find("calibration"), n = fresh.frames.find("calibration");
-    if (o.calibrate && (b == base.frames.end() || n == fresh.frames.end()))
-      throw InputError((b == base.frames.end() ? base.dir : fresh.dir) + ": no calibration frames (use --no-calibration to compare raw times)");
-    if (b != base.frames.end() && n != fresh.frames.end()) {
-      std::vector<double> bm, nm;
-      for (const auto& f : b->second) bm.push_back(f.ms);
-      for (const auto& f : n->second) nm.push_back(f.ms);
-      cmp.calibration_ratio = median_of(nm) / median_of(bm);
-    }
+  cmp.clock = resolve_samples(base, fresh, o.samples);
+  static const std::vector<FrameSample> no_frames;
+  const auto& cal_base = frames_of(base, "calibration");
+  const auto& cal_new = frames_of(fresh, "calibration");
+  if (o.calibrate && (cal_base.empty() || cal_new.empty()))
+    throw InputError((cal_base.empty() ? base.dir : fresh.dir) + ": no calibration frames (use --no-calibration to compare raw times)");
+  if (!cal_base.empty() && !cal_new.empty()) {
+    std::vector<double> bm, nm;
+    for (const auto& f : cal_base) bm.push_back(sample_of(f, cmp.clock));
+    for (const auto& f : cal_new) nm.push_back(sample_of(f, cmp.clock));
+    cmp.calibration_ratio = median_of(nm) / median_of(bm);
   }
-  const double scale = o.calibrate ? cmp.calibration_ratio : 1.0;
   // Match by configuration.
   std::map<std::string, const std::vector<std::string>*> base_rows, new_rows;
   for (const auto& r : base.results.rows)
@@ -83,27 +133,55 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.case_id = base.cell(*brow, "case");
     c.key = key;
     const std::string new_id = fresh.cell(nrow, "case");
-    std::vector<double> bs = round_medians(frames_of(base, c.case_id)), ns = round_medians(frames_of(fresh, new_id));
-    c.n_base = bs.size();
-    c.n_new = ns.size();
-    if (!bs.empty() && !ns.empty()) {
-      std::vector<double> lb, ln;
-      for (double v : bs) lb.push_back(std::log(v));
-      for (double v : ns) ln.push_back(std::log(v));
-      ShiftEstimate hl = hodges_lehmann(lb, ln);
-      c.raw_ratio = std::exp(hl.estimate);
-      c.ratio = c.raw_ratio / scale;
-      c.ratio_lo = std::exp(hl.lo) / scale;
-      c.ratio_hi = std::exp(hl.hi) / scale;
-      MannWhitney mw = mann_whitney(bs, ns);
+    const std::string path_b = base.cell(*brow, "draw_path"), path_n = fresh.cell(nrow, "draw_path");
+    if (path_b != path_n) c.note = "draw path " + path_b + " -> " + path_n;
+    const auto& fb = frames_of(base, c.case_id);
+    const auto& fn = frames_of(fresh, new_id);
+    const auto& cb = o.calibrate ? cal_base : no_frames;
+    const auto& cn = o.calibrate ? cal_new : no_frames;
+    std::vector<RoundSample> sb = round_samples(fb, cb, cmp.clock), sn = round_samples(fn, cn, cmp.clock);
+    std::vector<RoundSample> tb = round_samples(fb, cb, SampleClock::Frame), tn = round_samples(fn, cn, SampleClock::Frame);
+    c.rounds_base = sb.size();
+    c.rounds_new = sn.size();
+    StateMatch m = match_states(sb, sn, o.calibrate ? o.state_tolerance : std::numeric_limits<double>::infinity());
+    bool common_state = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
+    const bool enough_rounds = sb.size() >= o.min_samples && sn.size() >= o.min_samples;
+    if (!common_state) {
+      // Too few rounds in a common state (or at all): the numbers over all rounds, divided by the
+      // run-level calibration ratio, are shown but not judged.
+      if (o.calibrate && enough_rounds) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state (calibration x%.2f)",
+                      m.kept_base, sb.size(), m.kept_new, sn.size(), cmp.calibration_ratio);
+        c.note += (c.note.empty() ? "" : "; ") + std::string(buf);
+      }
+      m = match_states(sb, sn, std::numeric_limits<double>::infinity());
+    }
+    Kept kb = kept(sb, tb, m.keep_base), kn = kept(sn, tn, m.keep_new);
+    c.n_base = kb.values.size();
+    c.n_new = kn.values.size();
+    if (!kb.values.empty() && !kn.values.empty()) {
+      ShiftEstimate hl;
+      c.raw_ratio = hl_ratio(kb.values, kn.values, &hl);
+      c.frame_ratio = hl_ratio(kb.frame_values, kn.frame_values);
+      if (o.calibrate) {
+        c.calibration_ratio = !common_state || kb.states.empty() || kn.states.empty() ? cmp.calibration_ratio
+                                                                                     : hl_ratio(kb.states, kn.states);
+      }
+      c.ratio = c.raw_ratio / c.calibration_ratio;
+      c.ratio_lo = std::exp(hl.lo) / c.calibration_ratio;
+      c.ratio_hi = std::exp(hl.hi) / c.calibration_ratio;
+      MannWhitney mw = mann_whitney(kb.values, kn.values);
       c.p_value = mw.p_two_sided;
       c.exact_p = mw.exact;
       log_sum += std::log(c.ratio);
       ++log_n;
-      if (c.n_base < o.min_samples || c.n_new < o.min_samples) c.verdict = Verdict::Unreliable;
+      if (!common_state || !enough_rounds) c.verdict = Verdict::Unreliable;
     } else {
       c.verdict = Verdict::Unreliable;
     }
+    if (c.verdict == Verdict::Unreliable && !enough_rounds)
+      c.note += (c.note.empty() ? "" : "; ") + std::string("fewer than ") + std::to_string(o.min_samples) + " rounds a side";
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {

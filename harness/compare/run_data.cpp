@@ -59,10 +59,15 @@ RunData load_run(const std::string& dir) {
       if (run.results.column(col) < 0) throw InputError(results_path + ": no '" + col + "' column");
     int fc = frames.column("case"), fr = frames.column("round"), ff = frames.column("frame"), fm = frames.column("ms");
     if (fc < 0 || fr < 0 || ff < 0 || fm < 0) throw InputError(frames_path + ": needs the columns case,round,frame,ms");
+    const int fcpu = frames.column("cpu_ms"), ft = frames.column("t_s");  // optional: older runs lack them
+    auto optional_number = [](const std::vector<std::string>& r, int col) {
+      return col < 0 || r[col].empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(r[col]);
+    };
     for (size_t i = 0; i < frames.rows.size(); ++i) {
       const auto& r = frames.rows[i];
       try {
-        run.frames[r[fc]].push_back({static_cast<uint32_t>(std::stoul(r[fr])), static_cast<uint32_t>(std::stoul(r[ff])), std::stod(r[fm])});
+        run.frames[r[fc]].push_back({static_cast<uint32_t>(std::stoul(r[fr])), static_cast<uint32_t>(std::stoul(r[ff])),
+                                     std::stod(r[fm]), optional_number(r, fcpu), optional_number(r, ft)});
       } catch (const std::exception&) {
         throw InputError(frames_path + ": row " + std::to_string(i + 2) + ": not a number");
       }

@@ -1,5 +1,6 @@
 #include "harness/output/results.h"
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -103,9 +104,11 @@ CsvTable results_table(const std::vector<CaseRecord>& records) {
 
 CsvTable frames_table(const std::vector<CaseRecord>& records) {
   CsvTable t;
-  t.header = {"case", "round", "frame", "ms"};
+  t.header = {"case", "round", "frame", "ms", "cpu_ms", "t_s"};
+  auto maybe = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
   for (const auto& r : records)
-    for (const auto& f : r.frames) t.rows.push_back({r.id, std::to_string(f.round), std::to_string(f.frame), num(f.ms)});
+    for (const auto& f : r.frames)
+      t.rows.push_back({r.id, std::to_string(f.round), std::to_string(f.frame), num(f.ms), maybe(f.cpu_ms), maybe(f.t_s)});
   return t;
 }
 

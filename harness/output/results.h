@@ -2,6 +2,7 @@
 // The rows of results.csv (design.md, Output) and frames.csv. One CaseRecord per case; cells that do
 // not apply stay empty.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ const std::vector<std::string>& results_columns();
 struct FrameSample {
   uint32_t round, frame;  // frame: index within the case, over all rounds
   double ms;
+  // The process's CPU time over the same frame (all threads, llvmpipe's rasteriser threads included):
+  // the work done, not the time other tenants kept the cores. NaN where unknown (older runs).
+  double cpu_ms = std::numeric_limits<double>::quiet_NaN();
+  double t_s = std::numeric_limits<double>::quiet_NaN();  // frame start, seconds since the run began
 };
 
 struct CaseRecord {

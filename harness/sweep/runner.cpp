@@ -125,22 +125,26 @@ class Sweep {
       states_.push_back(std::move(st));
     }
 
-    Progress progress(o_.rounds * (states_.size() + 1), !o_.quiet);
+    // Every case is set up (compiled, uploaded, probed, scored against the reference) before the first
+    // timed round, so that the rounds run back to back with nothing heavy between a case's frames and
+    // the calibration burst before them: round 1 measured right after each case's set-up was spread
+    // over 15 s of reference rendering and image encoding, and ran in another machine state than the
+    // calibration measured at its start.
+    Progress progress(states_.size() + o_.rounds * states_.size(), !o_.quiet);
     size_t step = 0;
+    for (auto& st : states_) {
+      progress.step(step++, "set up " + st.plan.id);
+      set_up_or_restore(st);
+      write_results();
+    }
+    seconds_since_start();  // frames.csv t_s counts from the first timed round
     for (size_t round = 1; round <= o_.rounds; ++round) {
       const RoundBudget budget = budget_for_round(o_, round);
-      progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " calibration");
-      if (!o_.no_timing && !has_round(calibration_timing_, round)) {
-        measure_round(*targets_.begin()->second.timed, [&](int) { calibration_->draw(); }, clock_, budget,
-                      static_cast<uint32_t>(round), calibration_timing_);
-        calibration_record_.frames = calibration_timing_.frames;
-        calibration_record_.gpu_ms = calibration_timing_.gpu_ms;
-      }
       for (auto& st : states_) {
         progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
-        if (round == 1) set_up_or_restore(st);
         if (!st.active || o_.no_timing || has_round(st.timing, round)) continue;
         try {
+          measure_calibration_burst(round);
           const Size& s = st.plan.size;
           Variant* v = st.prepared.variant.get();
           measure_round(*targets_.at({s.width, s.height}).timed, [v](int frame) { v->draw(Pass::Timed, frame); },
@@ -175,6 +179,20 @@ class Sweep {
   }
 
  private:
+  // A few frames of the calibration workload before each case's round, so that the round's
+  // calibration samples the machine's state all through the round (`compare` matches rounds by it):
+  // this machine switches between speed states within seconds, and one calibration block at the start
+  // of a round could miss a switch during it.
+  void measure_calibration_burst(size_t round) {
+    constexpr size_t kBurstFrames = 3;  // after one warm-up frame
+    const size_t have = calibration_timing_.frames.size();
+    RoundBudget burst{have + kBurstFrames, 0.0, have + kBurstFrames, 1e12, 1, kBurstFrames};
+    measure_round(*targets_.begin()->second.timed, [&](int) { calibration_->draw(); }, clock_, burst,
+                  static_cast<uint32_t>(round), calibration_timing_);
+    calibration_record_.frames = calibration_timing_.frames;
+    calibration_record_.gpu_ms = calibration_timing_.gpu_ms;
+  }
+
   static bool has_round(const CaseTiming& t, size_t round) {
     for (const auto& f : t.frames)
       if (f.round == round) return true;
@@ -296,19 +314,26 @@ class Sweep {
     return p;
   }
 
-  // --draw auto: time a few interleaved frames of the case on both draw paths and keep the faster
-  // (llvmpipe draws the bunny's indices slower than unindexed triangles, the spheres' grids faster).
+  // --draw auto: time interleaved frames of the case on both draw paths and keep the faster (llvmpipe
+  // draws the bunny's indices slower than unindexed triangles, the spheres' grids faster). Each path
+  // gets warm-up frames first and then alternating pairs of frames: with the 6 cold frames an earlier
+  // probe took, two runs of the same build picked different paths for a fifth of the cases, and a
+  // path that is 20% slower then looked like a regression to `compare`.
   Prepared choose_draw_path(CaseState& st, SceneGeometry& g) {
     Prepared a = prepare_on(st, g.scene, upload(g, DrawPath::Arrays));
     Prepared e = prepare_on(st, g.scene, upload(g, DrawPath::Elements));
     const RenderTarget& target = *targets_.at({st.plan.size.width, st.plan.size.height}).timed;
+    constexpr uint32_t kMinPairs = 4, kMaxPairs = 12;
+    constexpr double kProbeMs = 250.0;  // per path, beyond the minimum pairs
     CaseTiming ta, te;
-    for (uint32_t k = 1; k <= 3; ++k) {
-      RoundBudget b{2 * k, 0.0, 2 * k, 1e9, 1};
-      Variant* va = a.variant.get();
-      Variant* ve = e.variant.get();
+    Variant* va = a.variant.get();
+    Variant* ve = e.variant.get();
+    for (uint32_t k = 1; k <= kMaxPairs; ++k) {
+      const size_t warmup = k == 1 ? 2 : 0;
+      RoundBudget b{2 * k, 0.0, 2 * k, 1e9, warmup};
       measure_round(target, [va](int f) { va->draw(Pass::Timed, f); }, ClockKind::Wall, b, k, ta);
       measure_round(target, [ve](int f) { ve->draw(Pass::Timed, f); }, ClockKind::Wall, b, k, te);
+      if (k >= kMinPairs && std::max(ta.measured_ms, te.measured_ms) > kProbeMs) break;
     }
     auto median = [](const CaseTiming& t) {
       std::vector<double> ms;
@@ -318,7 +343,8 @@ class Sweep {
     };
     double ma = median(ta), me = median(te);
     char note[128];
-    std::snprintf(note, sizeof note, "draw auto: arrays %.3g ms, elements %.3g ms (6-frame probe)", ma, me);
+    std::snprintf(note, sizeof note, "draw auto: arrays %.3g ms, elements %.3g ms (%zu-frame probe each)", ma, me,
+                  ta.frames.size());
     st.record.note = note;
     return ma <= me ? std::move(a) : std::move(e);
   }

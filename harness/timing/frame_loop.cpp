@@ -1,11 +1,24 @@
 #include "harness/timing/frame_loop.h"
 
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 namespace shadebench {
 namespace {
 constexpr float kBackground[4] = {0.0f, 0.0f, 0.0f, 1.0f};  // the reference's background too
+
+// CPU time of the whole process (every thread: the driver's worker threads too), in ms.
+double process_cpu_ms() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+}  // namespace
+
+double seconds_since_start() {
+  static const auto start = std::chrono::steady_clock::now();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void measure_round(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
@@ -25,13 +38,17 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
     ring->results = &gpu_round;
   }
   timing.frames.reserve(budget.frames_cap);
-  std::vector<double> wall_round;
+  std::vector<double> wall_round, cpu_round, start_round;
   wall_round.reserve(budget.frames_cap);
+  cpu_round.reserve(budget.frames_cap);
+  start_round.reserve(budget.frames_cap);
   auto total_frames = [&] { return timing.frames.size() + wall_round.size(); };
   double wall_total = timing.measured_ms;
   while (total_frames() < budget.frames_cap && wall_total < budget.ms_cap &&
          (total_frames() < budget.frames_at_least || wall_total < budget.ms_at_least ||
           wall_round.size() < budget.frames_this_round_at_least)) {
+    start_round.push_back(seconds_since_start());
+    const double cpu0 = process_cpu_ms();
     auto t0 = Clock::now();
     if (ring) ring->begin();
     target.clear(kBackground);
@@ -39,6 +56,7 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
     if (ring) ring->end();
     glFinish();
     double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    cpu_round.push_back(process_cpu_ms() - cpu0);
     wall_round.push_back(ms);
     wall_total += ms;
   }
@@ -47,7 +65,7 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
   const std::vector<double>& chosen = clock == ClockKind::Gpu ? gpu_round : wall_round;
   uint32_t first = static_cast<uint32_t>(timing.frames.size());
   for (size_t i = 0; i < chosen.size(); ++i) {
-    timing.frames.push_back(FrameSample{round, first + static_cast<uint32_t>(i), chosen[i]});
+    timing.frames.push_back(FrameSample{round, first + static_cast<uint32_t>(i), chosen[i], cpu_round.at(i), start_round.at(i)});
   }
   if (clock == ClockKind::Gpu) timing.gpu_ms.insert(timing.gpu_ms.end(), gpu_round.begin(), gpu_round.end());
   // Budgets are in wall time (what the user waits for), whatever clock the samples come from.

@@ -27,6 +27,9 @@ struct CaseTiming {
   uint32_t next_frame = 0;          // animation frame index, continues across rounds
 };
 
+// Seconds on a steady clock since the first call (made before the first case): frames.csv's t_s.
+double seconds_since_start();
+
 // Runs one round of one case into `target`; `draw(frame_index)` issues the frame's draws.
 void measure_round(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
                    const RoundBudget& budget, uint32_t round, CaseTiming& timing);

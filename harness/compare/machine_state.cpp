@@ -1,0 +1,76 @@
+#include "harness/compare/machine_state.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "harness/timing/stats.h"
+
+namespace shadebench {
+
+double sample_of(const FrameSample& f, SampleClock clock) { return clock == SampleClock::Cpu ? f.cpu_ms : f.ms; }
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double median(std::vector<double> v) { return v.empty() ? kNaN : summarize(std::move(v)).median; }
+}  // namespace
+
+std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
+                                       SampleClock clock) {
+  std::map<uint32_t, std::vector<double>> by_round, calibration_by_round;
+  for (const auto& f : frames) by_round[f.round].push_back(sample_of(f, clock));
+  for (const auto& f : calibration) calibration_by_round[f.round].push_back(sample_of(f, clock));
+  std::vector<RoundSample> out;
+  for (auto& [round, values] : by_round) {
+    RoundSample s;
+    s.round = round;
+    s.value = median(std::move(values));
+    auto cal = calibration_by_round.find(round);
+    s.state = cal == calibration_by_round.end() ? kNaN : median(cal->second);
+    out.push_back(s);
+  }
+  return out;
+}
+
+StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance) {
+  StateMatch m;
+  m.keep_base.assign(base.size(), false);
+  m.keep_new.assign(fresh.size(), false);
+  if (std::isinf(tolerance)) {
+    m.keep_base.assign(base.size(), true);
+    m.keep_new.assign(fresh.size(), true);
+    m.kept_base = base.size();
+    m.kept_new = fresh.size();
+    m.level = kNaN;
+    return m;
+  }
+  const double width = std::log1p(tolerance);
+  auto near = [&](double state, double level) { return std::isfinite(state) && std::fabs(std::log(state / level)) <= width; };
+  auto count = [&](const std::vector<RoundSample>& rs, double level) {
+    size_t n = 0;
+    for (const auto& r : rs) n += near(r.state, level);
+    return n;
+  };
+  m.level = kNaN;
+  size_t best_min = 0, best_sum = 0;
+  for (const auto* side : {&base, &fresh})
+    for (const auto& candidate : *side) {
+      const double level = candidate.state;
+      if (!std::isfinite(level) || level <= 0) continue;
+      const size_t b = count(base, level), n = count(fresh, level);
+      const size_t lo = std::min(b, n), sum = b + n;
+      if (lo > best_min || (lo == best_min && sum > best_sum) ||
+          (lo == best_min && sum == best_sum && std::isfinite(m.level) && level < m.level)) {
+        best_min = lo;
+        best_sum = sum;
+        m.level = level;
+      }
+    }
+  if (!std::isfinite(m.level)) return m;
+  for (size_t i = 0; i < base.size(); ++i) m.kept_base += (m.keep_base[i] = near(base[i].state, m.level));
+  for (size_t i = 0; i < fresh.size(); ++i) m.kept_new += (m.keep_new[i] = near(fresh[i].state, m.level));
+  return m;
+}
+
+}  // namespace shadebench

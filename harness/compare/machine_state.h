@@ -1,0 +1,46 @@
+#pragma once
+// Which machine state each timed round ran in, read off the calibration bursts measured throughout
+// it, and which rounds of two runs ran in a common state.
+//
+// Why: this machine, like a shared CI runner, switches between speed states within seconds (measured
+// with scripts/bench_compare.sh: the calibration's CPU time per frame sat at 2.5, 3.5 or 4.0 ms for
+// seconds at a time), and the workloads respond to a switch differently (one switch slowed one case by
+// 5% and another by 50%), so no single calibration ratio cancels it. Comparing only the rounds that
+// ran in the same state does; the calibration ratio then divides out what is left within the state.
+#include <cstdint>
+#include <vector>
+
+#include "harness/output/results.h"
+
+namespace shadebench {
+
+// Which time of a frame the comparison uses: the run's frame time (`ms`, on its clock) or the
+// process's CPU time in the frame (`cpu_ms`).
+enum class SampleClock { Frame, Cpu };
+double sample_of(const FrameSample& f, SampleClock clock);
+
+struct RoundSample {
+  uint32_t round = 0;
+  double value = 0;  // the median of the case's frames in this round
+  double state = 0;  // the median of the round's calibration frames; NaN when there are none
+};
+
+// One sample per round of a case, in round order. The state is the median of all the calibration
+// frames of the same round: the runner measures a short burst before every case, so they sample the
+// whole round. (A state from the one burst right before the case was tried: 3 frames after a switch of
+// workload were noisier than the state itself, and fewer rounds matched.)
+std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
+                                       SampleClock clock);
+
+struct StateMatch {
+  double level = 0;  // the state the kept rounds share (NaN when nothing matched)
+  std::vector<bool> keep_base, keep_new;
+  size_t kept_base = 0, kept_new = 0;
+};
+
+// The state level that most rounds of both runs share (maximising the smaller count, then the total,
+// then preferring the faster level), and the rounds within `tolerance` (relative) of it. An infinite
+// tolerance keeps every round.
+StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance);
+
+}  // namespace shadebench

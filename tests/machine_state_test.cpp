@@ -1,0 +1,157 @@
+// compare's machine-state matching and its choice of samples, on hand-made frames with start times.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "harness/compare/comparison.h"
+#include "harness/compare/machine_state.h"
+#include "harness/input_error.h"
+
+namespace shadebench {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(MachineState, EachRoundsStateIsTheMedianOfItsCalibrationFrames) {
+  // Round 1: bursts at 2 and 3 ms (cpu 2, 2.2, 2.4, 3, 3, 3); round 2: 4, 4, 5 ms (cpu 4, 4, 4).
+  std::vector<FrameSample> cal = {{1, 0, 2.0, 2.0, 0.00}, {1, 1, 2.0, 2.2, 0.01}, {1, 2, 2.0, 2.4, 0.02},
+                                  {1, 3, 3.0, 3.0, 0.50}, {1, 4, 3.0, 3.0, 0.51}, {1, 5, 3.0, 3.0, 0.52},
+                                  {2, 6, 4.0, 4.0, 1.00}, {2, 7, 4.0, 4.0, 1.01}, {2, 8, 5.0, 4.0, 1.02}};
+  std::vector<FrameSample> frames = {{1, 0, 10.0, 20.0, 0.10}, {1, 1, 11.0, 21.0, 0.11}, {1, 2, 12.0, 22.0, 0.12},
+                                     {2, 3, 13.0, 23.0, 1.10}, {3, 4, 7.0, 7.0, 2.0}};
+  std::vector<RoundSample> s = round_samples(frames, cal, SampleClock::Frame);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s[0].value, 11.0);
+  EXPECT_DOUBLE_EQ(s[0].state, 2.5);  // median of 2, 2, 2, 3, 3, 3
+  EXPECT_DOUBLE_EQ(s[1].value, 13.0);
+  EXPECT_DOUBLE_EQ(s[1].state, 4.0);  // median of 4, 4, 5
+  EXPECT_TRUE(std::isnan(s[2].state));  // no calibration in round 3
+  std::vector<RoundSample> c = round_samples(frames, cal, SampleClock::Cpu);
+  EXPECT_DOUBLE_EQ(c[0].value, 21.0);
+  EXPECT_DOUBLE_EQ(c[0].state, 2.7);  // median of 2, 2.2, 2.4, 3, 3, 3
+}
+
+std::vector<RoundSample> states(const std::vector<double>& s) {
+  std::vector<RoundSample> out;
+  for (size_t i = 0; i < s.size(); ++i) out.push_back({static_cast<uint32_t>(i + 1), 1.0, s[i]});
+  return out;
+}
+
+TEST(MachineState, MatchesTheLevelMostRoundsOfBothRunsShare) {
+  // Baseline: five rounds near 2.5 ms, four near 3.5; new: three near 2.5, six near 3.5. At 2.5 the
+  // smaller count is 3, at 3.5 it is 4: the rounds near 3.5 are compared.
+  StateMatch m = match_states(states({2.5, 2.52, 2.49, 3.5, 3.45, 2.5, 3.52, 2.51, 3.48}),
+                              states({3.5, 3.5, 2.5, 3.47, 3.51, 2.53, 3.49, 2.5, 3.5}), 0.05);
+  EXPECT_NEAR(m.level, 3.5, 0.06);
+  EXPECT_EQ(m.kept_base, 4u);
+  EXPECT_EQ(m.kept_new, 6u);
+  EXPECT_EQ(m.keep_base, (std::vector<bool>{false, false, false, true, true, false, true, false, true}));
+  // A round 6% off the level is out at 5% tolerance, in at 10%.
+  StateMatch tight = match_states(states({1.0, 1.0}), states({1.0, 1.06}), 0.05);
+  EXPECT_EQ(tight.kept_new, 1u);
+  EXPECT_EQ(match_states(states({1.0, 1.0}), states({1.0, 1.06}), 0.10).kept_new, 2u);
+  // Infinite tolerance keeps everything, even rounds without a state.
+  StateMatch all = match_states(states({1.0, kNaN}), states({9.0}), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(all.kept_base, 2u);
+  EXPECT_EQ(all.kept_new, 1u);
+  // Nothing shared: nothing kept on one side.
+  StateMatch none = match_states(states({1.0, 1.0}), states({2.0, 2.0}), 0.05);
+  EXPECT_EQ(std::min(none.kept_base, none.kept_new), 0u);
+}
+
+// A run of `rounds` rounds whose round r runs in state factor[r]: the calibration burst before each
+// case-round takes calibration_ms * factor, the case case_ms * response(factor); cpu_ms = ms * cpu_scale.
+RunData timed_run(const std::vector<double>& factor, double case_ms, double case_response, double cpu_scale = 1.0,
+                  bool software_wall = true, const std::string& draw_path = "elements") {
+  RunData r;
+  r.dir = "synthetic";
+  r.meta = {{"gl", {{"renderer", "llvmpipe"}, {"version", "4.5"}, {"software_rasteriser", software_wall}}},
+            {"config", {{"clock_resolved", "wall"}}}};
+  r.results.header = {"case", "scene", "triangles", "lights", "variant", "width", "height", "backend", "color_format",
+                      "status", "draw_path"};
+  r.results.rows.push_back({"calibration", "calibration", "1", "0", "calibration", "640", "360", "egl", "rgba8", "ok", "arrays"});
+  r.results.rows.push_back({"pixel", "spheres", "1008", "1", "pixel", "640", "360", "egl", "rgba8", "ok", draw_path});
+  double t = 0.0;
+  uint32_t cal_frame = 0, case_frame = 0;
+  for (size_t i = 0; i < factor.size(); ++i) {
+    const uint32_t round = static_cast<uint32_t>(i + 1);
+    const double f = factor[i];
+    for (int k = 0; k < 3; ++k, t += 0.01) r.frames["calibration"].push_back({round, cal_frame++, 2.0 * f, 2.0 * f, t});
+    // The case's response to the state: case_response per unit of the calibration's.
+    const double ms = case_ms * (1.0 + case_response * (f - 1.0)) * (1.0 + 0.002 * std::sin(1.7 * i));
+    for (int k = 0; k < 5; ++k, t += 0.01) r.frames["pixel"].push_back({round, case_frame++, ms, ms * cpu_scale, t});
+    t += 0.5;
+  }
+  return r;
+}
+
+std::vector<double> fifteen(double normal, double other, size_t others) {
+  std::vector<double> f(15, normal);
+  for (size_t i = 0; i < others; ++i) f[14 - 2 * i] = other;
+  return f;
+}
+
+TEST(CompareStates, RoundsInAnotherMachineStateAreLeftOut) {
+  // The new run spends 5 of 15 rounds in a state where the calibration is 1.4x slower and the case
+  // 2.4x (it responds 3.5 times as much): the 10 rounds in the common state say unchanged.
+  RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5);
+  RunData fresh = timed_run(fifteen(1.0, 1.4, 5), 10.0, 3.5);
+  Comparison c = compare_runs(base, fresh, {});
+  ASSERT_EQ(c.cases.size(), 1u);
+  EXPECT_EQ(c.cases[0].n_base, 15u);
+  EXPECT_EQ(c.cases[0].n_new, 10u);
+  EXPECT_EQ(c.cases[0].rounds_new, 15u);
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
+  EXPECT_NEAR(c.cases[0].ratio, 1.0, 0.01);
+  // A 20% slowdown of the case in the common state is a regression all the same.
+  Comparison slow = compare_runs(base, timed_run(fifteen(1.0, 1.4, 5), 12.0, 3.5), {});
+  EXPECT_EQ(slow.cases[0].verdict, Verdict::Regression);
+  EXPECT_NEAR(slow.cases[0].ratio, 1.2, 0.01);
+}
+
+TEST(CompareStates, TooFewRoundsInACommonStateAreUnreliableNotJudged) {
+  // 10 of the new run's rounds in the slow state: only 5 shared, fewer than 9.
+  Comparison c = compare_runs(timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5), timed_run(fifteen(1.0, 1.4, 7), 10.0, 3.5), {});
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Unreliable);
+  EXPECT_NE(c.cases[0].note.find("common machine state"), std::string::npos) << c.cases[0].note;
+  EXPECT_FALSE(c.any_regression());
+  // With an infinite tolerance every round counts and the case is judged.
+  CompareOptions all;
+  all.state_tolerance = std::numeric_limits<double>::infinity();
+  const CaseComparison k = compare_runs(timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5), timed_run(fifteen(1.0, 1.4, 7), 10.0, 3.5), all).cases[0];
+  EXPECT_EQ(k.n_new, 15u);
+  EXPECT_NE(k.verdict, Verdict::Unreliable);
+}
+
+TEST(CompareStates, CpuTimeIsTheSampleOnASoftwareRendererTimedByTheWallClock) {
+  // The new run's wall time doubled (a neighbour took a core) while its CPU time did not.
+  RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5);
+  RunData fresh = base;
+  for (auto& f : fresh.frames["pixel"]) f.ms *= 2.0;
+  Comparison c = compare_runs(base, fresh, {});
+  EXPECT_EQ(c.clock, SampleClock::Cpu);
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
+  EXPECT_NEAR(c.cases[0].frame_ratio, 2.0, 1e-9);
+  EXPECT_NEAR(c.cases[0].raw_ratio, 1.0, 1e-9);
+  CompareOptions frame;
+  frame.samples = SampleChoice::Frame;
+  EXPECT_EQ(compare_runs(base, fresh, frame).cases[0].verdict, Verdict::Regression);
+  // On a GPU (not a software rasteriser) auto means the frame times.
+  RunData gpu_base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5, false);
+  EXPECT_EQ(resolve_samples(gpu_base, gpu_base, SampleChoice::Auto), SampleClock::Frame);
+  // Runs without cpu_ms: auto falls back to frame times; asking for cpu is an input error.
+  RunData old = base;
+  for (auto& [id, frames] : old.frames)
+    for (auto& f : frames) f.cpu_ms = kNaN;
+  EXPECT_EQ(resolve_samples(old, base, SampleChoice::Auto), SampleClock::Frame);
+  EXPECT_THROW(resolve_samples(old, base, SampleChoice::Cpu), InputError);
+}
+
+TEST(CompareStates, AChangedDrawPathIsNoted) {
+  Comparison c = compare_runs(timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0), timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.0, true, "arrays"), {});
+  EXPECT_NE(c.cases[0].note.find("draw path elements -> arrays"), std::string::npos) << c.cases[0].note;
+}
+
+}  // namespace
+}  // namespace shadebench
