@@ -5,10 +5,11 @@
 #  2. Sensitivity: the second run of each pair with every case's frame times (ms and cpu_ms) but the
 #     calibration's scaled by 1 + s; reports the smallest s that compare flags (target: at most the
 #     threshold plus 3 points, 8% at the default 5%).
-#  3. Sensitivity to a slowdown of one case alone (the first matched case), the same way.
+#  3. Sensitivity to a slowdown of one case alone (ONE, default the 1e4-triangle 8-light pixel case).
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
 #   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
 #   REUSE=DIR  judge the run folders already in DIR instead of running new ones
+#   ONE=CASE   the case slowed alone in step 3
 set -euo pipefail
 pairs=${1:-10}
 build=${2:-build}
@@ -72,7 +73,7 @@ smallest_flagged() {  # smallest_flagged PAIR [CASE]
     rc=$?
     set -e
     if [ "$rc" = 1 ]; then
-      found="$s ($(grep -c 'REGRESSION' "$tmp/scmp.txt" || true) of $(grep -c '^spheres-' "$tmp/scmp.txt" || true) cases flagged)"
+      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt"))"
       break
     fi
   done
@@ -82,7 +83,7 @@ smallest_flagged() {  # smallest_flagged PAIR [CASE]
 for i in $(seq 1 "$pairs"); do
   echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$i")"
 done
-one=$(awk -F, 'NR > 1 && $1 != "calibration" {print $1; exit}' "$runs/b1/results.csv")
+one=${ONE:-spheres-t10000-l8-pixel-640x360}  # the lecture's per-pixel shading, mid-size
 for i in $(seq 1 "$pairs"); do
   echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$i" "$one")"
 done

@@ -101,7 +101,9 @@ TEST(CompareStates, RoundsInAnotherMachineStateAreLeftOut) {
   ASSERT_EQ(c.cases.size(), 1u);
   EXPECT_EQ(c.cases[0].n_base, 15u);
   EXPECT_EQ(c.cases[0].n_new, 10u);
-  EXPECT_EQ(c.cases[0].rounds_new, 15u);
+  EXPECT_EQ(c.cases[0].tests.at(0).rounds_new, 15u);
+  ASSERT_EQ(c.cases[0].tests.size(), 2u);  // frame times and CPU time, both judged on the same rounds
+  EXPECT_EQ(c.cases[0].tests[1].n_new, 10u);
   EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
   EXPECT_NEAR(c.cases[0].ratio, 1.0, 0.01);
   // A 20% slowdown of the case in the common state is a regression all the same.
@@ -124,33 +126,51 @@ TEST(CompareStates, TooFewRoundsInACommonStateAreUnreliableNotJudged) {
   EXPECT_NE(k.verdict, Verdict::Unreliable);
 }
 
-TEST(CompareStates, CpuTimeIsTheSampleOnASoftwareRendererTimedByTheWallClock) {
-  // The new run's wall time doubled (a neighbour took a core) while its CPU time did not.
+TEST(CompareStates, OnASoftwareRendererBothClocksAreTestedAndEitherCanRegress) {
+  // The new run's wall time doubled while its CPU time did not: a stall (or a neighbour on a core,
+  // which the calibration's wall time would then show too; here it does not).
   RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5);
-  RunData fresh = base;
-  for (auto& f : fresh.frames["pixel"]) f.ms *= 2.0;
-  Comparison c = compare_runs(base, fresh, {});
-  EXPECT_EQ(c.clock, SampleClock::Cpu);
-  EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
-  EXPECT_NEAR(c.cases[0].frame_ratio, 2.0, 1e-9);
-  EXPECT_NEAR(c.cases[0].raw_ratio, 1.0, 1e-9);
+  RunData stalled = base;
+  for (auto& f : stalled.frames["pixel"]) f.ms *= 2.0;
+  Comparison c = compare_runs(base, stalled, {});
+  EXPECT_EQ(c.clocks, (std::vector<SampleClock>{SampleClock::Frame, SampleClock::Cpu}));
+  ASSERT_EQ(c.cases[0].tests.size(), 2u);
+  EXPECT_EQ(c.cases[0].tests[0].verdict, Verdict::Regression);
+  EXPECT_NEAR(c.cases[0].tests[0].raw_ratio, 2.0, 1e-9);
+  EXPECT_EQ(c.cases[0].tests[1].verdict, Verdict::Unchanged);
+  EXPECT_NEAR(c.cases[0].tests[1].raw_ratio, 1.0, 1e-9);
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Regression);
+  EXPECT_EQ(c.cases[0].clock, SampleClock::Frame);
+  // More work per frame shows in the CPU time; here the wall time hid it (more cores at work).
+  RunData busier = base;
+  for (auto& f : busier.frames["pixel"]) f.cpu_ms *= 1.3;
+  Comparison w = compare_runs(base, busier, {});
+  EXPECT_EQ(w.cases[0].verdict, Verdict::Regression);
+  EXPECT_EQ(w.cases[0].clock, SampleClock::Cpu);
+  EXPECT_NEAR(w.cases[0].ratio, 1.3, 1e-9);
+  // Holm runs over both tests: the smallest p of the 2 is tested at alpha / 2.
+  EXPECT_DOUBLE_EQ(w.cases[0].alpha_used, 0.01 / 2);
+  // --samples frame tests the frame times alone, --samples cpu the CPU time alone.
   CompareOptions frame;
   frame.samples = SampleChoice::Frame;
-  EXPECT_EQ(compare_runs(base, fresh, frame).cases[0].verdict, Verdict::Regression);
-  // On a GPU (not a software rasteriser) auto means the frame times.
+  EXPECT_EQ(compare_runs(base, busier, frame).cases[0].verdict, Verdict::Unchanged);
+  CompareOptions cpu;
+  cpu.samples = SampleChoice::Cpu;
+  EXPECT_EQ(compare_runs(base, stalled, cpu).cases[0].verdict, Verdict::Unchanged);
+  // On a GPU (not a software rasteriser) auto means the frame times alone.
   RunData gpu_base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5, false);
-  EXPECT_EQ(resolve_samples(gpu_base, gpu_base, SampleChoice::Auto), SampleClock::Frame);
-  // Runs without cpu_ms: auto falls back to frame times; asking for cpu is an input error.
+  EXPECT_EQ(resolve_samples(gpu_base, gpu_base, SampleChoice::Auto), (std::vector<SampleClock>{SampleClock::Frame}));
+  // Runs without cpu_ms: auto tests frame times; asking for cpu is an input error.
   RunData old = base;
   for (auto& [id, frames] : old.frames)
     for (auto& f : frames) f.cpu_ms = kNaN;
-  EXPECT_EQ(resolve_samples(old, base, SampleChoice::Auto), SampleClock::Frame);
+  EXPECT_EQ(resolve_samples(old, base, SampleChoice::Auto), (std::vector<SampleClock>{SampleClock::Frame}));
   EXPECT_THROW(resolve_samples(old, base, SampleChoice::Cpu), InputError);
 }
 
 TEST(CompareStates, AChangedDrawPathIsNoted) {
   Comparison c = compare_runs(timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0), timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.0, true, "arrays"), {});
-  EXPECT_NE(c.cases[0].note.find("draw path elements -> arrays"), std::string::npos) << c.cases[0].note;
+  EXPECT_NE(c.cases[0].remark.find("draw path elements -> arrays"), std::string::npos) << c.cases[0].remark;
 }
 
 }  // namespace

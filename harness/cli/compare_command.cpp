@@ -88,28 +88,37 @@ int run_compare(const std::vector<std::string>& args) {
 
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
-  const char* samples = c.clock == SampleClock::Cpu ? "per-round medians of cpu_ms (the process's CPU time per frame)"
-                                                     : "per-round medians of ms (the run's frame times)";
-  std::printf("samples: %s; %s; alpha %.3g%s, threshold %.3g%%\n", samples,
+  std::string clocks;
+  for (SampleClock k : c.clocks) clocks += std::string(clocks.empty() ? "" : " and ") + column_of(k);
+  std::printf("samples: per-round medians of %s%s; %s; alpha %.3g%s, threshold %.3g%%\n", clocks.c_str(),
+              c.clocks.size() > 1 ? " (a regression on either is one)" : "",
               o.calibrate ? "rounds in a common machine state, ratio = raw / their calibration ratio" : "every round, raw",
-              o.alpha, o.family_wise ? " over all cases (Holm)" : " per case", o.threshold * 100);
-  std::printf("calibration ratio new/baseline over the whole runs: %.3f\n\n", c.calibration_ratio);
-  std::printf("%-44s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "n_b", "n_n", "frame", "raw", "ratio", "95% interval",
-              "p", "verdict");
+              o.alpha, o.family_wise ? " over all tests (Holm)" : " per test", o.threshold * 100);
+  std::printf("calibration ratio new/baseline over the whole runs (ms): %.3f\n\n", c.calibration_ratio);
+  std::printf("%-44s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "clock", "n_b", "n_n", "calib", "raw", "ratio",
+              "95% interval", "p", "verdict");
   for (const auto& k : c.cases) {
-    std::string verdict = to_string(k.verdict);
-    if (k.quality_regression) verdict += " + QUALITY (" + k.quality_note + ")";
-    if (!k.note.empty()) verdict += " (" + k.note + ")";
-    const std::string nb = std::to_string(k.n_base) + "/" + std::to_string(k.rounds_base);
-    const std::string nn = std::to_string(k.n_new) + "/" + std::to_string(k.rounds_new);
-    std::printf("%-44s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", k.case_id.c_str(), nb.c_str(), nn.c_str(),
-                k.frame_ratio, k.raw_ratio, k.ratio, k.ratio_lo, k.ratio_hi, k.p_value, verdict.c_str());
+    for (size_t i = 0; i < k.tests.size(); ++i) {
+      const ClockTest& t = k.tests[i];
+      std::string verdict = to_string(t.verdict);
+      if (!t.note.empty()) verdict += " (" + t.note + ")";
+      if (i + 1 == k.tests.size()) {
+        if (k.tests.size() > 1) verdict += "  => " + to_string(k.verdict);
+        if (k.quality_regression) verdict += " + QUALITY (" + k.quality_note + ")";
+        if (!k.remark.empty()) verdict += " [" + k.remark + "]";
+      }
+      const std::string nb = std::to_string(t.n_base) + "/" + std::to_string(t.rounds_base);
+      const std::string nn = std::to_string(t.n_new) + "/" + std::to_string(t.rounds_new);
+      std::printf("%-44s %-6s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", i == 0 ? k.case_id.c_str() : "",
+                  column_of(t.clock), nb.c_str(), nn.c_str(), t.calibration_ratio, t.raw_ratio, t.ratio, t.ratio_lo,
+                  t.ratio_hi, t.p_value, verdict.c_str());
+    }
   }
   for (const auto& id : c.only_in_baseline) std::printf("only in baseline: %s\n", id.c_str());
   for (const auto& id : c.only_in_new) std::printf("only in new:      %s\n", id.c_str());
   std::printf("\n%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable\n",
               c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable);
-  std::printf("n_b, n_n: rounds compared / measured; frame: the same ratio on frame times; raw: on the samples\n");
+  std::printf("n_b, n_n: rounds compared / measured; calib: the calibration's ratio over those rounds\n");
   if (c.unreliable)
     std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable\n",
                 c.unreliable, o.min_samples);
@@ -121,16 +130,22 @@ int run_compare(const std::vector<std::string>& args) {
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
-    j["samples"] = c.clock == SampleClock::Cpu ? "cpu_ms per-round medians" : "ms per-round medians";
+    j["samples"] = "per-round medians of " + clocks;
     j["state_tolerance"] = std::isinf(o.state_tolerance) ? nlohmann::json("inf") : nlohmann::json(o.state_tolerance);
     j["cases"] = nlohmann::json::array();
-    for (const auto& k : c.cases)
-      j["cases"].push_back({{"case", k.case_id}, {"n_baseline", k.n_base}, {"n_new", k.n_new}, {"rounds_baseline", k.rounds_base},
-                            {"rounds_new", k.rounds_new}, {"frame_ratio", k.frame_ratio}, {"calibration_ratio", k.calibration_ratio},
-                            {"note", k.note}, {"raw_ratio", k.raw_ratio},
-                            {"ratio", k.ratio}, {"ratio_lo", k.ratio_lo}, {"ratio_hi", k.ratio_hi}, {"p", k.p_value},
-                            {"p_exact", k.exact_p}, {"alpha_used", k.alpha_used}, {"significant", k.significant}, {"verdict", to_string(k.verdict)},
-                            {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}});
+    for (const auto& k : c.cases) {
+      nlohmann::json tests = nlohmann::json::array();
+      for (const auto& t : k.tests)
+        tests.push_back({{"clock", column_of(t.clock)}, {"n_baseline", t.n_base}, {"n_new", t.n_new},
+                         {"rounds_baseline", t.rounds_base}, {"rounds_new", t.rounds_new}, {"judged", t.judged},
+                         {"calibration_ratio", t.calibration_ratio}, {"raw_ratio", t.raw_ratio}, {"ratio", t.ratio},
+                         {"ratio_lo", t.ratio_lo}, {"ratio_hi", t.ratio_hi}, {"p", t.p_value}, {"p_exact", t.exact_p},
+                         {"alpha_used", t.alpha_used}, {"significant", t.significant}, {"verdict", to_string(t.verdict)},
+                         {"note", t.note}});
+      j["cases"].push_back({{"case", k.case_id}, {"verdict", to_string(k.verdict)}, {"clock", column_of(k.clock)},
+                            {"ratio", k.ratio}, {"raw_ratio", k.raw_ratio}, {"p", k.p_value}, {"remark", k.remark},
+                            {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}, {"tests", tests}});
+    }
     write_file_atomic(json_path, j.dump(2) + "\n");
   }
   return c.any_regression() ? 1 : 0;

@@ -11,6 +11,8 @@
 
 namespace shadebench {
 
+const char* column_of(SampleClock clock) { return clock == SampleClock::Cpu ? "cpu_ms" : "ms"; }
+
 std::string to_string(Verdict v) {
   switch (v) {
     case Verdict::Unchanged: return "unchanged";
@@ -19,14 +21,6 @@ std::string to_string(Verdict v) {
     case Verdict::Unreliable: return "unreliable";
   }
   return "?";
-}
-
-std::vector<double> round_medians(const std::vector<FrameSample>& frames) {
-  std::map<uint32_t, std::vector<double>> by_round;
-  for (const auto& f : frames) by_round[f.round].push_back(f.ms);
-  std::vector<double> out;
-  for (auto& [round, ms] : by_round) out.push_back(summarize(ms).median);
-  return out;
 }
 
 namespace {
@@ -61,14 +55,15 @@ bool software_wall_clock(const RunData& run) {
 }
 }  // namespace
 
-SampleClock resolve_samples(const RunData& base, const RunData& fresh, SampleChoice choice) {
-  if (choice == SampleChoice::Frame) return SampleClock::Frame;
+std::vector<SampleClock> resolve_samples(const RunData& base, const RunData& fresh, SampleChoice choice) {
+  if (choice == SampleChoice::Frame) return {SampleClock::Frame};
   const bool cpu = has_cpu_times(base) && has_cpu_times(fresh);
   if (choice == SampleChoice::Cpu) {
     if (!cpu) throw InputError((has_cpu_times(base) ? fresh.dir : base.dir) + "/frames.csv: no cpu_ms for every frame (--samples cpu needs them)");
-    return SampleClock::Cpu;
+    return {SampleClock::Cpu};
   }
-  return cpu && software_wall_clock(base) && software_wall_clock(fresh) ? SampleClock::Cpu : SampleClock::Frame;
+  if (cpu && software_wall_clock(base) && software_wall_clock(fresh)) return {SampleClock::Frame, SampleClock::Cpu};
+  return {SampleClock::Frame};
 }
 
 namespace {
@@ -81,25 +76,63 @@ double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, Shif
   return std::exp(hl.estimate);
 }
 
-// The compared rounds' values and states.
-struct Kept {
-  std::vector<double> values, frame_values, states;
-};
-Kept kept(const std::vector<RoundSample>& samples, const std::vector<RoundSample>& frame_samples, const std::vector<bool>& keep) {
-  Kept k;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    if (!keep[i]) continue;
-    k.values.push_back(samples[i].value);
-    if (i < frame_samples.size()) k.frame_values.push_back(frame_samples[i].value);
-    if (std::isfinite(samples[i].state)) k.states.push_back(samples[i].state);
+// One case on one clock: the rounds in a common machine state, their ratio and the test.
+ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<FrameSample>& fn,
+                     const std::vector<FrameSample>& cb, const std::vector<FrameSample>& cn, SampleClock clock,
+                     const CompareOptions& o) {
+  ClockTest t;
+  t.clock = clock;
+  std::vector<RoundSample> sb = round_samples(fb, cb, clock), sn = round_samples(fn, cn, clock);
+  t.rounds_base = sb.size();
+  t.rounds_new = sn.size();
+  const double every = std::numeric_limits<double>::infinity();
+  StateMatch m = match_states(sb, sn, o.calibrate ? o.state_tolerance : every);
+  const bool enough_rounds = sb.size() >= o.min_samples && sn.size() >= o.min_samples;
+  t.judged = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
+  if (!t.judged) {
+    // Too few rounds in a common state (or at all): the numbers over all rounds, divided by the
+    // run-level calibration ratio, are shown but not judged.
+    char buf[160];
+    if (!enough_rounds) std::snprintf(buf, sizeof buf, "fewer than %zu rounds a side", o.min_samples);
+    else std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state", m.kept_base,
+                       sb.size(), m.kept_new, sn.size());
+    t.note = buf;
+    m = match_states(sb, sn, every);
   }
-  return k;
+  std::vector<double> vb, vn, stb, stn;
+  for (size_t i = 0; i < sb.size(); ++i)
+    if (m.keep_base[i]) vb.push_back(sb[i].value), stb.push_back(sb[i].state);
+  for (size_t i = 0; i < sn.size(); ++i)
+    if (m.keep_new[i]) vn.push_back(sn[i].value), stn.push_back(sn[i].state);
+  t.n_base = vb.size();
+  t.n_new = vn.size();
+  if (vb.empty() || vn.empty()) {
+    t.judged = false;
+    t.verdict = Verdict::Unreliable;
+    return t;
+  }
+  auto finite = [](const std::vector<double>& v) {
+    for (double x : v)
+      if (!std::isfinite(x) || x <= 0) return false;
+    return !v.empty();
+  };
+  if (o.calibrate && finite(stb) && finite(stn)) t.calibration_ratio = hl_ratio(stb, stn);
+  ShiftEstimate hl;
+  t.raw_ratio = hl_ratio(vb, vn, &hl);
+  t.ratio = t.raw_ratio / t.calibration_ratio;
+  t.ratio_lo = std::exp(hl.lo) / t.calibration_ratio;
+  t.ratio_hi = std::exp(hl.hi) / t.calibration_ratio;
+  MannWhitney mw = mann_whitney(vb, vn);
+  t.p_value = mw.p_two_sided;
+  t.exact_p = mw.exact;
+  if (!t.judged) t.verdict = Verdict::Unreliable;
+  return t;
 }
 }  // namespace
 
 Comparison compare_runs(const RunData& base, const RunData& fresh, const CompareOptions& o) {
   Comparison cmp;
-  cmp.clock = resolve_samples(base, fresh, o.samples);
+  cmp.clocks = resolve_samples(base, fresh, o.samples);
   static const std::vector<FrameSample> no_frames;
   const auto& cal_base = frames_of(base, "calibration");
   const auto& cal_new = frames_of(fresh, "calibration");
@@ -107,8 +140,8 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     throw InputError((cal_base.empty() ? base.dir : fresh.dir) + ": no calibration frames (use --no-calibration to compare raw times)");
   if (!cal_base.empty() && !cal_new.empty()) {
     std::vector<double> bm, nm;
-    for (const auto& f : cal_base) bm.push_back(sample_of(f, cmp.clock));
-    for (const auto& f : cal_new) nm.push_back(sample_of(f, cmp.clock));
+    for (const auto& f : cal_base) bm.push_back(f.ms);
+    for (const auto& f : cal_new) nm.push_back(f.ms);
     cmp.calibration_ratio = median_of(nm) / median_of(bm);
   }
   // Match by configuration.
@@ -122,8 +155,6 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   for (const auto& [key, row] : new_rows)
     if (!base_rows.count(key)) cmp.only_in_new.push_back(fresh.cell(*row, "case"));
 
-  double log_sum = 0.0;
-  size_t log_n = 0;
   for (const auto& [key, brow] : base_rows) {
     auto nit = new_rows.find(key);
     if (nit == new_rows.end()) continue;
@@ -132,56 +163,11 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     CaseComparison c;
     c.case_id = base.cell(*brow, "case");
     c.key = key;
-    const std::string new_id = fresh.cell(nrow, "case");
     const std::string path_b = base.cell(*brow, "draw_path"), path_n = fresh.cell(nrow, "draw_path");
-    if (path_b != path_n) c.note = "draw path " + path_b + " -> " + path_n;
-    const auto& fb = frames_of(base, c.case_id);
-    const auto& fn = frames_of(fresh, new_id);
-    const auto& cb = o.calibrate ? cal_base : no_frames;
-    const auto& cn = o.calibrate ? cal_new : no_frames;
-    std::vector<RoundSample> sb = round_samples(fb, cb, cmp.clock), sn = round_samples(fn, cn, cmp.clock);
-    std::vector<RoundSample> tb = round_samples(fb, cb, SampleClock::Frame), tn = round_samples(fn, cn, SampleClock::Frame);
-    c.rounds_base = sb.size();
-    c.rounds_new = sn.size();
-    StateMatch m = match_states(sb, sn, o.calibrate ? o.state_tolerance : std::numeric_limits<double>::infinity());
-    bool common_state = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
-    const bool enough_rounds = sb.size() >= o.min_samples && sn.size() >= o.min_samples;
-    if (!common_state) {
-      // Too few rounds in a common state (or at all): the numbers over all rounds, divided by the
-      // run-level calibration ratio, are shown but not judged.
-      if (o.calibrate && enough_rounds) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state (calibration x%.2f)",
-                      m.kept_base, sb.size(), m.kept_new, sn.size(), cmp.calibration_ratio);
-        c.note += (c.note.empty() ? "" : "; ") + std::string(buf);
-      }
-      m = match_states(sb, sn, std::numeric_limits<double>::infinity());
-    }
-    Kept kb = kept(sb, tb, m.keep_base), kn = kept(sn, tn, m.keep_new);
-    c.n_base = kb.values.size();
-    c.n_new = kn.values.size();
-    if (!kb.values.empty() && !kn.values.empty()) {
-      ShiftEstimate hl;
-      c.raw_ratio = hl_ratio(kb.values, kn.values, &hl);
-      c.frame_ratio = hl_ratio(kb.frame_values, kn.frame_values);
-      if (o.calibrate) {
-        c.calibration_ratio = !common_state || kb.states.empty() || kn.states.empty() ? cmp.calibration_ratio
-                                                                                     : hl_ratio(kb.states, kn.states);
-      }
-      c.ratio = c.raw_ratio / c.calibration_ratio;
-      c.ratio_lo = std::exp(hl.lo) / c.calibration_ratio;
-      c.ratio_hi = std::exp(hl.hi) / c.calibration_ratio;
-      MannWhitney mw = mann_whitney(kb.values, kn.values);
-      c.p_value = mw.p_two_sided;
-      c.exact_p = mw.exact;
-      log_sum += std::log(c.ratio);
-      ++log_n;
-      if (!common_state || !enough_rounds) c.verdict = Verdict::Unreliable;
-    } else {
-      c.verdict = Verdict::Unreliable;
-    }
-    if (c.verdict == Verdict::Unreliable && !enough_rounds)
-      c.note += (c.note.empty() ? "" : "; ") + std::string("fewer than ") + std::to_string(o.min_samples) + " rounds a side";
+    if (path_b != path_n) c.remark = "draw path " + path_b + " -> " + path_n;
+    for (SampleClock clock : cmp.clocks)
+      c.tests.push_back(test_clock(frames_of(base, c.case_id), frames_of(fresh, fresh.cell(nrow, "case")),
+                                   o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, clock, o));
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {
@@ -200,24 +186,44 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     }
     cmp.cases.push_back(std::move(c));
   }
-  // Significance, with Holm's step-down over the cases that have samples: the k-th smallest of m
+  // Significance, with Holm's step-down over every test that was judged: the k-th smallest of m
   // p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
-  std::vector<CaseComparison*> tested;
+  std::vector<ClockTest*> tested;
   for (auto& c : cmp.cases)
-    if (c.verdict != Verdict::Unreliable) tested.push_back(&c);
+    for (auto& t : c.tests)
+      if (t.judged) tested.push_back(&t);
   std::sort(tested.begin(), tested.end(), [](const auto* a, const auto* b) { return a->p_value < b->p_value; });
   bool still = true;
   for (size_t k = 0; k < tested.size(); ++k) {
-    CaseComparison& c = *tested[k];
-    c.alpha_used = o.family_wise ? o.alpha / static_cast<double>(tested.size() - k) : o.alpha;
-    still = still && c.p_value < c.alpha_used;
-    c.significant = o.family_wise ? still : c.p_value < o.alpha;
+    ClockTest& t = *tested[k];
+    t.alpha_used = o.family_wise ? o.alpha / static_cast<double>(tested.size() - k) : o.alpha;
+    still = still && t.p_value < t.alpha_used;
+    t.significant = o.family_wise ? still : t.p_value < o.alpha;
     // Both the raw and the calibrated ratio must pass the threshold: the calibration vetoes a change
     // that the whole machine shows, the raw ratio a change that only the calibration workload shows.
-    if (c.significant && c.ratio > 1.0 + o.threshold && c.raw_ratio > 1.0 + o.threshold) c.verdict = Verdict::Regression;
-    else if (c.significant && c.ratio < 1.0 - o.threshold && c.raw_ratio < 1.0 - o.threshold) c.verdict = Verdict::Improvement;
+    if (t.significant && t.ratio > 1.0 + o.threshold && t.raw_ratio > 1.0 + o.threshold) t.verdict = Verdict::Regression;
+    else if (t.significant && t.ratio < 1.0 - o.threshold && t.raw_ratio < 1.0 - o.threshold) t.verdict = Verdict::Improvement;
   }
-  for (const auto& c : cmp.cases) {
+  double log_sum = 0.0;
+  size_t log_n = 0;
+  for (auto& c : cmp.cases) {
+    // The case's verdict: a regression on either clock; else an improvement; unreliable when no
+    // clock could be judged. Its headline numbers are the deciding test's.
+    const ClockTest* decider = &c.tests.front();
+    bool any_judged = false;
+    for (const auto& t : c.tests) any_judged = any_judged || t.judged;
+    for (const auto& t : c.tests)
+      if (t.verdict == Verdict::Regression && (decider->verdict != Verdict::Regression || t.p_value < decider->p_value)) decider = &t;
+    if (decider->verdict != Verdict::Regression)
+      for (const auto& t : c.tests)
+        if (t.verdict == Verdict::Improvement) decider = &t;
+    const Verdict verdict = decider->verdict == Verdict::Regression || decider->verdict == Verdict::Improvement
+                                ? decider->verdict
+                                : any_judged ? Verdict::Unchanged : Verdict::Unreliable;
+    static_cast<ClockTest&>(c) = *decider;
+    c.verdict = verdict;
+    const ClockTest& frame = c.tests.front();
+    if (frame.ratio > 0 && std::isfinite(frame.ratio)) log_sum += std::log(frame.ratio), ++log_n;
     cmp.regressions += c.verdict == Verdict::Regression;
     cmp.improvements += c.verdict == Verdict::Improvement;
     cmp.unreliable += c.verdict == Verdict::Unreliable;

@@ -4,11 +4,12 @@
 //
 // Samples: per-round medians. Frames within a round are serially correlated (caches, clocks, the other
 // tenant of the machine), so they are not independent samples; the per-round medians of interleaved
-// rounds are much closer to independent. On a software renderer timed by the wall clock they are
-// medians of the process's CPU time per frame (`cpu_ms`): that is the work the frame cost, which a
-// neighbour taking one of the cores does not stretch (measured here: the same case 15.9 ms wall quiet,
-// 22.2 ms with one core busy, its CPU time unchanged). Elsewhere they are the frame times of the
-// run's clock.
+// rounds are much closer to independent. Each case is tested on the frame times (`ms`, the run's
+// clock) and, on a software renderer timed by the wall clock, also on the process's CPU time per frame
+// (`cpu_ms`): the work the frame cost, which a neighbour taking one of the cores does not stretch
+// (measured here: one case 15.9 ms wall on a quiet machine, 22.2 ms with one core busy, its CPU time
+// unchanged), while a stall that only waits shows in the wall time alone. Either clock's regression is
+// the case's; Holm's correction runs over every test, so alpha still bounds any false alarm.
 //
 // Machine state: only the rounds that ran in a common machine state are compared (machine_state.h),
 // and their ratio is divided by the calibration's ratio over the same rounds. The Mann-Whitney test
@@ -25,59 +26,66 @@
 
 namespace shadebench {
 
-enum class SampleChoice { Auto, Frame, Cpu };
+enum class SampleChoice { Auto, Frame, Cpu };  // auto: frame, and cpu where it applies
 
 struct CompareOptions {
   double threshold = 0.05;  // relative slowdown (or speed-up) that matters
   double alpha = 0.01;
   bool calibrate = true;    // match machine states and divide by the calibration ratio
-  SampleChoice samples = SampleChoice::Auto;  // cpu_ms on a software renderer timed by the wall clock
+  SampleChoice samples = SampleChoice::Auto;
   double state_tolerance = 0.08;  // rounds whose calibration lies within this of a common level match
-  size_t min_samples = 9;   // fewer per side: the verdict is unreliable
+  size_t min_samples = 9;   // fewer rounds a side in a common state: the verdict is unreliable
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
-  // Holm's step-down correction over the matched cases keeps the chance of any false alarm in a whole
+  // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
   // comparison at alpha (24 cases tested each at 0.01 would raise one in about a fifth of A/A pairs).
   bool family_wise = true;
 };
 
 enum class Verdict { Unchanged, Regression, Improvement, Unreliable };
 std::string to_string(Verdict v);
+const char* column_of(SampleClock clock);  // "ms" or "cpu_ms"
 
-struct CaseComparison {
-  std::string case_id, key;
+// One case on one clock.
+struct ClockTest {
+  SampleClock clock = SampleClock::Frame;
   size_t n_base = 0, n_new = 0;            // samples compared: rounds in the common machine state
   size_t rounds_base = 0, rounds_new = 0;  // rounds measured
-  double frame_ratio = 0;    // the same ratio on the frame times (`ms`), for reference
-  double calibration_ratio = 1;  // the calibration's ratio over the compared rounds
+  bool judged = false;       // enough rounds a side in a common state to test at all
+  double calibration_ratio = 1;  // the calibration's ratio over the compared rounds (this clock)
   double raw_ratio = 0;      // new / baseline: exp(Hodges-Lehmann shift of the log per-round medians)
   double ratio = 0;          // raw_ratio / calibration ratio (= raw_ratio with --no-calibration)
   double ratio_lo = 0, ratio_hi = 0;  // its 95% interval
   double p_value = 1;
   bool exact_p = false;
-  double alpha_used = 0;     // the per-case level after Holm's correction
+  double alpha_used = 0;     // the level after Holm's correction
   bool significant = false;
   Verdict verdict = Verdict::Unchanged;
+  std::string note;          // why it is unreliable
+};
+
+// A matched case: its tests, and as a ClockTest the deciding one (the regression or improvement,
+// else the frame-time test) with the case's own verdict.
+struct CaseComparison : ClockTest {
+  std::string case_id, key;
+  std::vector<ClockTest> tests;  // frame first, then cpu where tested
   bool quality_regression = false;
   std::string quality_note;
-  std::string note;  // why a verdict is unreliable; a changed draw path
+  std::string remark;  // a changed draw path
 };
 
 struct Comparison {
   std::vector<CaseComparison> cases;
   std::vector<std::string> only_in_baseline, only_in_new;
-  double calibration_ratio = 1;  // median new / baseline of the calibration row (raw, whole runs)
-  SampleClock clock = SampleClock::Frame;  // which time the samples are
-  double geomean_ratio = 1;      // over the matched cases
+  std::vector<SampleClock> clocks;  // which times were tested
+  double calibration_ratio = 1;  // median new / baseline of the calibration's frame times (whole runs)
+  double geomean_ratio = 1;      // of the frame-time ratios over the matched cases
   size_t regressions = 0, improvements = 0, quality_regressions = 0, unreliable = 0;
   bool any_regression() const { return regressions > 0 || quality_regressions > 0; }
 };
 
-// Per-round medians of a case's frame times, in round order.
-std::vector<double> round_medians(const std::vector<FrameSample>& frames);
-
-// What SampleChoice::Auto resolves to for two runs; throws InputError when cpu is asked for and a
-// run lacks cpu_ms.
-SampleClock resolve_samples(const RunData& baseline, const RunData& fresh, SampleChoice choice);
+// The clocks tested for two runs: frame, plus cpu where both runs ran the wall clock on a software
+// renderer and recorded cpu_ms (auto). Throws InputError when cpu is asked for and a run lacks cpu_ms.
+std::vector<SampleClock> resolve_samples(const RunData& baseline, const RunData& fresh, SampleChoice choice);
 
 // Throws InputError when a run lacks what the comparison needs (e.g. a calibration row when calibrating).
 Comparison compare_runs(const RunData& baseline, const RunData& fresh, const CompareOptions& options);
