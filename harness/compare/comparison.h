@@ -7,8 +7,8 @@
 // rounds are much closer to independent. Each case is tested on the frame times (`ms`, the run's
 // clock) and, on a software renderer timed by the wall clock, also on the process's CPU time per frame
 // (`cpu_ms`): the work the frame cost, which a neighbour taking one of the cores does not stretch
-// (measured here: one case 15.9 ms wall on a quiet machine, 22.2 ms with one core busy, its CPU time
-// unchanged), while a stall that only waits shows in the wall time alone. Either clock's regression is
+// (measured here, pixel 1e5 triangles 8 lights: median 14.7 ms wall on a quiet machine, 22.4 ms with
+// a busy loop on the other core; CPU time 25.2 and 24.9 ms), while a stall that only waits shows in the wall time alone. Either clock's regression is
 // the case's; Holm's correction runs over every test, so alpha still bounds any false alarm.
 //
 // Machine state: only the rounds that ran in a common machine state are compared (machine_state.h),
