@@ -211,7 +211,10 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     // clock could be judged. Its headline numbers are the deciding test's.
     const ClockTest* decider = &c.tests.front();
     bool any_judged = false;
-    for (const auto& t : c.tests) any_judged = any_judged || t.judged;
+    for (const auto& t : c.tests) {
+      if (t.judged && !decider->judged) decider = &t;  // an unchanged verdict shows a judged test's numbers
+      any_judged = any_judged || t.judged;
+    }
     for (const auto& t : c.tests)
       if (t.verdict == Verdict::Regression && (decider->verdict != Verdict::Regression || t.p_value < decider->p_value)) decider = &t;
     if (decider->verdict != Verdict::Regression)

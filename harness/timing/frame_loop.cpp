@@ -63,9 +63,13 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
   if (ring) ring->drain();
   // The frame time comes from the selected clock; the wall clock bounds the loop either way.
   const std::vector<double>& chosen = clock == ClockKind::Gpu ? gpu_round : wall_round;
+  // The timer ring yields one result per frame; a lost query must not make the indexing below throw.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto cpu_of = [&](size_t i) { return i < cpu_round.size() ? cpu_round[i] : nan; };
+  auto start_of = [&](size_t i) { return i < start_round.size() ? start_round[i] : nan; };
   uint32_t first = static_cast<uint32_t>(timing.frames.size());
   for (size_t i = 0; i < chosen.size(); ++i) {
-    timing.frames.push_back(FrameSample{round, first + static_cast<uint32_t>(i), chosen[i], cpu_round.at(i), start_round.at(i)});
+    timing.frames.push_back(FrameSample{round, first + static_cast<uint32_t>(i), chosen[i], cpu_of(i), start_of(i)});
   }
   if (clock == ClockKind::Gpu) timing.gpu_ms.insert(timing.gpu_ms.end(), gpu_round.begin(), gpu_round.end());
   // Budgets are in wall time (what the user waits for), whatever clock the samples come from.
