@@ -35,7 +35,7 @@ the threshold. A case with fewer than 9 rounds a side in a common state is shown
   --alpha P                default 0.01
   --samples WHICH          auto (default), cpu (cpu_ms) or frame (ms, the run's clock)
   --state-tolerance PCT    how far apart two rounds' calibrations may lie and still count as one
-                           machine state (default 8; inf keeps every round, dividing by the calibration)
+                           machine state (default 4; inf keeps every round, dividing by the calibration)
   --no-calibration         raw per-round medians of every round
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)

@@ -33,7 +33,11 @@ struct CompareOptions {
   double alpha = 0.01;
   bool calibrate = true;    // match machine states and divide by the calibration ratio
   SampleChoice samples = SampleChoice::Auto;
-  double state_tolerance = 0.08;  // rounds whose calibration lies within this of a common level match
+  // Rounds whose calibration lies within this of a common level match. Below the threshold on purpose:
+  // inside the window the cases can still respond 2-3x as much as the calibration (measured with
+  // scripts/bench_compare.sh on three sets of ten A/A pairs: 8% let 2 pairs of one set through, 4% none
+  // of the 30, while judging 18 of them).
+  double state_tolerance = 0.04;
   size_t min_samples = 9;   // fewer rounds a side in a common state: the verdict is unreliable
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
