@@ -26,7 +26,7 @@ else
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"; [ -n "${REUSE:-}${KEEP:-}" ] || rm -rf "$runs"' EXIT
-false_alarms=0
+false_alarms=0 false_improvements=0 unjudged=0
 for i in $(seq 1 "$pairs"); do
   if [ -z "${REUSE:-}" ]; then
     rm -rf "$runs/a$i" "$runs/b$i"
@@ -40,8 +40,11 @@ for i in $(seq 1 "$pairs"); do
   summary=$(grep 'matched cases' "$tmp/cmp$i.txt")
   echo "A/A pair $i: exit $rc; $summary"
   [ "$rc" = 1 ] && false_alarms=$((false_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp$i.txt" || true
+  grep -q ' 0 improvement(s)' <<<"$summary" || false_improvements=$((false_improvements + 1))
+  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && unjudged=$((unjudged + 1)) || true
 done
 echo "A/A: compare flagged $false_alarms of $pairs pairs (target 0)"
+echo "A/A: $false_improvements of $pairs pairs had a false improvement; $unjudged had unreliable cases (no common machine state)"
 
 scale() {  # scale SRC DST FACTOR [CASE]: the frame times (ms and cpu_ms) of every case but the
            # calibration, or of CASE alone, times FACTOR

@@ -102,8 +102,9 @@ TEST(CompareStates, RoundsInAnotherMachineStateAreLeftOut) {
   EXPECT_EQ(c.cases[0].n_base, 15u);
   EXPECT_EQ(c.cases[0].n_new, 10u);
   EXPECT_EQ(c.cases[0].tests.at(0).rounds_new, 15u);
-  ASSERT_EQ(c.cases[0].tests.size(), 2u);  // frame times and CPU time, both judged on the same rounds
+  ASSERT_EQ(c.cases[0].tests.size(), 2u);  // frame times (shown) and CPU time (gating), on the same rounds
   EXPECT_EQ(c.cases[0].tests[1].n_new, 10u);
+  EXPECT_EQ(c.cases[0].clock, SampleClock::Cpu);
   EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
   EXPECT_NEAR(c.cases[0].ratio, 1.0, 0.01);
   // A 20% slowdown of the case in the common state is a regression all the same.
@@ -126,46 +127,47 @@ TEST(CompareStates, TooFewRoundsInACommonStateAreUnreliableNotJudged) {
   EXPECT_NE(k.verdict, Verdict::Unreliable);
 }
 
-TEST(CompareStates, OnASoftwareRendererBothClocksAreTestedAndEitherCanRegress) {
-  // The new run's wall time doubled while its CPU time did not: a stall (or a neighbour on a core,
-  // which the calibration's wall time would then show too; here it does not).
+TEST(CompareStates, OnASoftwareRendererTheCpuTimeGatesAndTheFrameTimeIsShown) {
+  // The new run's wall time doubled while its CPU time did not: a neighbour on the other core (whose
+  // effect on the calibration's wall time this synthetic run leaves out), or a stall.
   RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5);
-  RunData stalled = base;
-  for (auto& f : stalled.frames["pixel"]) f.ms *= 2.0;
-  Comparison c = compare_runs(base, stalled, {});
-  EXPECT_EQ(c.clocks, (std::vector<SampleClock>{SampleClock::Frame, SampleClock::Cpu}));
+  RunData stretched = base;
+  for (auto& f : stretched.frames["pixel"]) f.ms *= 2.0;
+  Comparison c = compare_runs(base, stretched, {});
+  EXPECT_EQ(c.clocks, (std::vector<TestedClock>{{SampleClock::Frame, false}, {SampleClock::Cpu, true}}));
   ASSERT_EQ(c.cases[0].tests.size(), 2u);
-  EXPECT_EQ(c.cases[0].tests[0].verdict, Verdict::Regression);
-  EXPECT_NEAR(c.cases[0].tests[0].raw_ratio, 2.0, 1e-9);
-  EXPECT_EQ(c.cases[0].tests[1].verdict, Verdict::Unchanged);
+  EXPECT_NEAR(c.cases[0].tests[0].raw_ratio, 2.0, 1e-9);  // shown
   EXPECT_NEAR(c.cases[0].tests[1].raw_ratio, 1.0, 1e-9);
-  EXPECT_EQ(c.cases[0].verdict, Verdict::Regression);
-  EXPECT_EQ(c.cases[0].clock, SampleClock::Frame);
-  // More work per frame shows in the CPU time; here the wall time hid it (more cores at work).
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
+  EXPECT_EQ(c.cases[0].clock, SampleClock::Cpu);
+  // More work per frame shows in the CPU time, even where more cores at work hide it in the wall time.
   RunData busier = base;
   for (auto& f : busier.frames["pixel"]) f.cpu_ms *= 1.3;
   Comparison w = compare_runs(base, busier, {});
   EXPECT_EQ(w.cases[0].verdict, Verdict::Regression);
-  EXPECT_EQ(w.cases[0].clock, SampleClock::Cpu);
   EXPECT_NEAR(w.cases[0].ratio, 1.3, 1e-9);
-  // Holm runs over both tests: the smallest p of the 2 is tested at alpha / 2.
-  EXPECT_DOUBLE_EQ(w.cases[0].alpha_used, 0.01 / 2);
-  // --samples frame tests the frame times alone, --samples cpu the CPU time alone.
+  EXPECT_DOUBLE_EQ(w.cases[0].alpha_used, 0.01);  // one gating test: Holm's level is alpha itself
+  // --samples both gates on either clock (Holm over both tests), --samples frame on the frame times.
+  CompareOptions both;
+  both.samples = SampleChoice::Both;
+  Comparison b = compare_runs(base, stretched, both);
+  EXPECT_EQ(b.cases[0].verdict, Verdict::Regression);
+  EXPECT_EQ(b.cases[0].clock, SampleClock::Frame);
+  EXPECT_DOUBLE_EQ(compare_runs(base, busier, both).cases[0].alpha_used, 0.01 / 2);
   CompareOptions frame;
   frame.samples = SampleChoice::Frame;
+  EXPECT_EQ(compare_runs(base, stretched, frame).cases[0].verdict, Verdict::Regression);
   EXPECT_EQ(compare_runs(base, busier, frame).cases[0].verdict, Verdict::Unchanged);
-  CompareOptions cpu;
-  cpu.samples = SampleChoice::Cpu;
-  EXPECT_EQ(compare_runs(base, stalled, cpu).cases[0].verdict, Verdict::Unchanged);
   // On a GPU (not a software rasteriser) auto means the frame times alone.
   RunData gpu_base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.5, false);
-  EXPECT_EQ(resolve_samples(gpu_base, gpu_base, SampleChoice::Auto), (std::vector<SampleClock>{SampleClock::Frame}));
+  EXPECT_EQ(resolve_samples(gpu_base, gpu_base, SampleChoice::Auto), (std::vector<TestedClock>{{SampleClock::Frame, true}}));
   // Runs without cpu_ms: auto tests frame times; asking for cpu is an input error.
   RunData old = base;
   for (auto& [id, frames] : old.frames)
     for (auto& f : frames) f.cpu_ms = kNaN;
-  EXPECT_EQ(resolve_samples(old, base, SampleChoice::Auto), (std::vector<SampleClock>{SampleClock::Frame}));
+  EXPECT_EQ(resolve_samples(old, base, SampleChoice::Auto), (std::vector<TestedClock>{{SampleClock::Frame, true}}));
   EXPECT_THROW(resolve_samples(old, base, SampleChoice::Cpu), InputError);
+  EXPECT_THROW(resolve_samples(old, base, SampleChoice::Both), InputError);
 }
 
 TEST(CompareStates, AChangedDrawPathIsNoted) {

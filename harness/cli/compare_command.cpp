@@ -24,16 +24,18 @@ Matches the cases of two run folders by configuration and judges each one:
                whatever the time
 Samples are per-round medians (frames within a round are serially correlated; interleaved rounds are
 close to independent): of the process's CPU time per frame (cpu_ms) on a software renderer timed by
-the wall clock, since there the other tenants of the cores stretch the wall time but not the work;
-else of the frame times. Only the rounds that ran in a common machine state are compared: the state
-of a round is the median of its calibration frames (a burst before every case), and rounds within the state tolerance
-of a level both runs share are kept (the cases respond to a change of state very differently, so no
+the wall clock, since there the other tenants of the cores stretch the wall time but not the work
+(the frame times are shown beside); else of the frame times. Only the rounds that ran in a common
+machine state are compared: a round's state is the median of its calibration frames (a burst before
+every case), and rounds within the state tolerance of a level both runs share are kept (the cases respond to a change of state very differently, so no
 calibration ratio cancels one). The ratio (Hodges-Lehmann on the log samples, with its 95% interval)
 is shown raw and divided by the calibration ratio over the same rounds; a regression needs both past
 the threshold. A case with fewer than 9 rounds a side in a common state is shown but unreliable.
   --threshold PCT          default 5
   --alpha P                default 0.01
-  --samples WHICH          auto (default), cpu (cpu_ms) or frame (ms, the run's clock)
+  --samples WHICH          auto (default: cpu_ms gates on a software renderer timed by the wall
+                           clock, ms shown beside; elsewhere ms), cpu, frame (ms, the run's clock),
+                           or both (a regression on either gates)
   --state-tolerance PCT    how far apart two rounds' calibrations may lie and still count as one
                            machine state (default 4; inf keeps every round, dividing by the calibration)
   --no-calibration         raw per-round medians of every round
@@ -67,7 +69,8 @@ int run_compare(const std::vector<std::string>& args) {
       if (v == "auto") o.samples = SampleChoice::Auto;
       else if (v == "cpu") o.samples = SampleChoice::Cpu;
       else if (v == "frame") o.samples = SampleChoice::Frame;
-      else throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
+      else if (v == "both") o.samples = SampleChoice::Both;
+      else throw InputError("--samples: unknown value '" + v + "' (auto, cpu, frame or both)");
     } else if (a == "--state-tolerance") {
       const std::string& v = value();
       o.state_tolerance = v == "inf" ? std::numeric_limits<double>::infinity() : parse_number(a, v) / 100.0;
@@ -89,9 +92,12 @@ int run_compare(const std::vector<std::string>& args) {
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
   std::string clocks;
-  for (SampleClock k : c.clocks) clocks += std::string(clocks.empty() ? "" : " and ") + column_of(k);
+  for (const TestedClock& k : c.clocks)
+    clocks += std::string(clocks.empty() ? "" : " and ") + column_of(k.clock) + (k.gates ? "" : " (shown, not gating)");
+  size_t gating = 0;
+  for (const TestedClock& k : c.clocks) gating += k.gates;
   std::printf("samples: per-round medians of %s%s; %s; alpha %.3g%s, threshold %.3g%%\n", clocks.c_str(),
-              c.clocks.size() > 1 ? " (a regression on either is one)" : "",
+              gating > 1 ? " (a regression on either is one)" : "",
               o.calibrate ? "rounds in a common machine state, ratio = raw / their calibration ratio" : "every round, raw",
               o.alpha, o.family_wise ? " over all tests (Holm)" : " per test", o.threshold * 100);
   std::printf("calibration ratio new/baseline over the whole runs (ms): %.3f\n\n", c.calibration_ratio);
@@ -100,7 +106,7 @@ int run_compare(const std::vector<std::string>& args) {
   for (const auto& k : c.cases) {
     for (size_t i = 0; i < k.tests.size(); ++i) {
       const ClockTest& t = k.tests[i];
-      std::string verdict = to_string(t.verdict);
+      std::string verdict = t.gates ? to_string(t.verdict) : "-";
       if (!t.note.empty()) verdict += " (" + t.note + ")";
       if (i + 1 == k.tests.size()) {
         if (k.tests.size() > 1) verdict += "  => " + to_string(k.verdict);
@@ -136,7 +142,7 @@ int run_compare(const std::vector<std::string>& args) {
     for (const auto& k : c.cases) {
       nlohmann::json tests = nlohmann::json::array();
       for (const auto& t : k.tests)
-        tests.push_back({{"clock", column_of(t.clock)}, {"n_baseline", t.n_base}, {"n_new", t.n_new},
+        tests.push_back({{"clock", column_of(t.clock)}, {"gates", t.gates}, {"n_baseline", t.n_base}, {"n_new", t.n_new},
                          {"rounds_baseline", t.rounds_base}, {"rounds_new", t.rounds_new}, {"judged", t.judged},
                          {"calibration_ratio", t.calibration_ratio}, {"raw_ratio", t.raw_ratio}, {"ratio", t.ratio},
                          {"ratio_lo", t.ratio_lo}, {"ratio_hi", t.ratio_hi}, {"p", t.p_value}, {"p_exact", t.exact_p},

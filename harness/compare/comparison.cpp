@@ -55,15 +55,24 @@ bool software_wall_clock(const RunData& run) {
 }
 }  // namespace
 
-std::vector<SampleClock> resolve_samples(const RunData& base, const RunData& fresh, SampleChoice choice) {
-  if (choice == SampleChoice::Frame) return {SampleClock::Frame};
-  const bool cpu = has_cpu_times(base) && has_cpu_times(fresh);
-  if (choice == SampleChoice::Cpu) {
-    if (!cpu) throw InputError((has_cpu_times(base) ? fresh.dir : base.dir) + "/frames.csv: no cpu_ms for every frame (--samples cpu needs them)");
-    return {SampleClock::Cpu};
+bool operator==(const TestedClock& a, const TestedClock& b) { return a.clock == b.clock && a.gates == b.gates; }
+
+std::vector<TestedClock> resolve_samples(const RunData& base, const RunData& fresh, SampleChoice choice) {
+  const TestedClock frame{SampleClock::Frame, true}, cpu{SampleClock::Cpu, true};
+  if (choice == SampleChoice::Frame) return {frame};
+  const bool have_cpu = has_cpu_times(base) && has_cpu_times(fresh);
+  if (choice == SampleChoice::Cpu || choice == SampleChoice::Both) {
+    if (!have_cpu)
+      throw InputError((has_cpu_times(base) ? fresh.dir : base.dir) + "/frames.csv: no cpu_ms for every frame (--samples cpu and both need them)");
+    if (choice == SampleChoice::Cpu) return {cpu};
+    return {frame, cpu};
   }
-  if (cpu && software_wall_clock(base) && software_wall_clock(fresh)) return {SampleClock::Frame, SampleClock::Cpu};
-  return {SampleClock::Frame};
+  // Auto. Measured with scripts/bench_compare.sh on three sets of ten A/A pairs (4% state tolerance):
+  // gating on the CPU time raised no false alarm in 30 pairs and flagged an 8% slowdown of every case
+  // on all the pairs it judged; gating on either clock judged more pairs but raised one false alarm
+  // (the wall clock's: a neighbour stretched one case's frames in one run).
+  if (have_cpu && software_wall_clock(base) && software_wall_clock(fresh)) return {{SampleClock::Frame, false}, cpu};
+  return {frame};
 }
 
 namespace {
@@ -165,9 +174,11 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.key = key;
     const std::string path_b = base.cell(*brow, "draw_path"), path_n = fresh.cell(nrow, "draw_path");
     if (path_b != path_n) c.remark = "draw path " + path_b + " -> " + path_n;
-    for (SampleClock clock : cmp.clocks)
+    for (const TestedClock& k : cmp.clocks) {
       c.tests.push_back(test_clock(frames_of(base, c.case_id), frames_of(fresh, fresh.cell(nrow, "case")),
-                                   o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, clock, o));
+                                   o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, k.clock, o));
+      c.tests.back().gates = k.gates;
+    }
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {
@@ -186,12 +197,12 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     }
     cmp.cases.push_back(std::move(c));
   }
-  // Significance, with Holm's step-down over every test that was judged: the k-th smallest of m
-  // p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
+  // Significance, with Holm's step-down over every gating test that was judged: the k-th smallest of
+  // m p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
   std::vector<ClockTest*> tested;
   for (auto& c : cmp.cases)
     for (auto& t : c.tests)
-      if (t.judged) tested.push_back(&t);
+      if (t.judged && t.gates) tested.push_back(&t);
   std::sort(tested.begin(), tested.end(), [](const auto* a, const auto* b) { return a->p_value < b->p_value; });
   bool still = true;
   for (size_t k = 0; k < tested.size(); ++k) {
@@ -207,19 +218,21 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   double log_sum = 0.0;
   size_t log_n = 0;
   for (auto& c : cmp.cases) {
-    // The case's verdict: a regression on either clock; else an improvement; unreliable when no
-    // clock could be judged. Its headline numbers are the deciding test's.
-    const ClockTest* decider = &c.tests.front();
+    // The case's verdict: a regression on a gating clock; else an improvement; unreliable when no
+    // gating clock could be judged. Its headline numbers are the deciding test's.
+    const ClockTest* decider = nullptr;
     bool any_judged = false;
     for (const auto& t : c.tests) {
-      if (t.judged && !decider->judged) decider = &t;  // an unchanged verdict shows a judged test's numbers
+      if (!t.gates) continue;
+      if (!decider || (t.judged && !decider->judged)) decider = &t;  // unchanged shows a judged test
       any_judged = any_judged || t.judged;
     }
     for (const auto& t : c.tests)
-      if (t.verdict == Verdict::Regression && (decider->verdict != Verdict::Regression || t.p_value < decider->p_value)) decider = &t;
+      if (t.gates && t.verdict == Verdict::Regression && (decider->verdict != Verdict::Regression || t.p_value < decider->p_value))
+        decider = &t;
     if (decider->verdict != Verdict::Regression)
       for (const auto& t : c.tests)
-        if (t.verdict == Verdict::Improvement) decider = &t;
+        if (t.gates && t.verdict == Verdict::Improvement) decider = &t;
     const Verdict verdict = decider->verdict == Verdict::Regression || decider->verdict == Verdict::Improvement
                                 ? decider->verdict
                                 : any_judged ? Verdict::Unchanged : Verdict::Unreliable;

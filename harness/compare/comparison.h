@@ -4,12 +4,12 @@
 //
 // Samples: per-round medians. Frames within a round are serially correlated (caches, clocks, the other
 // tenant of the machine), so they are not independent samples; the per-round medians of interleaved
-// rounds are much closer to independent. Each case is tested on the frame times (`ms`, the run's
-// clock) and, on a software renderer timed by the wall clock, also on the process's CPU time per frame
-// (`cpu_ms`): the work the frame cost, which a neighbour taking one of the cores does not stretch
-// (measured here, pixel 1e5 triangles 8 lights: median 14.7 ms wall on a quiet machine, 22.4 ms with
-// a busy loop on the other core; CPU time 25.2 and 24.9 ms), while a stall that only waits shows in the wall time alone. Either clock's regression is
-// the case's; Holm's correction runs over every test, so alpha still bounds any false alarm.
+// rounds are much closer to independent. They are medians of the frame times (`ms`, the run's clock),
+// except on a software renderer timed by the wall clock, where the process's CPU time per frame
+// (`cpu_ms`) gates and the frame times are shown: the CPU time is the work the frame cost, which a
+// neighbour taking one of the cores does not stretch (measured here, pixel 1e5 triangles 8 lights:
+// median 14.7 ms wall on a quiet machine, 22.4 ms with a busy loop on the other core; CPU time 25.2
+// and 24.9 ms). SampleChoice::Both gates on either clock, with Holm's correction over every test.
 //
 // Machine state: only the rounds that ran in a common machine state are compared (machine_state.h),
 // and their ratio is divided by the calibration's ratio over the same rounds. The Mann-Whitney test
@@ -26,7 +26,15 @@
 
 namespace shadebench {
 
-enum class SampleChoice { Auto, Frame, Cpu };  // auto: frame, and cpu where it applies
+// auto: the frame times, except on a software renderer timed by the wall clock, where the CPU time
+// gates and the frame times are shown beside; both: either clock's regression gates.
+enum class SampleChoice { Auto, Frame, Cpu, Both };
+
+struct TestedClock {
+  SampleClock clock = SampleClock::Frame;
+  bool gates = true;  // its verdicts count; otherwise its numbers are shown for reference
+};
+bool operator==(const TestedClock& a, const TestedClock& b);
 
 struct CompareOptions {
   double threshold = 0.05;  // relative slowdown (or speed-up) that matters
@@ -52,6 +60,7 @@ const char* column_of(SampleClock clock);  // "ms" or "cpu_ms"
 // One case on one clock.
 struct ClockTest {
   SampleClock clock = SampleClock::Frame;
+  bool gates = true;
   size_t n_base = 0, n_new = 0;            // samples compared: rounds in the common machine state
   size_t rounds_base = 0, rounds_new = 0;  // rounds measured
   bool judged = false;       // enough rounds a side in a common state to test at all
@@ -71,7 +80,7 @@ struct ClockTest {
 // else the frame-time test) with the case's own verdict.
 struct CaseComparison : ClockTest {
   std::string case_id, key;
-  std::vector<ClockTest> tests;  // frame first, then cpu where tested
+  std::vector<ClockTest> tests;  // in the order of Comparison::clocks
   bool quality_regression = false;
   std::string quality_note;
   std::string remark;  // a changed draw path
@@ -80,16 +89,16 @@ struct CaseComparison : ClockTest {
 struct Comparison {
   std::vector<CaseComparison> cases;
   std::vector<std::string> only_in_baseline, only_in_new;
-  std::vector<SampleClock> clocks;  // which times were tested
+  std::vector<TestedClock> clocks;  // which times were tested, and which gate
   double calibration_ratio = 1;  // median new / baseline of the calibration's frame times (whole runs)
   double geomean_ratio = 1;      // of the frame-time ratios over the matched cases
   size_t regressions = 0, improvements = 0, quality_regressions = 0, unreliable = 0;
   bool any_regression() const { return regressions > 0 || quality_regressions > 0; }
 };
 
-// The clocks tested for two runs: frame, plus cpu where both runs ran the wall clock on a software
-// renderer and recorded cpu_ms (auto). Throws InputError when cpu is asked for and a run lacks cpu_ms.
-std::vector<SampleClock> resolve_samples(const RunData& baseline, const RunData& fresh, SampleChoice choice);
+// The clocks tested for two runs (SampleChoice). Throws InputError when cpu is asked for and a run
+// lacks cpu_ms.
+std::vector<TestedClock> resolve_samples(const RunData& baseline, const RunData& fresh, SampleChoice choice);
 
 // Throws InputError when a run lacks what the comparison needs (e.g. a calibration row when calibrating).
 Comparison compare_runs(const RunData& baseline, const RunData& fresh, const CompareOptions& options);
