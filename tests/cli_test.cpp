@@ -110,6 +110,18 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
   EXPECT_EQ(cell(1, "bake_ms"), "");        // the others do not
   CsvTable frames = parse_csv(test::read_file(out + "/frames.csv"), "frames.csv");
   EXPECT_EQ(frames.rows.size(), frames_total);
+  // Every frame has its process CPU time and its start since the first timed round; a calibration
+  // burst precedes each case's frames in every round, so the run's first frame is a calibration one.
+  double first_start = 1e9, first_calibration = 1e9;
+  for (const auto& row : frames.rows) {
+    const double cpu = std::stod(row[frames.column("cpu_ms")]), start = std::stod(row[frames.column("t_s")]);
+    EXPECT_GT(cpu, 0.0);
+    EXPECT_GE(start, 0.0);
+    first_start = std::min(first_start, start);
+    if (row[0] == "calibration") first_calibration = std::min(first_calibration, start);
+  }
+  EXPECT_LT(first_start, 0.5);  // counted from the first timed round, not from the set-up before it
+  EXPECT_DOUBLE_EQ(first_calibration, first_start);
   auto meta = nlohmann::json::parse(test::read_file(out + "/meta.json"));
   for (const char* key : {"date", "host", "cpu", "gl", "mesa_version", "environment", "git", "build", "command_line", "config"})
     EXPECT_TRUE(meta.contains(key)) << key;

@@ -137,7 +137,7 @@ class Sweep {
       set_up_or_restore(st);
       write_results();
     }
-    seconds_since_start();  // frames.csv t_s counts from the first timed round
+    mark_run_start();  // frames.csv t_s counts from the first timed round
     for (size_t round = 1; round <= o_.rounds; ++round) {
       const RoundBudget budget = budget_for_round(o_, round);
       for (auto& st : states_) {

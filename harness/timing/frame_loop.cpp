@@ -14,11 +14,17 @@ double process_cpu_ms() {
   if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return std::numeric_limits<double>::quiet_NaN();
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
+
+std::chrono::steady_clock::time_point& run_start() {
+  static std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  return start;
+}
 }  // namespace
 
-double seconds_since_start() {
-  static const auto start = std::chrono::steady_clock::now();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+void mark_run_start() { run_start() = std::chrono::steady_clock::now(); }
+
+double seconds_since_start(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(t - run_start()).count();
 }
 
 void measure_round(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
@@ -47,9 +53,9 @@ void measure_round(const RenderTarget& target, const std::function<void(int)>& d
   while (total_frames() < budget.frames_cap && wall_total < budget.ms_cap &&
          (total_frames() < budget.frames_at_least || wall_total < budget.ms_at_least ||
           wall_round.size() < budget.frames_this_round_at_least)) {
-    start_round.push_back(seconds_since_start());
     const double cpu0 = process_cpu_ms();
     auto t0 = Clock::now();
+    start_round.push_back(seconds_since_start(t0));
     if (ring) ring->begin();
     target.clear(kBackground);
     draw(static_cast<int>(timing.next_frame++));

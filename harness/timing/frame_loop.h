@@ -1,6 +1,7 @@
 #pragma once
 // The timed loop of design.md (Timing): warm-up frames, then measured frames, each one clear + draw +
 // glFinish on a steady clock (and a GL timer query around it where the gpu clock is in use).
+#include <chrono>
 #include <functional>
 
 #include "harness/gl/render_target.h"
@@ -27,8 +28,9 @@ struct CaseTiming {
   uint32_t next_frame = 0;          // animation frame index, continues across rounds
 };
 
-// Seconds on a steady clock since the first call (made before the first case): frames.csv's t_s.
-double seconds_since_start();
+// frames.csv's t_s: seconds from the mark (the runner sets it before the first timed round) to `t`.
+void mark_run_start();
+double seconds_since_start(std::chrono::steady_clock::time_point t);
 
 // Runs one round of one case into `target`; `draw(frame_index)` issues the frame's draws.
 void measure_round(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
