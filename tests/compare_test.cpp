@@ -195,6 +195,11 @@ TEST(CompareCli, ExitStatusesAndTheRendererGuard) {
   EXPECT_EQ(same.exit_status, 0) << same.err;
   EXPECT_NE(same.out.find("geometric mean ratio"), std::string::npos);
   EXPECT_NE(test::read_file(d + "/c.json").find("\"verdict\": \"unchanged\""), std::string::npos);
+  write_run(make_run({{"pixel", 10.0}}, 12, 2.0, 3), d + "/base2");
+  auto pooled = test::run_shadebench("compare " + d + "/base " + d + "/base2 " + d + "/same");
+  EXPECT_EQ(pooled.exit_status, 0) << pooled.err;
+  EXPECT_NE(pooled.out.find("/base, " + d + "/base2"), std::string::npos) << pooled.out;
+  EXPECT_NE(pooled.out.find(" 24/24 12/12 "), std::string::npos) << pooled.out;  // both baselines' 12 rounds
   auto slow = test::run_shadebench("compare " + d + "/base " + d + "/slow");
   EXPECT_EQ(slow.exit_status, 1) << slow.out;
   EXPECT_NE(slow.out.find("REGRESSION"), std::string::npos);

@@ -170,6 +170,29 @@ TEST(CompareStates, OnASoftwareRendererTheCpuTimeGatesAndTheFrameTimeIsShown) {
   EXPECT_THROW(resolve_samples(old, base, SampleChoice::Both), InputError);
 }
 
+TEST(CompareStates, PooledBaselinesLetANewRunFindItsState) {
+  // One baseline ran in state 1.0, another in state 1.3 (the case 2x slower there); the new run is in
+  // state 1.3 throughout. Against the first alone nothing is comparable; against both pooled, the
+  // second's 15 rounds are.
+  const std::vector<double> slow_state(15, 1.3);
+  RunData fast = timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5);
+  RunData slow = timed_run(slow_state, 10.0, 3.5);
+  RunData fresh = timed_run(slow_state, 10.0, 3.5);
+  EXPECT_EQ(compare_runs(fast, fresh, {}).cases[0].verdict, Verdict::Unreliable);
+  RunData pooled = pool_runs({fast, slow});
+  Comparison c = compare_runs(pooled, fresh, {});
+  EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);
+  EXPECT_EQ(c.cases[0].n_base, 15u);
+  EXPECT_EQ(c.cases[0].tests.at(1).rounds_base, 30u);
+  EXPECT_NEAR(c.cases[0].ratio, 1.0, 0.01);
+  // A 20% slowdown in that state is a regression.
+  EXPECT_EQ(compare_runs(pooled, timed_run(slow_state, 12.0, 3.5), {}).cases[0].verdict, Verdict::Regression);
+  // Baselines from different renderers are refused.
+  RunData other = slow;
+  other.meta["gl"]["renderer"] = "NVIDIA H100";
+  EXPECT_THROW(pool_runs({fast, other}), InputError);
+}
+
 TEST(CompareStates, AChangedDrawPathIsNoted) {
   Comparison c = compare_runs(timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0), timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0, 1.0, true, "arrays"), {});
   EXPECT_NE(c.cases[0].remark.find("draw path elements -> arrays"), std::string::npos) << c.cases[0].remark;

@@ -15,8 +15,11 @@
 namespace shadebench {
 
 std::string compare_usage() {
-  return R"(usage: shadebench compare BASELINE_DIR NEW_DIR [options]
-Matches the cases of two run folders by configuration and judges each one:
+  return R"(usage: shadebench compare BASELINE_DIR [BASELINE_DIR...] NEW_DIR [options]
+Matches the cases of two run folders by configuration and judges each one. Several baseline folders
+(runs of one configuration, e.g. the last three on main) are pooled: their rounds all count, so a new
+run on a machine that changes speed states is more likely to find its state among them; status and
+quality come from the first.
   regression   significant (Mann-Whitney U, two-sided, Holm-corrected) and the calibrated median ratio
                new/baseline exceeds 1 + threshold; improvement likewise below 1 - threshold; else unchanged;
                unreliable with fewer than 9 samples on a side (use --preset ci: 15 rounds)
@@ -82,14 +85,20 @@ int run_compare(const std::vector<std::string>& args) {
     else if (!a.empty() && a[0] == '-') throw InputError("compare: unknown option '" + a + "'");
     else dirs.push_back(a);
   }
-  if (dirs.size() != 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
-  RunData base = load_run(dirs[0]), fresh = load_run(dirs[1]);
+  if (dirs.size() < 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
+  const std::string new_dir = dirs.back();
+  dirs.pop_back();
+  std::vector<RunData> baselines;
+  for (const auto& d : dirs) baselines.push_back(load_run(d));
+  RunData base = pool_runs(baselines), fresh = load_run(new_dir);
+  std::string base_dirs;
+  for (const auto& d : dirs) base_dirs += (base_dirs.empty() ? "" : ", ") + d;
   if (base.renderer() != fresh.renderer() && !allow_renderer_change)
     throw InputError("compare: the renderer differs: '" + base.renderer() + "' in " + dirs[0] + ", '" + fresh.renderer() +
-                     "' in " + dirs[1] + " (--allow-renderer-change to compare anyway)");
+                     "' in " + new_dir + " (--allow-renderer-change to compare anyway)");
   Comparison c = compare_runs(base, fresh, o);
 
-  std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", dirs[0].c_str(), dirs[1].c_str(), fresh.renderer().c_str(),
+  std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", base_dirs.c_str(), new_dir.c_str(), fresh.renderer().c_str(),
               base.renderer() != fresh.renderer() ? " (changed)" : "");
   std::string clocks;
   for (const TestedClock& k : c.clocks)
@@ -130,7 +139,7 @@ int run_compare(const std::vector<std::string>& args) {
                 c.unreliable, o.min_samples);
 
   if (!json_path.empty()) {
-    nlohmann::json j = {{"baseline", dirs[0]}, {"new", dirs[1]}, {"renderer_baseline", base.renderer()},
+    nlohmann::json j = {{"baseline", dirs}, {"new", new_dir}, {"renderer_baseline", base.renderer()},
                         {"renderer_new", fresh.renderer()}, {"calibrated", o.calibrate}, {"threshold", o.threshold},
                         {"alpha", o.alpha}, {"calibration_ratio", c.calibration_ratio}, {"geomean_ratio", c.geomean_ratio},
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},

@@ -41,6 +41,25 @@ std::string case_key(const RunData& run, const std::vector<std::string>& row) {
   return key;
 }
 
+RunData pool_runs(const std::vector<RunData>& runs) {
+  if (runs.empty()) throw InputError("compare: no baseline run");
+  RunData pooled = runs.front();
+  for (size_t k = 1; k < runs.size(); ++k) {
+    const RunData& r = runs[k];
+    if (r.renderer() != pooled.renderer())
+      throw InputError("compare: the baseline runs differ in renderer: '" + pooled.renderer() + "' in " + pooled.dir + ", '" +
+                       r.renderer() + "' in " + r.dir);
+    const uint32_t offset = static_cast<uint32_t>(100000 * k);
+    for (const auto& [id, frames] : r.frames)
+      for (FrameSample f : frames) {
+        f.round += offset;
+        pooled.frames[id].push_back(f);
+      }
+    pooled.dir += "+" + r.dir;
+  }
+  return pooled;
+}
+
 RunData load_run(const std::string& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": no such run folder");
   RunData run;

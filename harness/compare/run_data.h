@@ -24,6 +24,15 @@ struct RunData {
 // Throws InputError naming the file (missing folder, unreadable or malformed CSV or JSON).
 RunData load_run(const std::string& dir);
 
+// Several runs of one configuration as one baseline: the first run's results rows (status, quality),
+// and the frames of every run, run k's rounds renumbered 100000 k + round so that each keeps its own
+// rounds and calibration. Throws InputError when the runs' renderers differ.
+//
+// Why: on a machine that switches speed states, a new run may share no state with one baseline run
+// but find it among the last few (measured on stored ci runs: pooling the last 2-3 runs judged 12 of
+// 17-18 new runs instead of 9 of 19).
+RunData pool_runs(const std::vector<RunData>& runs);
+
 // The configuration that identifies a case across runs (scene, triangles, lights, variant, size,
 // backend, colour format).
 std::string case_key(const RunData& run, const std::vector<std::string>& row);
