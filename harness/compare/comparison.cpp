@@ -100,8 +100,8 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
   const bool enough_rounds = sb.size() >= o.min_samples && sn.size() >= o.min_samples;
   t.judged = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
   if (!t.judged) {
-    // Too few rounds in a common state (or at all): the numbers over all rounds, divided by the
-    // run-level calibration ratio, are shown but not judged.
+    // Too few rounds in a common state (or at all): the numbers over every round, divided by the
+    // calibration's ratio over every round, are shown but not judged.
     char buf[160];
     if (!enough_rounds) std::snprintf(buf, sizeof buf, "fewer than %zu rounds a side", o.min_samples);
     else std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state", m.kept_base,
