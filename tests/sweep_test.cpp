@@ -1,4 +1,4 @@
-// Sweeps that grow past one run: --shard, merge, --resume.
+// Sweeps that grow past one run: --shard, merge, --resume, --processes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,6 +88,74 @@ TEST(Resume, KeepsFinishedCasesAndRunsOnlyWhatIsMissing) {
   for (size_t i = 1; i + 2 < full.rows.size(); ++i) EXPECT_EQ(done.rows[i], full.rows[i]) << "finished case re-run";
   EXPECT_EQ(done.rows.back()[0], last);
   for (const auto& row : done.rows) EXPECT_EQ(row[done.column("rounds_measured")], "3") << row[0];
+}
+
+size_t count_of(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Every column that scoring and set-up fill, which a later process must keep as the first one wrote it.
+const char* const kScoreColumns[] = {"rmse", "ssim", "flip_mean", "interior_rmse", "coverage", "nan_pixels",
+                                     "inf_pixels", "draw_path", "status", "triangles"};
+
+TEST(Processes, MeasureTheRoundsOfOneRunFolderInFreshProcesses) {
+  std::string d = test::temp_dir("processes");
+  auto one = test::run_shadebench(kSweep + "--out " + d + "/one");
+  ASSERT_EQ(one.exit_status, 0) << one.err;
+  auto three = test::run_shadebench(kSweep + "--processes 3 --out " + d + "/three");
+  ASSERT_EQ(three.exit_status, 0) << three.err;
+  EXPECT_EQ(count_of(three.out, "run folder:"), 1u) << three.out;  // one summary, from the last process
+  CsvTable a = results(d + "/one"), b = results(d + "/three");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    EXPECT_EQ(b.rows[i][b.column("rounds_measured")], "3") << b.rows[i][0];
+    if (i == 0) continue;  // the calibration row has no scores
+    for (const char* col : kScoreColumns) EXPECT_EQ(b.rows[i][b.column(col)], a.rows[i][a.column(col)]) << b.rows[i][0] << " " << col;
+  }
+  // Every case has frames in each of the three rounds, each round measured by its own process.
+  CsvTable f = parse_csv(test::read_file(d + "/three/frames.csv"), "frames.csv");
+  std::set<std::pair<std::string, std::string>> case_rounds;
+  for (const auto& row : f.rows) case_rounds.insert({row[0], row[1]});
+  EXPECT_EQ(case_rounds.size(), 7u * 3u);
+  EXPECT_NE(test::read_file(d + "/three/meta.json").find("\"processes\": 3"), std::string::npos);
+}
+
+TEST(Processes, AProcessThatStopsEarlyLeavesTheRestToResume) {
+  std::string d = test::temp_dir("stop");
+  auto first = test::run_shadebench(kSweep + "--stop-after-round 1 --out " + d + "/run");
+  ASSERT_EQ(first.exit_status, 0) << first.err;
+  EXPECT_EQ(first.out.find("run folder:"), std::string::npos) << first.out;
+  CsvTable part = results(d + "/run");
+  for (const auto& row : part.rows) EXPECT_EQ(row[part.column("rounds_measured")], "1") << row[0];
+  auto rest = test::run_shadebench(kSweep + "--resume --out " + d + "/run");
+  ASSERT_EQ(rest.exit_status, 0) << rest.err;
+  CsvTable done = results(d + "/run");
+  ASSERT_EQ(done.rows.size(), part.rows.size());
+  for (size_t i = 0; i < done.rows.size(); ++i) {
+    EXPECT_EQ(done.rows[i][done.column("rounds_measured")], "3") << done.rows[i][0];
+    if (i == 0) continue;  // each process compiles the calibration anew and says so
+    // The scores and set-up times are the first process's, kept, not measured again.
+    for (const char* col : {"rmse", "ssim", "compile_ms", "upload_ms", "reference_ms", "draw_path"})
+      EXPECT_EQ(done.rows[i][done.column(col)], part.rows[i][part.column(col)]) << done.rows[i][0] << " " << col;
+  }
+}
+
+TEST(Processes, BadCountsExitTwoNamingTheOption) {
+  std::string d = test::temp_dir("badprocesses");
+  for (const std::string bad : {"--processes 0", "--processes 4", "--stop-after-round 4", "--processes 2 --no-timing"}) {
+    auto r = test::run_shadebench(kSweep + bad + " --out " + d + "/x");
+    EXPECT_EQ(r.exit_status, 2) << bad;
+    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
+    EXPECT_EQ(count_of(r.err, "\n"), 1u) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(d + "/x/results.csv")) << bad;
+  }
+  // The ci preset's 3 processes follow fewer explicit rounds instead of refusing them.
+  auto ci = test::run_shadebench("run --preset ci --rounds 2 --triangles 1e3 --lights 1 --variants simple --size 64x36 "
+                                 "--frames 2 --min-time 0 --quiet --ref-cache none --out " + d + "/ci");
+  ASSERT_EQ(ci.exit_status, 0) << ci.err;
+  EXPECT_NE(test::read_file(d + "/ci/meta.json").find("\"processes\": 2"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "harness/cli/run_options.h"
 
+#include <algorithm>
 #include <set>
 
 #include "harness/input_error.h"
@@ -15,16 +16,20 @@ struct Preset {
   size_t rounds;
   DrawChoice draw;
   size_t frames = 20;  // measured frames per case over all rounds, at least
+  size_t processes = 1;
 };
 // design.md, Command line: quick = 24 cases, default = 48, ci = quick with more rounds, full = default
 // over every built-in scene. ci pins the draw path: a gate compares like with like, and the auto probe,
 // however long, still picks different paths in two runs of one build where they are close (measured:
-// 1-2 of 24 cases a run), which `compare` then sees as a change of 10-70%.
+// 1-2 of 24 cases a run), which `compare` then sees as a change of 10-70%. ci measures its rounds in
+// 3 processes of 5: between two runs of one build in one machine state a case's median moved by 0.4-4%
+// (up to 10% in one run of 40), about 2.7x the spread its own rounds predict, so one process's draw
+// must not decide a whole side of a comparison.
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> p = {
       {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 3, DrawChoice::Auto},
       {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
-      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 15, DrawChoice::Elements, 45},
+      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 15, DrawChoice::Elements, 45, 3},
       {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
   };
   return p;
@@ -40,7 +45,7 @@ std::string run_usage() {
 Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
 rounds, renders its scored frame, and writes a run folder (results.csv, frames.csv, meta.json, images/).
   --preset NAME        quick (24 cases), default (48), ci (quick, 15 rounds, --frames 45,
-                       --draw elements), full (default, every scene)
+                       --draw elements, --processes 3), full (default, every scene)
   --scene LIST         built-in scene names (spheres, bunny), scene files (.json) or OBJ files
   --variants LIST      simple,vertex,pixel,lightmap (default: all)
   --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10
@@ -51,6 +56,9 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
   --max-time S         cap on measured seconds per case (default 10)
   --warmup N           unmeasured frames per case and round (default 3)
   --rounds N           interleaved rounds (default 3)
+  --processes N        measure the rounds in N fresh processes in turn, rounds/N each (default 1;
+                       ci: 3), so that one process's memory layout and thread placement do not
+                       shift the whole run
   --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
   --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
   --draw PATH          auto (default: per case, the faster in a short interleaved probe), arrays
@@ -72,6 +80,7 @@ Lists are comma-separated; explicit options override the preset's values.
 
 RunOptions parse_run_options(const std::vector<std::string>& args) {
   RunOptions o;
+  bool processes_given = false;
   // First pass: the preset, whose values the other options override.
   for (size_t i = 0; i < args.size(); ++i)
     if (args[i] == "--preset") {
@@ -89,6 +98,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   o.rounds = preset->rounds;
   o.draw_choice = preset->draw;
   o.frames = preset->frames;
+  o.processes = preset->processes;
   for (const auto& v : variant_registry()) o.variants.push_back(v.name);
 
   for (size_t i = 0; i < args.size(); ++i) {
@@ -122,6 +132,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--ref-spp") o.ref_spp = parse_count(a, value());
     else if (a == "--resume") o.resume = true;
+    else if (a == "--processes") o.processes = parse_count(a, value()), processes_given = true;
+    else if (a == "--stop-after-round") o.stop_after_round = parse_count(a, value());
     else if (a == "--shard") {
       const std::string& v = value();
       auto slash = v.find('/');
@@ -156,6 +168,13 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   if (o.max_time_s <= 0) throw InputError("--max-time: must be positive");
   if (o.no_error && o.no_timing) throw InputError("--no-error and --no-timing together leave nothing to do");
   if (o.resume && o.out_dir.empty()) throw InputError("--resume: needs --out DIR, the folder of the interrupted run");
+  // A preset's processes follow the explicit options: fewer rounds, or no timed rounds at all.
+  if (!processes_given) o.processes = o.no_timing ? 1 : std::min(o.processes, o.rounds);
+  if (o.processes < 1 || o.processes > o.rounds)
+    throw InputError("--processes: " + std::to_string(o.processes) + " is out of range [1, rounds = " + std::to_string(o.rounds) + "]");
+  if (o.processes > 1 && o.no_timing) throw InputError("--processes: " + std::to_string(o.processes) + " needs timed rounds (not --no-timing)");
+  if (o.stop_after_round > o.rounds)
+    throw InputError("--stop-after-round: " + std::to_string(o.stop_after_round) + " is past --rounds " + std::to_string(o.rounds));
   // Duplicates in a list would make two identical cases; drop them, keeping the first.
   auto dedupe = [](auto& v) {
     std::vector<std::decay_t<decltype(v[0])>> out;
@@ -176,7 +195,7 @@ nlohmann::json RunOptions::to_json() const {
   return {{"preset", preset}, {"scenes", scenes}, {"variants", variants}, {"triangles", triangles}, {"triangles_given", triangles_given},
           {"lights", lights}, {"sizes", sizes_json}, {"frames", frames}, {"min_time_s", min_time_s},
           {"max_time_s", max_time_s}, {"max_frames", max_frames}, {"warmup_frames", warmup_frames},
-          {"rounds", rounds},
+          {"rounds", rounds}, {"processes", processes},
           {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
           {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
           {"draw_path", to_string(draw_choice)}, {"out_dir", out_dir}, {"no_error", no_error},

@@ -39,6 +39,11 @@ struct RunOptions {
   bool no_error = false, no_timing = false, quiet = false;
   size_t shard_index = 1, shard_count = 1;  // --shard I/N: run the cases with index % N == I - 1
   bool resume = false;                      // continue the interrupted run in --out
+  // --processes N: the rounds are measured by N fresh processes in turn (each continues the run
+  // folder), so that what one process draws by chance (memory layout, thread placement) is averaged
+  // over N draws instead of shifting a whole run.
+  size_t processes = 1;
+  size_t stop_after_round = 0;  // internal (--stop-after-round R, set for each of those processes): 0 = all
   size_t ref_spp = 1;                                 // N x N stratified samples per reference pixel
   std::string ref_cache_dir = "results/.cache/reference";  // "" (--ref-cache none): no disk cache
   std::vector<std::string> command_line;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "harness/timing/stats.h"
@@ -95,6 +96,14 @@ CsvTable results_table(const std::vector<CaseRecord>& records) {
     }
     if (r.reference_ms) cell["reference_ms"] = num(*r.reference_ms);
     if (r.reference_cached) cell["reference_cached"] = *r.reference_cached ? "1" : "0";
+    if (!r.kept_row.empty()) {
+      static const std::set<std::string> from_frames = {
+          "clock", "frames", "frame_ms_median", "frame_ms_mean", "frame_ms_p95", "frame_ms_p99", "frame_ms_min",
+          "frame_ms_max", "frame_ms_stddev", "frame_ms_cv", "frame_ms_ci_lo", "frame_ms_ci_hi", "frame_ms_ci_coverage",
+          "outliers", "rounds_measured", "gpu_ms_median", "status", "note"};
+      for (size_t i = 0; i < t.header.size() && i < r.kept_row.size(); ++i)
+        if (!from_frames.count(t.header[i])) cell[t.header[i]] = r.kept_row[i];
+    }
     std::vector<std::string> row;
     for (const auto& c : t.header) row.push_back(cell.count(c) ? cell[c] : "");
     t.rows.push_back(std::move(row));

@@ -40,6 +40,9 @@ struct CaseRecord {
   size_t ref_spp = 0;
   std::string status = "ok", note;
   std::vector<std::string> verbatim_row;  // a finished case kept from an interrupted run (--resume)
+  // A case continued from an earlier process: its row's set-up and scoring columns are kept, the
+  // timing columns (and status, note) come from this record.
+  std::vector<std::string> kept_row;
 };
 
 CsvTable results_table(const std::vector<CaseRecord>& records);

@@ -20,6 +20,7 @@
 #include "harness/output/meta.h"
 #include "harness/output/results.h"
 #include "harness/sweep/case_plan.h"
+#include "harness/sweep/process_split.h"
 #include "harness/sweep/progress.h"
 #include "harness/timing/frame_loop.h"
 #include "scenes/generators.h"
@@ -55,12 +56,16 @@ struct CaseState {
   bool active = false;  // prepared and not failed
 };
 
-std::string default_out_dir() {
+}  // namespace
+
+std::string default_run_dir() {
   std::random_device rd;
   char id[16];
   std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
   return (fs::path("results") / (utc_timestamp_compact() + "-" + id)).string();
 }
+
+namespace {
 
 RoundBudget budget_for_round(const RunOptions& o, size_t round) {
   const double share = static_cast<double>(round) / static_cast<double>(o.rounds);
@@ -98,7 +103,7 @@ class Sweep {
                          " exceeds this context's maximum framebuffer size of " + std::to_string(max_size));
     clock_ = resolve_clock(o_.clock, info_.software_rasteriser);
 
-    out_dir_ = o_.out_dir.empty() ? default_out_dir() : o_.out_dir;
+    out_dir_ = o_.out_dir.empty() ? default_run_dir() : o_.out_dir;
     if (o_.resume) load_previous_run();
     else if (fs::exists(fs::path(out_dir_) / "results.csv"))
       throw InputError("--out: '" + out_dir_ + "' already holds a run (--resume continues it; or choose another --out)");
@@ -130,7 +135,8 @@ class Sweep {
     // the calibration burst before them: round 1 measured right after each case's set-up was spread
     // over 15 s of reference rendering and image encoding, and ran in another machine state than the
     // calibration measured at its start.
-    Progress progress(states_.size() + o_.rounds * states_.size(), !o_.quiet);
+    const size_t last_round = o_.stop_after_round ? o_.stop_after_round : o_.rounds;  // --processes: this one's share
+    Progress progress(states_.size() + last_round * states_.size(), !o_.quiet);
     size_t step = 0;
     for (auto& st : states_) {
       progress.step(step++, "set up " + st.plan.id);
@@ -138,7 +144,7 @@ class Sweep {
       write_results();
     }
     mark_run_start();  // frames.csv t_s counts from the first timed round
-    for (size_t round = 1; round <= o_.rounds; ++round) {
+    for (size_t round = 1; round <= last_round; ++round) {
       const RoundBudget budget = budget_for_round(o_, round);
       for (auto& st : states_) {
         progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
@@ -161,8 +167,10 @@ class Sweep {
       write_results();
     }
     progress.finish();
-    for (auto& st : states_) note_caps(st);
-    write_results();
+    if (last_round == o_.rounds) {
+      for (auto& st : states_) note_caps(st);
+      write_results();
+    }
 
     size_t ok = 0, skipped = 0, failed = 0, nonfinite = 0;
     for (const auto& st : states_) {
@@ -171,6 +179,7 @@ class Sweep {
       failed += st.record.status == "failed";
       nonfinite += st.record.nan_pixels.value_or(0) + st.record.inf_pixels.value_or(0) > 0;
     }
+    if (last_round < o_.rounds) return failed || nonfinite ? 1 : 0;  // a later process continues the run
     std::cout << "shadebench: " << states_.size() << " cases (" << ok << " ok, " << skipped << " skipped, " << failed
               << " failed) on " << info_.renderer << ", clock " << to_string(clock_) << "\n"
               << "run folder: " << fs::absolute(out_dir_).lexically_normal().string() << "\n";
@@ -212,8 +221,14 @@ class Sweep {
       throw InputError("--resume: '" + out_dir_ + "/results.csv' comes from another version of shadebench");
     for (const auto& row : prev.results.rows) previous_rows_[row[0]] = row;
     previous_frames_ = prev.frames;
-    std::cerr << "shadebench: resuming " << out_dir_ << ": " << previous_rows_.size() << " case rows and "
-              << previous_frames_.size() << " timed cases found\n";
+    if (o_.processes > 1 && o_.stop_after_round > 0) {
+      if (!o_.quiet)
+        std::cerr << "shadebench: a fresh process measures rounds up to " << o_.stop_after_round << " of " << o_.rounds
+                  << " (--processes " << o_.processes << ")\n";
+    } else {
+      std::cerr << "shadebench: resuming " << out_dir_ << ": " << previous_rows_.size() << " case rows and "
+                << previous_frames_.size() << " timed cases found\n";
+    }
   }
 
   // A case the interrupted run finished is kept as it was; one it had started is set up again (its
@@ -238,13 +253,42 @@ class Sweep {
         if (frames != previous_frames_.end()) st.record.frames = frames->second;
         return;
       }
+      continue_case(st, row->second);
+    } else {
+      set_up(st);
     }
-    set_up(st);
     if (st.active && frames != previous_frames_.end()) {
       st.timing.frames = frames->second;
       for (const auto& f : frames->second) st.timing.measured_ms += f.ms;
       st.timing.next_frame = static_cast<uint32_t>(frames->second.size());
       st.record.frames = st.timing.frames;
+    }
+  }
+
+  // A case an earlier process (or an interrupted run) set up and scored, whose rounds are not all
+  // measured: made ready to draw on the draw path it ran on, without scoring it again (the scored
+  // frame, reference and metrics are deterministic and already in its row, which is kept).
+  void continue_case(CaseState& st, const std::vector<std::string>& row) {
+    const auto& cols = results_columns();
+    auto cell = [&](const char* name) { return row[std::find(cols.begin(), cols.end(), name) - cols.begin()]; };
+    st.record = base_record(st.plan);
+    st.record.kept_row = row;
+    st.record.note = cell("note");
+    for (auto [name, count] : {std::pair{"nan_pixels", &st.record.nan_pixels}, std::pair{"inf_pixels", &st.record.inf_pixels}})
+      if (!cell(name).empty()) *count = std::stoul(cell(name));
+    try {
+      SceneGeometry& g = geometry_for(st.plan);
+      const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
+      st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
+      st.lights = std::make_unique<GpuLights>(st.light_list);
+      const DrawPath path = parse_draw_path(cell("draw_path"));
+      st.prepared = prepare_on(st, g.scene, upload(g, path));
+      st.record.draw_path = to_string(path);
+      st.active = true;
+    } catch (const std::bad_alloc&) {
+      fail(st, "out of memory");
+    } catch (const std::exception& e) {
+      fail(st, e.what());
     }
   }
 
@@ -490,6 +534,10 @@ class Sweep {
 }  // namespace
 
 int run_sweep(const RunOptions& options) {
+  if (options.processes > 1 && options.stop_after_round == 0) {
+    (void)plan_sweep(options);  // bad input is reported once, before any process starts
+    return run_in_processes(options);
+  }
   SweepPlan plan = plan_sweep(options);  // every scene file and option checked before any GL or output
   Sweep sweep(options, std::move(plan));
   return sweep.run();
