@@ -6,6 +6,10 @@
 #     calibration's scaled by 1 + s; reports the smallest s that compare flags (target: at most the
 #     threshold plus 3 points, 8% at the default 5%).
 #  3. Sensitivity to a slowdown of one case alone (ONE, default the 1e4-triangle 8-light pixel case).
+#  4. The protocol of a CI job that keeps its last runs: the two runs of pair i-1 pooled as the
+#     baseline of run a_i; counts false alarms and runs with unreliable cases.
+# Pairs whose runs shared no machine state for 9 rounds are judged across states (a change must pass a
+# wider margin, `compare --help`), so the scan of s goes on to 100%.
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
 #   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
 #   REUSE=DIR  judge the run folders already in DIR instead of running new ones
@@ -69,7 +73,7 @@ PY
 }
 smallest_flagged() {  # smallest_flagged PAIR [CASE]
   local found="" s
-  for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20; do
+  for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20 0.25 0.30 0.40 0.50 0.70 1.00; do
     scale "$runs/b$1" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${2:-}"
     set +e
     "$sb" compare "$runs/a$1" "$tmp/s" >"$tmp/scmp.txt"
@@ -81,7 +85,7 @@ smallest_flagged() {  # smallest_flagged PAIR [CASE]
     fi
   done
   unreliable=$(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* unreliable')
-  echo "${found:-none up to 20%} [$unreliable at the last step]"
+  echo "${found:-none up to 100%} [$unreliable at the last step]"
 }
 for i in $(seq 1 "$pairs"); do
   echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$i")"
@@ -90,3 +94,16 @@ one=${ONE:-spheres-t10000-l8-pixel-640x360}  # the lecture's per-pixel shading, 
 for i in $(seq 1 "$pairs"); do
   echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$i" "$one")"
 done
+pooled_alarms=0 pooled_unjudged=0
+for i in $(seq 2 "$pairs"); do
+  p=$((i - 1))
+  set +e
+  "$sb" compare "$runs/a$p" "$runs/b$p" "$runs/a$i" >"$tmp/pool.txt"
+  rc=$?
+  set -e
+  summary=$(grep 'matched cases' "$tmp/pool.txt")
+  echo "pooled baselines a$p b$p -> a$i: exit $rc; $summary"
+  [ "$rc" = 1 ] && pooled_alarms=$((pooled_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/pool.txt" || true
+  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && pooled_unjudged=$((pooled_unjudged + 1)) || true
+done
+echo "pooled: compare flagged $pooled_alarms of $((pairs - 1)) runs against the previous pair's two runs; $pooled_unjudged had unreliable cases"

@@ -127,6 +127,38 @@ TEST(CompareStates, TooFewRoundsInACommonStateAreUnreliableNotJudged) {
   EXPECT_NE(k.verdict, Verdict::Unreliable);
 }
 
+TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
+  // Every round of the new run in a state where the calibration is 1.3x slower: no common state. The
+  // cutoff across states is 1.05 * 1.3^0.5 = 1.05 * 1.140175 = 1.197184 (worked by hand).
+  const std::vector<double> slow_state(15, 1.3);
+  RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0);
+  // A case that responds to the state 1.5x as much as the calibration (1.45 against 1.3: inside the
+  // measured range of responses) is not flagged: its calibrated ratio 1.115 is below the cutoff.
+  const CaseComparison same = compare_runs(base, timed_run(slow_state, 10.0, 1.5), {}).cases.at(0);
+  EXPECT_EQ(same.verdict, Verdict::Unreliable);
+  EXPECT_TRUE(same.across_states);
+  EXPECT_NEAR(same.cutoff, 1.197184, 1e-3);
+  EXPECT_NE(same.note.find("judged across states: a change must pass 20%"), std::string::npos) << same.note;
+  // A 10% slowdown is below it too: not seen, and said so (unreliable).
+  EXPECT_EQ(compare_runs(base, timed_run(slow_state, 11.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);
+  // A 60% slowdown is a regression although the machine changed state between the runs.
+  const Comparison gross = compare_runs(base, timed_run(slow_state, 16.0, 1.0), {});
+  EXPECT_EQ(gross.cases.at(0).verdict, Verdict::Regression);
+  EXPECT_NEAR(gross.cases.at(0).ratio, 1.6, 0.01);
+  EXPECT_TRUE(gross.any_regression());
+  // And a 40% speed-up an improvement: below 0.95 / 1.140175 = 0.8332.
+  EXPECT_EQ(compare_runs(base, timed_run(slow_state, 6.0, 1.0), {}).cases.at(0).verdict, Verdict::Improvement);
+  // Turned off, nothing is judged across states.
+  CompareOptions off;
+  off.cross_state_exponent = -1.0;
+  const CaseComparison unjudged = compare_runs(base, timed_run(slow_state, 16.0, 1.0), off).cases.at(0);
+  EXPECT_EQ(unjudged.verdict, Verdict::Unreliable);
+  EXPECT_FALSE(unjudged.across_states);
+  // Too few rounds a side at all (here 5) are never judged, whatever the change.
+  const std::vector<double> five(5, 1.0), five_slow(5, 1.3);
+  EXPECT_EQ(compare_runs(timed_run(five, 10.0, 1.0), timed_run(five_slow, 30.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);
+}
+
 TEST(CompareStates, OnASoftwareRendererTheCpuTimeGatesAndTheFrameTimeIsShown) {
   // The new run's wall time doubled while its CPU time did not: a neighbour on the other core (whose
   // effect on the calibration's wall time this synthetic run leaves out), or a stall.
@@ -178,7 +210,11 @@ TEST(CompareStates, PooledBaselinesLetANewRunFindItsState) {
   RunData fast = timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5);
   RunData slow = timed_run(slow_state, 10.0, 3.5);
   RunData fresh = timed_run(slow_state, 10.0, 3.5);
-  EXPECT_EQ(compare_runs(fast, fresh, {}).cases[0].verdict, Verdict::Unreliable);
+  // (This case responds 2.05x to a 1.3x state, beyond the c^1.44 measured here, so judged across
+  // states it would pass the wider margin: one more reason to pool. Without that judgement:)
+  CompareOptions no_cross_state;
+  no_cross_state.cross_state_exponent = -1.0;
+  EXPECT_EQ(compare_runs(fast, fresh, no_cross_state).cases[0].verdict, Verdict::Unreliable);
   RunData pooled = pool_runs({fast, slow});
   Comparison c = compare_runs(pooled, fresh, {});
   EXPECT_EQ(c.cases[0].verdict, Verdict::Unchanged);

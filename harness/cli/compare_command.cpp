@@ -33,7 +33,10 @@ machine state are compared: a round's state is the median of its calibration fra
 every case), and rounds within the state tolerance of a level both runs share are kept (the cases respond to a change of state very differently, so no
 calibration ratio cancels one). The ratio (Hodges-Lehmann on the log samples, with its 95% interval)
 is shown raw and divided by the calibration ratio over the same rounds; a regression needs both past
-the threshold. A case with fewer than 9 rounds a side in a common state is shown but unreliable.
+the threshold. A case with fewer than 9 rounds a side in a common state is unreliable: its ratio
+over every round is still tested, and a regression there must pass 1 + threshold times c^0.5, where c
+is the calibration ratio (or 1/c) between the runs, because the cases respond to a state change from
+c^0.24 to c^1.44 (measured here); smaller changes are not judged.
   --threshold PCT          default 5
   --alpha P                default 0.01
   --samples WHICH          auto (default: cpu_ms gates on a software renderer timed by the wall
@@ -41,6 +44,7 @@ the threshold. A case with fewer than 9 rounds a side in a common state is shown
                            or both (a regression on either gates)
   --state-tolerance PCT    how far apart two rounds' calibrations may lie and still count as one
                            machine state (default 4; inf keeps every round, dividing by the calibration)
+  --cross-state-exponent K the power of c above (default 0.5); off: no verdict across states
   --no-calibration         raw per-round medians of every round
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
@@ -78,6 +82,11 @@ int run_compare(const std::vector<std::string>& args) {
       const std::string& v = value();
       o.state_tolerance = v == "inf" ? std::numeric_limits<double>::infinity() : parse_number(a, v) / 100.0;
       if (!(o.state_tolerance >= 0)) throw InputError("--state-tolerance: must not be negative");
+    } else if (a == "--cross-state-exponent") {
+      const std::string& v = value();
+      o.cross_state_exponent = v == "off" ? -1.0 : parse_number(a, v);
+      if (v != "off" && !(o.cross_state_exponent >= 0 && o.cross_state_exponent <= 10))
+        throw InputError("--cross-state-exponent: " + v + " is out of range [0, 10] (or off)");
     } else if (a == "--no-calibration") o.calibrate = false;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
@@ -135,8 +144,9 @@ int run_compare(const std::vector<std::string>& args) {
               c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable);
   std::printf("n_b, n_n: rounds compared / measured; calib: the calibration's ratio over those rounds\n");
   if (c.unreliable)
-    std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable\n",
-                c.unreliable, o.min_samples);
+    std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable%s\n",
+                c.unreliable, o.min_samples,
+                o.calibrate && o.cross_state_exponent >= 0 ? " (only a change past the margin in their note is judged)" : "");
 
   if (!json_path.empty()) {
     nlohmann::json j = {{"baseline", dirs}, {"new", new_dir}, {"renderer_baseline", base.renderer()},
@@ -146,6 +156,7 @@ int run_compare(const std::vector<std::string>& args) {
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
     j["samples"] = "per-round medians of " + clocks;
+    j["cross_state_exponent"] = o.cross_state_exponent >= 0 ? nlohmann::json(o.cross_state_exponent) : nlohmann::json("off");
     j["state_tolerance"] = std::isinf(o.state_tolerance) ? nlohmann::json("inf") : nlohmann::json(o.state_tolerance);
     j["cases"] = nlohmann::json::array();
     for (const auto& k : c.cases) {
@@ -153,6 +164,7 @@ int run_compare(const std::vector<std::string>& args) {
       for (const auto& t : k.tests)
         tests.push_back({{"clock", column_of(t.clock)}, {"gates", t.gates}, {"n_baseline", t.n_base}, {"n_new", t.n_new},
                          {"rounds_baseline", t.rounds_base}, {"rounds_new", t.rounds_new}, {"judged", t.judged},
+                         {"across_states", t.across_states}, {"cutoff", t.cutoff},
                          {"calibration_ratio", t.calibration_ratio}, {"raw_ratio", t.raw_ratio}, {"ratio", t.ratio},
                          {"ratio_lo", t.ratio_lo}, {"ratio_hi", t.ratio_hi}, {"p", t.p_value}, {"p_exact", t.exact_p},
                          {"alpha_used", t.alpha_used}, {"significant", t.significant}, {"verdict", to_string(t.verdict)},

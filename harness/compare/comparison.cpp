@@ -101,7 +101,10 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
   t.judged = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
   if (!t.judged) {
     // Too few rounds in a common state (or at all): the numbers over every round, divided by the
-    // calibration's ratio over every round, are shown but not judged.
+    // calibration's ratio over every round. With enough rounds a side they are still tested, against
+    // the wider cross-state margin (CompareOptions::cross_state_exponent), so that a gross regression
+    // does not pass because the machine changed state between the runs.
+    t.across_states = enough_rounds && o.calibrate && o.cross_state_exponent >= 0;
     char buf[160];
     if (!enough_rounds) std::snprintf(buf, sizeof buf, "fewer than %zu rounds a side", o.min_samples);
     else std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state", m.kept_base,
@@ -135,6 +138,14 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
   MannWhitney mw = mann_whitney(vb, vn);
   t.p_value = mw.p_two_sided;
   t.exact_p = mw.exact;
+  t.cutoff = 1.0 + o.threshold;
+  if (t.across_states) {
+    const double c = std::max(t.calibration_ratio, 1.0 / t.calibration_ratio);
+    t.cutoff *= std::pow(c, o.cross_state_exponent);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; judged across states: a change must pass %.0f%%", (t.cutoff - 1.0) * 100.0);
+    t.note += buf;
+  }
   if (!t.judged) t.verdict = Verdict::Unreliable;
   return t;
 }
@@ -203,7 +214,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   std::vector<ClockTest*> tested;
   for (auto& c : cmp.cases)
     for (auto& t : c.tests)
-      if (t.judged && t.gates) tested.push_back(&t);
+      if ((t.judged || t.across_states) && t.gates) tested.push_back(&t);
   std::sort(tested.begin(), tested.end(), [](const auto* a, const auto* b) { return a->p_value < b->p_value; });
   bool still = true;
   for (size_t k = 0; k < tested.size(); ++k) {
@@ -213,8 +224,10 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     t.significant = o.family_wise ? still : t.p_value < o.alpha;
     // Both the raw and the calibrated ratio must pass the threshold: the calibration vetoes a change
     // that the whole machine shows, the raw ratio a change that only the calibration workload shows.
-    if (t.significant && t.ratio > 1.0 + o.threshold && t.raw_ratio > 1.0 + o.threshold) t.verdict = Verdict::Regression;
-    else if (t.significant && t.ratio < 1.0 - o.threshold && t.raw_ratio < 1.0 - o.threshold) t.verdict = Verdict::Improvement;
+    // Across states the ratio must pass the wider cutoff (test_clock); an improvement mirrors it.
+    const double widen = t.cutoff / (1.0 + o.threshold);
+    if (t.significant && t.ratio > t.cutoff && t.raw_ratio > 1.0 + o.threshold) t.verdict = Verdict::Regression;
+    else if (t.significant && t.ratio < (1.0 - o.threshold) / widen && t.raw_ratio < 1.0 - o.threshold) t.verdict = Verdict::Improvement;
   }
   double log_sum = 0.0;
   size_t log_n = 0;

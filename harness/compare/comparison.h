@@ -47,6 +47,13 @@ struct CompareOptions {
   // of the 30, while judging 18 of them).
   double state_tolerance = 0.04;
   size_t min_samples = 9;   // fewer rounds a side in a common state: the verdict is unreliable
+  // Across machine states (too few rounds in a common one, but enough on each side), every round is
+  // compared and the calibrated ratio must also clear the calibration ratio c (or 1/c) to this power:
+  // a state change moved the 24 ci cases by c^0.24 to c^1.44 (measured here: 62 rounds in the 2.6 ms
+  // state against 156 in the 3.56 ms state, c = 1.37), so their calibrated ratios lay within
+  // c^-0.76 .. c^0.44 and, with the raw ratio's veto, only a slowdown beyond c^0.5 stands out.
+  // Negative: no verdict across states (every such case unreliable).
+  double cross_state_exponent = 0.5;
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
   // comparison at alpha (24 cases tested each at 0.01 would raise one in about a fifth of A/A pairs).
@@ -64,6 +71,8 @@ struct ClockTest {
   size_t n_base = 0, n_new = 0;            // samples compared: rounds in the common machine state
   size_t rounds_base = 0, rounds_new = 0;  // rounds measured
   bool judged = false;       // enough rounds a side in a common state to test at all
+  bool across_states = false;  // not judged, but tested over every round with the cross-state margin
+  double cutoff = 0;         // the ratio a regression must exceed (1 + threshold, more across states)
   double calibration_ratio = 1;  // the calibration's ratio over the compared rounds (this clock)
   double raw_ratio = 0;      // new / baseline: exp(Hodges-Lehmann shift of the log per-round medians)
   double ratio = 0;          // raw_ratio / calibration ratio (= raw_ratio with --no-calibration)
