@@ -60,6 +60,22 @@ TEST(MachineState, MatchesTheLevelMostRoundsOfBothRunsShare) {
   EXPECT_EQ(std::min(none.kept_base, none.kept_new), 0u);
 }
 
+TEST(MachineState, AcrossStatesEachRunKeepsItsLevelNearestTheOther) {
+  // Baseline (a pool of two runs): 4 rounds at 2.6, 5 at 3.5; new: 4 at 3.8, 1 at 5.0. With at least
+  // 4 rounds to a level, the baseline's levels are 2.6 and 3.5 and the new run's 3.8: 3.5 and 3.8 are
+  // the closest pair, so the rounds at 2.6 and at 5.0 are left out.
+  StateMatch m = nearest_states(states({2.6, 2.6, 2.61, 2.59, 3.5, 3.52, 3.48, 3.5, 3.51}),
+                                states({3.8, 3.82, 5.0, 3.79, 3.8}), 0.04, 4);
+  EXPECT_EQ(m.keep_base, (std::vector<bool>{false, false, false, false, true, true, true, true, true}));
+  EXPECT_EQ(m.keep_new, (std::vector<bool>{true, true, false, true, true}));
+  EXPECT_EQ(m.kept_base, 5u);
+  EXPECT_EQ(m.kept_new, 4u);
+  // A run whose states spread with no level of 4 rounds keeps every round.
+  StateMatch spread = nearest_states(states({2.6, 2.6, 2.6, 2.6}), states({3.0, 3.2, 3.4, 3.6, 3.8}), 0.04, 4);
+  EXPECT_EQ(spread.kept_base, 4u);
+  EXPECT_EQ(spread.kept_new, 5u);
+}
+
 // A run of `rounds` rounds whose round r runs in state factor[r]: the calibration burst before each
 // case-round takes calibration_ms * factor, the case case_ms * response(factor); cpu_ms = ms * cpu_scale.
 RunData timed_run(const std::vector<double>& factor, double case_ms, double case_response, double cpu_scale = 1.0,

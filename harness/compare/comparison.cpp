@@ -101,16 +101,17 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
   t.judged = m.kept_base >= o.min_samples && m.kept_new >= o.min_samples;
   if (!t.judged) {
     // Too few rounds in a common state (or at all): the numbers over every round, divided by the
-    // calibration's ratio over every round. With enough rounds a side they are still tested, against
-    // the wider cross-state margin (CompareOptions::cross_state_exponent), so that a gross regression
-    // does not pass because the machine changed state between the runs.
+    // calibration's ratio over the same rounds. With enough rounds a side they are still tested, on
+    // each run's rounds around its state nearest the other's (nearest_states), against the wider
+    // cross-state margin (CompareOptions::cross_state_exponent), so that a gross regression does not
+    // pass because the machine changed state between the runs.
     t.across_states = enough_rounds && o.calibrate && o.cross_state_exponent >= 0;
     char buf[160];
     if (!enough_rounds) std::snprintf(buf, sizeof buf, "fewer than %zu rounds a side", o.min_samples);
     else std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state", m.kept_base,
                        sb.size(), m.kept_new, sn.size());
     t.note = buf;
-    m = match_states(sb, sn, every);
+    m = t.across_states ? nearest_states(sb, sn, o.state_tolerance, o.min_samples) : match_states(sb, sn, every);
   }
   std::vector<double> vb, vn, stb, stn;
   for (size_t i = 0; i < sb.size(); ++i)

@@ -73,4 +73,45 @@ StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<
   return m;
 }
 
+StateMatch nearest_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance,
+                          size_t min_rounds) {
+  const double width = std::log1p(tolerance);
+  auto near = [&](double state, double level) { return std::isfinite(state) && std::fabs(std::log(state / level)) <= width; };
+  // A run's levels with enough rounds near them (each round's own state is a candidate).
+  auto dense_levels = [&](const std::vector<RoundSample>& rs) {
+    std::vector<double> levels;
+    for (const auto& c : rs) {
+      if (!std::isfinite(c.state) || c.state <= 0) continue;
+      size_t n = 0;
+      for (const auto& r : rs) n += near(r.state, c.state);
+      if (n >= min_rounds) levels.push_back(c.state);
+    }
+    return levels;
+  };
+  auto typical_state = [](const std::vector<RoundSample>& rs) {
+    std::vector<double> v;
+    for (const auto& r : rs)
+      if (std::isfinite(r.state) && r.state > 0) v.push_back(r.state);
+    return median(std::move(v));
+  };
+  std::vector<double> lb = dense_levels(base), ln = dense_levels(fresh);
+  // A run without a dense level is represented by its median state, and keeps every round.
+  const bool all_base = lb.empty(), all_new = ln.empty();
+  if (all_base) lb = {typical_state(base)};
+  if (all_new) ln = {typical_state(fresh)};
+  double best_b = kNaN, best_n = kNaN, best_gap = std::numeric_limits<double>::infinity();
+  for (double b : lb)
+    for (double n : ln) {
+      const double gap = std::fabs(std::log(n / b));
+      if (gap < best_gap) best_gap = gap, best_b = b, best_n = n;
+    }
+  StateMatch m;
+  m.level = kNaN;
+  m.keep_base.assign(base.size(), all_base || !std::isfinite(best_gap));
+  m.keep_new.assign(fresh.size(), all_new || !std::isfinite(best_gap));
+  for (size_t i = 0; i < base.size(); ++i) m.kept_base += (m.keep_base[i] = m.keep_base[i] || near(base[i].state, best_b));
+  for (size_t i = 0; i < fresh.size(); ++i) m.kept_new += (m.keep_new[i] = m.keep_new[i] || near(fresh[i].state, best_n));
+  return m;
+}
+
 }  // namespace shadebench

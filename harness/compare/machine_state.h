@@ -43,4 +43,14 @@ struct StateMatch {
 // tolerance keeps every round.
 StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance);
 
+// For runs that share no state: in each run the rounds around one of its own levels (a level with at
+// least `min_rounds` rounds within `tolerance`), choosing the two levels closest together; a run with
+// no such level keeps every round. Comparing two unimodal groups keeps the relation between a case's
+// and the calibration's ratio that compare's cross-state margin assumes: over a baseline that mixes two
+// states the Hodges-Lehmann ratios land at the edge between the mixture's groups, a different place
+// for each case (measured: a pooled baseline with 13 rounds in the 2.6 ms state and 17 in the 3.5 ms
+// state gave three cases ratios past the margin against a run in the 3.8 ms state).
+StateMatch nearest_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance,
+                          size_t min_rounds);
+
 }  // namespace shadebench
