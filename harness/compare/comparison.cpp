@@ -67,11 +67,11 @@ std::vector<TestedClock> resolve_samples(const RunData& base, const RunData& fre
     if (choice == SampleChoice::Cpu) return {cpu};
     return {frame, cpu};
   }
-  // Auto. Measured with scripts/bench_compare.sh on four sets of ten A/A pairs (4% state tolerance):
-  // gating on the CPU time raised 1 false alarm in 40 pairs (a case 10% costlier in every round of one
-  // process) and flagged an 8% slowdown of every case on 22 of the other 23 pairs it judged; gating on
-  // either clock judged more pairs but raised a false alarm from the wall clock in sets where the CPU
-  // time raised none.
+  // Auto. Measured with scripts/bench_compare.sh on four sets of ten A/A pairs of single-process runs
+  // (4% state tolerance): gating on the CPU time raised 1 false alarm in 40 pairs (a case 10% costlier
+  // in every round of one process) and flagged an 8% slowdown of every case on 22 of the other 23 pairs
+  // it judged; gating on either clock judged more pairs but raised a false alarm from the wall clock in
+  // sets where the CPU time raised none.
   if (have_cpu && software_wall_clock(base) && software_wall_clock(fresh)) return {{SampleClock::Frame, false}, cpu};
   return {frame};
 }

@@ -21,7 +21,7 @@ struct FrameSample {
   // The process's CPU time over the same frame (all threads, llvmpipe's rasteriser threads included):
   // the work done, not the time other tenants kept the cores. NaN where unknown (older runs).
   double cpu_ms = std::numeric_limits<double>::quiet_NaN();
-  double t_s = std::numeric_limits<double>::quiet_NaN();  // frame start, seconds since the run began
+  double t_s = std::numeric_limits<double>::quiet_NaN();  // frame start, seconds since the process's first timed round
 };
 
 struct CaseRecord {
