@@ -144,17 +144,17 @@ TEST(CompareStates, TooFewRoundsInACommonStateAreUnreliableNotJudged) {
 }
 
 TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
-  // Every round of the new run in a state where the calibration is 1.3x slower: no common state. The
-  // cutoff across states is 1.05 * 1.3^0.5 = 1.05 * 1.140175 = 1.197184 (worked by hand).
-  const std::vector<double> slow_state(15, 1.3);
+  // Every round of the new run in a state where the calibration is 1.2x slower: no common state. The
+  // cutoff across states is 1.05 * 1.2 = 1.26 (worked by hand).
+  const std::vector<double> slow_state(15, 1.2);
   RunData base = timed_run(fifteen(1.0, 1.0, 0), 10.0, 1.0);
-  // A case that responds to the state 1.5x as much as the calibration (1.45 against 1.3: inside the
-  // measured range of responses) is not flagged: its calibrated ratio 1.115 is below the cutoff.
+  // A case that responds to the state 1.5x as much as the calibration (1.3 against 1.2: inside the
+  // measured range of responses) is not flagged: its calibrated ratio 1.083 is below the cutoff.
   const CaseComparison same = compare_runs(base, timed_run(slow_state, 10.0, 1.5), {}).cases.at(0);
   EXPECT_EQ(same.verdict, Verdict::Unreliable);
   EXPECT_TRUE(same.across_states);
-  EXPECT_NEAR(same.cutoff, 1.197184, 1e-3);
-  EXPECT_NE(same.note.find("judged across states: a change must pass 20%"), std::string::npos) << same.note;
+  EXPECT_NEAR(same.cutoff, 1.26, 1e-3);
+  EXPECT_NE(same.note.find("judged across states: a change must pass 26%"), std::string::npos) << same.note;
   // A 10% slowdown is below it too: not seen, and said so (unreliable).
   EXPECT_EQ(compare_runs(base, timed_run(slow_state, 11.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);
   // A 60% slowdown is a regression although the machine changed state between the runs.
@@ -162,7 +162,7 @@ TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
   EXPECT_EQ(gross.cases.at(0).verdict, Verdict::Regression);
   EXPECT_NEAR(gross.cases.at(0).ratio, 1.6, 0.01);
   EXPECT_TRUE(gross.any_regression());
-  // And a 40% speed-up an improvement: below 0.95 / 1.140175 = 0.8332.
+  // And a 40% speed-up an improvement: below 0.95 / 1.2 = 0.7917.
   EXPECT_EQ(compare_runs(base, timed_run(slow_state, 6.0, 1.0), {}).cases.at(0).verdict, Verdict::Improvement);
   // Turned off, nothing is judged across states.
   CompareOptions off;
@@ -171,7 +171,7 @@ TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
   EXPECT_EQ(unjudged.verdict, Verdict::Unreliable);
   EXPECT_FALSE(unjudged.across_states);
   // Too few rounds a side at all (here 5) are never judged, whatever the change.
-  const std::vector<double> five(5, 1.0), five_slow(5, 1.3);
+  const std::vector<double> five(5, 1.0), five_slow(5, 1.2);
   EXPECT_EQ(compare_runs(timed_run(five, 10.0, 1.0), timed_run(five_slow, 30.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);
 }
 
@@ -226,8 +226,8 @@ TEST(CompareStates, PooledBaselinesLetANewRunFindItsState) {
   RunData fast = timed_run(fifteen(1.0, 1.0, 0), 10.0, 3.5);
   RunData slow = timed_run(slow_state, 10.0, 3.5);
   RunData fresh = timed_run(slow_state, 10.0, 3.5);
-  // (This case responds 2.05x to a 1.3x state, beyond the c^1.44 measured here, so judged across
-  // states it would pass the wider margin: one more reason to pool. Without that judgement:)
+  // (This case responds 2.05x to a 1.3x state, c^2.7, beyond the c^1.9 measured here, so judged
+  // across states it would pass the wider margin: one more reason to pool. Without that judgement:)
   CompareOptions no_cross_state;
   no_cross_state.cross_state_exponent = -1.0;
   EXPECT_EQ(compare_runs(fast, fresh, no_cross_state).cases[0].verdict, Verdict::Unreliable);

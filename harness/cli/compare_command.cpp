@@ -33,10 +33,10 @@ machine state are compared: a round's state is the median of its calibration fra
 every case), and rounds within the state tolerance of a level both runs share are kept (the cases respond to a change of state very differently, so no
 calibration ratio cancels one). The ratio (Hodges-Lehmann on the log samples, with its 95% interval)
 is shown raw and divided by the calibration ratio over the same rounds; a regression needs both past
-the threshold. A case with fewer than 9 rounds a side in a common state is unreliable: its ratio
-over every round is still tested, and a regression there must pass 1 + threshold times c^0.5, where c
-is the calibration ratio (or 1/c) between the runs, because the cases respond to a state change from
-c^0.24 to c^1.44 (measured here); smaller changes are not judged.
+the threshold. A case with fewer than 9 rounds a side in a common state is unreliable: each run's
+rounds around its state nearest the other's are still tested, and a regression there must pass
+(1 + threshold) c, where c is the calibration ratio (or 1/c) between them, because the cases respond
+to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not judged.
   --threshold PCT          default 5
   --alpha P                default 0.01
   --samples WHICH          auto (default: cpu_ms gates on a software renderer timed by the wall
@@ -44,7 +44,7 @@ c^0.24 to c^1.44 (measured here); smaller changes are not judged.
                            or both (a regression on either gates)
   --state-tolerance PCT    how far apart two rounds' calibrations may lie and still count as one
                            machine state (default 4; inf keeps every round, dividing by the calibration)
-  --cross-state-exponent K the power of c above (default 0.5); off: no verdict across states
+  --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)

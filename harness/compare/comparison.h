@@ -47,13 +47,14 @@ struct CompareOptions {
   // of the 30, while judging 18 of them).
   double state_tolerance = 0.04;
   size_t min_samples = 9;   // fewer rounds a side in a common state: the verdict is unreliable
-  // Across machine states (too few rounds in a common one, but enough on each side), every round is
-  // compared and the calibrated ratio must also clear the calibration ratio c (or 1/c) to this power:
-  // a state change moved the 24 ci cases by c^0.24 to c^1.44 (measured here: 62 rounds in the 2.6 ms
-  // state against 156 in the 3.56 ms state, c = 1.37), so their calibrated ratios lay within
-  // c^-0.76 .. c^0.44 and, with the raw ratio's veto, only a slowdown beyond c^0.5 stands out.
-  // Negative: no verdict across states (every such case unreliable).
-  double cross_state_exponent = 0.5;
+  // Across machine states (too few rounds in a common one, but enough on each side), each run's rounds
+  // around its state nearest the other's are compared and the calibrated ratio must also clear the
+  // calibration ratio c (or 1/c) to this power. A state change moved the 24 ci cases by c^0.24 to
+  // c^1.44 between the 2.6 and 3.5 ms states (68 against 229 rounds), and the two cheapest cases by
+  // c^1.9 in one pooled comparison between the 4.2 and 5.1 ms states, which a power of 0.5 flagged: an
+  // unchanged case's calibrated ratio can reach c^0.9, so only a change beyond c stands out (the raw
+  // ratio's veto covers the other direction). Negative: no verdict across states.
+  double cross_state_exponent = 1.0;
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
   // comparison at alpha (24 cases tested each at 0.01 would raise one in about a fifth of A/A pairs).
