@@ -231,8 +231,8 @@ class Sweep {
     }
   }
 
-  // A case the interrupted run finished is kept as it was; one it had started is set up again (its
-  // scored frame and reference are recomputed, the reference from the cache) and keeps its rounds.
+  // A case the interrupted run (or an earlier process) finished is kept as it was; one it had set up
+  // but not measured in every round continues (continue_case) and keeps its rounds.
   void set_up_or_restore(CaseState& st) {
     auto row = previous_rows_.find(st.plan.id);
     auto frames = previous_frames_.find(st.plan.id);
@@ -274,9 +274,9 @@ class Sweep {
     st.record = base_record(st.plan);
     st.record.kept_row = row;
     st.record.note = cell("note");
-    for (auto [name, count] : {std::pair{"nan_pixels", &st.record.nan_pixels}, std::pair{"inf_pixels", &st.record.inf_pixels}})
-      if (!cell(name).empty()) *count = std::stoul(cell(name));
     try {
+      for (auto [name, count] : {std::pair{"nan_pixels", &st.record.nan_pixels}, std::pair{"inf_pixels", &st.record.inf_pixels}})
+        if (!cell(name).empty()) *count = std::stoul(cell(name));
       SceneGeometry& g = geometry_for(st.plan);
       const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
       st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
