@@ -8,6 +8,8 @@
 #  3. Sensitivity to a slowdown of one case alone (ONE, default the 1e4-triangle 8-light pixel case).
 #  4. The protocol of a CI job that keeps its last runs: the two runs of pair i-1 pooled as the
 #     baseline of run a_i; counts false alarms and runs with unreliable cases.
+#  5. With INTERLEAVED=N: N more A/A pairs whose processes alternate (scripts/ab_compare.sh with this
+#     build on both sides, the protocol of an A/B job), with the same counts and sensitivities.
 # Pairs whose runs shared no machine state for 9 rounds are judged across states (a change must pass a
 # wider margin, `compare --help`), so the scan of s goes on to 100%.
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
@@ -71,12 +73,12 @@ with open(dst, "w", newline="") as out:
         w.writerow(r)
 PY
 }
-smallest_flagged() {  # smallest_flagged PAIR [CASE]
+smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
   local found="" s
   for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20 0.25 0.30 0.40 0.50 0.70 1.00; do
-    scale "$runs/b$1" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${2:-}"
+    scale "$2" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${3:-}"
     set +e
-    "$sb" compare "$runs/a$1" "$tmp/s" >"$tmp/scmp.txt"
+    "$sb" compare "$1" "$tmp/s" >"$tmp/scmp.txt"
     rc=$?
     set -e
     if [ "$rc" = 1 ]; then
@@ -88,11 +90,11 @@ smallest_flagged() {  # smallest_flagged PAIR [CASE]
   echo "${found:-none up to 100%} [$unreliable at the last step]"
 }
 for i in $(seq 1 "$pairs"); do
-  echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$i")"
+  echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$runs/a$i" "$runs/b$i")"
 done
 one=${ONE:-spheres-t10000-l8-pixel-640x360}  # the lecture's per-pixel shading, mid-size
 for i in $(seq 1 "$pairs"); do
-  echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$i" "$one")"
+  echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$runs/a$i" "$runs/b$i" "$one")"
 done
 pooled_alarms=0 pooled_unjudged=0
 for i in $(seq 2 "$pairs"); do
@@ -107,3 +109,29 @@ for i in $(seq 2 "$pairs"); do
   grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && pooled_unjudged=$((pooled_unjudged + 1)) || true
 done
 echo "pooled: compare flagged $pooled_alarms of $((pairs - 1)) runs against the previous pair's two runs; $pooled_unjudged had unreliable cases"
+interleaved=${INTERLEAVED:-0}
+[ "$interleaved" -gt 0 ] || exit 0
+ab_alarms=0 ab_unjudged=0
+for i in $(seq 1 "$interleaved"); do
+  if [ -z "${REUSE:-}" ]; then
+    rm -rf "$runs/ab$i"
+    set +e
+    "$(dirname "$0")/ab_compare.sh" "$sb" "$sb" "$runs/ab$i" >/dev/null
+    set -e
+  fi
+  set +e
+  "$sb" compare "$runs/ab$i/base" "$runs/ab$i/new" >"$tmp/ab.txt"
+  rc=$?
+  set -e
+  summary=$(grep 'matched cases' "$tmp/ab.txt")
+  echo "interleaved A/A pair $i: exit $rc; $summary"
+  [ "$rc" = 1 ] && ab_alarms=$((ab_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/ab.txt" || true
+  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && ab_unjudged=$((ab_unjudged + 1)) || true
+done
+echo "interleaved A/A: compare flagged $ab_alarms of $interleaved pairs; $ab_unjudged had unreliable cases"
+for i in $(seq 1 "$interleaved"); do
+  echo "interleaved sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$runs/ab$i/base" "$runs/ab$i/new")"
+done
+for i in $(seq 1 "$interleaved"); do
+  echo "interleaved sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$runs/ab$i/base" "$runs/ab$i/new" "$one")"
+done
