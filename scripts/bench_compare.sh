@@ -32,25 +32,32 @@ else
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"; [ -n "${REUSE:-}${KEEP:-}" ] || rm -rf "$runs"' EXIT
-false_alarms=0 false_improvements=0 unjudged=0
+# judge LABEL DIR... : compare the run folders (baselines..., new), print the summary (and what
+# regressed); counts into alarms, improved and unjudged.
+alarms=0 improved=0 unjudged=0
+judge() {
+  local label=$1 rc summary
+  shift
+  set +e
+  "$sb" compare "$@" >"$tmp/cmp.txt"
+  rc=$?
+  set -e
+  summary=$(grep 'matched cases' "$tmp/cmp.txt")
+  echo "$label: exit $rc; $summary"
+  [ "$rc" = 1 ] && alarms=$((alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp.txt" || true
+  grep -q ' 0 improvement(s)' <<<"$summary" || improved=$((improved + 1))
+  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && unjudged=$((unjudged + 1)) || true
+}
 for i in $(seq 1 "$pairs"); do
   if [ -z "${REUSE:-}" ]; then
     rm -rf "$runs/a$i" "$runs/b$i"
     "$sb" run --preset ci --quiet --out "$runs/a$i" >/dev/null
     "$sb" run --preset ci --quiet --out "$runs/b$i" >/dev/null
   fi
-  set +e
-  "$sb" compare "$runs/a$i" "$runs/b$i" >"$tmp/cmp$i.txt"
-  rc=$?
-  set -e
-  summary=$(grep 'matched cases' "$tmp/cmp$i.txt")
-  echo "A/A pair $i: exit $rc; $summary"
-  [ "$rc" = 1 ] && false_alarms=$((false_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp$i.txt" || true
-  grep -q ' 0 improvement(s)' <<<"$summary" || false_improvements=$((false_improvements + 1))
-  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && unjudged=$((unjudged + 1)) || true
+  judge "A/A pair $i" "$runs/a$i" "$runs/b$i"
 done
-echo "A/A: compare flagged $false_alarms of $pairs pairs (target 0)"
-echo "A/A: $false_improvements of $pairs pairs had a false improvement; $unjudged had unreliable cases (no common machine state)"
+echo "A/A: compare flagged $alarms of $pairs pairs (target 0)"
+echo "A/A: $improved of $pairs pairs had a false improvement; $unjudged had unreliable cases (no common machine state)"
 
 scale() {  # scale SRC DST FACTOR [CASE]: the frame times (ms and cpu_ms) of every case but the
            # calibration, or of CASE alone, times FACTOR
@@ -96,22 +103,15 @@ one=${ONE:-spheres-t10000-l8-pixel-640x360}  # the lecture's per-pixel shading, 
 for i in $(seq 1 "$pairs"); do
   echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$runs/a$i" "$runs/b$i" "$one")"
 done
-pooled_alarms=0 pooled_unjudged=0
+alarms=0 improved=0 unjudged=0
 for i in $(seq 2 "$pairs"); do
   p=$((i - 1))
-  set +e
-  "$sb" compare "$runs/a$p" "$runs/b$p" "$runs/a$i" >"$tmp/pool.txt"
-  rc=$?
-  set -e
-  summary=$(grep 'matched cases' "$tmp/pool.txt")
-  echo "pooled baselines a$p b$p -> a$i: exit $rc; $summary"
-  [ "$rc" = 1 ] && pooled_alarms=$((pooled_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/pool.txt" || true
-  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && pooled_unjudged=$((pooled_unjudged + 1)) || true
+  judge "pooled baselines a$p b$p -> a$i" "$runs/a$p" "$runs/b$p" "$runs/a$i"
 done
-echo "pooled: compare flagged $pooled_alarms of $((pairs - 1)) runs against the previous pair's two runs; $pooled_unjudged had unreliable cases"
+echo "pooled: compare flagged $alarms of $((pairs > 0 ? pairs - 1 : 0)) runs against the previous pair's two runs; $improved had false improvements, $unjudged unreliable cases"
 interleaved=${INTERLEAVED:-0}
 [ "$interleaved" -gt 0 ] || exit 0
-ab_alarms=0 ab_unjudged=0
+alarms=0 improved=0 unjudged=0
 for i in $(seq 1 "$interleaved"); do
   if [ -z "${REUSE:-}" ]; then
     rm -rf "$runs/ab$i"
@@ -119,16 +119,9 @@ for i in $(seq 1 "$interleaved"); do
     "$(dirname "$0")/ab_compare.sh" "$sb" "$sb" "$runs/ab$i" >/dev/null
     set -e
   fi
-  set +e
-  "$sb" compare "$runs/ab$i/base" "$runs/ab$i/new" >"$tmp/ab.txt"
-  rc=$?
-  set -e
-  summary=$(grep 'matched cases' "$tmp/ab.txt")
-  echo "interleaved A/A pair $i: exit $rc; $summary"
-  [ "$rc" = 1 ] && ab_alarms=$((ab_alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/ab.txt" || true
-  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && ab_unjudged=$((ab_unjudged + 1)) || true
+  judge "interleaved A/A pair $i" "$runs/ab$i/base" "$runs/ab$i/new"
 done
-echo "interleaved A/A: compare flagged $ab_alarms of $interleaved pairs; $ab_unjudged had unreliable cases"
+echo "interleaved A/A: compare flagged $alarms of $interleaved pairs; $improved had a false improvement, $unjudged unreliable cases"
 for i in $(seq 1 "$interleaved"); do
   echo "interleaved sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$runs/ab$i/base" "$runs/ab$i/new")"
 done
