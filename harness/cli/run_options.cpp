@@ -59,6 +59,8 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
   --processes N        measure the rounds in N fresh processes in turn, rounds/N each (default 1;
                        ci: 3), so that one process's memory layout and thread placement do not
                        shift the whole run
+  --stop-after-round R measure rounds up to R only, then stop (--resume continues; what each
+                       process of --processes and scripts/ab_compare.sh run)
   --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
   --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
   --draw PATH          auto (default: per case, the faster in a short interleaved probe), arrays

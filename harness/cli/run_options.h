@@ -43,7 +43,7 @@ struct RunOptions {
   // folder), so that what one process draws by chance (memory layout, thread placement) is averaged
   // over N draws instead of shifting a whole run.
   size_t processes = 1;
-  size_t stop_after_round = 0;  // internal (--stop-after-round R, set for each of those processes): 0 = all
+  size_t stop_after_round = 0;  // --stop-after-round R (each of those processes gets one): 0 = all
   size_t ref_spp = 1;                                 // N x N stratified samples per reference pixel
   std::string ref_cache_dir = "results/.cache/reference";  // "" (--ref-cache none): no disk cache
   std::vector<std::string> command_line;
