@@ -42,7 +42,7 @@ judge() {
   "$sb" compare "$@" >"$tmp/cmp.txt"
   rc=$?
   set -e
-  summary=$(grep 'matched cases' "$tmp/cmp.txt")
+  summary=$(grep 'matched cases' "$tmp/cmp.txt" || echo "compare gave no summary (exit $rc)")
   echo "$label: exit $rc; $summary"
   [ "$rc" = 1 ] && alarms=$((alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp.txt" || true
   grep -q ' 0 improvement(s)' <<<"$summary" || improved=$((improved + 1))
@@ -117,6 +117,7 @@ for i in $(seq 1 "$interleaved"); do
     rm -rf "$runs/ab$i"
     set +e
     "$(dirname "$0")/ab_compare.sh" "$sb" "$sb" "$runs/ab$i" >/dev/null
+    [ $? = 2 ] && echo "interleaved pair $i: ab_compare.sh failed (exit 2)"
     set -e
   fi
   judge "interleaved A/A pair $i" "$runs/ab$i/base" "$runs/ab$i/new"

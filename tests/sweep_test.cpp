@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "harness/output/atomic_file.h"
@@ -120,6 +121,25 @@ TEST(Processes, MeasureTheRoundsOfOneRunFolderInFreshProcesses) {
   for (const auto& row : f.rows) case_rounds.insert({row[0], row[1]});
   EXPECT_EQ(case_rounds.size(), 7u * 3u);
   EXPECT_NE(test::read_file(d + "/three/meta.json").find("\"processes\": 3"), std::string::npos);
+  // Each process counts t_s from its own first timed round: a later round starts at a smaller t_s than
+  // the round before it ended, which in one process it never does.
+  auto round_starts = [](const CsvTable& frames) {
+    std::map<int, std::pair<double, double>> span;  // round -> (first, last) t_s of the calibration
+    for (const auto& row : frames.rows) {
+      if (row[0] != "calibration") continue;
+      const int round = std::stoi(row[1]);
+      const double t = std::stod(row[5]);
+      auto it = span.emplace(round, std::make_pair(t, t)).first;
+      it->second.first = std::min(it->second.first, t), it->second.second = std::max(it->second.second, t);
+    }
+    return span;
+  };
+  auto three_spans = round_starts(f);
+  auto one_spans = round_starts(parse_csv(test::read_file(d + "/one/frames.csv"), "frames.csv"));
+  for (int r : {2, 3}) {
+    EXPECT_LT(three_spans.at(r).first, three_spans.at(r - 1).second) << "round " << r;
+    EXPECT_GT(one_spans.at(r).first, one_spans.at(r - 1).second) << "round " << r;
+  }
 }
 
 TEST(Processes, AProcessThatStopsEarlyLeavesTheRestToResume) {

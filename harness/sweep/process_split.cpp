@@ -1,9 +1,11 @@
 #include "harness/sweep/process_split.h"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -26,6 +28,10 @@ int run_child(const std::vector<std::string>& argv) {
   const pid_t pid = fork();
   if (pid < 0) throw InputError(std::string("--processes: cannot start a process: ") + std::strerror(errno));
   if (pid == 0) {
+    // A process whose parent is stopped (a cancelled CI job) stops too, instead of writing on into a
+    // folder that a retry with --resume may already be continuing.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() == 1) _exit(2);
     execv("/proc/self/exe", cargv.data());
     std::fprintf(stderr, "shadebench: --processes: cannot run /proc/self/exe: %s\n", std::strerror(errno));
     _exit(2);

@@ -148,7 +148,7 @@ class Sweep {
       const RoundBudget budget = budget_for_round(o_, round);
       for (auto& st : states_) {
         progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
-        if (!st.active || o_.no_timing || has_round(st.timing, round)) continue;
+        if (!st.active || o_.no_timing || done_round(st.timing, round)) continue;
         try {
           measure_calibration_burst(round);
           const Size& s = st.plan.size;
@@ -202,9 +202,12 @@ class Sweep {
     calibration_record_.gpu_ms = calibration_timing_.gpu_ms;
   }
 
-  static bool has_round(const CaseTiming& t, size_t round) {
+  // Measured in this round, or in a later one: a case an earlier process (or the interrupted run) took
+  // past this round measured no frame in it (its --max-time cap was spent) and must not get a
+  // calibration burst under this round's number again, which would mix two processes' states.
+  static bool done_round(const CaseTiming& t, size_t round) {
     for (const auto& f : t.frames)
-      if (f.round == round) return true;
+      if (f.round >= round) return true;
     return false;
   }
 
@@ -257,12 +260,16 @@ class Sweep {
     } else {
       set_up(st);
     }
-    if (st.active && frames != previous_frames_.end()) {
-      st.timing.frames = frames->second;
-      for (const auto& f : frames->second) st.timing.measured_ms += f.ms;
-      st.timing.next_frame = static_cast<uint32_t>(frames->second.size());
-      st.record.frames = st.timing.frames;
+    if (frames == previous_frames_.end()) return;
+    st.record.frames = frames->second;  // kept even when the case fails in this process
+    if (!st.active) return;
+    st.timing.frames = frames->second;
+    for (const auto& f : frames->second) {
+      st.timing.measured_ms += f.ms;
+      if (clock_ == ClockKind::Gpu) st.timing.gpu_ms.push_back(f.ms);  // on the gpu clock ms is the GPU time
     }
+    st.timing.next_frame = static_cast<uint32_t>(frames->second.size());
+    st.record.gpu_ms = st.timing.gpu_ms;
   }
 
   // A case an earlier process (or an interrupted run) set up and scored, whose rounds are not all
