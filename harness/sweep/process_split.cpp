@@ -25,13 +25,14 @@ int run_child(const std::vector<std::string>& argv) {
   cargv.push_back(nullptr);
   std::cout.flush();
   std::cerr.flush();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw InputError(std::string("--processes: cannot start a process: ") + std::strerror(errno));
   if (pid == 0) {
     // A process whose parent is stopped (a cancelled CI job) stops too, instead of writing on into a
     // folder that a retry with --resume may already be continuing.
     prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() == 1) _exit(2);
+    if (getppid() != parent) _exit(2);  // the parent died before prctl took effect
     execv("/proc/self/exe", cargv.data());
     std::fprintf(stderr, "shadebench: --processes: cannot run /proc/self/exe: %s\n", std::strerror(errno));
     _exit(2);
