@@ -272,6 +272,12 @@ class Sweep {
     st.record.gpu_ms = st.timing.gpu_ms;
   }
 
+  // The case's lights, laid out by its scene's rig and uploaded.
+  void place_lights(CaseState& st, const Scene& scene) {
+    st.light_list = layout_lights(plan_.scenes[st.plan.scene_index].light_rig, static_cast<int>(st.plan.lights), scene);
+    st.lights = std::make_unique<GpuLights>(st.light_list);
+  }
+
   // A case an earlier process (or an interrupted run) set up and scored, whose rounds are not all
   // measured: made ready to draw on the draw path it ran on, without scoring it again (the scored
   // frame, reference and metrics are deterministic and already in its row, which is kept).
@@ -285,9 +291,7 @@ class Sweep {
       for (auto [name, count] : {std::pair{"nan_pixels", &st.record.nan_pixels}, std::pair{"inf_pixels", &st.record.inf_pixels}})
         if (!cell(name).empty()) *count = std::stoul(cell(name));
       SceneGeometry& g = geometry_for(st.plan);
-      const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
-      st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
-      st.lights = std::make_unique<GpuLights>(st.light_list);
+      place_lights(st, g.scene);
       const DrawPath path = parse_draw_path(cell("draw_path"));
       st.prepared = prepare_on(st, g.scene, upload(g, path));
       st.record.draw_path = to_string(path);
@@ -409,7 +413,6 @@ class Sweep {
   void set_up(CaseState& st) {
     st.record = base_record(st.plan);
     try {
-      const SceneSpec& spec = plan_.scenes[st.plan.scene_index];
       SceneGeometry& g = geometry_for(st.plan);
       st.record.triangles = g.scene.triangle_count();
       std::string why = find_variant(st.plan.variant)->make()->unsupported_reason(g.scene);
@@ -418,8 +421,7 @@ class Sweep {
         st.record.note = why;
         return;
       }
-      st.light_list = layout_lights(spec.light_rig, static_cast<int>(st.plan.lights), g.scene);
-      st.lights = std::make_unique<GpuLights>(st.light_list);
+      place_lights(st, g.scene);
       if (o_.draw_choice == DrawChoice::Auto && !o_.no_timing)
         st.prepared = choose_draw_path(st, g);
       else
