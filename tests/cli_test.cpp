@@ -72,6 +72,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"too_many_lights", "--lights 1025", "", "--lights: 1025 is out of range [1, 1024]"},
         BadInput{"size_zero", "--size 0x0", "", "--size: '0x0': width and height must be at least 1"},
         BadInput{"size_too_large", "--size 20000x20000", "", "--size: 20000x20000 exceeds this context's maximum"},
+        BadInput{"cpus_unknown", "--cpus 4095", "", "--cpus: '4095': CPU 4095 is not one this process may run on"},
+        BadInput{"cpus_malformed", "--cpus 0,x", "", "--cpus: '0,x': 'x' is not a CPU number"},
+        BadInput{"cpus_backwards", "--cpus 1-0", "", "--cpus: '1-0': the range '1-0' runs backwards"},
         BadInput{"memory", "--triangles 1e11", "", "GiB of memory is available"},
         BadInput{"glfw_without_display", "--backend glfw", "", "xvfb-run"}),
     [](const auto& info) { return std::string(info.param.name); });

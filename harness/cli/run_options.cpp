@@ -4,6 +4,7 @@
 #include <set>
 
 #include "harness/input_error.h"
+#include "harness/timing/cpu_affinity.h"
 #include "variants/variant.h"
 
 namespace shadebench {
@@ -17,6 +18,7 @@ struct Preset {
   DrawChoice draw;
   size_t frames = 20;  // measured frames per case over all rounds, at least
   size_t processes = 1;
+  const char* cpus = "all";
 };
 // design.md, Command line: quick = 24 cases, default = 48, ci = quick with more rounds, full = default
 // over every built-in scene. ci pins the draw path: a gate compares like with like, and the auto probe,
@@ -24,12 +26,14 @@ struct Preset {
 // 1-2 of 24 cases a run), which `compare` then sees as a change of 10-70%. ci measures its rounds in
 // 3 processes of 5: between two runs of one build in one machine state a case's median moved by 0.4-4%
 // (up to 10% in one run of 40), about 2.7x the spread its own rounds predict, so one process's draw
-// must not decide a whole side of a comparison.
+// must not decide a whole side of a comparison. ci runs on one CPU (--cpus last): measured over 16
+// runs here, a process on one core sees crisp speed states (calibration 2.5 or 3.5 ms, each within
+// 2%), between which the cases moved by c^0.77 to c^1.17; spread over both cores, by c^0.26 to c^1.43.
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> p = {
       {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 3, DrawChoice::Auto},
       {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
-      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 15, DrawChoice::Elements, 45, 3},
+      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, 15, DrawChoice::Elements, 45, 3, "last"},
       {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}, 3, DrawChoice::Auto},
   };
   return p;
@@ -45,7 +49,7 @@ std::string run_usage() {
 Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
 rounds, renders its scored frame, and writes a run folder (results.csv, frames.csv, meta.json, images/).
   --preset NAME        quick (24 cases), default (48), ci (quick, 15 rounds, --frames 45,
-                       --draw elements, --processes 3), full (default, every scene)
+                       --draw elements, --processes 3, --cpus last), full (default, every scene)
   --scene LIST         built-in scene names (spheres, bunny), scene files (.json) or OBJ files
   --variants LIST      simple,vertex,pixel,lightmap (default: all)
   --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10
@@ -61,6 +65,9 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
                        shift the whole run
   --stop-after-round R measure rounds up to R only, then stop (--resume continues; what each
                        process of --processes and scripts/ab_compare.sh run)
+  --cpus LIST          the CPUs to run on: all (default), last (the highest-numbered one this
+                       process may use; ci) or a list such as 1 or 0,2-3; the GL driver's threads
+                       share them. One core gives one speed state at a time on a shared machine
   --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
   --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
   --draw PATH          auto (default: per case, the faster in a short interleaved probe), arrays
@@ -101,6 +108,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   o.draw_choice = preset->draw;
   o.frames = preset->frames;
   o.processes = preset->processes;
+  o.cpus = preset->cpus;
   for (const auto& v : variant_registry()) o.variants.push_back(v.name);
 
   for (size_t i = 0; i < args.size(); ++i) {
@@ -136,6 +144,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--resume") o.resume = true;
     else if (a == "--processes") o.processes = parse_count(a, value()), processes_given = true;
     else if (a == "--stop-after-round") o.stop_after_round = parse_count(a, value());
+    else if (a == "--cpus") o.cpus = value();
     else if (a == "--shard") {
       const std::string& v = value();
       auto slash = v.find('/');
@@ -177,6 +186,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   if (o.processes > 1 && o.no_timing) throw InputError("--processes: " + std::to_string(o.processes) + " needs timed rounds (not --no-timing)");
   if (o.stop_after_round > o.rounds)
     throw InputError("--stop-after-round: " + std::to_string(o.stop_after_round) + " is past --rounds " + std::to_string(o.rounds));
+  o.pinned_cpus = resolve_cpus(o.cpus, allowed_cpus());
   // Duplicates in a list would make two identical cases; drop them, keeping the first.
   auto dedupe = [](auto& v) {
     std::vector<std::decay_t<decltype(v[0])>> out;
@@ -197,7 +207,7 @@ nlohmann::json RunOptions::to_json() const {
   return {{"preset", preset}, {"scenes", scenes}, {"variants", variants}, {"triangles", triangles}, {"triangles_given", triangles_given},
           {"lights", lights}, {"sizes", sizes_json}, {"frames", frames}, {"min_time_s", min_time_s},
           {"max_time_s", max_time_s}, {"max_frames", max_frames}, {"warmup_frames", warmup_frames},
-          {"rounds", rounds}, {"processes", processes},
+          {"rounds", rounds}, {"processes", processes}, {"cpus", cpus},
           {"clock", clock == ClockMode::Auto ? "auto" : clock == ClockMode::Wall ? "wall" : "gpu"},
           {"color_format", to_string(color_format)}, {"backend", to_string(backend)},
           {"draw_path", to_string(draw_choice)}, {"out_dir", out_dir}, {"no_error", no_error},

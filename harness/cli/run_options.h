@@ -43,6 +43,10 @@ struct RunOptions {
   // folder), so that what one process draws by chance (memory layout, thread placement) is averaged
   // over N draws instead of shifting a whole run.
   size_t processes = 1;
+  // --cpus: "all", "last" or a list (cpu_affinity.h); pinned_cpus is what it resolved to here (empty:
+  // the mask is left alone).
+  std::string cpus = "all";
+  std::vector<int> pinned_cpus;
   size_t stop_after_round = 0;  // --stop-after-round R (each of those processes gets one): 0 = all
   size_t ref_spp = 1;                                 // N x N stratified samples per reference pixel
   std::string ref_cache_dir = "results/.cache/reference";  // "" (--ref-cache none): no disk cache

@@ -10,6 +10,8 @@
 #include <thread>
 #include <unistd.h>
 
+#include "harness/timing/cpu_affinity.h"
+
 namespace shadebench {
 namespace {
 std::string run_command(const std::string& cmd, bool* ok = nullptr) {
@@ -77,7 +79,7 @@ nlohmann::json environment_json(const GlInfo& gl) {
   if (git_ok) git["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no").empty();
   return {
       {"host", host},
-      {"cpu", {{"model", cpu_model()}, {"cores", std::thread::hardware_concurrency()}}},
+      {"cpu", {{"model", cpu_model()}, {"cores", std::thread::hardware_concurrency()}, {"affinity", format_cpu_list(allowed_cpus())}}},
       {"memory_bytes", mem_total_bytes()},
       {"os", run_command("uname -srm")},
       {"gl",

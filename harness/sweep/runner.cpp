@@ -22,6 +22,7 @@
 #include "harness/sweep/case_plan.h"
 #include "harness/sweep/process_split.h"
 #include "harness/sweep/progress.h"
+#include "harness/timing/cpu_affinity.h"
 #include "harness/timing/frame_loop.h"
 #include "scenes/generators.h"
 #include "variants/variant.h"
@@ -543,6 +544,9 @@ class Sweep {
 }  // namespace
 
 int run_sweep(const RunOptions& options) {
+  // Before any GL context exists, so that the driver's worker threads inherit the mask; the processes
+  // of --processes inherit it too (and pin themselves again from the same options).
+  pin_to_cpus(options.pinned_cpus);
   if (options.processes > 1 && options.stop_after_round == 0) {
     (void)plan_sweep(options);  // bad input is reported once, before any process starts
     return run_in_processes(options);

@@ -1,0 +1,29 @@
+#pragma once
+// `run --cpus`: the CPUs the process (and so the GL driver's worker threads, which inherit the mask of
+// the thread that creates the context) may run on.
+//
+// Why: on a shared machine each core switches speed on its own (measured here with `taskset`: the
+// calibration's CPU time per frame on core 0 went 3.2 -> 2.46 ms while core 1 stayed at 2.44 ms), and a
+// process spread over two cores also pays for their interplay (2.78 ms unpinned, then 3.5 ms after core
+// 0 sped up). A process kept on one core sees one speed state at a time, to which the calibration
+// responds like the cases do.
+#include <string>
+#include <vector>
+
+namespace shadebench {
+
+// The CPUs this process may run on now (sched_getaffinity), ascending.
+std::vector<int> allowed_cpus();
+
+// "all" (leave the mask alone: an empty list), "last" (the highest-numbered allowed CPU: CPU 0 takes
+// more of the kernel's housekeeping), or a list such as "1" or "0,2-3". Throws InputError naming
+// --cpus and the value for a malformed list or a CPU outside `allowed`.
+std::vector<int> resolve_cpus(const std::string& spec, const std::vector<int>& allowed);
+
+// Restricts the calling thread (and the threads it creates afterwards) to `cpus`; an empty list does
+// nothing. Throws InputError when the kernel refuses.
+void pin_to_cpus(const std::vector<int>& cpus);
+
+std::string format_cpu_list(const std::vector<int>& cpus);  // "0-1,3"
+
+}  // namespace shadebench
