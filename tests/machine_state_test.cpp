@@ -70,10 +70,11 @@ TEST(MachineState, AcrossStatesEachRunKeepsItsLevelNearestTheOther) {
   EXPECT_EQ(m.keep_new, (std::vector<bool>{true, true, false, true, true}));
   EXPECT_EQ(m.kept_base, 5u);
   EXPECT_EQ(m.kept_new, 4u);
-  // A run whose states spread with no level of 4 rounds keeps every round.
+  // A run whose states spread with no level of 4 rounds keeps nothing: it is not compared across
+  // states (its mixture of states would land each case's ratio somewhere else).
   StateMatch spread = nearest_states(states({2.6, 2.6, 2.6, 2.6}), states({3.0, 3.2, 3.4, 3.6, 3.8}), 0.04, 4);
-  EXPECT_EQ(spread.kept_base, 4u);
-  EXPECT_EQ(spread.kept_new, 5u);
+  EXPECT_EQ(spread.kept_new, 0u);
+  EXPECT_EQ(spread.keep_new, std::vector<bool>(5, false));
 }
 
 // A run of `rounds` rounds whose round r runs in state factor[r]: the calibration burst before each
@@ -170,6 +171,13 @@ TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
   const CaseComparison unjudged = compare_runs(base, timed_run(slow_state, 16.0, 1.0), off).cases.at(0);
   EXPECT_EQ(unjudged.verdict, Verdict::Unreliable);
   EXPECT_FALSE(unjudged.across_states);
+  // A new run that held no state for 9 rounds (5 rounds at 1.12x, 3 at 1.05x, 7 at 1.6x) is not
+  // judged across states either, however large the change: its rounds mix states.
+  const std::vector<double> mixed = {1.12, 1.12, 1.12, 1.12, 1.12, 1.05, 1.05, 1.05, 1.6, 1.6, 1.6, 1.6, 1.6, 1.6, 1.6};
+  const CaseComparison spread = compare_runs(base, timed_run(mixed, 16.0, 1.0), {}).cases.at(0);
+  EXPECT_EQ(spread.verdict, Verdict::Unreliable);
+  EXPECT_FALSE(spread.across_states);
+  EXPECT_NE(spread.note.find("the new run held no machine state for 9 rounds"), std::string::npos) << spread.note;
   // Too few rounds a side at all (here 5) are never judged, whatever the change.
   const std::vector<double> five(5, 1.0), five_slow(5, 1.2);
   EXPECT_EQ(compare_runs(timed_run(five, 10.0, 1.0), timed_run(five_slow, 30.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);

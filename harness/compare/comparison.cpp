@@ -106,12 +106,21 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
     // cross-state margin (CompareOptions::cross_state_exponent), so that a gross regression does not
     // pass because the machine changed state between the runs.
     t.across_states = enough_rounds && o.calibrate && o.cross_state_exponent >= 0;
-    char buf[160];
+    char buf[200];
     if (!enough_rounds) std::snprintf(buf, sizeof buf, "fewer than %zu rounds a side", o.min_samples);
     else std::snprintf(buf, sizeof buf, "only %zu/%zu and %zu/%zu rounds ran in a common machine state", m.kept_base,
                        sb.size(), m.kept_new, sn.size());
     t.note = buf;
-    m = t.across_states ? nearest_states(sb, sn, o.state_tolerance, o.min_samples) : match_states(sb, sn, every);
+    if (t.across_states) {
+      m = nearest_states(sb, sn, o.state_tolerance, o.min_samples);
+      if (m.kept_base == 0 || m.kept_new == 0) {
+        t.across_states = false;
+        std::snprintf(buf, sizeof buf, "; the %s run held no machine state for %zu rounds, so not judged across states either",
+                      m.kept_base == 0 ? "baseline" : "new", o.min_samples);
+        t.note += buf;
+      }
+    }
+    if (!t.across_states) m = match_states(sb, sn, every);
   }
   std::vector<double> vb, vn, stb, stn;
   for (size_t i = 0; i < sb.size(); ++i)

@@ -88,29 +88,25 @@ StateMatch nearest_states(const std::vector<RoundSample>& base, const std::vecto
     }
     return levels;
   };
-  auto typical_state = [](const std::vector<RoundSample>& rs) {
-    std::vector<double> v;
-    for (const auto& r : rs)
-      if (std::isfinite(r.state) && r.state > 0) v.push_back(r.state);
-    return median(std::move(v));
-  };
-  std::vector<double> lb = dense_levels(base), ln = dense_levels(fresh);
-  // A run without a dense level is represented by its median state, and keeps every round.
-  const bool all_base = lb.empty(), all_new = ln.empty();
-  if (all_base) lb = {typical_state(base)};
-  if (all_new) ln = {typical_state(fresh)};
+  StateMatch m;
+  m.level = kNaN;
+  m.keep_base.assign(base.size(), false);
+  m.keep_new.assign(fresh.size(), false);
+  const std::vector<double> lb = dense_levels(base), ln = dense_levels(fresh);
+  if (lb.empty() || ln.empty()) {  // a run that held no state: nothing to compare across states; the
+    // other run keeps its first level's rounds, so that kept_base or kept_new says which run it was
+    for (size_t i = 0; i < base.size() && !lb.empty(); ++i) m.kept_base += (m.keep_base[i] = near(base[i].state, lb[0]));
+    for (size_t i = 0; i < fresh.size() && !ln.empty(); ++i) m.kept_new += (m.keep_new[i] = near(fresh[i].state, ln[0]));
+    return m;
+  }
   double best_b = kNaN, best_n = kNaN, best_gap = std::numeric_limits<double>::infinity();
   for (double b : lb)
     for (double n : ln) {
       const double gap = std::fabs(std::log(n / b));
       if (gap < best_gap) best_gap = gap, best_b = b, best_n = n;
     }
-  StateMatch m;
-  m.level = kNaN;
-  m.keep_base.assign(base.size(), all_base || !std::isfinite(best_gap));
-  m.keep_new.assign(fresh.size(), all_new || !std::isfinite(best_gap));
-  for (size_t i = 0; i < base.size(); ++i) m.kept_base += (m.keep_base[i] = m.keep_base[i] || near(base[i].state, best_b));
-  for (size_t i = 0; i < fresh.size(); ++i) m.kept_new += (m.keep_new[i] = m.keep_new[i] || near(fresh[i].state, best_n));
+  for (size_t i = 0; i < base.size(); ++i) m.kept_base += (m.keep_base[i] = near(base[i].state, best_b));
+  for (size_t i = 0; i < fresh.size(); ++i) m.kept_new += (m.keep_new[i] = near(fresh[i].state, best_n));
   return m;
 }
 

@@ -44,12 +44,15 @@ struct StateMatch {
 StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance);
 
 // For runs that share no state: in each run the rounds around one of its own levels (a level with at
-// least `min_rounds` rounds within `tolerance`), choosing the two levels closest together; a run with
-// no such level keeps every round. Comparing two unimodal groups keeps the relation between a case's
-// and the calibration's ratio that compare's cross-state margin assumes: over a baseline that mixes two
-// states the Hodges-Lehmann ratios land at the edge between the mixture's groups, a different place
-// for each case (measured: a pooled baseline with 13 rounds in the 2.6 ms state and 17 in the 3.5 ms
-// state gave three cases ratios past the margin against a run in the 3.8 ms state).
+// least `min_rounds` rounds within `tolerance`), choosing the two levels closest together. A run with
+// no such level keeps nothing (its kept_base or kept_new is 0, the other run's its first level's
+// rounds): it is not compared across states at all.
+// Comparing two unimodal groups keeps the relation between a case's and the calibration's ratio that
+// compare's cross-state margin assumes: over rounds that mix two states the Hodges-Lehmann ratios land
+// at the edge between the mixture's groups, a different place for each case (measured: a pooled
+// baseline with 13 rounds in the 2.6 ms state and 17 in the 3.5 ms state gave three cases ratios past
+// the margin against a run in the 3.8 ms state; and a run with 5 rounds at 2.8, 3 at 2.6 and 7 at
+// 4.0 ms, all of its rounds kept, raised 8-9 false regressions against each of 4 runs at 2.5 ms).
 StateMatch nearest_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance,
                           size_t min_rounds);
 
