@@ -11,7 +11,8 @@
 #  5. With INTERLEAVED=N: N more A/A pairs whose processes alternate (scripts/ab_compare.sh with this
 #     build on both sides, the protocol of an A/B job), with the same counts and sensitivities.
 # Pairs whose runs shared no machine state for 9 rounds are judged across states (a change must pass a
-# wider margin, `compare --help`), so the scan of s goes on to 100%.
+# wider margin, `compare --help`), so the scan of s goes on to 100%. "flagged" is compare's exit 1: a
+# case's regression or the suite's (the geometric mean over the cases); the note says which.
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
 #   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
 #   REUSE=DIR  judge the run folders already in DIR instead of running new ones
@@ -45,7 +46,7 @@ judge() {
   summary=$(grep 'matched cases' "$tmp/cmp.txt" || echo "compare gave no summary (exit $rc)")
   echo "$label: exit $rc; $summary"
   [ "$rc" = 1 ] && alarms=$((alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp.txt" || true
-  grep -q ' 0 improvement(s)' <<<"$summary" || improved=$((improved + 1))
+  grep -q ' 0 improvement(s).*suite [a-zA-Z]*$' <<<"$summary" && ! grep -q 'suite improvement' <<<"$summary" || improved=$((improved + 1))
   grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && unjudged=$((unjudged + 1)) || true
 }
 for i in $(seq 1 "$pairs"); do
@@ -89,7 +90,7 @@ smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
     rc=$?
     set -e
     if [ "$rc" = 1 ]; then
-      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt"))"
+      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt")$(grep -q 'suite REGRESSION' "$tmp/scmp.txt" && echo '; the suite')"
       break
     fi
   done

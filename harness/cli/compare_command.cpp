@@ -37,6 +37,11 @@ the threshold. A case with fewer than 9 rounds a side in a common state is unrel
 rounds around its state nearest the other's are still tested, and a regression there must pass
 (1 + threshold) c, where c is the calibration ratio (or 1/c) between them, because the cases respond
 to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not judged.
+  suite        the geometric mean of the tested cases' calibrated ratios: a regression when past
+               1 + threshold and Wilcoxon's signed-rank test of the cases' log ratios is significant
+               (in Holm's family with the cases); it catches a slowdown shared by many cases, which
+               across states the calibration tracks far better than any one case (within 2.6% on
+               63 pairs of pinned runs here); needs 8 tested cases
   --threshold PCT          default 5
   --alpha P                default 0.01
   --samples WHICH          auto (default: cpu_ms gates on a software renderer timed by the wall
@@ -46,11 +51,12 @@ to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not 
                            machine state (default 4; inf keeps every round, dividing by the calibration)
   --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
+  --no-suite               no verdict on the suite's geometric mean
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
   --allow-renderer-change  compare runs on different GL renderers or versions
   --json FILE              also write the comparison as JSON
-Exit status: 0 nothing regressed, 1 a case regressed, 2 bad input.
+Exit status: 0 nothing regressed, 1 a case or the suite regressed, 2 bad input.
 )";
 }
 
@@ -88,6 +94,7 @@ int run_compare(const std::vector<std::string>& args) {
       if (v != "off" && !(o.cross_state_exponent >= 0 && o.cross_state_exponent <= 10))
         throw InputError("--cross-state-exponent: " + v + " is out of range [0, 10] (or off)");
     } else if (a == "--no-calibration") o.calibrate = false;
+    else if (a == "--no-suite") o.min_suite_cases = 0;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
     else if (a == "--json") json_path = value();
@@ -140,8 +147,14 @@ int run_compare(const std::vector<std::string>& args) {
   }
   for (const auto& id : c.only_in_baseline) std::printf("only in baseline: %s\n", id.c_str());
   for (const auto& id : c.only_in_new) std::printf("only in new:      %s\n", id.c_str());
-  std::printf("\n%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable\n",
-              c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable);
+  const SuiteTest& st = c.suite;
+  std::string suite_verdict = to_string(st.verdict);
+  if (!st.note.empty()) suite_verdict += " (" + st.note + ")";
+  std::printf("\nsuite: %zu tested cases, geometric mean of their ratios %.4f (raw %.4f, calib %.4f), signed-rank p %.2g => %s\n",
+              st.cases, st.ratio, st.raw_ratio, st.calibration_ratio, st.p_value, suite_verdict.c_str());
+  std::printf("%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable; suite %s\n",
+              c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable,
+              to_string(st.verdict).c_str());
   std::printf("n_b, n_n: rounds compared / measured; calib: the calibration's ratio over those rounds\n");
   if (c.unreliable)
     std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable%s\n",
@@ -156,6 +169,10 @@ int run_compare(const std::vector<std::string>& args) {
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
     j["samples"] = "per-round medians of " + clocks;
+    j["suite"] = {{"cases", st.cases}, {"ratio", st.ratio}, {"raw_ratio", st.raw_ratio},
+                  {"calibration_ratio", st.calibration_ratio}, {"p", st.p_value}, {"p_exact", st.exact_p},
+                  {"alpha_used", st.alpha_used}, {"significant", st.significant}, {"verdict", to_string(st.verdict)},
+                  {"note", st.note}};
     j["cross_state_exponent"] = o.cross_state_exponent >= 0 ? nlohmann::json(o.cross_state_exponent) : nlohmann::json("off");
     j["state_tolerance"] = std::isinf(o.state_tolerance) ? nlohmann::json("inf") : nlohmann::json(o.state_tolerance);
     j["cases"] = nlohmann::json::array();

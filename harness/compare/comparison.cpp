@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "harness/compare/rank_tests.h"
 #include "harness/input_error.h"
@@ -86,6 +87,28 @@ double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, Shif
   return std::exp(hl.estimate);
 }
 
+// The suite's ratios of one case (ClockTest::suite_ratio): the rounds of the case's own test when it
+// was judged, else kSuiteMinRounds a side in a common state, else around each run's nearest state.
+void suite_ratios(ClockTest& t, const std::vector<RoundSample>& sb, const std::vector<RoundSample>& sn, const CompareOptions& o) {
+  t.suite_ratio = t.suite_raw_ratio = NAN;
+  if (t.judged) {
+    t.suite_ratio = t.ratio, t.suite_raw_ratio = t.raw_ratio, t.suite_calibration_ratio = t.calibration_ratio;
+    return;
+  }
+  if (!o.calibrate) return;  // no states to choose rounds by: only judged cases count
+  StateMatch m = match_states(sb, sn, o.state_tolerance);
+  if (m.kept_base < kSuiteMinRounds || m.kept_new < kSuiteMinRounds) m = nearest_states(sb, sn, o.state_tolerance, kSuiteMinRounds);
+  if (m.kept_base < kSuiteMinRounds || m.kept_new < kSuiteMinRounds) return;
+  std::vector<double> vb, vn, stb, stn;
+  for (size_t i = 0; i < sb.size(); ++i)
+    if (m.keep_base[i]) vb.push_back(sb[i].value), stb.push_back(sb[i].state);
+  for (size_t i = 0; i < sn.size(); ++i)
+    if (m.keep_new[i]) vn.push_back(sn[i].value), stn.push_back(sn[i].state);
+  t.suite_calibration_ratio = hl_ratio(stb, stn);
+  t.suite_raw_ratio = hl_ratio(vb, vn);
+  t.suite_ratio = t.suite_raw_ratio / t.suite_calibration_ratio;
+}
+
 // One case on one clock: the rounds in a common machine state, their ratio and the test.
 ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<FrameSample>& fn,
                      const std::vector<FrameSample>& cb, const std::vector<FrameSample>& cn, SampleClock clock,
@@ -157,7 +180,61 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
     t.note += buf;
   }
   if (!t.judged) t.verdict = Verdict::Unreliable;
+  suite_ratios(t, sb, sn, o);
   return t;
+}
+}  // namespace
+
+namespace {
+// The suite's numbers over every case with suite ratios on its first gating clock (a case whose runs
+// never held a state for kSuiteMinRounds rounds is left out: its ratios would come from mixed rounds).
+// Returns whether the suite takes part in the tests.
+bool prepare_suite(Comparison& cmp, const CompareOptions& o) {
+  SuiteTest& s = cmp.suite;
+  std::vector<double> logs, raw_logs, calibrations;
+  for (const auto& c : cmp.cases)
+    for (const auto& t : c.tests) {
+      if (!t.gates) continue;
+      if (t.suite_ratio > 0 && std::isfinite(t.suite_ratio) && t.suite_raw_ratio > 0 && std::isfinite(t.suite_raw_ratio)) {
+        logs.push_back(std::log(t.suite_ratio));
+        raw_logs.push_back(std::log(t.suite_raw_ratio));
+        calibrations.push_back(t.suite_calibration_ratio);
+      }
+      break;  // the first gating clock speaks for the case
+    }
+  s.cases = logs.size();
+  if (s.cases == 0) {
+    s.note = "no case was tested";
+    return false;
+  }
+  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
+  s.ratio = std::exp(mean(logs));
+  s.raw_ratio = std::exp(mean(raw_logs));
+  s.calibration_ratio = median_of(calibrations);
+  if (o.min_suite_cases == 0 || s.cases < o.min_suite_cases) {
+    char buf[96];
+    if (o.min_suite_cases == 0) std::snprintf(buf, sizeof buf, "suite gate off");
+    else std::snprintf(buf, sizeof buf, "%zu tested cases, fewer than %zu", s.cases, o.min_suite_cases);
+    s.note = buf;
+    return false;
+  }
+  const SignedRank w = wilcoxon_signed_rank(logs);
+  s.p_value = w.p_two_sided;
+  s.exact_p = w.exact;
+  return true;
+}
+
+// Past the threshold and significant. The raw ratio's veto (a change that only the calibration shows)
+// applies where the runs ran in one state (their calibration ratio within the state tolerance); across
+// states the raw ratio carries the state change itself, and the calibration's tracking of the suite is
+// what was measured (SuiteTest).
+void judge_suite(SuiteTest& s, const CompareOptions& o) {
+  const bool one_state = std::fabs(std::log(s.calibration_ratio)) <= std::log1p(o.state_tolerance);
+  const bool slower = s.ratio > 1.0 + o.threshold, faster = s.ratio < 1.0 - o.threshold;
+  const bool vetoed = one_state && ((slower && s.raw_ratio <= 1.0 + o.threshold) || (faster && s.raw_ratio >= 1.0 - o.threshold));
+  s.verdict = Verdict::Unchanged;
+  if (s.significant && !vetoed) s.verdict = slower ? Verdict::Regression : faster ? Verdict::Improvement : Verdict::Unchanged;
+  if (s.significant && vetoed) s.note = "the raw ratio does not pass the threshold: only the calibration changed";
 }
 }  // namespace
 
@@ -219,19 +296,30 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     }
     cmp.cases.push_back(std::move(c));
   }
-  // Significance, with Holm's step-down over every gating test that was judged: the k-th smallest of
-  // m p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
+  // Significance, with Holm's step-down over every gating test that was judged and the suite's: the
+  // k-th smallest of m p-values is tested at alpha / (m - k + 1), stopping at the first that fails.
+  struct Tested {
+    double p;
+    double* alpha_used;
+    bool* significant;
+  };
   std::vector<ClockTest*> tested;
+  std::vector<Tested> family;
   for (auto& c : cmp.cases)
     for (auto& t : c.tests)
-      if ((t.judged || t.across_states) && t.gates) tested.push_back(&t);
-  std::sort(tested.begin(), tested.end(), [](const auto* a, const auto* b) { return a->p_value < b->p_value; });
+      if ((t.judged || t.across_states) && t.gates) tested.push_back(&t), family.push_back({t.p_value, &t.alpha_used, &t.significant});
+  const bool suite_tested = prepare_suite(cmp, o);
+  if (suite_tested) family.push_back({cmp.suite.p_value, &cmp.suite.alpha_used, &cmp.suite.significant});
+  std::stable_sort(family.begin(), family.end(), [](const Tested& a, const Tested& b) { return a.p < b.p; });
   bool still = true;
-  for (size_t k = 0; k < tested.size(); ++k) {
-    ClockTest& t = *tested[k];
-    t.alpha_used = o.family_wise ? o.alpha / static_cast<double>(tested.size() - k) : o.alpha;
-    still = still && t.p_value < t.alpha_used;
-    t.significant = o.family_wise ? still : t.p_value < o.alpha;
+  for (size_t k = 0; k < family.size(); ++k) {
+    *family[k].alpha_used = o.family_wise ? o.alpha / static_cast<double>(family.size() - k) : o.alpha;
+    still = still && family[k].p < *family[k].alpha_used;
+    *family[k].significant = o.family_wise ? still : family[k].p < o.alpha;
+  }
+  if (suite_tested) judge_suite(cmp.suite, o);
+  for (ClockTest* tp : tested) {
+    ClockTest& t = *tp;
     // Both the raw and the calibrated ratio must pass the threshold: the calibration vetoes a change
     // that the whole machine shows, the raw ratio a change that only the calibration workload shows.
     // Across states the ratio must pass the wider cutoff (test_clock); an improvement mirrors it.
@@ -262,8 +350,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
                                 : any_judged ? Verdict::Unchanged : Verdict::Unreliable;
     static_cast<ClockTest&>(c) = *decider;
     c.verdict = verdict;
-    const ClockTest& frame = c.tests.front();
-    if (frame.ratio > 0 && std::isfinite(frame.ratio)) log_sum += std::log(frame.ratio), ++log_n;
+    if (c.ratio > 0 && std::isfinite(c.ratio)) log_sum += std::log(c.ratio), ++log_n;
     cmp.regressions += c.verdict == Verdict::Regression;
     cmp.improvements += c.verdict == Verdict::Improvement;
     cmp.unreliable += c.verdict == Verdict::Unreliable;

@@ -55,6 +55,9 @@ struct CompareOptions {
   // unchanged case's calibrated ratio can reach c^0.9, so only a change beyond c stands out (the raw
   // ratio's veto covers the other direction). Negative: no verdict across states.
   double cross_state_exponent = 1.0;
+  // The suite gate (SuiteTest): needs this many tested cases, since the signed-rank test cannot reach
+  // alpha = 0.01 with fewer than 8 (2 / 2^8 = 0.0078). 0 turns the gate off.
+  size_t min_suite_cases = 8;
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
   // comparison at alpha (24 cases tested each at 0.01 would raise one in about a fifth of A/A pairs).
@@ -84,6 +87,10 @@ struct ClockTest {
   bool significant = false;
   Verdict verdict = Verdict::Unchanged;
   std::string note;          // why it is unreliable
+  // What the suite (SuiteTest) takes from this case: the same ratios, but over rounds chosen with only
+  // kSuiteMinRounds a side (in a common state, else around each run's nearest state), since the suite's
+  // evidence comes from many cases; NaN where no such rounds exist.
+  double suite_ratio = 0, suite_raw_ratio = 0, suite_calibration_ratio = 1;
 };
 
 // A matched case: its tests, and as a ClockTest the deciding one (the regression or improvement,
@@ -96,14 +103,35 @@ struct CaseComparison : ClockTest {
   std::string remark;  // a changed draw path
 };
 
+// The whole suite: a uniform slowdown of many cases, each too small to judge alone or judged across
+// machine states against the wide per-case margin, still shows in their geometric mean. Measured on
+// every pair of 16 pinned ci runs of one build (scripts/bench_compare.sh runs, 120 pairs): the
+// geometric mean of the cases' calibrated ratios stayed within 0.980-1.007 on the 42 pairs that shared
+// a state and 0.974-1.025 on the 63 judged across states, while single cases reached 0.89 and 1.14:
+// across states the calibration tracks the suite as a whole far better than any one case.
+constexpr size_t kSuiteMinRounds = 3;
+struct SuiteTest {
+  size_t cases = 0;            // matched cases with suite ratios on their first gating clock
+  double ratio = 0;            // the geometric mean of their calibrated ratios
+  double raw_ratio = 0;        // of their raw ratios
+  double calibration_ratio = 1;  // the median of their calibration ratios
+  double p_value = 1;          // Wilcoxon signed-rank test of their log calibrated ratios against 0
+  bool exact_p = false;
+  double alpha_used = 0;
+  bool significant = false;
+  Verdict verdict = Verdict::Unreliable;
+  std::string note;            // why it is unreliable, or which veto applied
+};
+
 struct Comparison {
   std::vector<CaseComparison> cases;
   std::vector<std::string> only_in_baseline, only_in_new;
   std::vector<TestedClock> clocks;  // which times were tested, and which gate
   double calibration_ratio = 1;  // median new / baseline of the calibration's frame times (whole runs)
-  double geomean_ratio = 1;      // of the frame-time ratios over the matched cases
+  double geomean_ratio = 1;      // of the matched cases' ratios (each case's deciding test)
+  SuiteTest suite;
   size_t regressions = 0, improvements = 0, quality_regressions = 0, unreliable = 0;
-  bool any_regression() const { return regressions > 0 || quality_regressions > 0; }
+  bool any_regression() const { return regressions > 0 || quality_regressions > 0 || suite.verdict == Verdict::Regression; }
 };
 
 // The clocks tested for two runs (SampleChoice). Throws InputError when cpu is asked for and a run
