@@ -90,7 +90,8 @@ smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
     rc=$?
     set -e
     if [ "$rc" = 1 ]; then
-      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt")$(grep -q 'suite REGRESSION' "$tmp/scmp.txt" && echo '; the suite')"
+      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt"))"
+      if grep -q 'suite REGRESSION' "$tmp/scmp.txt"; then found="$found and the suite"; fi
       break
     fi
   done
