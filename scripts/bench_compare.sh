@@ -95,7 +95,7 @@ smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
       break
     fi
   done
-  unreliable=$(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* unreliable')
+  unreliable=$(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* unreliable' || echo "no summary:")
   echo "${found:-none up to 100%} [$unreliable at the last step]"
 }
 for i in $(seq 1 "$pairs"); do

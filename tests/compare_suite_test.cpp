@@ -1,45 +1,14 @@
-// compare's suite gate: Wilcoxon's signed-rank test against literal values, and the geometric mean of
-// the cases' calibrated ratios as a verdict of its own, across machine states included.
+// compare's suite gate: the matched cases as one workload per round, divided by the round's
+// calibration, judged like a case, across machine states included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "harness/compare/comparison.h"
-#include "harness/compare/rank_tests.h"
 
 namespace shadebench {
 namespace {
-
-TEST(SignedRank, ExactForSmallSamplesWithoutTies) {
-  // Ranks 1..6, rank 3 negative: W- = 3; sign patterns of {1..6} with a sum <= 3: {}, {1}, {2}, {3},
-  // {1,2} = 5 of 64, two-sided 10/64.
-  SignedRank a = wilcoxon_signed_rank({1, 2, -3, 4, 5, 6});
-  EXPECT_TRUE(a.exact);
-  EXPECT_EQ(a.n, 6u);
-  EXPECT_DOUBLE_EQ(a.w_plus, 18.0);
-  EXPECT_DOUBLE_EQ(a.p_two_sided, 0.15625);
-  // Eight positive: 2 / 2^8. A zero is dropped first (Wilcoxon's convention).
-  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank({1, 2, 3, 4, 5, 6, 7, 8}).p_two_sided, 0.0078125);
-  SignedRank z = wilcoxon_signed_rank({0, 1, 2, 3, 4, 5, 6, 7, 8});
-  EXPECT_EQ(z.n, 8u);
-  EXPECT_DOUBLE_EQ(z.p_two_sided, 0.0078125);
-  // Ranks 2 and 5 negative of 10: W- = 7; sums <= 7 over subsets of {1..10}: 1+1+1+2+2+3+4+5 = 19,
-  // two-sided 38/1024 (scipy.stats.wilcoxon, method='exact', gives 0.037109375 too).
-  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank({0.5, -1.5, 2.5, 3.5, -4.5, 5.5, 6.5, 7.5, 8.5, 9.5}).p_two_sided, 0.037109375);
-  SignedRank none = wilcoxon_signed_rank({0, 0});
-  EXPECT_EQ(none.n, 0u);
-  EXPECT_DOUBLE_EQ(none.p_two_sided, 1.0);
-}
-
-TEST(SignedRank, NormalApproximationWithTies) {
-  // |d| = 1, 1 tie: W+ = 73 of 78, var = 12*13*25/24 - (2^3 - 2)/48 = 162.375,
-  // z = (73 - 39 - 0.5) / sqrt(162.375); scipy.stats.wilcoxon(d, correction=True, method='approx')
-  // gives p = 0.008564453376897097.
-  SignedRank t = wilcoxon_signed_rank({1, 1, 2, 3, -4, 5, 6, 7, 8, 9, 10, 11});
-  EXPECT_FALSE(t.exact);
-  EXPECT_DOUBLE_EQ(t.w_plus, 73.0);
-  EXPECT_NEAR(t.p_two_sided, 0.008564453376897097, 1e-12);
-}
 
 // A run of 15 rounds on a software renderer: round r in machine state factor[r]; the calibration
 // burst takes 2 ms * factor * calibration_only, case i (5 + i) ms * factor^response[i] * slowdown.
@@ -71,7 +40,7 @@ RunData suite_run(const std::vector<double>& factor, const std::vector<double>& 
 }
 
 // Twelve cases that respond to a change of state from c^0.8 to c^1.2, on average like the calibration
-// (mean response 1, all different so that no two ratios tie).
+// (mean response 1).
 const std::vector<double> kResponses = {0.8, 0.85, 0.9, 0.95, 0.98, 0.99, 1.01, 1.02, 1.05, 1.1, 1.15, 1.2};
 
 TEST(CompareSuite, AcrossStatesAnUnchangedSuiteIsUnchanged) {
@@ -81,8 +50,15 @@ TEST(CompareSuite, AcrossStatesAnUnchangedSuiteIsUnchanged) {
   EXPECT_EQ(c.suite.cases, 12u);
   EXPECT_NEAR(c.suite.ratio, 1.0, 0.005);  // 1.4^(mean response - 1) = 1
   EXPECT_NEAR(c.suite.calibration_ratio, 1.4, 1e-9);
-  EXPECT_NE(c.suite.verdict, Verdict::Regression);
+  EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);
   EXPECT_FALSE(c.any_regression());
+  // Cases that respond 10% more than the calibration on average (c^0.9 to c^1.3): the suite's ratio
+  // 1.4^0.1 = 1.034 stays inside the threshold (measured here: within 0.958-1.037 over 1540 A/A pairs).
+  std::vector<double> more = kResponses;
+  for (double& r : more) r += 0.1;
+  const Comparison m = compare_runs(suite_run(std::vector<double>(15, 1.0), more, 1.0), suite_run(std::vector<double>(15, 1.4), more, 1.0), {});
+  EXPECT_NEAR(m.suite.ratio, std::pow(1.4, 0.1), 0.003);
+  EXPECT_EQ(m.suite.verdict, Verdict::Unchanged);
 }
 
 TEST(CompareSuite, AcrossStatesEveryCaseEightPercentSlowerIsASuiteRegression) {
@@ -90,12 +66,23 @@ TEST(CompareSuite, AcrossStatesEveryCaseEightPercentSlowerIsASuiteRegression) {
   for (double state : {1.4, 0.7}) {  // the new run in a slower, then in a faster state
     const Comparison c = compare_runs(base, suite_run(std::vector<double>(15, state), kResponses, 1.08), {});
     EXPECT_EQ(c.regressions, 0u) << state;  // each case alone stays inside its margin of 1.05 c
+    EXPECT_EQ(c.suite.cases, 12u);
     EXPECT_EQ(c.suite.verdict, Verdict::Regression) << state;
     EXPECT_NEAR(c.suite.ratio, 1.08, 0.005) << state;
     EXPECT_NEAR(c.suite.raw_ratio, 1.08 * state, 0.01) << state;  // the raw ratio carries the state change
-    // All twelve log ratios positive: 2 / 2^12, tested last in Holm's family of 13, at alpha itself.
-    EXPECT_DOUBLE_EQ(c.suite.p_value, 2.0 / 4096.0) << state;
-    EXPECT_DOUBLE_EQ(c.suite.alpha_used, 0.01) << state;
+    // Every round of the new run past every round of the baseline: U = 0 for 15 and 15, z = (112.5 -
+    // 0.5) / sqrt(15 * 15 * 31 / 12); scipy.stats.mannwhitneyu(method='asymptotic') gives 3.3918e-06.
+    EXPECT_NEAR(c.suite.p_value, 3.3918213908250945e-06, 1e-12) << state;
+    EXPECT_EQ(c.suite.rounds_base, 15u);
+    EXPECT_EQ(c.suite.rounds_new, 15u);
+    EXPECT_TRUE(c.suite.significant) << state;
+    // The suite is one more test in Holm's family: the smallest p of 12 case tests and the suite's is
+    // tested at alpha / 13 (with --no-suite below, alpha / 12).
+    double smallest_level = 1.0;
+    for (const auto& k : c.cases) smallest_level = std::min(smallest_level, k.tests.at(1).alpha_used);
+    EXPECT_DOUBLE_EQ(smallest_level, 0.01 / 13) << state;
+    EXPECT_LT(c.suite.ratio_lo, c.suite.ratio);
+    EXPECT_GT(c.suite.ratio_hi, c.suite.ratio);
     EXPECT_TRUE(c.any_regression()) << state;
   }
   // And 8% faster is an improvement of the suite.
@@ -107,6 +94,9 @@ TEST(CompareSuite, AcrossStatesEveryCaseEightPercentSlowerIsASuiteRegression) {
   const Comparison c = compare_runs(base, suite_run(std::vector<double>(15, 1.4), kResponses, 1.08), off);
   EXPECT_EQ(c.suite.verdict, Verdict::Unreliable);
   EXPECT_FALSE(c.any_regression());
+  double smallest_level = 1.0;
+  for (const auto& k : c.cases) smallest_level = std::min(smallest_level, k.tests.at(1).alpha_used);
+  EXPECT_DOUBLE_EQ(smallest_level, 0.01 / 12);
 }
 
 TEST(CompareSuite, AUniformSlowdownOfEverythingIsTheMachine) {
@@ -139,8 +129,20 @@ TEST(CompareSuite, FewerThanEightTestedCasesGiveNoSuiteVerdict) {
                                     suite_run(std::vector<double>(15, 1.4), seven, 1.2), {});
   EXPECT_EQ(c.suite.cases, 7u);
   EXPECT_EQ(c.suite.verdict, Verdict::Unreliable);
-  EXPECT_NE(c.suite.note.find("7 tested cases, fewer than 8"), std::string::npos) << c.suite.note;
+  EXPECT_NE(c.suite.note.find("7 cases, fewer than 8"), std::string::npos) << c.suite.note;
   EXPECT_FALSE(c.any_regression());
+}
+
+TEST(CompareSuite, OnlyRoundsThatMeasuredEveryCaseCount) {
+  // The new run's first case has no frames in rounds 1-7: 8 rounds measured every case, fewer than 9.
+  RunData fresh = suite_run(std::vector<double>(15, 1.0), kResponses, 1.3);
+  auto& frames = fresh.frames["case0"];
+  frames.erase(std::remove_if(frames.begin(), frames.end(), [](const FrameSample& f) { return f.round <= 7; }), frames.end());
+  const Comparison c = compare_runs(suite_run(std::vector<double>(15, 1.0), kResponses, 1.0), fresh, {});
+  EXPECT_EQ(c.suite.rounds_new, 8u);
+  EXPECT_EQ(c.suite.verdict, Verdict::Unreliable);
+  EXPECT_NE(c.suite.note.find("only 15 and 8 rounds measured every case"), std::string::npos) << c.suite.note;
+  EXPECT_GT(c.regressions, 0u);  // the cases themselves are judged as before
 }
 
 }  // namespace

@@ -207,6 +207,16 @@ TEST(CompareCli, ExitStatusesAndTheRendererGuard) {
   EXPECT_EQ(gpu.exit_status, 2);
   EXPECT_NE(gpu.err.find("the renderer differs"), std::string::npos) << gpu.err;
   EXPECT_EQ(test::run_shadebench("compare " + d + "/base " + d + "/gpu --allow-renderer-change").exit_status, 0);
+  // A run pinned to one CPU (llvmpipe without worker threads) against one on two: refused.
+  RunData one_cpu = make_run({{"pixel", 10.0}}, 12, 2.0, 2), two_cpus = make_run({{"pixel", 10.0}}, 12, 2.0, 1);
+  one_cpu.meta["cpu"] = {{"cores", 2}, {"affinity", "1"}};
+  two_cpus.meta["cpu"] = {{"cores", 2}, {"affinity", "0-1"}};
+  write_run(one_cpu, d + "/one_cpu");
+  write_run(two_cpus, d + "/two_cpus");
+  auto cpus = test::run_shadebench("compare " + d + "/two_cpus " + d + "/one_cpu");
+  EXPECT_EQ(cpus.exit_status, 2);
+  EXPECT_NE(cpus.err.find("different numbers of CPUs: 2 in " + d + "/two_cpus, 1 in " + d + "/one_cpu"), std::string::npos) << cpus.err;
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/two_cpus " + d + "/one_cpu --allow-cpu-change").exit_status, 0);
   auto missing = test::run_shadebench("compare " + d + "/base " + d + "/nope");
   EXPECT_EQ(missing.exit_status, 2);
   EXPECT_NE(missing.err.find("no such run folder"), std::string::npos);

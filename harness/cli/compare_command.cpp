@@ -37,11 +37,13 @@ the threshold. A case with fewer than 9 rounds a side in a common state is unrel
 rounds around its state nearest the other's are still tested, and a regression there must pass
 (1 + threshold) c, where c is the calibration ratio (or 1/c) between them, because the cases respond
 to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not judged.
-  suite        the geometric mean of the tested cases' calibrated ratios: a regression when past
-               1 + threshold and Wilcoxon's signed-rank test of the cases' log ratios is significant
-               (in Holm's family with the cases); it catches a slowdown shared by many cases, which
-               across states the calibration tracks far better than any one case (within 2.6% on
-               63 pairs of pinned runs here); needs 8 tested cases
+  suite        all matched cases as one workload: per round the geometric mean of their medians
+               (each relative to its baseline median) over the round's calibration, compared over
+               every round like a case (in Holm's family); a slowdown shared by many cases shows
+               there even across machine states, which move the suite nearly as they move the
+               calibration (A/A ratio within 0.958-1.037 on 1540 pairs of pinned runs here, single
+               cases 0.85-1.14); the raw ratio's veto applies where the runs share a state; needs
+               8 cases and 9 rounds a side that measured every case
   --threshold PCT          default 5
   --alpha P                default 0.01
   --samples WHICH          auto (default: cpu_ms gates on a software renderer timed by the wall
@@ -51,18 +53,20 @@ to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not 
                            machine state (default 4; inf keeps every round, dividing by the calibration)
   --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
-  --no-suite               no verdict on the suite's geometric mean
+  --no-suite               no verdict on the suite
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
   --allow-renderer-change  compare runs on different GL renderers or versions
+  --allow-cpu-change       compare runs that could use different numbers of CPUs (run --cpus)
   --json FILE              also write the comparison as JSON
-Exit status: 0 nothing regressed, 1 a case or the suite regressed, 2 bad input.
+Exit status: 0 nothing regressed, 1 a case or the suite regressed, 2 bad input (also: renderer or
+number of CPUs differs).
 )";
 }
 
 int run_compare(const std::vector<std::string>& args) {
   CompareOptions o;
-  bool allow_renderer_change = false;
+  bool allow_renderer_change = false, allow_cpu_change = false;
   std::string json_path;
   std::vector<std::string> dirs;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -97,6 +101,7 @@ int run_compare(const std::vector<std::string>& args) {
     else if (a == "--no-suite") o.min_suite_cases = 0;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
+    else if (a == "--allow-cpu-change") allow_cpu_change = true;
     else if (a == "--json") json_path = value();
     else if (!a.empty() && a[0] == '-') throw InputError("compare: unknown option '" + a + "'");
     else dirs.push_back(a);
@@ -112,6 +117,10 @@ int run_compare(const std::vector<std::string>& args) {
   if (base.renderer() != fresh.renderer() && !allow_renderer_change)
     throw InputError("compare: the renderer differs: '" + base.renderer() + "' in " + dirs[0] + ", '" + fresh.renderer() +
                      "' in " + new_dir + " (--allow-renderer-change to compare anyway)");
+  if (base.cpu_count() != fresh.cpu_count() && !allow_cpu_change)
+    throw InputError("compare: the runs could use different numbers of CPUs: " + std::to_string(base.cpu_count()) + " in " +
+                     dirs[0] + ", " + std::to_string(fresh.cpu_count()) + " in " + new_dir +
+                     " (meta.json cpu.affinity; llvmpipe's worker threads follow it; --allow-cpu-change to compare anyway)");
   Comparison c = compare_runs(base, fresh, o);
 
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", base_dirs.c_str(), new_dir.c_str(), fresh.renderer().c_str(),
@@ -150,8 +159,9 @@ int run_compare(const std::vector<std::string>& args) {
   const SuiteTest& st = c.suite;
   std::string suite_verdict = to_string(st.verdict);
   if (!st.note.empty()) suite_verdict += " (" + st.note + ")";
-  std::printf("\nsuite: %zu tested cases, geometric mean of their ratios %.4f (raw %.4f, calib %.4f), signed-rank p %.2g => %s\n",
-              st.cases, st.ratio, st.raw_ratio, st.calibration_ratio, st.p_value, suite_verdict.c_str());
+  std::printf("\nsuite: %zu cases, %zu/%zu rounds, calib %.4f, raw %.4f, ratio %.4f [%.4f, %.4f], p %.2g => %s\n", st.cases,
+              st.rounds_base, st.rounds_new, st.calibration_ratio, st.raw_ratio, st.ratio, st.ratio_lo, st.ratio_hi, st.p_value,
+              suite_verdict.c_str());
   std::printf("%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable; suite %s\n",
               c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable,
               to_string(st.verdict).c_str());
@@ -169,7 +179,8 @@ int run_compare(const std::vector<std::string>& args) {
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
     j["samples"] = "per-round medians of " + clocks;
-    j["suite"] = {{"cases", st.cases}, {"ratio", st.ratio}, {"raw_ratio", st.raw_ratio},
+    j["suite"] = {{"cases", st.cases}, {"rounds_baseline", st.rounds_base}, {"rounds_new", st.rounds_new},
+                  {"ratio", st.ratio}, {"ratio_lo", st.ratio_lo}, {"ratio_hi", st.ratio_hi}, {"raw_ratio", st.raw_ratio},
                   {"calibration_ratio", st.calibration_ratio}, {"p", st.p_value}, {"p_exact", st.exact_p},
                   {"alpha_used", st.alpha_used}, {"significant", st.significant}, {"verdict", to_string(st.verdict)},
                   {"note", st.note}};

@@ -66,8 +66,9 @@ rounds, renders its scored frame, and writes a run folder (results.csv, frames.c
   --stop-after-round R measure rounds up to R only, then stop (--resume continues; what each
                        process of --processes and scripts/ab_compare.sh run)
   --cpus LIST          the CPUs to run on: all (default), last (the highest-numbered one this
-                       process may use; ci) or a list such as 1 or 0,2-3; the GL driver's threads
-                       share them. One core gives one speed state at a time on a shared machine
+                       process may use; ci) or a list such as 1 or 0,2-3. llvmpipe sizes its
+                       threads by them (one CPU: none, it rasterises in the calling thread). One
+                       core gives one speed state at a time on a shared machine
   --clock MODE         auto (timer queries on real GPUs, wall clock on software rasterisers), wall, gpu
   --color-format F     timed target: rgba8 (default), rgba16f, rgba32f
   --draw PATH          auto (default: per case, the faster in a short interleaved probe), arrays

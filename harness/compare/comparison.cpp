@@ -79,34 +79,9 @@ std::vector<TestedClock> resolve_samples(const RunData& base, const RunData& fre
 
 namespace {
 double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, ShiftEstimate* out = nullptr) {
-  std::vector<double> lb, ln;
-  for (double v : b) lb.push_back(std::log(v));
-  for (double v : n) ln.push_back(std::log(v));
-  ShiftEstimate hl = hodges_lehmann(lb, ln);
+  ShiftEstimate hl = hodges_lehmann_log(b, n);
   if (out) *out = hl;
   return std::exp(hl.estimate);
-}
-
-// The suite's ratios of one case (ClockTest::suite_ratio): the rounds of the case's own test when it
-// was judged, else kSuiteMinRounds a side in a common state, else around each run's nearest state.
-void suite_ratios(ClockTest& t, const std::vector<RoundSample>& sb, const std::vector<RoundSample>& sn, const CompareOptions& o) {
-  t.suite_ratio = t.suite_raw_ratio = NAN;
-  if (t.judged) {
-    t.suite_ratio = t.ratio, t.suite_raw_ratio = t.raw_ratio, t.suite_calibration_ratio = t.calibration_ratio;
-    return;
-  }
-  if (!o.calibrate) return;  // no states to choose rounds by: only judged cases count
-  StateMatch m = match_states(sb, sn, o.state_tolerance);
-  if (m.kept_base < kSuiteMinRounds || m.kept_new < kSuiteMinRounds) m = nearest_states(sb, sn, o.state_tolerance, kSuiteMinRounds);
-  if (m.kept_base < kSuiteMinRounds || m.kept_new < kSuiteMinRounds) return;
-  std::vector<double> vb, vn, stb, stn;
-  for (size_t i = 0; i < sb.size(); ++i)
-    if (m.keep_base[i]) vb.push_back(sb[i].value), stb.push_back(sb[i].state);
-  for (size_t i = 0; i < sn.size(); ++i)
-    if (m.keep_new[i]) vn.push_back(sn[i].value), stn.push_back(sn[i].state);
-  t.suite_calibration_ratio = hl_ratio(stb, stn);
-  t.suite_raw_ratio = hl_ratio(vb, vn);
-  t.suite_ratio = t.suite_raw_ratio / t.suite_calibration_ratio;
 }
 
 // One case on one clock: the rounds in a common machine state, their ratio and the test.
@@ -180,7 +155,6 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
     t.note += buf;
   }
   if (!t.judged) t.verdict = Verdict::Unreliable;
-  suite_ratios(t, sb, sn, o);
   return t;
 }
 }  // namespace
@@ -210,6 +184,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   for (const auto& [key, row] : new_rows)
     if (!base_rows.count(key)) cmp.only_in_new.push_back(fresh.cell(*row, "case"));
 
+  SuiteInput suite_input;
   for (const auto& [key, brow] : base_rows) {
     auto nit = new_rows.find(key);
     if (nit == new_rows.end()) continue;
@@ -220,11 +195,15 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     c.key = key;
     const std::string path_b = base.cell(*brow, "draw_path"), path_n = fresh.cell(nrow, "draw_path");
     if (path_b != path_n) c.remark = "draw path " + path_b + " -> " + path_n;
+    const auto& fb = frames_of(base, c.case_id);
+    const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
     for (const TestedClock& k : cmp.clocks) {
-      c.tests.push_back(test_clock(frames_of(base, c.case_id), frames_of(fresh, fresh.cell(nrow, "case")),
-                                   o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, k.clock, o));
+      c.tests.push_back(test_clock(fb, fn, o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, k.clock, o));
       c.tests.back().gates = k.gates;
     }
+    const SampleClock suite_clock = std::find_if(cmp.clocks.begin(), cmp.clocks.end(), [](const TestedClock& k) { return k.gates; })->clock;
+    suite_input.base.push_back(round_samples(fb, o.calibrate ? cal_base : no_frames, suite_clock));
+    suite_input.fresh.push_back(round_samples(fn, o.calibrate ? cal_new : no_frames, suite_clock));
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {
@@ -255,7 +234,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   for (auto& c : cmp.cases)
     for (auto& t : c.tests)
       if ((t.judged || t.across_states) && t.gates) tested.push_back(&t), family.push_back({t.p_value, &t.alpha_used, &t.significant});
-  const bool suite_tested = prepare_suite(cmp, o);
+  const bool suite_tested = prepare_suite(cmp.suite, suite_input, o);
   if (suite_tested) family.push_back({cmp.suite.p_value, &cmp.suite.alpha_used, &cmp.suite.significant});
   std::stable_sort(family.begin(), family.end(), [](const Tested& a, const Tested& b) { return a.p < b.p; });
   bool still = true;

@@ -55,8 +55,8 @@ struct CompareOptions {
   // unchanged case's calibrated ratio can reach c^0.9, so only a change beyond c stands out (the raw
   // ratio's veto covers the other direction). Negative: no verdict across states.
   double cross_state_exponent = 1.0;
-  // The suite gate (SuiteTest): needs this many tested cases, since the signed-rank test cannot reach
-  // alpha = 0.01 with fewer than 8 (2 / 2^8 = 0.0078). 0 turns the gate off.
+  // The suite gate (SuiteTest) needs this many cases: its tracking of the calibration was measured with
+  // 24, whose different responses to a change of state average out; a few cases do not. 0: no gate.
   size_t min_suite_cases = 8;
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   // Holm's step-down correction over all tests keeps the chance of any false alarm in a whole
@@ -87,10 +87,6 @@ struct ClockTest {
   bool significant = false;
   Verdict verdict = Verdict::Unchanged;
   std::string note;          // why it is unreliable
-  // What the suite (SuiteTest) takes from this case: the same ratios, but over rounds chosen with only
-  // kSuiteMinRounds a side (in a common state, else around each run's nearest state), since the suite's
-  // evidence comes from many cases; NaN where no such rounds exist.
-  double suite_ratio = 0, suite_raw_ratio = 0, suite_calibration_ratio = 1;
 };
 
 // A matched case: its tests, and as a ClockTest the deciding one (the regression or improvement,
@@ -103,19 +99,20 @@ struct CaseComparison : ClockTest {
   std::string remark;  // a changed draw path
 };
 
-// The whole suite: a uniform slowdown of many cases, each too small to judge alone or judged across
-// machine states against the wide per-case margin, still shows in their geometric mean. Measured on
-// every pair of 16 pinned ci runs of one build (scripts/bench_compare.sh runs, 120 pairs): the
-// geometric mean of the cases' calibrated ratios stayed within 0.980-1.007 on the 42 pairs that shared
-// a state and 0.974-1.025 on the 63 judged across states, while single cases reached 0.89 and 1.14:
-// across states the calibration tracks the suite as a whole far better than any one case.
-constexpr size_t kSuiteMinRounds = 3;
+// The whole suite as one workload: in each round, the geometric mean over the matched cases of their
+// per-round medians (each relative to its baseline median), divided by the round's calibration; the two
+// runs' rounds are compared like a case's (Hodges-Lehmann ratio, Mann-Whitney U, in Holm's family), over
+// every round, since a change of state moves the suite as a whole nearly as it moves the calibration.
+// Measured on every pair of 56 pinned ci runs of one build (1540 pairs, scripts/bench_compare.sh runs):
+// the suite's A/A ratio stayed within 0.958-1.037 whatever the states, while single cases reached 0.85
+// and 1.14, so a slowdown that many cases share shows there when no case alone can be judged.
 struct SuiteTest {
-  size_t cases = 0;            // matched cases with suite ratios on their first gating clock
-  double ratio = 0;            // the geometric mean of their calibrated ratios
-  double raw_ratio = 0;        // of their raw ratios
-  double calibration_ratio = 1;  // the median of their calibration ratios
-  double p_value = 1;          // Wilcoxon signed-rank test of their log calibrated ratios against 0
+  size_t cases = 0;            // matched cases in it
+  size_t rounds_base = 0, rounds_new = 0;  // rounds in which every one of them was measured
+  double ratio = 0, ratio_lo = 0, ratio_hi = 0;  // calibrated, with its 95% interval
+  double raw_ratio = 0;
+  double calibration_ratio = 1;
+  double p_value = 1;
   bool exact_p = false;
   double alpha_used = 0;
   bool significant = false;

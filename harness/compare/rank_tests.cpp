@@ -80,50 +80,6 @@ MannWhitney mann_whitney(const std::vector<double>& a, const std::vector<double>
   return m;
 }
 
-SignedRank wilcoxon_signed_rank(const std::vector<double>& differences) {
-  std::vector<double> d;
-  for (double v : differences)
-    if (v != 0.0) d.push_back(v);
-  SignedRank r;
-  r.n = d.size();
-  if (d.empty()) return r;
-  std::sort(d.begin(), d.end(), [](double a, double b) { return std::fabs(a) < std::fabs(b); });
-  const size_t n = d.size();
-  double tie_term = 0.0;
-  bool ties = false;
-  for (size_t i = 0; i < n;) {
-    size_t j = i;
-    while (j < n && std::fabs(d[j]) == std::fabs(d[i])) ++j;
-    const double rank = 0.5 * (static_cast<double>(i + 1) + static_cast<double>(j));
-    const double t = static_cast<double>(j - i);
-    if (t > 1) ties = true, tie_term += t * t * t - t;
-    for (size_t k = i; k < j; ++k)
-      if (d[k] > 0) r.w_plus += rank;
-    i = j;
-  }
-  const double nd = static_cast<double>(n), total = nd * (nd + 1.0) / 2.0;
-  const double w = std::min(r.w_plus, total - r.w_plus);
-  if (n <= 50 && !ties) {
-    // Exact: under the null each rank is positive with probability 1/2; ways[s] counts the sign
-    // patterns whose positive ranks sum to s.
-    const size_t top = n * (n + 1) / 2;
-    std::vector<double> ways(top + 1, 0.0);
-    ways[0] = 1.0;
-    for (size_t k = 1; k <= n; ++k)
-      for (size_t s = top; s >= k; --s) ways[s] += ways[s - k];
-    double tail = 0.0;
-    for (size_t s = 0; s <= static_cast<size_t>(std::floor(w + 1e-9)); ++s) tail += ways[s];
-    r.p_two_sided = std::min(1.0, 2.0 * tail / std::ldexp(1.0, static_cast<int>(n)));
-    r.exact = true;
-    return r;
-  }
-  const double var = nd * (nd + 1.0) * (2.0 * nd + 1.0) / 24.0 - tie_term / 48.0;
-  if (var <= 0.0) return r;
-  const double z = (std::fabs(r.w_plus - total / 2.0) - 0.5) / std::sqrt(var);
-  r.p_two_sided = std::min(1.0, 2.0 * (1.0 - normal_cdf(std::max(z, 0.0))));
-  return r;
-}
-
 ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<double>& b, double confidence) {
   if (a.empty() || b.empty()) throw std::invalid_argument("Hodges-Lehmann: empty sample");
   std::vector<double> d;
@@ -142,6 +98,13 @@ ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<dou
   s.lo = d[lo];
   s.hi = d[std::max(lo, hi)];
   return s;
+}
+
+ShiftEstimate hodges_lehmann_log(const std::vector<double>& a, const std::vector<double>& b, double confidence) {
+  std::vector<double> la, lb;
+  for (double v : a) la.push_back(std::log(v));
+  for (double v : b) lb.push_back(std::log(v));
+  return hodges_lehmann(la, lb, confidence);
 }
 
 }  // namespace shadebench

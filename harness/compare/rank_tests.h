@@ -1,9 +1,7 @@
 #pragma once
-// Rank statistics for `compare`: the Mann-Whitney U test (exact for small samples without ties,
+// Two-sample statistics for `compare`: the Mann-Whitney U test (exact for small samples without ties,
 // else the normal approximation with tie and continuity corrections) and the Hodges-Lehmann estimate of
-// a shift with its distribution-free confidence interval, and (for the whole suite of cases) Wilcoxon's
-// signed-rank test.
-#include <cstddef>
+// a shift with its distribution-free confidence interval.
 #include <vector>
 
 namespace shadebench {
@@ -17,23 +15,14 @@ struct MannWhitney {
 // Throws std::invalid_argument for an empty sample.
 MannWhitney mann_whitney(const std::vector<double>& a, const std::vector<double>& b);
 
-// Wilcoxon's signed-rank test of one sample of differences against a median of 0: zeros are dropped
-// (Wilcoxon's convention), |d| ranked with average ranks for ties; exact for up to 50 differences
-// without ties, else the normal approximation with tie and continuity corrections.
-struct SignedRank {
-  double w_plus = 0;   // sum of the ranks of the positive differences
-  size_t n = 0;        // differences after dropping zeros
-  double p_two_sided = 1;
-  bool exact = false;
-};
-SignedRank wilcoxon_signed_rank(const std::vector<double>& differences);
-
 struct ShiftEstimate {
   double estimate = 0, lo = 0, hi = 0;  // of b - a (location shift), 95% by default
 };
 // Median of all pairwise differences b_j - a_i, with the interval from their order statistics at the
 // Mann-Whitney critical value (normal approximation).
 ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<double>& b, double confidence = 0.95);
+// The same on the logs of positive samples: exp of its numbers is the ratio b/a and its interval.
+ShiftEstimate hodges_lehmann_log(const std::vector<double>& a, const std::vector<double>& b, double confidence = 0.95);
 
 double normal_cdf(double z);
 double normal_quantile(double p);  // inverse of normal_cdf, p in (0, 1)

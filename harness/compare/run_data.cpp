@@ -22,6 +22,25 @@ std::string RunData::renderer() const {
   return meta["gl"].value("renderer", "?") + " / " + meta["gl"].value("version", "?");
 }
 
+int RunData::cpu_count() const {
+  if (!meta.contains("cpu")) return 0;
+  const auto& cpu = meta["cpu"];
+  if (!cpu.contains("affinity") || !cpu["affinity"].is_string()) return cpu.value("cores", 0);
+  // "0-3,6,8-9": each item one CPU or a range.
+  int n = 0;
+  std::stringstream items(cpu["affinity"].get<std::string>());
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    const size_t dash = item.find('-');
+    try {
+      n += dash == std::string::npos ? 1 : std::stoi(item.substr(dash + 1)) - std::stoi(item.substr(0, dash)) + 1;
+    } catch (const std::exception&) {
+      return 0;
+    }
+  }
+  return n;
+}
+
 const std::vector<std::string>* RunData::row(const std::string& case_id) const {
   int c = results.column("case");
   for (const auto& r : results.rows)
@@ -49,6 +68,9 @@ RunData pool_runs(const std::vector<RunData>& runs) {
     if (r.renderer() != pooled.renderer())
       throw InputError("compare: the baseline runs differ in renderer: '" + pooled.renderer() + "' in " + pooled.dir + ", '" +
                        r.renderer() + "' in " + r.dir);
+    if (r.cpu_count() != pooled.cpu_count())
+      throw InputError("compare: the baseline runs differ in CPUs: " + std::to_string(pooled.cpu_count()) + " in " + pooled.dir +
+                       ", " + std::to_string(r.cpu_count()) + " in " + r.dir);
     const uint32_t offset = static_cast<uint32_t>(100000 * k);
     for (const auto& [id, frames] : r.frames)
       for (FrameSample f : frames) {

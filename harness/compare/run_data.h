@@ -17,6 +17,10 @@ struct RunData {
   CsvTable results;
   std::map<std::string, std::vector<FrameSample>> frames;  // by case id
   std::string renderer() const;  // GL_RENDERER + " / " + GL_VERSION
+  // How many CPUs the run could use (meta.json cpu.affinity; runs older than that field: cpu.cores, as
+  // they ran unpinned); 0 when unknown. llvmpipe sizes its thread pool by it: with one CPU it has no
+  // worker threads, so runs with different counts measured different work.
+  int cpu_count() const;
   const std::vector<std::string>* row(const std::string& case_id) const;
   std::string cell(const std::vector<std::string>& row, const std::string& column) const;
 };
@@ -26,7 +30,7 @@ RunData load_run(const std::string& dir);
 
 // Several runs of one configuration as one baseline: the first run's results rows (status, quality),
 // and the frames of every run, run k's rounds renumbered 100000 k + round so that each keeps its own
-// rounds and calibration. Throws InputError when the runs' renderers differ.
+// rounds and calibration. Throws InputError when the runs' renderers or CPU counts differ.
 //
 // Why: on a machine that switches speed states, a new run may share no state with one baseline run
 // but find it among the last few (measured on stored ci runs: pooling the last 2-3 runs judged 12 of

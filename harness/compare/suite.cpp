@@ -2,51 +2,87 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numeric>
+#include <map>
 
 #include "harness/compare/rank_tests.h"
 #include "harness/timing/stats.h"
 
 namespace shadebench {
 namespace {
-double median_of(std::vector<double> v) { return v.empty() ? NAN : summarize(std::move(v)).median; }
+struct SuiteRound {
+  double log_sum = 0;  // of log(value / the case's baseline median)
+  size_t cases = 0;
+  double state = NAN;
+};
+
+// The suite's per-round values of one run: rounds in which every case was measured (and, calibrating,
+// the calibration too); `calibrated` divides each by its round's calibration.
+void suite_rounds(const std::vector<std::vector<RoundSample>>& cases, const std::vector<double>& reference, bool calibrate,
+                  std::vector<double>& raw, std::vector<double>& calibrated, std::vector<double>& states) {
+  std::map<uint32_t, SuiteRound> rounds;
+  for (size_t i = 0; i < cases.size(); ++i)
+    for (const auto& r : cases[i]) {
+      if (!(r.value > 0) || !std::isfinite(r.value)) continue;
+      SuiteRound& s = rounds[r.round];
+      s.log_sum += std::log(r.value / reference[i]);
+      ++s.cases;
+      s.state = r.state;  // the round's calibration: the same for every case
+    }
+  for (const auto& [round, s] : rounds) {
+    if (s.cases != cases.size()) continue;
+    if (calibrate && !(s.state > 0 && std::isfinite(s.state))) continue;
+    const double value = std::exp(s.log_sum / static_cast<double>(s.cases));
+    raw.push_back(value);
+    calibrated.push_back(calibrate ? value / s.state : value);
+    states.push_back(calibrate ? s.state : 1.0);
+  }
+}
 }  // namespace
 
-// The suite's numbers over every case with suite ratios on its first gating clock (a case whose runs
-// never held a state for kSuiteMinRounds rounds is left out: its ratios would come from mixed rounds).
-// Returns whether the suite takes part in the tests.
-bool prepare_suite(Comparison& cmp, const CompareOptions& o) {
-  SuiteTest& s = cmp.suite;
-  std::vector<double> logs, raw_logs, calibrations;
-  for (const auto& c : cmp.cases)
-    for (const auto& t : c.tests) {
-      if (!t.gates) continue;
-      if (t.suite_ratio > 0 && std::isfinite(t.suite_ratio) && t.suite_raw_ratio > 0 && std::isfinite(t.suite_raw_ratio)) {
-        logs.push_back(std::log(t.suite_ratio));
-        raw_logs.push_back(std::log(t.suite_raw_ratio));
-        calibrations.push_back(t.suite_calibration_ratio);
-      }
-      break;  // the first gating clock speaks for the case
-    }
-  s.cases = logs.size();
-  if (s.cases == 0) {
-    s.note = "no case was tested";
+bool prepare_suite(SuiteTest& s, const SuiteInput& in, const CompareOptions& o) {
+  s.cases = in.base.size();
+  char buf[128];
+  if (o.min_suite_cases == 0) {
+    s.note = "suite gate off";
     return false;
   }
-  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
-  s.ratio = std::exp(mean(logs));
-  s.raw_ratio = std::exp(mean(raw_logs));
-  s.calibration_ratio = median_of(calibrations);
-  if (o.min_suite_cases == 0 || s.cases < o.min_suite_cases) {
-    char buf[96];
-    if (o.min_suite_cases == 0) std::snprintf(buf, sizeof buf, "suite gate off");
-    else std::snprintf(buf, sizeof buf, "%zu tested cases, fewer than %zu", s.cases, o.min_suite_cases);
+  if (s.cases < o.min_suite_cases) {
+    std::snprintf(buf, sizeof buf, "%zu cases, fewer than %zu", s.cases, o.min_suite_cases);
     s.note = buf;
     return false;
   }
-  const SignedRank w = wilcoxon_signed_rank(logs);
-  s.p_value = w.p_two_sided;
-  s.exact_p = w.exact;
+  // Each case relative to its baseline median, so that every case weighs the same in the mean.
+  std::vector<double> reference;
+  for (const auto& rounds : in.base) {
+    std::vector<double> v;
+    for (const auto& r : rounds)
+      if (r.value > 0 && std::isfinite(r.value)) v.push_back(r.value);
+    if (v.empty()) {
+      s.note = "a case has no frames in the baseline";
+      return false;
+    }
+    reference.push_back(summarize(std::move(v)).median);
+  }
+  std::vector<double> rb, cb, sb, rn, cn, sn;
+  suite_rounds(in.base, reference, o.calibrate, rb, cb, sb);
+  suite_rounds(in.fresh, reference, o.calibrate, rn, cn, sn);
+  s.rounds_base = cb.size();
+  s.rounds_new = cn.size();
+  if (s.rounds_base < o.min_samples || s.rounds_new < o.min_samples) {
+    std::snprintf(buf, sizeof buf, "only %zu and %zu rounds measured every case, fewer than %zu", s.rounds_base, s.rounds_new,
+                  o.min_samples);
+    s.note = buf;
+    return false;
+  }
+  const ShiftEstimate hl = hodges_lehmann_log(cb, cn);
+  s.ratio = std::exp(hl.estimate);
+  s.ratio_lo = std::exp(hl.lo);
+  s.ratio_hi = std::exp(hl.hi);
+  s.raw_ratio = std::exp(hodges_lehmann_log(rb, rn).estimate);
+  s.calibration_ratio = std::exp(hodges_lehmann_log(sb, sn).estimate);
+  const MannWhitney mw = mann_whitney(cb, cn);
+  s.p_value = mw.p_two_sided;
+  s.exact_p = mw.exact;
   return true;
 }
 
@@ -55,7 +91,7 @@ bool prepare_suite(Comparison& cmp, const CompareOptions& o) {
 // states the raw ratio carries the state change itself, and the calibration's tracking of the suite is
 // what was measured (SuiteTest).
 void judge_suite(SuiteTest& s, const CompareOptions& o) {
-  const bool one_state = std::fabs(std::log(s.calibration_ratio)) <= std::log1p(o.state_tolerance);
+  const bool one_state = !o.calibrate || std::fabs(std::log(s.calibration_ratio)) <= std::log1p(o.state_tolerance);
   const bool slower = s.ratio > 1.0 + o.threshold, faster = s.ratio < 1.0 - o.threshold;
   const bool vetoed = one_state && ((slower && s.raw_ratio <= 1.0 + o.threshold) || (faster && s.raw_ratio >= 1.0 - o.threshold));
   s.verdict = Verdict::Unchanged;

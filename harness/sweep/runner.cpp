@@ -217,6 +217,7 @@ class Sweep {
     RunData prev = load_run(out_dir_);
     nlohmann::json then = prev.meta.value("config", nlohmann::json::object()), now = o_.to_json();
     for (const char* k : {"clock_resolved", "out_dir"}) then.erase(k), now.erase(k);  // a run folder may move
+    if (!then.contains("cpus")) then["cpus"] = "all";  // folders from before --cpus ran unpinned
     for (auto it = now.begin(); it != now.end(); ++it)
       if (!then.contains(it.key()) || then[it.key()] != it.value())
         throw InputError("--resume: '" + out_dir_ + "' was run with another configuration (" + it.key() + ": " +

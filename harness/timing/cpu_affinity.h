@@ -1,6 +1,8 @@
 #pragma once
-// `run --cpus`: the CPUs the process (and so the GL driver's worker threads, which inherit the mask of
-// the thread that creates the context) may run on.
+// `run --cpus`: the CPUs the process may run on. Set before any GL context exists: llvmpipe sizes its
+// pool of rasteriser threads by the CPUs it may use (Mesa's util_cpu_detect counts sched_getaffinity),
+// so on one CPU it has none and rasterises in the calling thread; on several, its threads inherit the
+// mask.
 //
 // Why: on a shared machine each core switches speed on its own (measured here with `taskset`: the
 // calibration's CPU time per frame on core 0 went 3.2 -> 2.46 ms while core 1 stayed at 2.44 ms), and a
