@@ -53,7 +53,7 @@ TEST(CompareSuite, AcrossStatesAnUnchangedSuiteIsUnchanged) {
   EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);
   EXPECT_FALSE(c.any_regression());
   // Cases that respond 10% more than the calibration on average (c^0.9 to c^1.3): the suite's ratio
-  // 1.4^0.1 = 1.034 stays inside the threshold (measured here: within 0.958-1.037 over 1540 A/A pairs).
+  // 1.4^0.1 = 1.034 stays inside the threshold (measured here: within 0.961-1.044 over 1540 A/A pairs).
   std::vector<double> more = kResponses;
   for (double& r : more) r += 0.1;
   const Comparison m = compare_runs(suite_run(std::vector<double>(15, 1.0), more, 1.0), suite_run(std::vector<double>(15, 1.4), more, 1.0), {});

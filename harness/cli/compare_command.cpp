@@ -41,7 +41,7 @@ to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not 
                (each relative to its baseline median) over the round's calibration, compared over
                every round like a case (in Holm's family); a slowdown shared by many cases shows
                there even across machine states, which move the suite nearly as they move the
-               calibration (A/A ratio within 0.958-1.037 on 1540 pairs of pinned runs here, single
+               calibration (A/A ratio within 0.961-1.044 on 1540 pairs of pinned runs here, single
                cases 0.85-1.14); the raw ratio's veto applies where the runs share a state; needs
                8 cases and 9 rounds a side that measured every case
   --threshold PCT          default 5

@@ -104,7 +104,7 @@ struct CaseComparison : ClockTest {
 // runs' rounds are compared like a case's (Hodges-Lehmann ratio, Mann-Whitney U, in Holm's family), over
 // every round, since a change of state moves the suite as a whole nearly as it moves the calibration.
 // Measured on every pair of 56 pinned ci runs of one build (1540 pairs, scripts/bench_compare.sh runs):
-// the suite's A/A ratio stayed within 0.958-1.037 whatever the states, while single cases reached 0.85
+// the suite's A/A ratio stayed within 0.961-1.044 whatever the states, while single cases reached 0.85
 // and 1.14, so a slowdown that many cases share shows there when no case alone can be judged.
 struct SuiteTest {
   size_t cases = 0;            // matched cases in it
