@@ -178,6 +178,9 @@ TEST(CompareStates, AcrossStatesOnlyAChangePastTheWiderMarginIsJudged) {
   EXPECT_EQ(spread.verdict, Verdict::Unreliable);
   EXPECT_FALSE(spread.across_states);
   EXPECT_NE(spread.note.find("the new run held no machine state for 9 rounds"), std::string::npos) << spread.note;
+  // Both runs mixed: said so.
+  const CaseComparison both = compare_runs(timed_run(mixed, 10.0, 1.0), timed_run(mixed, 16.0, 1.0), {}).cases.at(0);
+  EXPECT_NE(both.note.find("neither run held a machine state for 9 rounds"), std::string::npos) << both.note;
   // Too few rounds a side at all (here 5) are never judged, whatever the change.
   const std::vector<double> five(5, 1.0), five_slow(5, 1.2);
   EXPECT_EQ(compare_runs(timed_run(five, 10.0, 1.0), timed_run(five_slow, 30.0, 1.0), {}).cases.at(0).verdict, Verdict::Unreliable);

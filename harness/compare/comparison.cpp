@@ -113,8 +113,10 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
       m = nearest_states(sb, sn, o.state_tolerance, o.min_samples);
       if (m.kept_base == 0 || m.kept_new == 0) {
         t.across_states = false;
-        std::snprintf(buf, sizeof buf, "; the %s run held no machine state for %zu rounds, so not judged across states either",
-                      m.kept_base == 0 ? "baseline" : "new", o.min_samples);
+        const char* which = m.kept_base == 0 && m.kept_new == 0 ? "neither run held a"
+                            : m.kept_base == 0                    ? "the baseline run held no"
+                                                                  : "the new run held no";
+        std::snprintf(buf, sizeof buf, "; %s machine state for %zu rounds, so not judged across states either", which, o.min_samples);
         t.note += buf;
       }
     }
