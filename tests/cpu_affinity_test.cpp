@@ -29,6 +29,13 @@ TEST(CpuAffinity, RefusesWhatItCannotPin) {
   EXPECT_THROW(resolve_cpus("last", {}), InputError);
 }
 
+TEST(CpuAffinity, ParsesWhatItFormats) {
+  EXPECT_EQ(parse_cpu_list("0-3,6-7,9", "x"), std::vector<int>({0, 1, 2, 3, 6, 7, 9}));
+  EXPECT_EQ(parse_cpu_list("1", "x"), std::vector<int>({1}));
+  EXPECT_THROW(parse_cpu_list("", "x"), InputError);
+  EXPECT_THROW(parse_cpu_list("2-1", "x"), InputError);
+}
+
 TEST(CpuAffinity, FormatsRanges) {
   EXPECT_EQ(format_cpu_list({}), "");
   EXPECT_EQ(format_cpu_list({3}), "3");

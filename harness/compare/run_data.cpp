@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "harness/input_error.h"
+#include "harness/timing/cpu_affinity.h"
 
 namespace shadebench {
 namespace {
@@ -26,19 +27,11 @@ int RunData::cpu_count() const {
   if (!meta.contains("cpu")) return 0;
   const auto& cpu = meta["cpu"];
   if (!cpu.contains("affinity") || !cpu["affinity"].is_string()) return cpu.value("cores", 0);
-  // "0-3,6,8-9": each item one CPU or a range.
-  int n = 0;
-  std::stringstream items(cpu["affinity"].get<std::string>());
-  std::string item;
-  while (std::getline(items, item, ',')) {
-    const size_t dash = item.find('-');
-    try {
-      n += dash == std::string::npos ? 1 : std::stoi(item.substr(dash + 1)) - std::stoi(item.substr(0, dash)) + 1;
-    } catch (const std::exception&) {
-      return 0;
-    }
+  try {
+    return static_cast<int>(parse_cpu_list(cpu["affinity"].get<std::string>(), dir + "/meta.json cpu.affinity").size());
+  } catch (const InputError&) {
+    return 0;
   }
-  return n;
 }
 
 const std::vector<std::string>* RunData::row(const std::string& case_id) const {

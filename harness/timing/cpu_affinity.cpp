@@ -34,12 +34,31 @@ std::string format_cpu_list(const std::vector<int>& cpus) {
 }
 
 namespace {
-int parse_cpu(const std::string& spec, const std::string& token) {
+int parse_cpu(const std::string& what, const std::string& list, const std::string& token) {
   if (token.empty() || token.size() > 4 || !std::all_of(token.begin(), token.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-    throw InputError("--cpus: '" + spec + "': '" + token + "' is not a CPU number (expected all, last or a list such as 0,2-3)");
+    throw InputError(what + ": '" + list + "': '" + token + "' is not a CPU number (expected a list such as 0,2-3)");
   return std::stoi(token);
 }
 }  // namespace
+
+std::vector<int> parse_cpu_list(const std::string& list, const std::string& what) {
+  std::vector<int> cpus;
+  size_t start = 0;
+  while (start <= list.size()) {
+    size_t comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    const std::string item = list.substr(start, comma - start);
+    const size_t dash = item.find('-');
+    const int lo = parse_cpu(what, list, item.substr(0, dash));
+    const int hi = dash == std::string::npos ? lo : parse_cpu(what, list, item.substr(dash + 1));
+    if (hi < lo) throw InputError(what + ": '" + list + "': the range '" + item + "' runs backwards");
+    for (int c = lo; c <= hi; ++c) cpus.push_back(c);
+    start = comma + 1;
+  }
+  std::sort(cpus.begin(), cpus.end());
+  cpus.erase(std::unique(cpus.begin(), cpus.end()), cpus.end());
+  return cpus;
+}
 
 std::vector<int> resolve_cpus(const std::string& spec, const std::vector<int>& allowed) {
   if (spec == "all") return {};
@@ -48,25 +67,10 @@ std::vector<int> resolve_cpus(const std::string& spec, const std::vector<int>& a
     if (allowed.empty()) throw InputError("--cpus: 'last': the CPUs this process may run on are unknown");
     return {allowed.back()};
   }
-  std::vector<int> cpus;
-  size_t start = 0;
-  while (start <= spec.size()) {
-    size_t comma = spec.find(',', start);
-    if (comma == std::string::npos) comma = spec.size();
-    const std::string item = spec.substr(start, comma - start);
-    const size_t dash = item.find('-');
-    const int lo = parse_cpu(spec, item.substr(0, dash));
-    const int hi = dash == std::string::npos ? lo : parse_cpu(spec, item.substr(dash + 1));
-    if (hi < lo) throw InputError("--cpus: '" + spec + "': the range '" + item + "' runs backwards");
-    for (int c = lo; c <= hi; ++c) {
-      if (!std::binary_search(allowed.begin(), allowed.end(), c))
-        throw InputError("--cpus: '" + spec + "': CPU " + std::to_string(c) + " is not one this process may run on (" + allowed_text + ")");
-      cpus.push_back(c);
-    }
-    start = comma + 1;
-  }
-  std::sort(cpus.begin(), cpus.end());
-  cpus.erase(std::unique(cpus.begin(), cpus.end()), cpus.end());
+  const std::vector<int> cpus = parse_cpu_list(spec, "--cpus");
+  for (int c : cpus)
+    if (!std::binary_search(allowed.begin(), allowed.end(), c))
+      throw InputError("--cpus: '" + spec + "': CPU " + std::to_string(c) + " is not one this process may run on (" + allowed_text + ")");
   return cpus;
 }
 

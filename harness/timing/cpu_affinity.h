@@ -27,5 +27,7 @@ std::vector<int> resolve_cpus(const std::string& spec, const std::vector<int>& a
 void pin_to_cpus(const std::vector<int>& cpus);
 
 std::string format_cpu_list(const std::vector<int>& cpus);  // "0-1,3"
+// The inverse: "0-1,3" -> {0, 1, 3}, ascending, once each. Throws InputError naming `what` and the list.
+std::vector<int> parse_cpu_list(const std::string& list, const std::string& what);
 
 }  // namespace shadebench
