@@ -93,8 +93,8 @@ TEST(Albedo, SceneFilesResolveAndCheckTheTexture) {
                                  "--no-timing --quiet --ref-cache none --out " + dir + "/run");
   ASSERT_EQ(ok.exit_status, 0) << ok.err;
   CsvTable t = parse_csv(test::read_file(dir + "/run/results.csv"), "results.csv");
-  EXPECT_GT(std::stod(t.rows[1][t.column("interior_psnr_db")]), 40.0);
-  EXPECT_NE(t.rows[1][t.column("texture_bytes")], "0");  // the albedo counts
+  EXPECT_GT(std::stod(t.rows[2][t.column("interior_psnr_db")]), 40.0);
+  EXPECT_NE(t.rows[2][t.column("texture_bytes")], "0");  // the albedo counts
 }
 
 }  // namespace

@@ -91,8 +91,15 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
   EXPECT_NE(r.out.find("run folder: "), std::string::npos);
   CsvTable results = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
   EXPECT_EQ(results.header, results_columns());
-  ASSERT_EQ(results.rows.size(), 4u);  // calibration + 3 cases
+  ASSERT_EQ(results.rows.size(), 5u);  // the two calibrations + 3 cases
   EXPECT_EQ(results.rows[0][results.column("variant")], "calibration");
+  // The dense calibration: 4R(R-1) triangles for R = 158, indexed, measured in the one round.
+  EXPECT_EQ(results.rows[1][results.column("case")], "calibration-dense");
+  EXPECT_EQ(results.rows[1][results.column("variant")], "calibration");
+  EXPECT_EQ(results.rows[1][results.column("triangles")], "99224");
+  EXPECT_EQ(results.rows[1][results.column("draw_path")], "elements");
+  EXPECT_EQ(results.rows[1][results.column("frames")], "5");
+  EXPECT_EQ(results.rows[1][results.column("rounds_measured")], "1");
   size_t frames_total = 0;
   for (const auto& row : results.rows) {
     EXPECT_EQ(row[results.column("status")], "ok") << row[results.column("note")];
@@ -101,27 +108,28 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
     frames_total += std::stoul(row[results.column("frames")]);
   }
   auto cell = [&](int row, const char* col) { return results.rows[row][results.column(col)]; };
-  EXPECT_EQ(cell(1, "case"), "spheres-t1000-l1-simple-64x36");
-  EXPECT_EQ(cell(1, "triangles"), "1008");
-  EXPECT_NE(cell(1, "rmse"), "");            // scored against the reference
-  EXPECT_GT(std::stod(cell(2, "interior_psnr_db")), std::stod(cell(1, "interior_psnr_db")));  // pixel beats simple
-  EXPECT_EQ(cell(1, "ref_spp"), "1");
-  EXPECT_EQ(cell(1, "nan_pixels"), "0");
-  EXPECT_GT(std::stod(cell(1, "coverage")), 0.3);
-  EXPECT_NE(cell(3, "bake_ms"), "");        // the lightmap bakes
-  EXPECT_NE(cell(3, "texture_bytes"), "0");
-  EXPECT_EQ(cell(1, "bake_ms"), "");        // the others do not
+  EXPECT_EQ(cell(2, "case"), "spheres-t1000-l1-simple-64x36");
+  EXPECT_EQ(cell(2, "triangles"), "1008");
+  EXPECT_NE(cell(2, "rmse"), "");            // scored against the reference
+  EXPECT_GT(std::stod(cell(3, "interior_psnr_db")), std::stod(cell(2, "interior_psnr_db")));  // pixel beats simple
+  EXPECT_EQ(cell(2, "ref_spp"), "1");
+  EXPECT_EQ(cell(2, "nan_pixels"), "0");
+  EXPECT_GT(std::stod(cell(2, "coverage")), 0.3);
+  EXPECT_NE(cell(4, "bake_ms"), "");        // the lightmap bakes
+  EXPECT_NE(cell(4, "texture_bytes"), "0");
+  EXPECT_EQ(cell(2, "bake_ms"), "");        // the others do not
   CsvTable frames = parse_csv(test::read_file(out + "/frames.csv"), "frames.csv");
   EXPECT_EQ(frames.rows.size(), frames_total);
   // Every frame has its process CPU time and its start since the first timed round; a calibration
-  // burst precedes each case's frames in every round, so the run's first frame is a calibration one.
+  // burst precedes each case's frames in every round (the dense one opens the round), so the run's
+  // first frame is a calibration one.
   double first_start = 1e9, first_calibration = 1e9;
   for (const auto& row : frames.rows) {
     const double cpu = std::stod(row[frames.column("cpu_ms")]), start = std::stod(row[frames.column("t_s")]);
     EXPECT_GT(cpu, 0.0);
     EXPECT_GE(start, 0.0);
     first_start = std::min(first_start, start);
-    if (row[0] == "calibration") first_calibration = std::min(first_calibration, start);
+    if (row[0] == "calibration" || row[0] == "calibration-dense") first_calibration = std::min(first_calibration, start);
   }
   EXPECT_LT(first_start, 0.5);  // counted from the first timed round, not from the set-up before it
   EXPECT_DOUBLE_EQ(first_calibration, first_start);
@@ -141,14 +149,14 @@ TEST(Cli, GpuClockRunsTimerQueriesEvenOnLlvmpipe) {
   auto r = test::run_shadebench("run " + kSmall + "--variants pixel --clock gpu --no-error --out " + out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   CsvTable results = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
-  ASSERT_EQ(results.rows.size(), 2u);
+  ASSERT_EQ(results.rows.size(), 3u);
   for (const auto& row : results.rows) {
     EXPECT_EQ(row[results.column("clock")], "gpu");
     ASSERT_NE(row[results.column("gpu_ms_median")], "");
     EXPECT_GE(std::stod(row[results.column("gpu_ms_median")]), 0.0);
   }
   CsvTable frames = parse_csv(test::read_file(out + "/frames.csv"), "frames.csv");
-  EXPECT_GE(frames.rows.size(), 6u);  // 3 frames each for calibration and the case
+  EXPECT_GE(frames.rows.size(), 11u);  // 3 frames each for calibration and the case, 5 for the dense one
 }
 
 TEST(Cli, OsMesaBackendRunsTheSameSweep) {
@@ -156,8 +164,8 @@ TEST(Cli, OsMesaBackendRunsTheSameSweep) {
   auto r = test::run_shadebench("run " + kSmall + "--variants vertex --backend osmesa --out " + out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   CsvTable results = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
-  EXPECT_EQ(results.rows[1][results.column("backend")], "osmesa");
-  EXPECT_EQ(results.rows[1][results.column("status")], "ok");
+  EXPECT_EQ(results.rows[2][results.column("backend")], "osmesa");
+  EXPECT_EQ(results.rows[2][results.column("status")], "ok");
 }
 
 TEST(Cli, InfoNamesTheClock) {
@@ -174,11 +182,11 @@ TEST(Cli, MeshSceneWithoutChartsSkipsTheLightmap) {
                                 dir + "/tet.obj --out " + dir + "/run");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   CsvTable results = parse_csv(test::read_file(dir + "/run/results.csv"), "results.csv");
-  ASSERT_EQ(results.rows.size(), 3u);
-  EXPECT_EQ(results.rows[1][results.column("triangles")], "4");
-  EXPECT_EQ(results.rows[1][results.column("status")], "ok");
-  EXPECT_EQ(results.rows[2][results.column("status")], "skipped");
-  EXPECT_NE(results.rows[2][results.column("note")].find("no lightmap chart"), std::string::npos);
+  ASSERT_EQ(results.rows.size(), 4u);
+  EXPECT_EQ(results.rows[2][results.column("triangles")], "4");
+  EXPECT_EQ(results.rows[2][results.column("status")], "ok");
+  EXPECT_EQ(results.rows[3][results.column("status")], "skipped");
+  EXPECT_NE(results.rows[3][results.column("note")].find("no lightmap chart"), std::string::npos);
 }
 
 }  // namespace

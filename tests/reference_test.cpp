@@ -101,11 +101,11 @@ TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
                                 "--ref-cache none --out " + out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   CsvTable t = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
-  ASSERT_EQ(t.rows.size(), 2u);
+  ASSERT_EQ(t.rows.size(), 3u);  // the two calibrations and the case
   // The reference casts the very mesh GL draws, with the same interpolated normals: float arithmetic
   // and the exact local viewer remain.
-  EXPECT_GT(std::stod(t.rows[1][t.column("interior_psnr_db")]), 70.0);
-  EXPECT_EQ(t.rows[1][t.column("nan_pixels")], "0");
+  EXPECT_GT(std::stod(t.rows[2][t.column("interior_psnr_db")]), 70.0);
+  EXPECT_EQ(t.rows[2][t.column("nan_pixels")], "0");
 }
 
 TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {

@@ -7,7 +7,9 @@
 
 namespace shadebench {
 namespace {
-constexpr int kRings = 72;  // 4R(R-1) = 20,448 triangles: fixed forever, or runs stop being comparable
+// 4R(R-1) triangles: fixed forever, or runs stop being comparable.
+constexpr int kRings = 72;        // 20,448
+constexpr int kDenseRings = 158;  // 99,224: the size of the heaviest quick and ci cases (1e5)
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -41,12 +43,41 @@ Calibration::Calibration() {
   glBindVertexArray(0);
   glFinish();
   upload_ms_ = ms_since(t0);
+
+  // The dense sphere, indexed like the variants' default draw path: positions then normals, and indices.
+  Mesh dense = tessellate_sphere(glm::vec3(0.0f), 0.8f, kDenseRings);
+  data.clear();
+  for (const auto& p : dense.positions)
+    for (int k = 0; k < 3; ++k) data.push_back(p[k]);
+  for (const auto& n : dense.normals)
+    for (int k = 0; k < 3; ++k) data.push_back(n[k]);
+  dense_index_count_ = static_cast<GLsizei>(dense.indices.size());
+  t0 = std::chrono::steady_clock::now();
+  glGenVertexArrays(1, &dense_vao_);
+  glGenBuffers(1, &dense_buffer_);
+  glGenBuffers(1, &dense_indices_);
+  glBindVertexArray(dense_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, dense_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<const void*>(dense.positions.size() * 12));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, dense_indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(dense.indices.size() * sizeof(uint32_t)), dense.indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  glFinish();
+  dense_upload_ms_ = ms_since(t0);
 }
 
 Calibration::~Calibration() {
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteBuffers(1, &buffer_);
+  glDeleteVertexArrays(1, &dense_vao_);
+  glDeleteBuffers(1, &dense_buffer_);
+  glDeleteBuffers(1, &dense_indices_);
 }
 
 void Calibration::draw() const {
@@ -60,6 +91,14 @@ void Calibration::draw() const {
   glUseProgram(mesh_.id());
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+}
+
+void Calibration::draw_dense() const {
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(mesh_.id());
+  glBindVertexArray(dense_vao_);
+  glDrawElements(GL_TRIANGLES, dense_index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
 }  // namespace shadebench

@@ -1,7 +1,13 @@
 #pragma once
-// The fixed `calibration` workload measured in every round of every run (design.md, Timing): a flat
-// full-screen pass and a fixed mesh, independent of the variants, so that `compare` can divide out the
-// machine's own drift between two runs.
+// The fixed calibration workloads measured in every round of every run (design.md, Timing), independent
+// of the variants, so that `compare` can divide out the machine's own drift between two runs:
+// - `calibration`: a flat full-screen pass and a 20,448-triangle sphere drawn unindexed, as a short
+//   burst before every case (compare also reads the machine's speed state off it);
+// - `calibration-dense`: a 99,224-triangle indexed sphere, once per round. compare divides a case by
+//   the two interpolated in log triangles (run_data.h, calibration_ladder).
+// Why two: measured over 56 pinned ci runs, the 1e5-triangle cases drifted between runs apart from the
+// calibration (residual standard deviation of their log ratio 0.044-0.059, against 0.010-0.040 for the
+// 1e3 and 1e4 cases), and together: divided by one of them instead, 0.014-0.043.
 #include <memory>
 
 #include "harness/gl/render_target.h"
@@ -16,15 +22,19 @@ class Calibration {
   Calibration(const Calibration&) = delete;
   Calibration& operator=(const Calibration&) = delete;
   void draw() const;
+  void draw_dense() const;
   size_t triangles() const { return static_cast<size_t>(vertex_count_ / 3) + 1; }  // mesh + full-screen
+  size_t dense_triangles() const { return static_cast<size_t>(dense_index_count_ / 3); }
   double compile_ms() const { return compile_ms_; }
   double upload_ms() const { return upload_ms_; }
+  double dense_upload_ms() const { return dense_upload_ms_; }
 
  private:
   ShaderProgram flat_, mesh_;
   GLuint vao_ = 0, empty_vao_ = 0, buffer_ = 0;
-  GLsizei vertex_count_ = 0;
-  double compile_ms_ = 0.0, upload_ms_ = 0.0;
+  GLuint dense_vao_ = 0, dense_buffer_ = 0, dense_indices_ = 0;
+  GLsizei vertex_count_ = 0, dense_index_count_ = 0;
+  double compile_ms_ = 0.0, upload_ms_ = 0.0, dense_upload_ms_ = 0.0;
 };
 
 }  // namespace shadebench

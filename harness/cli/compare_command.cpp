@@ -37,6 +37,11 @@ the threshold. A case with fewer than 9 rounds a side in a common state is unrel
 rounds around its state nearest the other's are still tested, and a regression there must pass
 (1 + threshold) c, where c is the calibration ratio (or 1/c) between them, because the cases respond
 to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not judged.
+Calibration ladder: a run also measures calibration-dense (99,224 indexed triangles, once per round);
+each case is divided per round by calibration^(1-w) calibration-dense^w, w its triangles' place
+between the two in log triangles (0 at or below 20,449, 1 at or above 99,224), because the heavy
+cases drift between runs apart from the light calibration (measured here). Runs without it (older
+versions) are divided by the calibration alone.
   suite        all matched cases as one workload: per round the geometric mean of their medians
                (each relative to its baseline median) over the round's calibration, compared over
                every round like a case (in Holm's family); a slowdown shared by many cases shows
@@ -53,6 +58,7 @@ to a state change from c^0.24 to c^1.9 (measured here); smaller changes are not 
                            machine state (default 4; inf keeps every round, dividing by the calibration)
   --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
+  --no-dense-calibration   divide every case by the calibration alone (no ladder)
   --no-suite               no verdict on the suite
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
@@ -98,6 +104,7 @@ int run_compare(const std::vector<std::string>& args) {
       if (v != "off" && !(o.cross_state_exponent >= 0 && o.cross_state_exponent <= 10))
         throw InputError("--cross-state-exponent: " + v + " is out of range [0, 10] (or off)");
     } else if (a == "--no-calibration") o.calibrate = false;
+    else if (a == "--no-dense-calibration") o.dense_calibration = false;
     else if (a == "--no-suite") o.min_suite_cases = 0;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
@@ -134,9 +141,15 @@ int run_compare(const std::vector<std::string>& args) {
               gating > 1 ? " (a regression on either is one)" : "",
               o.calibrate ? "rounds in a common machine state, ratio = raw / their calibration ratio" : "every round, raw",
               o.alpha, o.family_wise ? " over all tests (Holm)" : " per test", o.threshold * 100);
-  std::printf("calibration ratio new/baseline over the whole runs (ms): %.3f\n\n", c.calibration_ratio);
-  std::printf("%-44s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "clock", "n_b", "n_n", "calib", "raw", "ratio",
-              "95% interval", "p", "verdict");
+  std::printf("calibration ratio new/baseline over the whole runs (ms): %.3f", c.calibration_ratio);
+  if (c.ladder)
+    std::printf("; calibration-dense %.3f\ncalibration ladder: each case divided by calibration (%.0f triangles) and "
+                "calibration-dense (%.0f) interpolated in log triangles (w: its weight on the dense one)\n\n",
+                c.dense_calibration_ratio, c.calibration_triangles, c.dense_triangles);
+  else
+    std::printf("\n%s%s", c.calibration_note.empty() ? "" : ("note: " + c.calibration_note + "\n").c_str(), "\n");
+  std::printf("%-44s %4s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "w", "clock", "n_b", "n_n", "calib", "raw",
+              "ratio", "95% interval", "p", "verdict");
   for (const auto& k : c.cases) {
     for (size_t i = 0; i < k.tests.size(); ++i) {
       const ClockTest& t = k.tests[i];
@@ -149,8 +162,10 @@ int run_compare(const std::vector<std::string>& args) {
       }
       const std::string nb = std::to_string(t.n_base) + "/" + std::to_string(t.rounds_base);
       const std::string nn = std::to_string(t.n_new) + "/" + std::to_string(t.rounds_new);
-      std::printf("%-44s %-6s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", i == 0 ? k.case_id.c_str() : "",
-                  column_of(t.clock), nb.c_str(), nn.c_str(), t.calibration_ratio, t.raw_ratio, t.ratio, t.ratio_lo,
+      char wbuf[8] = "";
+      if (i == 0) std::snprintf(wbuf, sizeof wbuf, "%.2f", k.dense_weight);
+      std::printf("%-44s %4s %-6s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", i == 0 ? k.case_id.c_str() : "",
+                  wbuf, column_of(t.clock), nb.c_str(), nn.c_str(), t.calibration_ratio, t.raw_ratio, t.ratio, t.ratio_lo,
                   t.ratio_hi, t.p_value, verdict.c_str());
     }
   }
@@ -165,7 +180,8 @@ int run_compare(const std::vector<std::string>& args) {
   std::printf("%zu matched cases: geometric mean ratio %.4f; %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu unreliable; suite %s\n",
               c.cases.size(), c.geomean_ratio, c.regressions, c.quality_regressions, c.improvements, c.unreliable,
               to_string(st.verdict).c_str());
-  std::printf("n_b, n_n: rounds compared / measured; calib: the calibration's ratio over those rounds\n");
+  std::printf("n_b, n_n: rounds compared / measured; calib: the calibration's ratio over those rounds%s\n",
+              c.ladder ? " (the case's blend of both)" : "");
   if (c.unreliable)
     std::printf("note: %zu case(s) have fewer than %zu rounds a side in a common machine state: their verdicts are unreliable%s\n",
                 c.unreliable, o.min_samples,
@@ -175,6 +191,8 @@ int run_compare(const std::vector<std::string>& args) {
     nlohmann::json j = {{"baseline", dirs}, {"new", new_dir}, {"renderer_baseline", base.renderer()},
                         {"renderer_new", fresh.renderer()}, {"calibrated", o.calibrate}, {"threshold", o.threshold},
                         {"alpha", o.alpha}, {"calibration_ratio", c.calibration_ratio}, {"geomean_ratio", c.geomean_ratio},
+                        {"calibration_ladder", c.ladder}, {"calibration_note", c.calibration_note},
+                        {"dense_calibration_ratio", c.ladder ? nlohmann::json(c.dense_calibration_ratio) : nlohmann::json(nullptr)},
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
@@ -199,6 +217,7 @@ int run_compare(const std::vector<std::string>& args) {
                          {"note", t.note}});
       j["cases"].push_back({{"case", k.case_id}, {"verdict", to_string(k.verdict)}, {"clock", column_of(k.clock)},
                             {"ratio", k.ratio}, {"raw_ratio", k.raw_ratio}, {"p", k.p_value}, {"remark", k.remark},
+                            {"dense_weight", k.dense_weight},
                             {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}, {"tests", tests}});
     }
     write_file_atomic(json_path, j.dump(2) + "\n");

@@ -48,9 +48,7 @@ int run_merge(const std::vector<std::string>& args) {
   }
 
   std::vector<CaseRecord> records;
-  CaseRecord calibration;
-  calibration.id = "calibration";
-  std::vector<std::string> calibration_row;
+  std::map<std::string, std::vector<std::string>> calibration_rows;  // calibration, calibration-dense: the first run's
   std::set<std::string> seen;
   std::map<std::string, std::vector<FrameSample>> frames;
   const int case_col = runs[0].results.column("case");
@@ -59,8 +57,8 @@ int run_merge(const std::vector<std::string>& args) {
     const uint32_t offset = static_cast<uint32_t>(1000 * (k + 1));
     for (const auto& row : r.results.rows) {
       const std::string& id = row[case_col];
-      if (id == "calibration") {
-        if (calibration_row.empty()) calibration_row = row;
+      if (r.cell(row, "variant") == "calibration") {
+        calibration_rows.emplace(id, row);
         continue;
       }
       if (!seen.insert(id).second) throw InputError("merge: case '" + id + "' appears in more than one run (" + r.dir + ")");
@@ -81,18 +79,25 @@ int run_merge(const std::vector<std::string>& args) {
       for (const auto& e : fs::directory_iterator(fs::path(r.dir) / "images"))
         fs::copy_file(e.path(), fs::path(out) / "images" / e.path().filename(), fs::copy_options::overwrite_existing);
   }
-  // The calibration row: the first run's, with its frame statistics recomputed over every shard.
-  if (!calibration_row.empty()) {
-    calibration.frames = frames["calibration"];
+  // The calibration rows: the first run's, with their frame statistics recomputed over every shard, first
+  // (calibration, then calibration-dense, as a run writes them).
+  size_t front = 0;
+  for (const char* id : {"calibration", "calibration-dense"}) {
+    auto it = calibration_rows.find(id);
+    if (it == calibration_rows.end()) continue;
+    std::vector<std::string> calibration_row = it->second;
+    CaseRecord calibration;
+    calibration.id = id;
+    calibration.frames = frames[id];
     CsvTable fresh = results_table({calibration});
     for (const char* col : {"frames", "frame_ms_median", "frame_ms_mean", "frame_ms_p95", "frame_ms_p99", "frame_ms_min",
                             "frame_ms_max", "frame_ms_stddev", "frame_ms_cv", "frame_ms_ci_lo", "frame_ms_ci_hi",
                             "outliers", "rounds_measured", "frame_ms_ci_coverage"})
       calibration_row[runs[0].results.column(col)] = fresh.rows[0][fresh.column(col)];
     CaseRecord rec;
-    rec.id = "calibration";
+    rec.id = id;
     rec.verbatim_row = calibration_row;
-    records.insert(records.begin(), rec);
+    records.insert(records.begin() + static_cast<std::ptrdiff_t>(front++), rec);
   }
   for (auto& rec : records) rec.frames = frames[rec.id];
   nlohmann::json meta = runs[0].meta;
@@ -104,7 +109,7 @@ int run_merge(const std::vector<std::string>& args) {
   write_file_atomic((fs::path(out) / "meta.json").string(), meta.dump(2) + "\n");
   write_file_atomic((fs::path(out) / "results.csv").string(), to_csv(results_table(records)));
   write_file_atomic((fs::path(out) / "frames.csv").string(), to_csv(frames_table(records)));
-  std::cout << "merged " << runs.size() << " runs, " << records.size() - (calibration_row.empty() ? 0 : 1)
+  std::cout << "merged " << runs.size() << " runs, " << records.size() - front
             << " cases\nrun folder: " << fs::absolute(out).lexically_normal().string() << "\n";
   return 0;
 }

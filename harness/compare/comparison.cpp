@@ -85,12 +85,21 @@ double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, Shif
 }
 
 // One case on one clock: the rounds in a common machine state, their ratio and the test.
-ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<FrameSample>& fn,
-                     const std::vector<FrameSample>& cb, const std::vector<FrameSample>& cn, SampleClock clock,
-                     const CompareOptions& o) {
+// The calibration frames of both runs, and a case's weight on the dense one.
+struct CalibrationFrames {
+  const std::vector<FrameSample>& base;
+  const std::vector<FrameSample>& fresh;
+  const std::vector<FrameSample>* dense_base;  // null: one calibration
+  const std::vector<FrameSample>* dense_new;
+  double weight;
+};
+
+ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<FrameSample>& fn, const CalibrationFrames& cal,
+                     SampleClock clock, const CompareOptions& o) {
   ClockTest t;
   t.clock = clock;
-  std::vector<RoundSample> sb = round_samples(fb, cb, clock), sn = round_samples(fn, cn, clock);
+  std::vector<RoundSample> sb = round_samples(fb, cal.base, clock, cal.dense_base, cal.weight),
+                           sn = round_samples(fn, cal.fresh, clock, cal.dense_new, cal.weight);
   t.rounds_base = sb.size();
   t.rounds_new = sn.size();
   const double every = std::numeric_limits<double>::infinity();
@@ -122,11 +131,18 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
     }
     if (!t.across_states) m = match_states(sb, sn, every);
   }
-  std::vector<double> vb, vn, stb, stn;
+  auto usable = [](double x) { return std::isfinite(x) && x > 0; };
+  std::vector<double> vb, vn, stb, stn;  // the kept rounds' values, and their divisors where known
   for (size_t i = 0; i < sb.size(); ++i)
-    if (m.keep_base[i]) vb.push_back(sb[i].value), stb.push_back(sb[i].state);
+    if (m.keep_base[i]) {
+      vb.push_back(sb[i].value);
+      if (usable(sb[i].divisor)) stb.push_back(sb[i].divisor);
+    }
   for (size_t i = 0; i < sn.size(); ++i)
-    if (m.keep_new[i]) vn.push_back(sn[i].value), stn.push_back(sn[i].state);
+    if (m.keep_new[i]) {
+      vn.push_back(sn[i].value);
+      if (usable(sn[i].divisor)) stn.push_back(sn[i].divisor);
+    }
   t.n_base = vb.size();
   t.n_new = vn.size();
   if (vb.empty() || vn.empty()) {
@@ -134,12 +150,7 @@ ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<Frame
     t.verdict = Verdict::Unreliable;
     return t;
   }
-  auto finite = [](const std::vector<double>& v) {
-    for (double x : v)
-      if (!std::isfinite(x) || x <= 0) return false;
-    return !v.empty();
-  };
-  if (o.calibrate && finite(stb) && finite(stn)) t.calibration_ratio = hl_ratio(stb, stn);
+  if (o.calibrate && !stb.empty() && !stn.empty()) t.calibration_ratio = hl_ratio(stb, stn);
   ShiftEstimate hl;
   t.raw_ratio = hl_ratio(vb, vn, &hl);
   t.ratio = t.raw_ratio / t.calibration_ratio;
@@ -169,12 +180,33 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   const auto& cal_new = frames_of(fresh, "calibration");
   if (o.calibrate && (cal_base.empty() || cal_new.empty()))
     throw InputError((cal_base.empty() ? base.dir : fresh.dir) + ": no calibration frames (use --no-calibration to compare raw times)");
-  if (!cal_base.empty() && !cal_new.empty()) {
+  auto whole_run_ratio = [](const std::vector<FrameSample>& b, const std::vector<FrameSample>& n) {
     std::vector<double> bm, nm;
-    for (const auto& f : cal_base) bm.push_back(f.ms);
-    for (const auto& f : cal_new) nm.push_back(f.ms);
-    cmp.calibration_ratio = median_of(nm) / median_of(bm);
+    for (const auto& f : b) bm.push_back(f.ms);
+    for (const auto& f : n) nm.push_back(f.ms);
+    return median_of(nm) / median_of(bm);
+  };
+  if (!cal_base.empty() && !cal_new.empty()) cmp.calibration_ratio = whole_run_ratio(cal_base, cal_new);
+  // The calibration ladder, when both runs measured the dense calibration of one size.
+  const auto& dense_base = frames_of(base, "calibration-dense");
+  const auto& dense_new = frames_of(fresh, "calibration-dense");
+  auto triangles_of = [](const RunData& run, const char* id) {
+    const auto* row = run.row(id);
+    return row ? number_or_nan(run.cell(*row, "triangles")) : NAN;
+  };
+  cmp.calibration_triangles = triangles_of(base, "calibration");
+  cmp.dense_triangles = triangles_of(base, "calibration-dense");
+  if (o.calibrate) {
+    if (dense_base.empty() || dense_new.empty())
+      cmp.calibration_note = (dense_base.empty() ? base.dir : fresh.dir) + " has no calibration-dense frames: every case divided by the calibration alone";
+    else if (triangles_of(fresh, "calibration") != cmp.calibration_triangles || triangles_of(fresh, "calibration-dense") != cmp.dense_triangles)
+      cmp.calibration_note = "the runs' calibrations differ in size: every case divided by the calibration alone";
+    else if (!o.dense_calibration)
+      cmp.calibration_note = "--no-dense-calibration: every case divided by the calibration alone";
+    else
+      cmp.ladder = true;
   }
+  if (cmp.ladder) cmp.dense_calibration_ratio = whole_run_ratio(dense_base, dense_new);
   // Match by configuration.
   std::map<std::string, const std::vector<std::string>*> base_rows, new_rows;
   for (const auto& r : base.results.rows)
@@ -199,13 +231,16 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     if (path_b != path_n) c.remark = "draw path " + path_b + " -> " + path_n;
     const auto& fb = frames_of(base, c.case_id);
     const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
+    c.dense_weight = cmp.ladder ? calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.calibration_triangles, cmp.dense_triangles) : 0.0;
+    const CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames,
+                                cmp.ladder ? &dense_base : nullptr, cmp.ladder ? &dense_new : nullptr, c.dense_weight};
     for (const TestedClock& k : cmp.clocks) {
-      c.tests.push_back(test_clock(fb, fn, o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, k.clock, o));
+      c.tests.push_back(test_clock(fb, fn, cal, k.clock, o));
       c.tests.back().gates = k.gates;
     }
     const SampleClock suite_clock = std::find_if(cmp.clocks.begin(), cmp.clocks.end(), [](const TestedClock& k) { return k.gates; })->clock;
-    suite_input.base.push_back(round_samples(fb, o.calibrate ? cal_base : no_frames, suite_clock));
-    suite_input.fresh.push_back(round_samples(fn, o.calibrate ? cal_new : no_frames, suite_clock));
+    suite_input.base.push_back(round_samples(fb, cal.base, suite_clock, cal.dense_base, cal.weight));
+    suite_input.fresh.push_back(round_samples(fn, cal.fresh, suite_clock, cal.dense_new, cal.weight));
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {

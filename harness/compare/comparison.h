@@ -18,6 +18,7 @@
 // the whole run flagged A/A pairs whenever the machine changed speed state between the runs, since the
 // cases respond to a state change by 5% to 50%; dividing each round by its own calibration let a 20%
 // slowdown through.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct CompareOptions {
   double threshold = 0.05;  // relative slowdown (or speed-up) that matters
   double alpha = 0.01;
   bool calibrate = true;    // match machine states and divide by the calibration ratio
+  bool dense_calibration = true;  // divide each case by the ladder of both calibrations (calibration.h)
   SampleChoice samples = SampleChoice::Auto;
   // Rounds whose calibration lies within this of a common level match. Below the threshold on purpose:
   // inside the window the cases can still respond 2-3x as much as the calibration (measured with
@@ -97,6 +99,7 @@ struct CaseComparison : ClockTest {
   bool quality_regression = false;
   std::string quality_note;
   std::string remark;  // a changed draw path
+  double dense_weight = 0;  // its weight on calibration-dense (calibration_weight); 0 without the ladder
 };
 
 // The whole suite as one workload: in each round, the geometric mean over the matched cases of their
@@ -125,6 +128,13 @@ struct Comparison {
   std::vector<std::string> only_in_baseline, only_in_new;
   std::vector<TestedClock> clocks;  // which times were tested, and which gate
   double calibration_ratio = 1;  // median new / baseline of the calibration's frame times (whole runs)
+  // The calibration ladder: each case divided by calibration^(1-w) calibration-dense^w per round, w by its
+  // triangles (calibration_weight). Off, with the reason in calibration_note, when a run lacks the dense
+  // calibration (runs from before it) or their sizes differ.
+  bool ladder = false;
+  double dense_calibration_ratio = NAN;  // like calibration_ratio, for calibration-dense
+  double calibration_triangles = NAN, dense_triangles = NAN;
+  std::string calibration_note;
   double geomean_ratio = 1;      // of the matched cases' ratios (each case's deciding test)
   SuiteTest suite;
   size_t regressions = 0, improvements = 0, quality_regressions = 0, unreliable = 0;

@@ -1,5 +1,6 @@
 #include "harness/compare/machine_state.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,20 +18,35 @@ double median(std::vector<double> v) { return v.empty() ? kNaN : summarize(std::
 }  // namespace
 
 std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
-                                       SampleClock clock) {
-  std::map<uint32_t, std::vector<double>> by_round, calibration_by_round;
+                                       SampleClock clock, const std::vector<FrameSample>* dense, double dense_weight) {
+  std::map<uint32_t, std::vector<double>> by_round, calibration_by_round, dense_by_round;
   for (const auto& f : frames) by_round[f.round].push_back(sample_of(f, clock));
   for (const auto& f : calibration) calibration_by_round[f.round].push_back(sample_of(f, clock));
+  if (dense && dense_weight > 0)
+    for (const auto& f : *dense) dense_by_round[f.round].push_back(sample_of(f, clock));
+  auto round_median = [](std::map<uint32_t, std::vector<double>>& m, uint32_t round) {
+    auto it = m.find(round);
+    return it == m.end() ? kNaN : median(it->second);
+  };
   std::vector<RoundSample> out;
   for (auto& [round, values] : by_round) {
     RoundSample s;
     s.round = round;
     s.value = median(std::move(values));
-    auto cal = calibration_by_round.find(round);
-    s.state = cal == calibration_by_round.end() ? kNaN : median(cal->second);
+    s.state = round_median(calibration_by_round, round);
+    s.divisor = s.state;
+    if (dense && dense_weight >= 1.0) s.divisor = round_median(dense_by_round, round);
+    else if (dense && dense_weight > 0)
+      s.divisor = std::exp((1.0 - dense_weight) * std::log(s.state) + dense_weight * std::log(round_median(dense_by_round, round)));
     out.push_back(s);
   }
   return out;
+}
+
+double calibration_weight(double triangles, double calibration_triangles, double dense_triangles) {
+  if (!(triangles > 0) || !(calibration_triangles > 0) || !(dense_triangles > calibration_triangles)) return 0.0;
+  const double w = std::log(triangles / calibration_triangles) / std::log(dense_triangles / calibration_triangles);
+  return std::clamp(w, 0.0, 1.0);
 }
 
 StateMatch match_states(const std::vector<RoundSample>& base, const std::vector<RoundSample>& fresh, double tolerance) {

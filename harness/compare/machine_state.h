@@ -23,14 +23,24 @@ struct RoundSample {
   uint32_t round = 0;
   double value = 0;  // the median of the case's frames in this round
   double state = 0;  // the median of the round's calibration frames; NaN when there are none
+  // What the case is divided by: state^(1-w) dense^w, dense the median of the round's calibration-dense
+  // frames and w the case's weight on it (calibration_weight); NaN when w > 0 and the round has none.
+  double divisor = 0;
 };
 
 // One sample per round of a case, in round order. The state is the median of all the calibration
 // frames of the same round: the runner measures a short burst before every case, so they sample the
 // whole round. (A state from the one burst right before the case was tried: 3 frames after a switch of
-// workload were noisier than the state itself, and fewer rounds matched.)
+// workload were noisier than the state itself, and fewer rounds matched.) `dense` and `dense_weight`
+// make the divisor; without them it is the state.
 std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
-                                       SampleClock clock);
+                                       SampleClock clock, const std::vector<FrameSample>* dense = nullptr,
+                                       double dense_weight = 0.0);
+
+// A case's weight on the dense calibration: its triangles' place between the two calibrations' in log
+// triangles, 0 at or below the calibration's, 1 at or above the dense one's. Why by triangles: the cases
+// of a triangle count drifted together between runs, whatever their variant (calibration.h).
+double calibration_weight(double triangles, double calibration_triangles, double dense_triangles);
 
 struct StateMatch {
   double level = 0;  // the state the kept rounds share (NaN when nothing matched)

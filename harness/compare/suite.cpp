@@ -11,12 +11,14 @@ namespace shadebench {
 namespace {
 struct SuiteRound {
   double log_sum = 0;  // of log(value / the case's baseline median)
+  double log_divisor_sum = 0;  // of log(the case's divisor)
   size_t cases = 0;
-  double state = NAN;
+  bool divisors = true;  // every case's divisor known
 };
 
 // The suite's per-round values of one run: rounds in which every case was measured (and, calibrating,
-// the calibration too); `calibrated` divides each by its round's calibration.
+// the calibration too); `calibrated` divides each by the geometric mean of the cases' divisors in the
+// round (the round's calibration, or with the ladder each case's blend of both calibrations).
 void suite_rounds(const std::vector<std::vector<RoundSample>>& cases, const std::vector<double>& reference, bool calibrate,
                   std::vector<double>& raw, std::vector<double>& calibrated, std::vector<double>& states) {
   std::map<uint32_t, SuiteRound> rounds;
@@ -26,15 +28,17 @@ void suite_rounds(const std::vector<std::vector<RoundSample>>& cases, const std:
       SuiteRound& s = rounds[r.round];
       s.log_sum += std::log(r.value / reference[i]);
       ++s.cases;
-      s.state = r.state;  // the round's calibration: the same for every case
+      if (r.divisor > 0 && std::isfinite(r.divisor)) s.log_divisor_sum += std::log(r.divisor);
+      else s.divisors = false;
     }
   for (const auto& [round, s] : rounds) {
     if (s.cases != cases.size()) continue;
-    if (calibrate && !(s.state > 0 && std::isfinite(s.state))) continue;
-    const double value = std::exp(s.log_sum / static_cast<double>(s.cases));
+    if (calibrate && !s.divisors) continue;
+    const double n = static_cast<double>(s.cases);
+    const double value = std::exp(s.log_sum / n), divisor = calibrate ? std::exp(s.log_divisor_sum / n) : 1.0;
     raw.push_back(value);
-    calibrated.push_back(calibrate ? value / s.state : value);
-    states.push_back(calibrate ? s.state : 1.0);
+    calibrated.push_back(value / divisor);
+    states.push_back(divisor);
   }
 }
 }  // namespace

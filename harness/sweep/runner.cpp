@@ -119,12 +119,10 @@ class Sweep {
       t.scored = std::make_unique<RenderTarget>(s.width, s.height, ColorFormat::Rgba32f, true);
     }
     calibration_ = std::make_unique<Calibration>();
-    calibration_record_ = make_calibration_record();
-    if (auto it = previous_frames_.find("calibration"); it != previous_frames_.end()) {
-      calibration_timing_.frames = it->second;
-      for (const auto& f : it->second) calibration_timing_.measured_ms += f.ms;
-      calibration_record_.frames = it->second;
-    }
+    calibration_record_ = make_calibration_record(false);
+    dense_record_ = make_calibration_record(true);
+    restore_frames(calibration_record_, calibration_timing_);
+    restore_frames(dense_record_, dense_timing_);
     for (const auto& c : plan_.cases) {
       CaseState st;
       st.plan = c;
@@ -147,6 +145,7 @@ class Sweep {
     mark_run_start();  // frames.csv t_s counts from the first timed round
     for (size_t round = 1; round <= last_round; ++round) {
       const RoundBudget budget = budget_for_round(o_, round);
+      measure_dense_calibration(round);
       for (auto& st : states_) {
         progress.step(step++, "round " + std::to_string(round) + "/" + std::to_string(o_.rounds) + " " + st.plan.id);
         if (!st.active || o_.no_timing || done_round(st.timing, round)) continue;
@@ -194,13 +193,34 @@ class Sweep {
   // this machine switches between speed states within seconds, and one calibration block at the start
   // of a round could miss a switch during it.
   void measure_calibration_burst(size_t round) {
-    constexpr size_t kBurstFrames = 3;  // after one warm-up frame
-    const size_t have = calibration_timing_.frames.size();
-    RoundBudget burst{have + kBurstFrames, 0.0, have + kBurstFrames, 1e12, 1, kBurstFrames};
-    measure_round(*targets_.begin()->second.timed, [&](int) { calibration_->draw(); }, clock_, burst,
-                  static_cast<uint32_t>(round), calibration_timing_);
-    calibration_record_.frames = calibration_timing_.frames;
-    calibration_record_.gpu_ms = calibration_timing_.gpu_ms;
+    measure_burst(round, 3, [this] { calibration_->draw(); }, calibration_timing_, calibration_record_);
+  }
+
+  // The dense calibration once per round, before its first case (its frames cost about 13 ms here, a
+  // burst before every case would add a third to the run). Skipped when this round has nothing to time.
+  void measure_dense_calibration(size_t round) {
+    if (o_.no_timing || done_round(dense_timing_, round)) return;
+    bool any = false;
+    for (const auto& st : states_) any = any || (st.active && !done_round(st.timing, round));
+    if (any) measure_burst(round, 5, [this] { calibration_->draw_dense(); }, dense_timing_, dense_record_);
+  }
+
+  // `frames` measured frames of a calibration workload after one warm-up frame, appended to its record.
+  template <class Draw>
+  void measure_burst(size_t round, size_t frames, Draw draw, CaseTiming& timing, CaseRecord& record) {
+    const size_t have = timing.frames.size();
+    RoundBudget burst{have + frames, 0.0, have + frames, 1e12, 1, frames};
+    measure_round(*targets_.begin()->second.timed, [&](int) { draw(); }, clock_, burst, static_cast<uint32_t>(round), timing);
+    record.frames = timing.frames;
+    record.gpu_ms = timing.gpu_ms;
+  }
+
+  void restore_frames(CaseRecord& record, CaseTiming& timing) const {
+    auto it = previous_frames_.find(record.id);
+    if (it == previous_frames_.end()) return;
+    timing.frames = it->second;
+    for (const auto& f : it->second) timing.measured_ms += f.ms;
+    record.frames = it->second;
   }
 
   // Measured in this round, or in a later one: a case an earlier process (or the interrupted run) took
@@ -333,13 +353,15 @@ class Sweep {
     return r;
   }
 
-  CaseRecord make_calibration_record() const {
-    PlannedCase c{0, calibration_->triangles(), calibration_->triangles(), 0, o_.sizes.front(), "calibration", "calibration"};
+  CaseRecord make_calibration_record(bool dense) const {
+    const size_t triangles = dense ? calibration_->dense_triangles() : calibration_->triangles();
+    const char* id = dense ? "calibration-dense" : "calibration";
+    PlannedCase c{0, triangles, triangles, 0, o_.sizes.front(), "calibration", id};
     CaseRecord r = base_record(c);
     r.scene = "calibration";
-    r.draw_path = "arrays";
+    r.draw_path = dense ? "elements" : "arrays";
     r.compile_ms = calibration_->compile_ms();
-    r.upload_ms = calibration_->upload_ms();
+    r.upload_ms = dense ? calibration_->dense_upload_ms() : calibration_->upload_ms();
     return r;
   }
 
@@ -519,6 +541,7 @@ class Sweep {
   void write_results() {
     std::vector<CaseRecord> records;
     records.push_back(calibration_record_);
+    records.push_back(dense_record_);
     for (const auto& st : states_)
       if (!st.record.id.empty()) records.push_back(st.record);
     write_file_atomic((fs::path(out_dir_) / "results.csv").string(), to_csv(results_table(records)));
@@ -536,6 +559,8 @@ class Sweep {
   std::unique_ptr<Calibration> calibration_;
   CaseRecord calibration_record_;
   CaseTiming calibration_timing_;
+  CaseRecord dense_record_;  // calibration-dense
+  CaseTiming dense_timing_;
   std::vector<CaseState> states_;
   ReferenceCache reference_cache_{o_.ref_cache_dir};
   std::map<std::string, std::vector<std::string>> previous_rows_;
