@@ -31,16 +31,19 @@ TEST(CalibrationWeight, DivisorBlendsTheRoundsCalibrations) {
   const std::vector<FrameSample> cal = {{1, 0, 1.9, 1.9, 0.0}, {1, 1, 2.0, 2.0, 0.0}, {1, 2, 2.1, 2.1, 0.0}};
   const std::vector<FrameSample> dense = {{1, 0, 8.0, 8.0, 0.0}, {1, 1, 7.0, 7.0, 0.0}, {1, 2, 9.0, 9.0, 0.0}};
   EXPECT_DOUBLE_EQ(round_samples(frames, cal, SampleClock::Frame).at(0).divisor, 2.0);
-  EXPECT_DOUBLE_EQ(round_samples(frames, cal, SampleClock::Frame, &dense, 0.0).at(0).divisor, 2.0);
-  EXPECT_DOUBLE_EQ(round_samples(frames, cal, SampleClock::Frame, &dense, 1.0).at(0).divisor, 8.0);
-  EXPECT_NEAR(round_samples(frames, cal, SampleClock::Frame, &dense, 0.5).at(0).divisor, 4.0, 1e-12);
-  const RoundSample s = round_samples(frames, cal, SampleClock::Frame, &dense, 0.25).at(0);
+  EXPECT_DOUBLE_EQ(round_samples(frames, cal, SampleClock::Frame, {{&dense, 0.0}}).at(0).divisor, 2.0);
+  EXPECT_DOUBLE_EQ(round_samples(frames, cal, SampleClock::Frame, {{&dense, 1.0}}).at(0).divisor, 8.0);
+  EXPECT_NEAR(round_samples(frames, cal, SampleClock::Frame, {{&dense, 0.5}}).at(0).divisor, 4.0, 1e-12);
+  const RoundSample s = round_samples(frames, cal, SampleClock::Frame, {{&dense, 0.25}}).at(0);
   EXPECT_DOUBLE_EQ(s.state, 2.0);  // the machine state stays the light calibration's
   // 2^0.75 8^0.25 = 2^0.75 2^0.75 = 2^1.5 = 2.8284271
   EXPECT_NEAR(s.divisor, 2.8284271, 1e-7);
   // A round without dense frames has no divisor when the case leans on them.
   const std::vector<FrameSample> other_round = {{2, 0, 8.0, 8.0, 0.0}};
-  EXPECT_TRUE(std::isnan(round_samples(frames, cal, SampleClock::Frame, &other_round, 0.5).at(0).divisor));
+  EXPECT_TRUE(std::isnan(round_samples(frames, cal, SampleClock::Frame, {{&other_round, 0.5}}).at(0).divisor));
+  // Two parts: 2^0.5 8^0.25 4^0.25 = 2^(0.5 + 0.75 + 0.5) = 2^1.75 = 3.3635857.
+  const std::vector<FrameSample> texture = {{1, 0, 4.0, 4.0, 0.0}};
+  EXPECT_NEAR(round_samples(frames, cal, SampleClock::Frame, {{&dense, 0.25}, {&texture, 0.25}}).at(0).divisor, 3.3635857, 1e-7);
 }
 
 // A run of 15 rounds: calibration 2 ms, calibration-dense `dense_ms`, and cases of given triangles.

@@ -89,17 +89,15 @@ double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, Shif
 struct CalibrationFrames {
   const std::vector<FrameSample>& base;
   const std::vector<FrameSample>& fresh;
-  const std::vector<FrameSample>* dense_base;  // null: one calibration
-  const std::vector<FrameSample>* dense_new;
-  double weight;
+  std::vector<CalibrationPart> parts_base, parts_new;  // the case's other calibrations and weights
 };
 
 ClockTest test_clock(const std::vector<FrameSample>& fb, const std::vector<FrameSample>& fn, const CalibrationFrames& cal,
                      SampleClock clock, const CompareOptions& o) {
   ClockTest t;
   t.clock = clock;
-  std::vector<RoundSample> sb = round_samples(fb, cal.base, clock, cal.dense_base, cal.weight),
-                           sn = round_samples(fn, cal.fresh, clock, cal.dense_new, cal.weight);
+  std::vector<RoundSample> sb = round_samples(fb, cal.base, clock, cal.parts_base),
+                           sn = round_samples(fn, cal.fresh, clock, cal.parts_new);
   t.rounds_base = sb.size();
   t.rounds_new = sn.size();
   const double every = std::numeric_limits<double>::infinity();
@@ -232,15 +230,15 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     const auto& fb = frames_of(base, c.case_id);
     const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
     c.dense_weight = cmp.ladder ? calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.calibration_triangles, cmp.dense_triangles) : 0.0;
-    const CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames,
-                                cmp.ladder ? &dense_base : nullptr, cmp.ladder ? &dense_new : nullptr, c.dense_weight};
+    CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, {}, {}};
+    if (cmp.ladder) cal.parts_base.push_back({&dense_base, c.dense_weight}), cal.parts_new.push_back({&dense_new, c.dense_weight});
     for (const TestedClock& k : cmp.clocks) {
       c.tests.push_back(test_clock(fb, fn, cal, k.clock, o));
       c.tests.back().gates = k.gates;
     }
     const SampleClock suite_clock = std::find_if(cmp.clocks.begin(), cmp.clocks.end(), [](const TestedClock& k) { return k.gates; })->clock;
-    suite_input.base.push_back(round_samples(fb, cal.base, suite_clock, cal.dense_base, cal.weight));
-    suite_input.fresh.push_back(round_samples(fn, cal.fresh, suite_clock, cal.dense_new, cal.weight));
+    suite_input.base.push_back(round_samples(fb, cal.base, suite_clock, cal.parts_base));
+    suite_input.fresh.push_back(round_samples(fn, cal.fresh, suite_clock, cal.parts_new));
     // Quality gate: interior RMSE growth, or NaN/Inf pixels gained, whatever the time.
     double rb = number_or_nan(base.cell(*brow, "interior_rmse")), rn = number_or_nan(fresh.cell(nrow, "interior_rmse"));
     if (std::isfinite(rb) && std::isfinite(rn) && rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {

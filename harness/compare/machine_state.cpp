@@ -18,13 +18,19 @@ double median(std::vector<double> v) { return v.empty() ? kNaN : summarize(std::
 }  // namespace
 
 std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
-                                       SampleClock clock, const std::vector<FrameSample>* dense, double dense_weight) {
-  std::map<uint32_t, std::vector<double>> by_round, calibration_by_round, dense_by_round;
-  for (const auto& f : frames) by_round[f.round].push_back(sample_of(f, clock));
-  for (const auto& f : calibration) calibration_by_round[f.round].push_back(sample_of(f, clock));
-  if (dense && dense_weight > 0)
-    for (const auto& f : *dense) dense_by_round[f.round].push_back(sample_of(f, clock));
-  auto round_median = [](std::map<uint32_t, std::vector<double>>& m, uint32_t round) {
+                                       SampleClock clock, const std::vector<CalibrationPart>& parts) {
+  using ByRound = std::map<uint32_t, std::vector<double>>;
+  auto by_round_of = [clock](const std::vector<FrameSample>& fs) {
+    ByRound m;
+    for (const auto& f : fs) m[f.round].push_back(sample_of(f, clock));
+    return m;
+  };
+  ByRound by_round = by_round_of(frames), calibration_by_round = by_round_of(calibration);
+  std::vector<std::pair<ByRound, double>> weighted;  // the parts with a weight
+  double light_weight = 1.0;
+  for (const auto& p : parts)
+    if (p.frames && p.weight > 0) weighted.emplace_back(by_round_of(*p.frames), p.weight), light_weight -= p.weight;
+  auto round_median = [](const ByRound& m, uint32_t round) {
     auto it = m.find(round);
     return it == m.end() ? kNaN : median(it->second);
   };
@@ -34,10 +40,9 @@ std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, c
     s.round = round;
     s.value = median(std::move(values));
     s.state = round_median(calibration_by_round, round);
-    s.divisor = s.state;
-    if (dense && dense_weight >= 1.0) s.divisor = round_median(dense_by_round, round);
-    else if (dense && dense_weight > 0)
-      s.divisor = std::exp((1.0 - dense_weight) * std::log(s.state) + dense_weight * std::log(round_median(dense_by_round, round)));
+    double log_divisor = light_weight > 1e-12 ? light_weight * std::log(s.state) : 0.0;
+    for (const auto& [m, w] : weighted) log_divisor += w * std::log(round_median(m, round));
+    s.divisor = std::exp(log_divisor);
     out.push_back(s);
   }
   return out;

@@ -23,19 +23,25 @@ struct RoundSample {
   uint32_t round = 0;
   double value = 0;  // the median of the case's frames in this round
   double state = 0;  // the median of the round's calibration frames; NaN when there are none
-  // What the case is divided by: state^(1-w) dense^w, dense the median of the round's calibration-dense
-  // frames and w the case's weight on it (calibration_weight); NaN when w > 0 and the round has none.
+  // What the case is divided by: the product of the round's calibration medians, each to the case's
+  // weight on it (CalibrationPart; the light calibration takes what the others leave of 1); NaN when a
+  // weighted calibration has no frames in the round.
   double divisor = 0;
+};
+
+// One more calibration in a case's divisor, and the case's weight on it.
+struct CalibrationPart {
+  const std::vector<FrameSample>* frames = nullptr;
+  double weight = 0;
 };
 
 // One sample per round of a case, in round order. The state is the median of all the calibration
 // frames of the same round: the runner measures a short burst before every case, so they sample the
 // whole round. (A state from the one burst right before the case was tried: 3 frames after a switch of
-// workload were noisier than the state itself, and fewer rounds matched.) `dense` and `dense_weight`
-// make the divisor; without them it is the state.
+// workload were noisier than the state itself, and fewer rounds matched.) `parts` make the divisor;
+// without them it is the state.
 std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, const std::vector<FrameSample>& calibration,
-                                       SampleClock clock, const std::vector<FrameSample>* dense = nullptr,
-                                       double dense_weight = 0.0);
+                                       SampleClock clock, const std::vector<CalibrationPart>& parts = {});
 
 // A case's weight on the dense calibration: its triangles' place between the two calibrations' in log
 // triangles, 0 at or below the calibration's, 1 at or above the dense one's. Why by triangles: the cases
