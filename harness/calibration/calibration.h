@@ -5,9 +5,10 @@
 //   burst before every case (compare also reads the machine's speed state off it);
 // - `calibration-dense`: a 99,224-triangle indexed sphere, once per round. compare divides a case by
 //   the two interpolated in log triangles (machine_state.h, calibration_weight).
-// Why two: measured over 56 pinned ci runs, the 1e5-triangle cases drifted between runs apart from the
-// calibration (residual standard deviation of their log ratio 0.044-0.059, against 0.010-0.040 for the
-// 1e3 and 1e4 cases), and together: divided by one of them instead, 0.014-0.043.
+// Why two: over 56 pinned ci runs, the 1e5-triangle cases drifted between runs apart from the light
+// calibration, and together (standard deviation of their calibrated log median 0.044-0.059; divided by
+// one of them instead, 0.014-0.043). Over 40 later runs without that drift the dense calibration
+// explained them as well as one of them did (README, compare).
 #include <memory>
 
 #include "harness/gl/render_target.h"
