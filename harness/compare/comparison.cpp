@@ -85,7 +85,7 @@ double hl_ratio(const std::vector<double>& b, const std::vector<double>& n, Shif
 }
 
 // One case on one clock: the rounds in a common machine state, their ratio and the test.
-// The calibration frames of both runs, and a case's weight on the dense one.
+// The calibration frames of both runs, and the case's other calibrations with its weights on them.
 struct CalibrationFrames {
   const std::vector<FrameSample>& base;
   const std::vector<FrameSample>& fresh;
