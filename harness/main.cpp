@@ -7,6 +7,7 @@
 
 #include "harness/cli/compare_command.h"
 #include "harness/cli/diff_command.h"
+#include "harness/cli/fit_response_command.h"
 #include "harness/cli/info_command.h"
 #include "harness/cli/merge_command.h"
 #include "harness/cli/run_options.h"
@@ -20,6 +21,7 @@ const char* kUsage = R"(usage: shadebench COMMAND [options]
   run  [options]                     a sweep of cases into a run folder (shadebench run --help)
   compare BASELINE_DIR NEW_DIR       a CI gate: timing and quality regressions between two runs
   merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
+  fit-response OUT.json RUN_DIR...   each case's response to the dense calibration, for compare --response
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   --version                          the version
 Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on stderr).
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
          }},
         {"compare", compare_usage, run_compare},
         {"merge", merge_usage, run_merge},
+        {"fit-response", fit_response_usage, run_fit_response},
         {"diff", diff_usage, run_diff},
     };
     for (const auto& c : commands)
@@ -72,7 +75,7 @@ int main(int argc, char** argv) {
         }
         return c.run(args);
       }
-    throw InputError("unknown command '" + command + "' (known: info, run, compare, merge, diff; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, compare, merge, fit-response, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

@@ -17,10 +17,12 @@
 #   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
 #   REUSE=DIR  judge the run folders already in DIR instead of running new ones
 #   ONE=CASE   the case slowed alone in step 3
+#   COMPARE_ARGS="..."  more options for every compare call, e.g. "--response FILE" (shadebench fit-response)
 set -euo pipefail
 pairs=${1:-10}
 build=${2:-build}
 sb="$build/shadebench"
+read -r -a compare_args <<< "${COMPARE_ARGS:-}"
 [ -x "$sb" ] || { echo "bench_compare: $sb not built (run the README's test command first)" >&2; exit 2; }
 if [ -n "${REUSE:-}" ]; then
   runs=$REUSE
@@ -40,7 +42,7 @@ judge() {
   local label=$1 rc summary
   shift
   set +e
-  "$sb" compare "$@" >"$tmp/cmp.txt"
+  "$sb" compare "$@" "${compare_args[@]}" >"$tmp/cmp.txt"
   rc=$?
   set -e
   summary=$(grep 'matched cases' "$tmp/cmp.txt" || echo "compare gave no summary (exit $rc)")
@@ -86,7 +88,7 @@ smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
   for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20 0.25 0.30 0.40 0.50 0.70 1.00; do
     scale "$2" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${3:-}"
     set +e
-    "$sb" compare "$1" "$tmp/s" >"$tmp/scmp.txt"
+    "$sb" compare "$1" "$tmp/s" "${compare_args[@]}" >"$tmp/scmp.txt"
     rc=$?
     set -e
     if [ "$rc" = 1 ]; then

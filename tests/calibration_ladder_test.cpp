@@ -6,6 +6,10 @@
 
 #include "harness/compare/comparison.h"
 #include "harness/compare/machine_state.h"
+#include "harness/compare/response.h"
+#include "harness/input_error.h"
+#include "harness/output/atomic_file.h"
+#include "tests/test_support.h"
 
 namespace shadebench {
 namespace {
@@ -158,6 +162,87 @@ TEST(CalibrationLadder, RunsWithoutTheDenseCalibrationUseTheLightOne) {
   Comparison r = compare_runs(ladder_run({{"heavy", 99992, 12.0}}, 10.0, true, 1), resized, {});
   EXPECT_FALSE(r.ladder);
   EXPECT_NE(r.calibration_note.find("differ in size"), std::string::npos) << r.calibration_note;
+}
+
+// --- Fitted responses (response.h) -----------------------------------------------------------------
+
+TEST(CalibrationResponse, FitRecoversTheExponentOfAnExactPowerLaw) {
+  // Six runs: calibration 2 ms, calibration-dense 10 e^(0.02 k) ms; "follows" costs 2 e^0.5 (dense/2)^2, so
+  // log(case/cal) = 0.5 + 2 log(dense/cal) exactly; "flat" costs 5 ms whatever the dense one does.
+  std::vector<RunData> runs;
+  for (int k = 0; k < 6; ++k) {
+    const double dense = 10.0 * std::exp(0.02 * k);
+    RunData r = ladder_run({{"follows", 1008, 2.0 * std::exp(0.5) * std::pow(dense / 2.0, 2.0)}, {"flat", 1008, 5.0}}, dense, true, 0);
+    for (auto& [id, frames] : r.frames)  // no wiggle: exact medians
+      for (auto& f : frames) f.ms = f.cpu_ms = id == "calibration" ? 2.0 : id == "calibration-dense" ? dense : id == "flat" ? 5.0
+                                                : 2.0 * std::exp(0.5) * std::pow(dense / 2.0, 2.0);
+    r.dir = "run" + std::to_string(k);
+    runs.push_back(r);
+  }
+  const ResponseModel m = fit_response(runs);
+  EXPECT_EQ(m.clock, "cpu_ms");
+  ASSERT_EQ(m.cases.size(), 2u);
+  EXPECT_NEAR(m.cases.at("follows").exponent, 2.0, 1e-9);
+  EXPECT_NEAR(m.cases.at("follows").stderr_, 0.0, 1e-6);
+  EXPECT_NEAR(m.cases.at("flat").exponent, 0.0, 1e-9);
+  EXPECT_EQ(m.cases.at("flat").runs, 6u);
+  // Written and read back.
+  const std::string path = test::temp_dir("response") + "/response.json";
+  write_file_atomic(path, to_json(m));
+  const ResponseModel back = load_response(path);
+  EXPECT_NEAR(back.cases.at("follows").exponent, 2.0, 1e-9);
+  // Too few runs, or a run without the dense calibration: refused, naming what is missing.
+  EXPECT_THROW(fit_response(std::vector<RunData>(runs.begin(), runs.begin() + 5)), InputError);
+  std::vector<RunData> without = runs;
+  without[3].frames.erase("calibration-dense");
+  try {
+    fit_response(without);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run3 has no calibration-dense"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CalibrationResponse, CompareDividesByTheFittedExponent) {
+  // The dense calibration 20% slower and a 1e3-triangle case 1.2^2 = 1.44x slower, the light calibration
+  // unchanged: by its triangles (w = 0) a regression; with its fitted exponent 2 the divisor is
+  // 2^-1 12^2 / (2^-1 10^2) = 1.44 and the case is unchanged.
+  const RunData base = ladder_run({{"textured", 1008, 5.0}}, 10.0, true, 1);
+  const RunData drifted = ladder_run({{"textured", 1008, 5.0 * 1.44}}, 12.0, true, 2);
+  Comparison plain = compare_runs(base, drifted, {});
+  EXPECT_EQ(find(plain, "textured").verdict, Verdict::Regression);
+  ResponseModel model;
+  model.cases["textured"] = {2.0, 0.1, 20};
+  CompareOptions o;
+  o.response = &model;
+  Comparison fitted = compare_runs(base, drifted, o);
+  EXPECT_EQ(fitted.fitted_cases, 1u);
+  EXPECT_TRUE(find(fitted, "textured").fitted_weight);
+  EXPECT_DOUBLE_EQ(find(fitted, "textured").dense_weight, 2.0);
+  EXPECT_NEAR(find(fitted, "textured").calibration_ratio, 1.44, 0.01);
+  EXPECT_NEAR(find(fitted, "textured").ratio, 1.0, 0.01);
+  EXPECT_EQ(find(fitted, "textured").verdict, Verdict::Unchanged);
+  // A real slowdown of the case alone is still one.
+  Comparison slower = compare_runs(base, ladder_run({{"textured", 1008, 6.0}}, 10.0, true, 2), o);
+  EXPECT_EQ(find(slower, "textured").verdict, Verdict::Regression);
+}
+
+TEST(CalibrationResponse, BadResponseFilesAreRefused) {
+  const std::string dir = test::temp_dir("badresponse");
+  auto refused = [&](const std::string& text, const std::string& needle) {
+    write_file_atomic(dir + "/r.json", text);
+    try {
+      load_response(dir + "/r.json");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("not json", "not JSON");
+  refused(R"({"format": "other"})", "field 'format'");
+  refused(R"({"format": "shadebench-response-1"})", "no 'cases'");
+  refused(R"({"format": "shadebench-response-1", "cases": {"a": {"dense_exponent": "x"}}})", "cases.a.dense_exponent");
+  EXPECT_THROW(load_response(dir + "/missing.json"), InputError);
 }
 
 }  // namespace

@@ -217,6 +217,18 @@ TEST(CompareCli, ExitStatusesAndTheRendererGuard) {
   EXPECT_EQ(cpus.exit_status, 2);
   EXPECT_NE(cpus.err.find("different numbers of CPUs: 2 in " + d + "/two_cpus, 1 in " + d + "/one_cpu"), std::string::npos) << cpus.err;
   EXPECT_EQ(test::run_shadebench("compare " + d + "/two_cpus " + d + "/one_cpu --allow-cpu-change").exit_status, 0);
+  // --response: a missing or malformed file is bad input; fit-response needs 6 runs with the dense calibration.
+  auto no_model = test::run_shadebench("compare " + d + "/base " + d + "/same --response " + d + "/none.json");
+  EXPECT_EQ(no_model.exit_status, 2);
+  EXPECT_NE(no_model.err.find("--response: cannot read '" + d + "/none.json'"), std::string::npos) << no_model.err;
+  auto few = test::run_shadebench("fit-response " + d + "/r.json " + d + "/base " + d + "/same");
+  EXPECT_EQ(few.exit_status, 2);
+  EXPECT_NE(few.err.find("fit-response: needs at least 6 runs, got 2"), std::string::npos) << few.err;
+  auto undense = test::run_shadebench("fit-response " + d + "/r.json " + d + "/base " + d + "/same " + d + "/slow " + d +
+                                      "/base2 " + d + "/base " + d + "/same");
+  EXPECT_EQ(undense.exit_status, 2);
+  EXPECT_NE(undense.err.find(d + "/base has no calibration-dense frames"), std::string::npos) << undense.err;
+  EXPECT_FALSE(std::filesystem::exists(d + "/r.json"));
   auto missing = test::run_shadebench("compare " + d + "/base " + d + "/nope");
   EXPECT_EQ(missing.exit_status, 2);
   EXPECT_NE(missing.err.find("no such run folder"), std::string::npos);

@@ -59,6 +59,8 @@ versions) are divided by the calibration alone.
   --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
   --no-dense-calibration   divide every case by the calibration alone (no ladder)
+  --response FILE          the exponents on the dense calibration fitted by shadebench fit-response:
+                           the cases in it are divided by calibration^(1-b) calibration-dense^b
   --no-suite               no verdict on the suite
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
@@ -73,7 +75,7 @@ number of CPUs differs).
 int run_compare(const std::vector<std::string>& args) {
   CompareOptions o;
   bool allow_renderer_change = false, allow_cpu_change = false;
-  std::string json_path;
+  std::string json_path, response_path;
   std::vector<std::string> dirs;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -105,6 +107,7 @@ int run_compare(const std::vector<std::string>& args) {
         throw InputError("--cross-state-exponent: " + v + " is out of range [0, 10] (or off)");
     } else if (a == "--no-calibration") o.calibrate = false;
     else if (a == "--no-dense-calibration") o.dense_calibration = false;
+    else if (a == "--response") response_path = value();
     else if (a == "--no-suite") o.min_suite_cases = 0;
     else if (a == "--per-case-alpha") o.family_wise = false;
     else if (a == "--allow-renderer-change") allow_renderer_change = true;
@@ -128,6 +131,11 @@ int run_compare(const std::vector<std::string>& args) {
     throw InputError("compare: the runs could use different numbers of CPUs: " + std::to_string(base.cpu_count()) + " in " +
                      dirs[0] + ", " + std::to_string(fresh.cpu_count()) + " in " + new_dir +
                      " (meta.json cpu.affinity; llvmpipe's worker threads follow it; --allow-cpu-change to compare anyway)");
+  ResponseModel response;
+  if (!response_path.empty()) {
+    response = load_response(response_path);
+    o.response = &response;
+  }
   Comparison c = compare_runs(base, fresh, o);
 
   std::printf("baseline: %s\nnew:      %s\nrenderer: %s%s\n", base_dirs.c_str(), new_dir.c_str(), fresh.renderer().c_str(),
@@ -142,11 +150,15 @@ int run_compare(const std::vector<std::string>& args) {
               o.calibrate ? "rounds in a common machine state, ratio = raw / their calibration ratio" : "every round, raw",
               o.alpha, o.family_wise ? " over all tests (Holm)" : " per test", o.threshold * 100);
   std::printf("calibration ratio new/baseline over the whole runs (ms): %.3f", c.calibration_ratio);
-  if (c.ladder)
+  if (c.ladder) {
     std::printf("; calibration-dense %.3f\ncalibration ladder: each case divided by calibration (%.0f triangles) and "
-                "calibration-dense (%.0f) interpolated in log triangles (w: its weight on the dense one)\n\n",
+                "calibration-dense (%.0f) interpolated in log triangles (w: its weight on the dense one)\n",
                 c.dense_calibration_ratio, c.calibration_triangles, c.dense_triangles);
-  else
+    if (o.response)
+      std::printf("response model %s: %zu of %zu cases take their fitted exponent as w\n", response_path.c_str(), c.fitted_cases,
+                  c.cases.size());
+    std::printf("\n");
+  } else
     std::printf("\n%s%s", c.calibration_note.empty() ? "" : ("note: " + c.calibration_note + "\n").c_str(), "\n");
   std::printf("%-44s %4s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "w", "clock", "n_b", "n_n", "calib", "raw",
               "ratio", "95% interval", "p", "verdict");
@@ -217,7 +229,7 @@ int run_compare(const std::vector<std::string>& args) {
                          {"note", t.note}});
       j["cases"].push_back({{"case", k.case_id}, {"verdict", to_string(k.verdict)}, {"clock", column_of(k.clock)},
                             {"ratio", k.ratio}, {"raw_ratio", k.raw_ratio}, {"p", k.p_value}, {"remark", k.remark},
-                            {"dense_weight", k.dense_weight},
+                            {"dense_weight", k.dense_weight}, {"fitted_weight", k.fitted_weight},
                             {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}, {"tests", tests}});
     }
     write_file_atomic(json_path, j.dump(2) + "\n");

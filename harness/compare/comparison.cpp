@@ -230,8 +230,13 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     const auto& fb = frames_of(base, c.case_id);
     const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
     c.dense_weight = cmp.ladder ? calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.calibration_triangles, cmp.dense_triangles) : 0.0;
+    if (const CaseResponse* r = cmp.ladder && o.response ? find_response(*o.response, c.case_id) : nullptr) {
+      c.dense_weight = r->exponent;
+      c.fitted_weight = true;
+      ++cmp.fitted_cases;
+    }
     CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, {}, {}};
-    if (cmp.ladder) cal.parts_base.push_back({&dense_base, c.dense_weight}), cal.parts_new.push_back({&dense_new, c.dense_weight});
+    if (cmp.ladder && c.dense_weight != 0.0) cal.parts_base.push_back({&dense_base, c.dense_weight}), cal.parts_new.push_back({&dense_new, c.dense_weight});
     for (const TestedClock& k : cmp.clocks) {
       c.tests.push_back(test_clock(fb, fn, cal, k.clock, o));
       c.tests.back().gates = k.gates;

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "harness/compare/machine_state.h"
+#include "harness/compare/response.h"
 #include "harness/compare/run_data.h"
 
 namespace shadebench {
@@ -42,6 +43,7 @@ struct CompareOptions {
   double alpha = 0.01;
   bool calibrate = true;    // match machine states and divide by the calibration ratio
   bool dense_calibration = true;  // divide each case by the ladder of both calibrations (calibration.h)
+  const ResponseModel* response = nullptr;  // fitted exponents on the dense calibration (response.h), by case
   SampleChoice samples = SampleChoice::Auto;
   // Rounds whose calibration lies within this of a common level match. Below the threshold on purpose:
   // inside the window the cases can still respond 2-3x as much as the calibration (measured with
@@ -100,6 +102,7 @@ struct CaseComparison : ClockTest {
   std::string quality_note;
   std::string remark;  // a changed draw path
   double dense_weight = 0;  // its weight on calibration-dense (calibration_weight); 0 without the ladder
+  bool fitted_weight = false;  // dense_weight is the response model's exponent
 };
 
 // The whole suite as one workload: in each round, the geometric mean over the matched cases of their
@@ -135,6 +138,7 @@ struct Comparison {
   double dense_calibration_ratio = NAN;  // like calibration_ratio, for calibration-dense
   double calibration_triangles = NAN, dense_triangles = NAN;
   std::string calibration_note;
+  size_t fitted_cases = 0;  // cases whose weight came from the response model
   double geomean_ratio = 1;      // of the matched cases' ratios (each case's deciding test)
   SuiteTest suite;
   size_t regressions = 0, improvements = 0, quality_regressions = 0, unreliable = 0;

@@ -29,7 +29,7 @@ std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, c
   std::vector<std::pair<ByRound, double>> weighted;  // the parts with a weight
   double light_weight = 1.0;
   for (const auto& p : parts)
-    if (p.frames && p.weight > 0) weighted.emplace_back(by_round_of(*p.frames), p.weight), light_weight -= p.weight;
+    if (p.frames && p.weight != 0.0) weighted.emplace_back(by_round_of(*p.frames), p.weight), light_weight -= p.weight;
   auto round_median = [](const ByRound& m, uint32_t round) {
     auto it = m.find(round);
     return it == m.end() ? kNaN : median(it->second);
@@ -40,7 +40,8 @@ std::vector<RoundSample> round_samples(const std::vector<FrameSample>& frames, c
     s.round = round;
     s.value = median(std::move(values));
     s.state = round_median(calibration_by_round, round);
-    double log_divisor = light_weight > 1e-12 ? light_weight * std::log(s.state) : 0.0;
+    // The light calibration's weight is 1 less the others', negative for a fitted exponent above 1.
+    double log_divisor = std::fabs(light_weight) > 1e-12 ? light_weight * std::log(s.state) : 0.0;
     for (const auto& [m, w] : weighted) log_divisor += w * std::log(round_median(m, round));
     s.divisor = std::exp(log_divisor);
     out.push_back(s);
