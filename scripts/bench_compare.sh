@@ -18,6 +18,9 @@
 #   REUSE=DIR  judge the run folders already in DIR instead of running new ones
 #   ONE=CASE   the case slowed alone in step 3
 #   COMPARE_ARGS="..."  more options for every compare call, e.g. "--response FILE" (shadebench fit-response)
+#   FIT=N      first run N more pairs into DIR/fit (or reuse them with REUSE) and fit each case's response
+#              to the dense calibration from those 2N runs (shadebench fit-response); every compare then
+#              uses it (--response), so the A/A pairs are judged by a response fitted on other runs
 set -euo pipefail
 pairs=${1:-10}
 build=${2:-build}
@@ -35,6 +38,22 @@ else
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"; [ -n "${REUSE:-}${KEEP:-}" ] || rm -rf "$runs"' EXIT
+fit=${FIT:-0}
+if [ "$fit" -gt 0 ]; then
+  for i in $(seq 1 "$fit"); do
+    for side in a b; do
+      if [ -z "${REUSE:-}" ]; then
+        rm -rf "$runs/fit/$side$i"
+        "$sb" run --preset ci --quiet --out "$runs/fit/$side$i" >/dev/null
+      fi
+    done
+  done
+  fit_runs=()
+  for i in $(seq 1 "$fit"); do fit_runs+=("$runs/fit/a$i" "$runs/fit/b$i"); done
+  "$sb" fit-response "$runs/response.json" "${fit_runs[@]}" >"$tmp/fit.txt"
+  echo "fitted the response on $((2 * fit)) runs: $runs/response.json ($(grep -c lightmap "$tmp/fit.txt") lightmapped cases:$(grep lightmap "$tmp/fit.txt" | awk '{printf " %s", $2}'))"
+  compare_args+=(--response "$runs/response.json")
+fi
 # judge LABEL DIR... : compare the run folders (baselines..., new), print the summary (and what
 # regressed); counts into alarms, improved and unjudged.
 alarms=0 improved=0 unjudged=0
