@@ -38,22 +38,23 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
   ResponseModel model;
   const SampleClock clock = all_cpu_times(runs) ? SampleClock::Cpu : SampleClock::Frame;
   model.clock = column_of(clock);
-  std::vector<double> x;  // log(dense / calibration) per run
+  std::vector<double> x, cal;  // per run: log(dense / calibration), and the calibration
   for (const auto& run : runs) {
-    const double cal = run_median(run, "calibration", clock), dense = run_median(run, "calibration-dense", clock);
-    if (!(cal > 0) || !(dense > 0))
-      throw InputError("fit-response: " + run.dir + " has no " + (cal > 0 ? "calibration-dense" : "calibration") + " frames");
-    x.push_back(std::log(dense / cal));
+    const double c = run_median(run, "calibration", clock), dense = run_median(run, "calibration-dense", clock);
+    if (!(c > 0) || !(dense > 0))
+      throw InputError("fit-response: " + run.dir + " has no " + (c > 0 ? "calibration-dense" : "calibration") + " frames");
+    x.push_back(std::log(dense / c));
+    cal.push_back(c);
   }
   // Every case that every run measured.
   for (const auto& row : runs[0].results.rows) {
     const std::string id = runs[0].cell(row, "case");
     if (runs[0].cell(row, "variant") == "calibration") continue;
     std::vector<double> y;
-    for (const auto& run : runs) {
-      const double cal = run_median(run, "calibration", clock), v = run_median(run, id, clock);
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const double v = run_median(runs[k], id, clock);
       if (!(v > 0)) break;
-      y.push_back(std::log(v / cal));
+      y.push_back(std::log(v / cal[k]));
     }
     if (y.size() != runs.size()) continue;
     const double n = static_cast<double>(y.size());
