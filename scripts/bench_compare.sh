@@ -82,7 +82,7 @@ echo "A/A: compare flagged $alarms of $pairs pairs (target 0)"
 echo "A/A: $improved of $pairs pairs had a false improvement; $unjudged had unreliable cases (no common machine state)"
 
 scale() {  # scale SRC DST FACTOR [CASE]: the frame times (ms and cpu_ms) of every case but the
-           # calibrations (calibration, calibration-dense), or of CASE alone, times FACTOR
+           # calibrations (calibration, calibration-dense, calibration-texture), or of CASE alone, times FACTOR
   rm -rf "$2"
   mkdir -p "$2"
   cp "$1/meta.json" "$1/results.csv" "$2/"  # all compare reads, besides frames.csv
@@ -95,7 +95,7 @@ with open(dst, "w", newline="") as out:
     w = csv.writer(out)
     w.writerow(rows[0])
     for r in rows[1:]:
-        if r[0] not in ("calibration", "calibration-dense") and (not only or r[0] == only):
+        if not r[0].startswith("calibration") and (not only or r[0] == only):
             for c in cols:
                 if r[c]:
                     r[c] = repr(float(r[c]) * f)

@@ -92,11 +92,7 @@ RunData ladder_run(const std::vector<LadderCase>& cases, double dense_ms, bool w
   return r;
 }
 
-const CaseComparison& find(const Comparison& c, const std::string& id) {
-  for (const auto& k : c.cases)
-    if (k.case_id == id) return k;
-  throw std::runtime_error("no case " + id);
-}
+using test::case_in;
 
 TEST(CalibrationLadder, HeavyCasesFollowTheDenseCalibration) {
   // The machine slows heavy geometry by 20% (the dense calibration and the 1e5-triangle case) and
@@ -106,12 +102,12 @@ TEST(CalibrationLadder, HeavyCasesFollowTheDenseCalibration) {
   Comparison c = compare_runs(base, drifted, {});
   EXPECT_TRUE(c.ladder);
   EXPECT_NEAR(c.dense_calibration_ratio, 1.2, 0.01);
-  EXPECT_DOUBLE_EQ(find(c, "light").dense_weight, 0.0);
-  EXPECT_DOUBLE_EQ(find(c, "heavy").dense_weight, 1.0);
-  EXPECT_NEAR(find(c, "heavy").calibration_ratio, 1.2, 0.01);
-  EXPECT_NEAR(find(c, "heavy").ratio, 1.0, 0.01);
-  EXPECT_EQ(find(c, "heavy").verdict, Verdict::Unchanged);
-  EXPECT_EQ(find(c, "light").verdict, Verdict::Unchanged);
+  EXPECT_DOUBLE_EQ(case_in(c, "light").dense_weight, 0.0);
+  EXPECT_DOUBLE_EQ(case_in(c, "heavy").dense_weight, 1.0);
+  EXPECT_NEAR(case_in(c, "heavy").calibration_ratio, 1.2, 0.01);
+  EXPECT_NEAR(case_in(c, "heavy").ratio, 1.0, 0.01);
+  EXPECT_EQ(case_in(c, "heavy").verdict, Verdict::Unchanged);
+  EXPECT_EQ(case_in(c, "light").verdict, Verdict::Unchanged);
   EXPECT_FALSE(c.any_regression());
   // Divided by the light calibration alone, the drift reads as a regression of the heavy case.
   CompareOptions single;
@@ -119,8 +115,8 @@ TEST(CalibrationLadder, HeavyCasesFollowTheDenseCalibration) {
   Comparison s = compare_runs(base, drifted, single);
   EXPECT_FALSE(s.ladder);
   EXPECT_NE(s.calibration_note.find("--no-dense-calibration"), std::string::npos);
-  EXPECT_EQ(find(s, "heavy").verdict, Verdict::Regression);
-  EXPECT_NEAR(find(s, "heavy").ratio, 1.2, 0.01);
+  EXPECT_EQ(case_in(s, "heavy").verdict, Verdict::Regression);
+  EXPECT_NEAR(case_in(s, "heavy").ratio, 1.2, 0.01);
 }
 
 TEST(CalibrationLadder, ASlowerHeavyCaseIsStillARegression) {
@@ -128,9 +124,9 @@ TEST(CalibrationLadder, ASlowerHeavyCaseIsStillARegression) {
   const RunData slower = ladder_run({{"light", 1008, 5.0}, {"heavy", 99992, 14.4}}, 10.0, true, 2);
   Comparison c = compare_runs(base, slower, {});
   EXPECT_TRUE(c.ladder);
-  EXPECT_EQ(find(c, "heavy").verdict, Verdict::Regression);
-  EXPECT_NEAR(find(c, "heavy").ratio, 1.2, 0.01);
-  EXPECT_EQ(find(c, "light").verdict, Verdict::Unchanged);
+  EXPECT_EQ(case_in(c, "heavy").verdict, Verdict::Regression);
+  EXPECT_NEAR(case_in(c, "heavy").ratio, 1.2, 0.01);
+  EXPECT_EQ(case_in(c, "light").verdict, Verdict::Unchanged);
 }
 
 TEST(CalibrationLadder, ACaseBetweenTheSizesTakesTheBlend) {
@@ -139,10 +135,10 @@ TEST(CalibrationLadder, ACaseBetweenTheSizesTakesTheBlend) {
   const RunData base = ladder_run({{"mid", 45045, 8.0}}, 10.0, true, 1);
   const RunData drifted = ladder_run({{"mid", 45045, 8.0 * 1.0954451}}, 12.0, true, 2);
   Comparison c = compare_runs(base, drifted, {});
-  EXPECT_NEAR(find(c, "mid").dense_weight, 0.5, 1e-4);
-  EXPECT_NEAR(find(c, "mid").calibration_ratio, 1.0954451, 0.005);
-  EXPECT_NEAR(find(c, "mid").ratio, 1.0, 0.005);
-  EXPECT_EQ(find(c, "mid").verdict, Verdict::Unchanged);
+  EXPECT_NEAR(case_in(c, "mid").dense_weight, 0.5, 1e-4);
+  EXPECT_NEAR(case_in(c, "mid").calibration_ratio, 1.0954451, 0.005);
+  EXPECT_NEAR(case_in(c, "mid").ratio, 1.0, 0.005);
+  EXPECT_EQ(case_in(c, "mid").verdict, Verdict::Unchanged);
 }
 
 TEST(CalibrationLadder, RunsWithoutTheDenseCalibrationUseTheLightOne) {
@@ -153,8 +149,8 @@ TEST(CalibrationLadder, RunsWithoutTheDenseCalibrationUseTheLightOne) {
   Comparison c = compare_runs(old, fresh, {});
   EXPECT_FALSE(c.ladder);
   EXPECT_NE(c.calibration_note.find("old-run has no calibration-dense"), std::string::npos) << c.calibration_note;
-  EXPECT_DOUBLE_EQ(find(c, "heavy").dense_weight, 0.0);
-  EXPECT_NEAR(find(c, "heavy").ratio, 1.0, 0.01);
+  EXPECT_DOUBLE_EQ(case_in(c, "heavy").dense_weight, 0.0);
+  EXPECT_NEAR(case_in(c, "heavy").ratio, 1.0, 0.01);
   EXPECT_FALSE(c.any_regression());
   // Calibrations of other sizes do not make a ladder either.
   RunData resized = fresh;
@@ -210,21 +206,21 @@ TEST(CalibrationResponse, CompareDividesByTheFittedExponent) {
   const RunData base = ladder_run({{"textured", 1008, 5.0}}, 10.0, true, 1);
   const RunData drifted = ladder_run({{"textured", 1008, 5.0 * 1.44}}, 12.0, true, 2);
   Comparison plain = compare_runs(base, drifted, {});
-  EXPECT_EQ(find(plain, "textured").verdict, Verdict::Regression);
+  EXPECT_EQ(case_in(plain, "textured").verdict, Verdict::Regression);
   ResponseModel model;
   model.cases["textured"] = {2.0, 0.1, 20};
   CompareOptions o;
   o.response = &model;
   Comparison fitted = compare_runs(base, drifted, o);
   EXPECT_EQ(fitted.fitted_cases, 1u);
-  EXPECT_TRUE(find(fitted, "textured").fitted_weight);
-  EXPECT_DOUBLE_EQ(find(fitted, "textured").dense_weight, 2.0);
-  EXPECT_NEAR(find(fitted, "textured").calibration_ratio, 1.44, 0.01);
-  EXPECT_NEAR(find(fitted, "textured").ratio, 1.0, 0.01);
-  EXPECT_EQ(find(fitted, "textured").verdict, Verdict::Unchanged);
+  EXPECT_TRUE(case_in(fitted, "textured").fitted_weight);
+  EXPECT_DOUBLE_EQ(case_in(fitted, "textured").dense_weight, 2.0);
+  EXPECT_NEAR(case_in(fitted, "textured").calibration_ratio, 1.44, 0.01);
+  EXPECT_NEAR(case_in(fitted, "textured").ratio, 1.0, 0.01);
+  EXPECT_EQ(case_in(fitted, "textured").verdict, Verdict::Unchanged);
   // A real slowdown of the case alone is still one.
   Comparison slower = compare_runs(base, ladder_run({{"textured", 1008, 6.0}}, 10.0, true, 2), o);
-  EXPECT_EQ(find(slower, "textured").verdict, Verdict::Regression);
+  EXPECT_EQ(case_in(slower, "textured").verdict, Verdict::Regression);
 }
 
 TEST(CalibrationResponse, BadResponseFilesAreRefused) {

@@ -91,7 +91,7 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
   EXPECT_NE(r.out.find("run folder: "), std::string::npos);
   CsvTable results = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
   EXPECT_EQ(results.header, results_columns());
-  ASSERT_EQ(results.rows.size(), 5u);  // the two calibrations + 3 cases
+  ASSERT_EQ(results.rows.size(), 6u);  // the three calibrations + 3 cases
   EXPECT_EQ(results.rows[0][results.column("variant")], "calibration");
   // The dense calibration: 4R(R-1) triangles for R = 158, indexed, measured in the one round.
   EXPECT_EQ(results.rows[1][results.column("case")], "calibration-dense");
@@ -100,6 +100,14 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
   EXPECT_EQ(results.rows[1][results.column("draw_path")], "elements");
   EXPECT_EQ(results.rows[1][results.column("frames")], "5");
   EXPECT_EQ(results.rows[1][results.column("rounds_measured")], "1");
+  // The texture calibration, as there is a lightmapped case: 9 spheres of 4R(R-1) = 80 triangles (R = 5)
+  // and 2 x 12^2 ground triangles, indexed, 3 frames before the lightmap's round, with its texture.
+  EXPECT_EQ(results.rows[2][results.column("case")], "calibration-texture");
+  EXPECT_EQ(results.rows[2][results.column("variant")], "calibration");
+  EXPECT_EQ(results.rows[2][results.column("triangles")], "1008");
+  EXPECT_EQ(results.rows[2][results.column("draw_path")], "elements");
+  EXPECT_EQ(results.rows[2][results.column("frames")], "3");
+  EXPECT_EQ(results.rows[2][results.column("texture_bytes")], "5242880");  // 256 x 256 x 10 texels of 8 bytes
   size_t frames_total = 0;
   for (const auto& row : results.rows) {
     EXPECT_EQ(row[results.column("status")], "ok") << row[results.column("note")];
@@ -108,16 +116,16 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
     frames_total += std::stoul(row[results.column("frames")]);
   }
   auto cell = [&](int row, const char* col) { return results.rows[row][results.column(col)]; };
-  EXPECT_EQ(cell(2, "case"), "spheres-t1000-l1-simple-64x36");
-  EXPECT_EQ(cell(2, "triangles"), "1008");
-  EXPECT_NE(cell(2, "rmse"), "");            // scored against the reference
-  EXPECT_GT(std::stod(cell(3, "interior_psnr_db")), std::stod(cell(2, "interior_psnr_db")));  // pixel beats simple
-  EXPECT_EQ(cell(2, "ref_spp"), "1");
-  EXPECT_EQ(cell(2, "nan_pixels"), "0");
-  EXPECT_GT(std::stod(cell(2, "coverage")), 0.3);
-  EXPECT_NE(cell(4, "bake_ms"), "");        // the lightmap bakes
-  EXPECT_NE(cell(4, "texture_bytes"), "0");
-  EXPECT_EQ(cell(2, "bake_ms"), "");        // the others do not
+  EXPECT_EQ(cell(3, "case"), "spheres-t1000-l1-simple-64x36");
+  EXPECT_EQ(cell(3, "triangles"), "1008");
+  EXPECT_NE(cell(3, "rmse"), "");            // scored against the reference
+  EXPECT_GT(std::stod(cell(4, "interior_psnr_db")), std::stod(cell(3, "interior_psnr_db")));  // pixel beats simple
+  EXPECT_EQ(cell(3, "ref_spp"), "1");
+  EXPECT_EQ(cell(3, "nan_pixels"), "0");
+  EXPECT_GT(std::stod(cell(3, "coverage")), 0.3);
+  EXPECT_NE(cell(5, "bake_ms"), "");        // the lightmap bakes
+  EXPECT_NE(cell(5, "texture_bytes"), "0");
+  EXPECT_EQ(cell(3, "bake_ms"), "");        // the others do not
   CsvTable frames = parse_csv(test::read_file(out + "/frames.csv"), "frames.csv");
   EXPECT_EQ(frames.rows.size(), frames_total);
   // Every frame has its process CPU time and its start since the first timed round; a calibration
@@ -142,6 +150,12 @@ TEST(Cli, SmallSweepWritesACompleteRunFolder) {
       EXPECT_TRUE(fs::exists(out + "/images/spheres-t1000-l1-" + std::string(v) + "-64x36" + ext)) << v << ext;
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  // compare divides the lightmap by the texture calibration (t after its weight), the others not.
+  auto self = test::run_shadebench("compare " + out + " " + out);
+  EXPECT_NE(self.exit_status, 2) << self.err;
+  EXPECT_NE(self.out.find("calibration-texture (ratio 1.000) in the calibration's place"), std::string::npos) << self.out;
+  EXPECT_NE(self.out.find("spheres-t1000-l1-lightmap-64x36              0.00t"), std::string::npos) << self.out;
+  EXPECT_NE(self.out.find("spheres-t1000-l1-pixel-64x36                  0.00 "), std::string::npos) << self.out;
 }
 
 TEST(Cli, GpuClockRunsTimerQueriesEvenOnLlvmpipe) {

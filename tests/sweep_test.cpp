@@ -30,10 +30,10 @@ TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
   ASSERT_EQ(test::run_shadebench(kSweep + "--shard 1/2 --out " + d + "/s1").exit_status, 0);
   ASSERT_EQ(test::run_shadebench(kSweep + "--shard 2/2 --out " + d + "/s2").exit_status, 0);
   auto all = ids(results(d + "/all")), s1 = ids(results(d + "/s1")), s2 = ids(results(d + "/s2"));
-  EXPECT_EQ(all.size(), 8u);  // the two calibrations + 6 cases
-  EXPECT_EQ(s1.size() + s2.size(), all.size() + 2);  // each shard has its calibrations
+  EXPECT_EQ(all.size(), 9u);  // the three calibrations + 6 cases
+  EXPECT_EQ(s1.size() + s2.size(), all.size() + 3);  // each shard has its calibrations (and a lightmap)
   for (const auto& id : s1)
-    if (id != "calibration" && id != "calibration-dense") EXPECT_FALSE(s2.count(id)) << id;
+    if (id.rfind("calibration", 0) != 0) EXPECT_FALSE(s2.count(id)) << id;
   auto merged = test::run_shadebench("merge " + d + "/merged " + d + "/s1 " + d + "/s2");
   ASSERT_EQ(merged.exit_status, 0) << merged.err;
   EXPECT_EQ(ids(results(d + "/merged")), all);
@@ -43,6 +43,8 @@ TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
   EXPECT_EQ(m.rows[1][m.column("case")], "calibration-dense");
   EXPECT_EQ(m.rows[1][m.column("rounds_measured")], "2003");
   EXPECT_EQ(m.rows[1][m.column("frames")], "30");  // 5 a round, 3 rounds, 2 shards
+  EXPECT_EQ(m.rows[2][m.column("case")], "calibration-texture");
+  EXPECT_EQ(m.rows[2][m.column("frames")], "18");  // 3 before each shard's lightmap, 3 rounds, 2 shards
   EXPECT_TRUE(fs::exists(d + "/merged/images/spheres-t4000-l1-pixel-64x36.heat.png"));
   auto cmp = test::run_shadebench("compare " + d + "/all " + d + "/merged");
   EXPECT_NE(cmp.exit_status, 2) << cmp.err;
@@ -89,7 +91,7 @@ TEST(Resume, KeepsFinishedCasesAndRunsOnlyWhatIsMissing) {
   ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
   CsvTable full = results(d + "/full"), done = results(d + "/cut");
   ASSERT_EQ(done.rows.size(), full.rows.size());
-  for (size_t i = 2; i + 2 < full.rows.size(); ++i) EXPECT_EQ(done.rows[i], full.rows[i]) << "finished case re-run";
+  for (size_t i = 3; i + 2 < full.rows.size(); ++i) EXPECT_EQ(done.rows[i], full.rows[i]) << "finished case re-run";
   EXPECT_EQ(done.rows.back()[0], last);
   for (const auto& row : done.rows) EXPECT_EQ(row[done.column("rounds_measured")], "3") << row[0];
 }
@@ -115,14 +117,14 @@ TEST(Processes, MeasureTheRoundsOfOneRunFolderInFreshProcesses) {
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (size_t i = 0; i < a.rows.size(); ++i) {
     EXPECT_EQ(b.rows[i][b.column("rounds_measured")], "3") << b.rows[i][0];
-    if (i < 2) continue;  // the calibration rows have no scores
+    if (i < 3) continue;  // the calibration rows have no scores
     for (const char* col : kScoreColumns) EXPECT_EQ(b.rows[i][b.column(col)], a.rows[i][a.column(col)]) << b.rows[i][0] << " " << col;
   }
   // Every case has frames in each of the three rounds, each round measured by its own process.
   CsvTable f = parse_csv(test::read_file(d + "/three/frames.csv"), "frames.csv");
   std::set<std::pair<std::string, std::string>> case_rounds;
   for (const auto& row : f.rows) case_rounds.insert({row[0], row[1]});
-  EXPECT_EQ(case_rounds.size(), 8u * 3u);  // the dense calibration too
+  EXPECT_EQ(case_rounds.size(), 9u * 3u);  // the dense and texture calibrations too
   EXPECT_NE(test::read_file(d + "/three/meta.json").find("\"processes\": 3"), std::string::npos);
   // Each process counts t_s from its own first timed round: a later round starts at a smaller t_s than
   // the round before it ended, which in one process it never does.
@@ -158,7 +160,7 @@ TEST(Processes, AProcessThatStopsEarlyLeavesTheRestToResume) {
   ASSERT_EQ(done.rows.size(), part.rows.size());
   for (size_t i = 0; i < done.rows.size(); ++i) {
     EXPECT_EQ(done.rows[i][done.column("rounds_measured")], "3") << done.rows[i][0];
-    if (i < 2) continue;  // each process compiles the calibrations anew and says so
+    if (i < 3) continue;  // each process compiles the calibrations anew and says so
     // The scores and set-up times are the first process's, kept, not measured again.
     for (const char* col : {"rmse", "ssim", "compile_ms", "upload_ms", "reference_ms", "draw_path"})
       EXPECT_EQ(done.rows[i][done.column(col)], part.rows[i][part.column(col)]) << done.rows[i][0] << " " << col;

@@ -108,4 +108,10 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+const CaseComparison& case_in(const Comparison& c, const std::string& id) {
+  for (const auto& k : c.cases)
+    if (k.case_id == id) return k;
+  throw std::runtime_error("no case " + id);
+}
+
 }  // namespace shadebench::test

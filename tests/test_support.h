@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/compare/comparison.h"
 #include "harness/gl/context.h"
 #include "harness/gl/render_target.h"
 #include "scenes/scene.h"
@@ -29,5 +30,8 @@ struct CommandResult {
 CommandResult run_shadebench(const std::string& args, const std::string& env = "");
 std::string temp_dir(const std::string& name);  // a fresh, empty folder under the build's temp
 std::string read_file(const std::string& path);
+
+// The comparison of one case by its id; throws std::runtime_error when it was not compared.
+const CaseComparison& case_in(const Comparison& c, const std::string& id);
 
 }  // namespace shadebench::test

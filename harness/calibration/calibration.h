@@ -4,13 +4,16 @@
 // - `calibration`: a flat full-screen pass and a 20,448-triangle sphere drawn unindexed, as a short
 //   burst before every case (compare also reads the machine's speed state off it);
 // - `calibration-dense`: a 99,224-triangle indexed sphere, once per round. compare divides a case by
-//   the two interpolated in log triangles (machine_state.h, calibration_weight).
+//   the two interpolated in log triangles (machine_state.h, calibration_weight);
+// - `calibration-texture`: a lightmap-like textured draw (texture_workload.h), once per round; for the
+//   cases that sample a texture of their own it takes the light calibration's place in that ladder.
 // Why two: over 56 pinned ci runs, the 1e5-triangle cases drifted between runs apart from the light
 // calibration, and together (standard deviation of their calibrated log median 0.044-0.059; divided by
 // one of them instead, 0.014-0.043). Over 40 later runs without that drift the dense calibration
 // explained them as well as one of them did (README, compare).
 #include <memory>
 
+#include "harness/calibration/texture_workload.h"
 #include "harness/gl/render_target.h"
 #include "harness/gl/shader_program.h"
 
@@ -24,6 +27,7 @@ class Calibration {
   Calibration& operator=(const Calibration&) = delete;
   void draw() const;
   void draw_dense() const;
+  const TextureWorkload& texture() const { return texture_; }
   size_t triangles() const { return static_cast<size_t>(vertex_count_ / 3) + 1; }  // mesh + full-screen
   size_t dense_triangles() const { return static_cast<size_t>(dense_index_count_ / 3); }
   double compile_ms() const { return compile_ms_; }
@@ -32,6 +36,7 @@ class Calibration {
 
  private:
   ShaderProgram flat_, mesh_;
+  TextureWorkload texture_;
   GLuint vao_ = 0, empty_vao_ = 0, buffer_ = 0;
   GLuint dense_vao_ = 0, dense_buffer_ = 0, dense_indices_ = 0;
   GLsizei vertex_count_ = 0, dense_index_count_ = 0;

@@ -41,7 +41,10 @@ Calibration ladder: a run also measures calibration-dense (99,224 indexed triang
 each case is divided per round by calibration^(1-w) calibration-dense^w, w its triangles' place
 between the two in log triangles (0 at or below 20,449, 1 at or above 99,224), because the heavy
 cases drift between runs apart from the light calibration (measured here). Runs without it (older
-versions) are divided by the calibration alone.
+versions) are divided by the calibration alone. A case with a texture of its own (texture_bytes > 0,
+the lightmaps) takes calibration-texture, a frozen lightmap-like draw of 1,008 triangles, as its low
+rung instead of the calibration (t after w in the table): the lightmaps drift between runs apart from
+every untextured workload, and that one follows them (measured here).
   suite        all matched cases as one workload: per round the geometric mean of their medians
                (each relative to its baseline median) over the round's calibration, compared over
                every round like a case (in Holm's family); a slowdown shared by many cases shows
@@ -59,6 +62,7 @@ versions) are divided by the calibration alone.
   --cross-state-exponent K the power of c above (default 1); off: no verdict across states
   --no-calibration         raw per-round medians of every round
   --no-dense-calibration   divide every case by the calibration alone (no ladder)
+  --no-texture-calibration keep the calibration as the low rung of textured cases too
   --response FILE          the exponents on the dense calibration fitted by shadebench fit-response:
                            the cases in it are divided by calibration^(1-b) calibration-dense^b
   --no-suite               no verdict on the suite
@@ -107,6 +111,7 @@ int run_compare(const std::vector<std::string>& args) {
         throw InputError("--cross-state-exponent: " + v + " is out of range [0, 10] (or off)");
     } else if (a == "--no-calibration") o.calibrate = false;
     else if (a == "--no-dense-calibration") o.dense_calibration = false;
+    else if (a == "--no-texture-calibration") o.texture_calibration = false;
     else if (a == "--response") response_path = value();
     else if (a == "--no-suite") o.min_suite_cases = 0;
     else if (a == "--per-case-alpha") o.family_wise = false;
@@ -154,13 +159,17 @@ int run_compare(const std::vector<std::string>& args) {
     std::printf("; calibration-dense %.3f\ncalibration ladder: each case divided by calibration (%.0f triangles) and "
                 "calibration-dense (%.0f) interpolated in log triangles (w: its weight on the dense one)\n",
                 c.dense_calibration_ratio, c.calibration_triangles, c.dense_triangles);
+    if (c.texture_rung)
+      std::printf("textured cases (t after w): calibration-texture (ratio %.3f) in the calibration's place\n", c.texture_calibration_ratio);
+    else if (!c.texture_note.empty())
+      std::printf("note: %s\n", c.texture_note.c_str());
     if (o.response)
       std::printf("response model %s: %zu of %zu cases take their fitted exponent as w\n", response_path.c_str(), c.fitted_cases,
                   c.cases.size());
     std::printf("\n");
   } else
     std::printf("\n%s%s", c.calibration_note.empty() ? "" : ("note: " + c.calibration_note + "\n").c_str(), "\n");
-  std::printf("%-44s %4s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "w", "clock", "n_b", "n_n", "calib", "raw",
+  std::printf("%-44s %5s %-6s %5s %5s %7s %7s %7s %19s %8s  %s\n", "case", "w", "clock", "n_b", "n_n", "calib", "raw",
               "ratio", "95% interval", "p", "verdict");
   for (const auto& k : c.cases) {
     for (size_t i = 0; i < k.tests.size(); ++i) {
@@ -174,9 +183,9 @@ int run_compare(const std::vector<std::string>& args) {
       }
       const std::string nb = std::to_string(t.n_base) + "/" + std::to_string(t.rounds_base);
       const std::string nn = std::to_string(t.n_new) + "/" + std::to_string(t.rounds_new);
-      char wbuf[8] = "";
-      if (i == 0) std::snprintf(wbuf, sizeof wbuf, "%.2f", k.dense_weight);
-      std::printf("%-44s %4s %-6s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", i == 0 ? k.case_id.c_str() : "",
+      char wbuf[12] = "";
+      if (i == 0) std::snprintf(wbuf, sizeof wbuf, "%.2f%s", k.dense_weight, k.texture_rung ? "t" : "");
+      std::printf("%-44s %5s %-6s %5s %5s %7.4f %7.4f %7.4f [%7.4f, %7.4f] %8.2g  %s\n", i == 0 ? k.case_id.c_str() : "",
                   wbuf, column_of(t.clock), nb.c_str(), nn.c_str(), t.calibration_ratio, t.raw_ratio, t.ratio, t.ratio_lo,
                   t.ratio_hi, t.p_value, verdict.c_str());
     }
@@ -205,6 +214,8 @@ int run_compare(const std::vector<std::string>& args) {
                         {"alpha", o.alpha}, {"calibration_ratio", c.calibration_ratio}, {"geomean_ratio", c.geomean_ratio},
                         {"calibration_ladder", c.ladder}, {"calibration_note", c.calibration_note},
                         {"dense_calibration_ratio", c.ladder ? nlohmann::json(c.dense_calibration_ratio) : nlohmann::json(nullptr)},
+                        {"texture_calibration", c.texture_rung}, {"texture_note", c.texture_note},
+                        {"texture_calibration_ratio", c.texture_rung ? nlohmann::json(c.texture_calibration_ratio) : nlohmann::json(nullptr)},
                         {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                         {"improvements", c.improvements}, {"unreliable", c.unreliable},
                         {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}};
@@ -229,7 +240,7 @@ int run_compare(const std::vector<std::string>& args) {
                          {"note", t.note}});
       j["cases"].push_back({{"case", k.case_id}, {"verdict", to_string(k.verdict)}, {"clock", column_of(k.clock)},
                             {"ratio", k.ratio}, {"raw_ratio", k.raw_ratio}, {"p", k.p_value}, {"remark", k.remark},
-                            {"dense_weight", k.dense_weight}, {"fitted_weight", k.fitted_weight},
+                            {"dense_weight", k.dense_weight}, {"fitted_weight", k.fitted_weight}, {"texture_rung", k.texture_rung},
                             {"quality_regression", k.quality_regression}, {"quality_note", k.quality_note}, {"tests", tests}});
     }
     write_file_atomic(json_path, j.dump(2) + "\n");

@@ -48,7 +48,7 @@ int run_merge(const std::vector<std::string>& args) {
   }
 
   std::vector<CaseRecord> records;
-  std::map<std::string, std::vector<std::string>> calibration_rows;  // calibration, calibration-dense: the first run's
+  std::map<std::string, std::vector<std::string>> calibration_rows;  // calibration, -dense, -texture: the first run's
   std::set<std::string> seen;
   std::map<std::string, std::vector<FrameSample>> frames;
   const int case_col = runs[0].results.column("case");
@@ -80,9 +80,9 @@ int run_merge(const std::vector<std::string>& args) {
         fs::copy_file(e.path(), fs::path(out) / "images" / e.path().filename(), fs::copy_options::overwrite_existing);
   }
   // The calibration rows: the first run's, with their frame statistics recomputed over every shard, first
-  // (calibration, then calibration-dense, as a run writes them).
+  // (calibration, calibration-dense, then calibration-texture, as a run writes them).
   size_t front = 0;
-  for (const char* id : {"calibration", "calibration-dense"}) {
+  for (const char* id : {"calibration", "calibration-dense", "calibration-texture"}) {
     auto it = calibration_rows.find(id);
     if (it == calibration_rows.end()) continue;
     std::vector<std::string> calibration_row = it->second;

@@ -205,6 +205,20 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
       cmp.ladder = true;
   }
   if (cmp.ladder) cmp.dense_calibration_ratio = whole_run_ratio(dense_base, dense_new);
+  const auto& texture_base = frames_of(base, "calibration-texture");
+  const auto& texture_new = frames_of(fresh, "calibration-texture");
+  if (cmp.ladder) {
+    if (texture_base.empty() || texture_new.empty())
+      cmp.texture_note = (texture_base.empty() ? base.dir : fresh.dir) + " has no calibration-texture frames: textured cases divided like the others";
+    else if (triangles_of(fresh, "calibration-texture") != triangles_of(base, "calibration-texture"))
+      cmp.texture_note = "the runs' texture calibrations differ in size: textured cases divided like the others";
+    else if (!o.texture_calibration)
+      cmp.texture_note = "--no-texture-calibration: textured cases divided like the others";
+    else
+      cmp.texture_rung = true;
+  }
+  if (cmp.texture_rung) cmp.texture_calibration_ratio = whole_run_ratio(texture_base, texture_new);
+  cmp.texture_triangles = triangles_of(base, "calibration-texture");
   // Match by configuration.
   std::map<std::string, const std::vector<std::string>*> base_rows, new_rows;
   for (const auto& r : base.results.rows)
@@ -230,13 +244,23 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     const auto& fb = frames_of(base, c.case_id);
     const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
     c.dense_weight = cmp.ladder ? calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.calibration_triangles, cmp.dense_triangles) : 0.0;
-    if (const CaseResponse* r = cmp.ladder && o.response ? find_response(*o.response, c.case_id) : nullptr) {
+    c.texture_rung = cmp.texture_rung && number_or_nan(base.cell(*brow, "texture_bytes")) > 0 && number_or_nan(fresh.cell(nrow, "texture_bytes")) > 0;
+    if (c.texture_rung)  // the ladder from the texture calibration's triangles to the dense one's
+      c.dense_weight = calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.texture_triangles, cmp.dense_triangles);
+    // A fitted exponent holds only against the low rung it was fitted on.
+    const CaseResponse* r = cmp.ladder && o.response ? find_response(*o.response, c.case_id) : nullptr;
+    if (r && r->texture_rung == c.texture_rung) {
       c.dense_weight = r->exponent;
       c.fitted_weight = true;
       ++cmp.fitted_cases;
     }
     CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, {}, {}};
     if (cmp.ladder && c.dense_weight != 0.0) cal.parts_base.push_back({&dense_base, c.dense_weight}), cal.parts_new.push_back({&dense_new, c.dense_weight});
+    if (c.texture_rung && c.dense_weight != 1.0) {
+      // The texture calibration takes the light one's share: calibration-texture^(1-w) calibration-dense^w.
+      cal.parts_base.push_back({&texture_base, 1.0 - c.dense_weight});
+      cal.parts_new.push_back({&texture_new, 1.0 - c.dense_weight});
+    }
     for (const TestedClock& k : cmp.clocks) {
       c.tests.push_back(test_clock(fb, fn, cal, k.clock, o));
       c.tests.back().gates = k.gates;

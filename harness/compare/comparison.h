@@ -43,6 +43,7 @@ struct CompareOptions {
   double alpha = 0.01;
   bool calibrate = true;    // match machine states and divide by the calibration ratio
   bool dense_calibration = true;  // divide each case by the ladder of both calibrations (calibration.h)
+  bool texture_calibration = true;  // textured cases: calibration-texture as the ladder's low rung
   const ResponseModel* response = nullptr;  // fitted exponents on the dense calibration (response.h), by case
   SampleChoice samples = SampleChoice::Auto;
   // Rounds whose calibration lies within this of a common level match. Below the threshold on purpose:
@@ -103,6 +104,7 @@ struct CaseComparison : ClockTest {
   std::string remark;  // a changed draw path
   double dense_weight = 0;  // its weight on calibration-dense (calibration_weight); 0 without the ladder
   bool fitted_weight = false;  // dense_weight is the response model's exponent
+  bool texture_rung = false;   // it samples a texture of its own: calibration-texture replaces the calibration
 };
 
 // The whole suite as one workload: in each round, the geometric mean over the matched cases of their
@@ -137,6 +139,11 @@ struct Comparison {
   bool ladder = false;
   double dense_calibration_ratio = NAN;  // like calibration_ratio, for calibration-dense
   double calibration_triangles = NAN, dense_triangles = NAN;
+  // The cases with a texture of their own (texture_bytes > 0) take calibration-texture as the ladder's
+  // low rung, when both runs measured it (texture_workload.h); texture_note says why not otherwise.
+  bool texture_rung = false;
+  double texture_calibration_ratio = NAN, texture_triangles = NAN;
+  std::string texture_note;
   std::string calibration_note;
   size_t fitted_cases = 0;  // cases whose weight came from the response model
   double geomean_ratio = 1;      // of the matched cases' ratios (each case's deciding test)

@@ -1,6 +1,7 @@
 #include "harness/compare/response.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -38,23 +39,30 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
   ResponseModel model;
   const SampleClock clock = all_cpu_times(runs) ? SampleClock::Cpu : SampleClock::Frame;
   model.clock = column_of(clock);
-  std::vector<double> x, cal;  // per run: log(dense / calibration), and the calibration
+  // Per run: the calibrations, and whether every run has the texture one.
+  std::vector<double> cal, dense, texture;
+  bool have_texture = true;
   for (const auto& run : runs) {
-    const double c = run_median(run, "calibration", clock), dense = run_median(run, "calibration-dense", clock);
-    if (!(c > 0) || !(dense > 0))
+    const double c = run_median(run, "calibration", clock), d = run_median(run, "calibration-dense", clock);
+    if (!(c > 0) || !(d > 0))
       throw InputError("fit-response: " + run.dir + " has no " + (c > 0 ? "calibration-dense" : "calibration") + " frames");
-    x.push_back(std::log(dense / c));
     cal.push_back(c);
+    dense.push_back(d);
+    texture.push_back(run_median(run, "calibration-texture", clock));
+    have_texture = have_texture && texture.back() > 0;
   }
   // Every case that every run measured.
   for (const auto& row : runs[0].results.rows) {
     const std::string id = runs[0].cell(row, "case");
     if (runs[0].cell(row, "variant") == "calibration") continue;
-    std::vector<double> y;
+    const bool textured = have_texture && std::strtod(runs[0].cell(row, "texture_bytes").c_str(), nullptr) > 0;
+    const std::vector<double>& low = textured ? texture : cal;
+    std::vector<double> x, y;
     for (size_t k = 0; k < runs.size(); ++k) {
       const double v = run_median(runs[k], id, clock);
       if (!(v > 0)) break;
-      y.push_back(std::log(v / cal[k]));
+      y.push_back(std::log(v / low[k]));
+      x.push_back(std::log(dense[k] / low[k]));
     }
     if (y.size() != runs.size()) continue;
     const double n = static_cast<double>(y.size());
@@ -62,7 +70,7 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
     for (size_t i = 0; i < y.size(); ++i) mx += x[i] / n, my += y[i] / n;
     double sxx = 0, sxy = 0;
     for (size_t i = 0; i < y.size(); ++i) sxx += (x[i] - mx) * (x[i] - mx), sxy += (x[i] - mx) * (y[i] - my);
-    if (!(sxx > 0)) throw InputError("fit-response: the runs' dense calibration never moved against the light one (no spread to fit on)");
+    if (!(sxx > 0)) throw InputError("fit-response: the runs' dense calibration never moved against the low rung (no spread to fit on)");
     CaseResponse r;
     r.exponent = sxy / sxx;
     double sse = 0;
@@ -72,6 +80,7 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
     }
     r.stderr_ = std::sqrt(sse / (n - 2.0) / sxx);
     r.runs = y.size();
+    r.texture_rung = textured;
     model.cases[id] = r;
   }
   return model;
@@ -79,7 +88,8 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
 
 std::string to_json(const ResponseModel& model) {
   nlohmann::json j = {{"format", "shadebench-response-1"}, {"clock", model.clock}, {"cases", nlohmann::json::object()}};
-  for (const auto& [id, r] : model.cases) j["cases"][id] = {{"dense_exponent", r.exponent}, {"stderr", r.stderr_}, {"runs", r.runs}};
+  for (const auto& [id, r] : model.cases) j["cases"][id] = {{"dense_exponent", r.exponent}, {"stderr", r.stderr_}, {"runs", r.runs},
+                         {"low_rung", r.texture_rung ? "calibration-texture" : "calibration"}};
   return j.dump(2) + "\n";
 }
 
@@ -104,6 +114,10 @@ ResponseModel load_response(const std::string& path) {
     r.exponent = c["dense_exponent"].get<double>();
     r.stderr_ = c.value("stderr", 0.0);
     r.runs = c.value("runs", size_t{0});
+    const std::string rung = c.contains("low_rung") && c["low_rung"].is_string() ? c["low_rung"].get<std::string>() : "calibration";
+    if (rung != "calibration" && rung != "calibration-texture")
+      throw InputError(path + ": cases." + it.key() + ".low_rung is '" + rung + "' (known: calibration, calibration-texture)");
+    r.texture_rung = rung == "calibration-texture";
     model.cases[it.key()] = r;
   }
   return model;

@@ -1,6 +1,7 @@
 #include "harness/sweep/runner.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -119,10 +120,12 @@ class Sweep {
       t.scored = std::make_unique<RenderTarget>(s.width, s.height, ColorFormat::Rgba32f, true);
     }
     calibration_ = std::make_unique<Calibration>();
-    calibration_record_ = make_calibration_record(false);
-    dense_record_ = make_calibration_record(true);
+    calibration_record_ = make_calibration_record(CalibrationRow::Light);
+    dense_record_ = make_calibration_record(CalibrationRow::Dense);
+    texture_record_ = make_calibration_record(CalibrationRow::Texture);
     restore_frames(calibration_record_, calibration_timing_);
     restore_frames(dense_record_, dense_timing_);
+    restore_frames(texture_record_, texture_timing_);
     for (const auto& c : plan_.cases) {
       CaseState st;
       st.plan = c;
@@ -151,6 +154,7 @@ class Sweep {
         if (!st.active || o_.no_timing || done_round(st.timing, round)) continue;
         try {
           measure_calibration_burst(round);
+          if (has_own_texture(st)) measure_texture_burst(round);
           const Size& s = st.plan.size;
           Variant* v = st.prepared.variant.get();
           measure_round(*targets_.at({s.width, s.height}).timed, [v](int frame) { v->draw(Pass::Timed, frame); },
@@ -199,17 +203,35 @@ class Sweep {
   // The dense calibration once per round, before its first case (its frames cost about 13 ms here, a
   // burst before every case would add a third to the run). Skipped when this round has nothing to time.
   void measure_dense_calibration(size_t round) {
-    if (o_.no_timing || done_round(dense_timing_, round)) return;
+    if (o_.no_timing) return;
     bool any = false;
     for (const auto& st : states_) any = any || (st.active && !done_round(st.timing, round));
-    if (any) measure_burst(round, 5, [this] { calibration_->draw_dense(); }, dense_timing_, dense_record_);
+    if (!any) return;
+    if (!done_round(dense_timing_, round)) measure_burst(round, 5, [this] { calibration_->draw_dense(); }, dense_timing_, dense_record_);
   }
 
-  // `frames` measured frames of a calibration workload after one warm-up frame, appended to its record.
+  // The texture calibration right before each case with a texture of its own, after as many warm-up
+  // frames as a case gets: measured once per round after the dense calibration, its first 5-10 frames
+  // were 10-30% slower than its steady state, so it followed the previous workload, not the machine.
+  void measure_texture_burst(size_t round) {
+    measure_burst(round, 3, [this] { calibration_->texture().draw(); }, texture_timing_, texture_record_, o_.warmup_frames);
+  }
+
+  // Whether the case samples a texture of its own (texture_bytes > 0), as set up in this process or
+  // kept from the one that set it up (--processes, --resume).
+  static bool has_own_texture(const CaseState& st) {
+    if (st.record.texture_bytes) return *st.record.texture_bytes > 0;
+    if (st.record.kept_row.empty()) return false;
+    const auto& cols = results_columns();
+    const std::string& bytes = st.record.kept_row[std::find(cols.begin(), cols.end(), "texture_bytes") - cols.begin()];
+    return std::strtod(bytes.c_str(), nullptr) > 0;
+  }
+
+  // `frames` measured frames of a calibration workload after `warmup` frames, appended to its record.
   template <class Draw>
-  void measure_burst(size_t round, size_t frames, Draw draw, CaseTiming& timing, CaseRecord& record) {
+  void measure_burst(size_t round, size_t frames, Draw draw, CaseTiming& timing, CaseRecord& record, size_t warmup = 1) {
     const size_t have = timing.frames.size();
-    RoundBudget burst{have + frames, 0.0, have + frames, 1e12, 1, frames};
+    RoundBudget burst{have + frames, 0.0, have + frames, 1e12, warmup, frames};
     measure_round(*targets_.begin()->second.timed, [&](int) { draw(); }, clock_, burst, static_cast<uint32_t>(round), timing);
     record.frames = timing.frames;
     record.gpu_ms = timing.gpu_ms;
@@ -353,15 +375,22 @@ class Sweep {
     return r;
   }
 
-  CaseRecord make_calibration_record(bool dense) const {
-    const size_t triangles = dense ? calibration_->dense_triangles() : calibration_->triangles();
-    const char* id = dense ? "calibration-dense" : "calibration";
+  enum class CalibrationRow { Light, Dense, Texture };
+  CaseRecord make_calibration_record(CalibrationRow row) const {
+    const TextureWorkload& tex = calibration_->texture();
+    const size_t triangles = row == CalibrationRow::Light   ? calibration_->triangles()
+                             : row == CalibrationRow::Dense ? calibration_->dense_triangles()
+                                                            : tex.triangles();
+    const char* id = row == CalibrationRow::Light ? "calibration" : row == CalibrationRow::Dense ? "calibration-dense" : "calibration-texture";
     PlannedCase c{0, triangles, triangles, 0, o_.sizes.front(), "calibration", id};
     CaseRecord r = base_record(c);
     r.scene = "calibration";
-    r.draw_path = dense ? "elements" : "arrays";
-    r.compile_ms = calibration_->compile_ms();
-    r.upload_ms = dense ? calibration_->dense_upload_ms() : calibration_->upload_ms();
+    r.draw_path = row == CalibrationRow::Light ? "arrays" : "elements";
+    r.compile_ms = row == CalibrationRow::Texture ? tex.compile_ms() : calibration_->compile_ms();
+    r.upload_ms = row == CalibrationRow::Light   ? calibration_->upload_ms()
+                  : row == CalibrationRow::Dense ? calibration_->dense_upload_ms()
+                                                 : tex.upload_ms();
+    if (row == CalibrationRow::Texture) r.texture_bytes = tex.texture_bytes();
     return r;
   }
 
@@ -542,6 +571,7 @@ class Sweep {
     std::vector<CaseRecord> records;
     records.push_back(calibration_record_);
     records.push_back(dense_record_);
+    if (!texture_record_.frames.empty()) records.push_back(texture_record_);  // only runs with textured cases
     for (const auto& st : states_)
       if (!st.record.id.empty()) records.push_back(st.record);
     write_file_atomic((fs::path(out_dir_) / "results.csv").string(), to_csv(results_table(records)));
@@ -561,6 +591,8 @@ class Sweep {
   CaseTiming calibration_timing_;
   CaseRecord dense_record_;  // calibration-dense
   CaseTiming dense_timing_;
+  CaseRecord texture_record_;  // calibration-texture
+  CaseTiming texture_timing_;
   std::vector<CaseState> states_;
   ReferenceCache reference_cache_{o_.ref_cache_dir};
   std::map<std::string, std::vector<std::string>> previous_rows_;
