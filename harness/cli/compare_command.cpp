@@ -64,7 +64,8 @@ every untextured workload, and that one follows them (measured here).
   --no-dense-calibration   divide every case by the calibration alone (no ladder)
   --no-texture-calibration keep the calibration as the low rung of textured cases too
   --response FILE          the exponents on the dense calibration fitted by shadebench fit-response:
-                           the cases in it are divided by calibration^(1-b) calibration-dense^b
+                           the cases in it are divided by low^(1-b) calibration-dense^b, low their
+                           low rung (the calibration, or calibration-texture for textured cases)
   --no-suite               no verdict on the suite
   --per-case-alpha         test each case at alpha (default: Holm's correction over the cases, so that
                            alpha bounds the chance of any false alarm in the whole comparison)
