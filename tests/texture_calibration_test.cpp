@@ -98,7 +98,7 @@ TEST(TextureCalibration, ASlowerLightmapIsStillARegression) {
 TEST(TextureCalibration, TheLadderRunsFromItsTrianglesToTheDenseOnes) {
   // A textured case of 9,992 triangles: w = ln(9992/1008) / ln(99224/1008) = 2.2938 / 4.5894 = 0.4998.
   // Texture calibration 3 -> 3.3 ms (1.1x), dense 10 -> 12 ms (1.2x): divisor ratio 1.1^0.5002 1.2^0.4998
-  // = e^(0.5002 x 0.0953102 + 0.4998 x 0.1823216) = e^0.1388045 = 1.1489.
+  // = e^(0.5002 x 0.0953102 + 0.4998 x 0.1823216) = e^0.1387990 = 1.1489.
   const RunData base = textured_run({{"lightmap", 9992, 6.0, true}}, 10.0, 3.0, true, 1);
   const RunData drifted = textured_run({{"lightmap", 9992, 6.0 * 1.1489, true}}, 12.0, 3.3, true, 2);
   Comparison c = compare_runs(base, drifted, {});
@@ -106,6 +106,15 @@ TEST(TextureCalibration, TheLadderRunsFromItsTrianglesToTheDenseOnes) {
   EXPECT_NEAR(case_in(c, "lightmap").calibration_ratio, 1.1489, 0.005);
   EXPECT_NEAR(case_in(c, "lightmap").ratio, 1.0, 0.005);
   EXPECT_EQ(case_in(c, "lightmap").verdict, Verdict::Unchanged);
+}
+
+TEST(TextureCalibration, RunsWithoutTexturedCasesNeedNoNote) {
+  const RunData a = textured_run({{"pixel", 1008, 5.0, false}}, 10.0, 3.0, false, 1);
+  const RunData b = textured_run({{"pixel", 1008, 5.0, false}}, 10.0, 3.0, false, 2);
+  Comparison c = compare_runs(a, b, {});
+  EXPECT_TRUE(c.ladder);
+  EXPECT_FALSE(c.texture_rung);
+  EXPECT_EQ(c.texture_note, "");
 }
 
 TEST(TextureCalibration, RunsWithoutItFallBackWithANote) {
@@ -150,7 +159,11 @@ TEST(TextureCalibration, FitResponseUsesTheCaseLowRung) {
   EXPECT_DOUBLE_EQ(case_in(c, "lightmap").dense_weight, back.cases.at("lightmap").exponent);
   EXPECT_NEAR(case_in(c, "lightmap").ratio, 1.0, 1e-9);
   with.texture_calibration = false;
-  EXPECT_FALSE(case_in(compare_runs(runs[0], runs[5], with), "lightmap").fitted_weight);
+  const Comparison other = compare_runs(runs[0], runs[5], with);
+  const CaseComparison& other_rung = case_in(other, "lightmap");
+  EXPECT_FALSE(other_rung.fitted_weight);
+  EXPECT_NE(other_rung.remark.find("fitted exponent ignored: fitted against calibration-texture, divided by calibration"),
+            std::string::npos) << other_rung.remark;
   // An unknown rung is refused, naming the field.
   std::ofstream(dir + "/bad.json") << R"({"format": "shadebench-response-1", "clock": "cpu_ms",
     "cases": {"x": {"dense_exponent": 1.0, "low_rung": "calibration-sparse"}}})";
@@ -159,6 +172,14 @@ TEST(TextureCalibration, FitResponseUsesTheCaseLowRung) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cases.x.low_rung is 'calibration-sparse'"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir + "/bad2.json") << R"({"format": "shadebench-response-1", "clock": "cpu_ms",
+    "cases": {"x": {"dense_exponent": 1.0, "low_rung": 3}}})";
+  try {
+    load_response(dir + "/bad2.json");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cases.x.low_rung is not a string"), std::string::npos) << e.what();
   }
 }
 

@@ -5,8 +5,8 @@
 //   burst before every case (compare also reads the machine's speed state off it);
 // - `calibration-dense`: a 99,224-triangle indexed sphere, once per round. compare divides a case by
 //   the two interpolated in log triangles (machine_state.h, calibration_weight);
-// - `calibration-texture`: a lightmap-like textured draw (texture_workload.h), once per round; for the
-//   cases that sample a texture of their own it takes the light calibration's place in that ladder.
+// - `calibration-texture`: a lightmap-like textured draw (texture_workload.h), as a burst before every
+//   case with a texture of its own (texture_bytes > 0), whose light calibration it replaces in the ladder.
 // Why two: over 56 pinned ci runs, the 1e5-triangle cases drifted between runs apart from the light
 // calibration, and together (standard deviation of their calibrated log median 0.044-0.059; divided by
 // one of them instead, 0.014-0.043). Over 40 later runs without that drift the dense calibration

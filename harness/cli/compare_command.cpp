@@ -41,8 +41,8 @@ Calibration ladder: a run also measures calibration-dense (99,224 indexed triang
 each case is divided per round by calibration^(1-w) calibration-dense^w, w its triangles' place
 between the two in log triangles (0 at or below 20,449, 1 at or above 99,224), because the heavy
 cases drift between runs apart from the light calibration (measured here). Runs without it (older
-versions) are divided by the calibration alone. A case with a texture of its own (texture_bytes > 0,
-the lightmaps) takes calibration-texture, a frozen lightmap-like draw of 1,008 triangles, as its low
+versions) are divided by the calibration alone. A case with a texture of its own (texture_bytes > 0:
+the lightmaps, and every case of a scene with an albedo texture) takes calibration-texture, a frozen lightmap-like draw of 1,008 triangles, as its low
 rung instead of the calibration (t after w in the table): the lightmaps drift between runs apart from
 every untextured workload, and that one follows them (measured here).
   suite        all matched cases as one workload: per round the geometric mean of their medians

@@ -207,7 +207,10 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   if (cmp.ladder) cmp.dense_calibration_ratio = whole_run_ratio(dense_base, dense_new);
   const auto& texture_base = frames_of(base, "calibration-texture");
   const auto& texture_new = frames_of(fresh, "calibration-texture");
-  if (cmp.ladder) {
+  bool any_textured = false;  // a case of the baseline with a texture of its own: only then is a missing rung news
+  for (const auto& r : base.results.rows)
+    any_textured = any_textured || (base.cell(r, "variant") != "calibration" && number_or_nan(base.cell(r, "texture_bytes")) > 0);
+  if (cmp.ladder && any_textured) {
     if (texture_base.empty() || texture_new.empty())
       cmp.texture_note = (texture_base.empty() ? base.dir : fresh.dir) + " has no calibration-texture frames: textured cases divided like the others";
     else if (triangles_of(fresh, "calibration-texture") != triangles_of(base, "calibration-texture"))
@@ -253,6 +256,10 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
       c.dense_weight = r->exponent;
       c.fitted_weight = true;
       ++cmp.fitted_cases;
+    } else if (r) {
+      c.remark += std::string(c.remark.empty() ? "" : "; ") + "fitted exponent ignored: fitted against " +
+                  (r->texture_rung ? "calibration-texture" : "calibration") + ", divided by " +
+                  (c.texture_rung ? "calibration-texture" : "calibration");
     }
     CalibrationFrames cal{o.calibrate ? cal_base : no_frames, o.calibrate ? cal_new : no_frames, {}, {}};
     if (cmp.ladder && c.dense_weight != 0.0) cal.parts_base.push_back({&dense_base, c.dense_weight}), cal.parts_new.push_back({&dense_new, c.dense_weight});

@@ -114,7 +114,9 @@ ResponseModel load_response(const std::string& path) {
     r.exponent = c["dense_exponent"].get<double>();
     r.stderr_ = c.value("stderr", 0.0);
     r.runs = c.value("runs", size_t{0});
-    const std::string rung = c.contains("low_rung") && c["low_rung"].is_string() ? c["low_rung"].get<std::string>() : "calibration";
+    if (c.contains("low_rung") && !c["low_rung"].is_string())
+      throw InputError(path + ": cases." + it.key() + ".low_rung is not a string (known: calibration, calibration-texture)");
+    const std::string rung = c.value("low_rung", std::string("calibration"));
     if (rung != "calibration" && rung != "calibration-texture")
       throw InputError(path + ": cases." + it.key() + ".low_rung is '" + rung + "' (known: calibration, calibration-texture)");
     r.texture_rung = rung == "calibration-texture";
