@@ -1,7 +1,6 @@
 #include "harness/sweep/runner.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -20,6 +19,7 @@
 #include "harness/reference/reference_cache.h"
 #include "harness/output/meta.h"
 #include "harness/output/results.h"
+#include "harness/sweep/calibration_rows.h"
 #include "harness/sweep/case_plan.h"
 #include "harness/sweep/process_split.h"
 #include "harness/sweep/progress.h"
@@ -154,7 +154,7 @@ class Sweep {
         if (!st.active || o_.no_timing || done_round(st.timing, round)) continue;
         try {
           measure_calibration_burst(round);
-          if (has_own_texture(st)) measure_texture_burst(round);
+          if (has_own_texture(st.record)) measure_texture_burst(round);
           const Size& s = st.plan.size;
           Variant* v = st.prepared.variant.get();
           measure_round(*targets_.at({s.width, s.height}).timed, [v](int frame) { v->draw(Pass::Timed, frame); },
@@ -215,16 +215,6 @@ class Sweep {
   // were 10-30% slower than its steady state, so it followed the previous workload, not the machine.
   void measure_texture_burst(size_t round) {
     measure_burst(round, 3, [this] { calibration_->texture().draw(); }, texture_timing_, texture_record_, o_.warmup_frames);
-  }
-
-  // Whether the case samples a texture of its own (texture_bytes > 0), as set up in this process or
-  // kept from the one that set it up (--processes, --resume).
-  static bool has_own_texture(const CaseState& st) {
-    if (st.record.texture_bytes) return *st.record.texture_bytes > 0;
-    if (st.record.kept_row.empty()) return false;
-    const auto& cols = results_columns();
-    const std::string& bytes = st.record.kept_row[std::find(cols.begin(), cols.end(), "texture_bytes") - cols.begin()];
-    return std::strtod(bytes.c_str(), nullptr) > 0;
   }
 
   // `frames` measured frames of a calibration workload after `warmup` frames, appended to its record.
@@ -375,22 +365,9 @@ class Sweep {
     return r;
   }
 
-  enum class CalibrationRow { Light, Dense, Texture };
   CaseRecord make_calibration_record(CalibrationRow row) const {
-    const TextureWorkload& tex = calibration_->texture();
-    const size_t triangles = row == CalibrationRow::Light   ? calibration_->triangles()
-                             : row == CalibrationRow::Dense ? calibration_->dense_triangles()
-                                                            : tex.triangles();
-    const char* id = row == CalibrationRow::Light ? "calibration" : row == CalibrationRow::Dense ? "calibration-dense" : "calibration-texture";
-    PlannedCase c{0, triangles, triangles, 0, o_.sizes.front(), "calibration", id};
-    CaseRecord r = base_record(c);
-    r.scene = "calibration";
-    r.draw_path = row == CalibrationRow::Light ? "arrays" : "elements";
-    r.compile_ms = row == CalibrationRow::Texture ? tex.compile_ms() : calibration_->compile_ms();
-    r.upload_ms = row == CalibrationRow::Light   ? calibration_->upload_ms()
-                  : row == CalibrationRow::Dense ? calibration_->dense_upload_ms()
-                                                 : tex.upload_ms();
-    if (row == CalibrationRow::Texture) r.texture_bytes = tex.texture_bytes();
+    CaseRecord r = base_record(calibration_case(row, *calibration_, o_.sizes.front()));
+    describe_calibration(row, *calibration_, r);
     return r;
   }
 
