@@ -209,7 +209,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
   const auto& texture_new = frames_of(fresh, "calibration-texture");
   bool any_textured = false;  // a case of the baseline with a texture of its own: only then is a missing rung news
   for (const auto& r : base.results.rows)
-    any_textured = any_textured || (base.cell(r, "variant") != "calibration" && number_or_nan(base.cell(r, "texture_bytes")) > 0);
+    any_textured = any_textured || (base.cell(r, "variant") != "calibration" && has_own_texture(base, r));
   if (cmp.ladder && any_textured) {
     if (texture_base.empty() || texture_new.empty())
       cmp.texture_note = (texture_base.empty() ? base.dir : fresh.dir) + " has no calibration-texture frames: textured cases divided like the others";
@@ -247,7 +247,7 @@ Comparison compare_runs(const RunData& base, const RunData& fresh, const Compare
     const auto& fb = frames_of(base, c.case_id);
     const auto& fn = frames_of(fresh, fresh.cell(nrow, "case"));
     c.dense_weight = cmp.ladder ? calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.calibration_triangles, cmp.dense_triangles) : 0.0;
-    c.texture_rung = cmp.texture_rung && number_or_nan(base.cell(*brow, "texture_bytes")) > 0 && number_or_nan(fresh.cell(nrow, "texture_bytes")) > 0;
+    c.texture_rung = cmp.texture_rung && has_own_texture(base, *brow) && has_own_texture(fresh, nrow);
     if (c.texture_rung)  // the ladder from the texture calibration's triangles to the dense one's
       c.dense_weight = calibration_weight(number_or_nan(base.cell(*brow, "triangles")), cmp.texture_triangles, cmp.dense_triangles);
     // A fitted exponent holds only against the low rung it was fitted on.

@@ -1,7 +1,6 @@
 #include "harness/compare/response.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -55,7 +54,7 @@ ResponseModel fit_response(const std::vector<RunData>& runs) {
   for (const auto& row : runs[0].results.rows) {
     const std::string id = runs[0].cell(row, "case");
     if (runs[0].cell(row, "variant") == "calibration") continue;
-    const bool textured = have_texture && std::strtod(runs[0].cell(row, "texture_bytes").c_str(), nullptr) > 0;
+    const bool textured = have_texture && has_own_texture(runs[0], row);
     const std::vector<double>& low = textured ? texture : cal;
     std::vector<double> x, y;
     for (size_t k = 0; k < runs.size(); ++k) {

@@ -1,5 +1,6 @@
 #include "harness/compare/run_data.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,6 +52,10 @@ std::string case_key(const RunData& run, const std::vector<std::string>& row) {
   for (const char* col : {"scene", "triangles", "lights", "variant", "width", "height", "backend", "color_format"})
     key += run.cell(row, col) + "|";
   return key;
+}
+
+bool has_own_texture(const RunData& run, const std::vector<std::string>& row) {
+  return std::strtod(run.cell(row, "texture_bytes").c_str(), nullptr) > 0;
 }
 
 RunData pool_runs(const std::vector<RunData>& runs) {

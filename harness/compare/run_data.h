@@ -41,4 +41,8 @@ RunData pool_runs(const std::vector<RunData>& runs);
 // backend, colour format).
 std::string case_key(const RunData& run, const std::vector<std::string>& row);
 
+// Whether a case row samples a texture of its own (texture_bytes > 0): compare's textured cases, which
+// take calibration-texture as their low rung (harness/calibration/texture_workload.h).
+bool has_own_texture(const RunData& run, const std::vector<std::string>& row);
+
 }  // namespace shadebench
