@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(shadebench VERSION 0.1.0 LANGUAGES C CXX)
+project(shadebench VERSION 0.2.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -8,6 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(BUILD_TESTING "Build the tests (GoogleTest; the window test also needs xvfb-run)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -18,8 +19,9 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
 find_package(embree 3 REQUIRED)  # the reference renderer's ray casting of meshes
+
+set(WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 # --- GL loader: glad2, generated at build time (never committed; libepoxy crashes under OSMesa) ---
 find_program(GLAD_EXECUTABLE glad PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -33,7 +35,7 @@ add_library(glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# --- Files embedded into the binary: shaders and built-in scene files ---
+# --- Files embedded into the binary at build time: shaders and built-in scene files ---
 file(GLOB_RECURSE EMBEDDED_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/variants/*.vert ${CMAKE_SOURCE_DIR}/variants/*.frag ${CMAKE_SOURCE_DIR}/variants/*.glsl
   ${CMAKE_SOURCE_DIR}/harness/*.vert ${CMAKE_SOURCE_DIR}/harness/*.frag ${CMAKE_SOURCE_DIR}/harness/*.glsl
@@ -48,39 +50,78 @@ add_custom_command(
   COMMENT "Embedding shaders and scene files"
   VERBATIM)
 
-# --- Core library ---
-file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/harness/*.cpp ${CMAKE_SOURCE_DIR}/variants/*.cpp ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX ".*/harness/main\\.cpp$")
+# --- The three layers, each a library that depends only on the one below (docs/design.md, Layout) ---
+# Layer 0, core: scenes, images, statistics, metrics, the reference. No GL: its include path has no glad.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/core/*.cpp ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/harness/core/image_io_oiio.cpp)
 add_library(shadebench_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
 target_include_directories(shadebench_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(shadebench_core PUBLIC
-  glad PkgConfig::EGL PkgConfig::OSMESA glfw PkgConfig::OIIO nlohmann_json::nlohmann_json
-  glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(shadebench_core PUBLIC
-  GLM_FORCE_CXX17
-  SHADEBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  SHADEBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  SHADEBENCH_VERSION="${PROJECT_VERSION}")
-target_compile_options(shadebench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_link_libraries(shadebench_core PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(shadebench_core PUBLIC GLM_FORCE_CXX17 SHADEBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           PRIVATE SHADEBENCH_MODULE_DIR="${CMAKE_BINARY_DIR}")
+target_compile_options(shadebench_core PRIVATE ${WARNINGS})
+# OpenImageIO, loaded by harness/core/image_io.cpp on first use: linking it costs every process its
+# dependencies' start-up (docs/machine.md).
+add_library(shadebench_oiio MODULE ${CMAKE_SOURCE_DIR}/harness/core/image_io_oiio.cpp)
+target_include_directories(shadebench_oiio PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(shadebench_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(shadebench_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_options(shadebench_oiio PRIVATE ${WARNINGS})
+add_dependencies(shadebench_core shadebench_oiio)
+
+# Layer 1, GL: contexts, render targets, frame timing, the calibration workload, the variants.
+file(GLOB_RECURSE GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/gl/*.cpp ${CMAKE_SOURCE_DIR}/variants/*.cpp)
+add_library(shadebench_gl STATIC ${GL_SOURCES})
+target_link_libraries(shadebench_gl PUBLIC shadebench_core glad PkgConfig::EGL PkgConfig::OSMESA glfw)
+target_compile_options(shadebench_gl PRIVATE ${WARNINGS})
+
+# Layer 2, the application: the sweep, run folders, compare and ab, the command line.
+file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/app/*.cpp)
+add_library(shadebench_app STATIC ${APP_SOURCES})
+target_link_libraries(shadebench_app PUBLIC shadebench_gl)
+target_compile_definitions(shadebench_app PRIVATE SHADEBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SHADEBENCH_VERSION="${PROJECT_VERSION}")
+target_compile_options(shadebench_app PRIVATE ${WARNINGS})
 
 add_executable(shadebench harness/main.cpp)
-target_link_libraries(shadebench PRIVATE shadebench_core)
-target_compile_options(shadebench PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(shadebench PRIVATE shadebench_app)
+target_compile_definitions(shadebench PRIVATE SHADEBENCH_VERSION="${PROJECT_VERSION}")
+target_compile_options(shadebench PRIVATE ${WARNINGS})
 
-# --- Tests: one GoogleTest executable, registered with CTest ---
-enable_testing()
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-add_executable(shadebench_tests ${TEST_SOURCES})
-target_include_directories(shadebench_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(shadebench_tests PRIVATE shadebench_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(shadebench_tests PRIVATE
-  SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>"
-  SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")  # copied from the project's shared/fixtures
-add_dependencies(shadebench_tests shadebench)
-# Everything but the window path runs headless (EGL surfaceless, OSMesa).
-add_test(NAME headless COMMAND shadebench_tests --gtest_filter=-Glfw*)
-# The GLFW window path needs an X display: xvfb-run provides one; the test fails, not skips, without it.
-find_program(XVFB_RUN xvfb-run REQUIRED)
-add_test(NAME window_glfw COMMAND ${XVFB_RUN} -a $<TARGET_FILE:shadebench_tests> --gtest_filter=Glfw*)
-set_tests_properties(headless window_glfw PROPERTIES TIMEOUT 900)
+# --- Tests: one executable per layer, one CTest entry per test (ctest -j works) ---
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  function(shadebench_test_binary name layer)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${layer}/*.cpp)
+    add_executable(${name} ${sources} ${ARGN})
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE shadebench_${layer} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>"
+                               SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")
+    target_compile_options(${name} PRIVATE ${WARNINGS})
+    add_dependencies(${name} shadebench)
+  endfunction()
+  shadebench_test_binary(core_tests core ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp)
+  shadebench_test_binary(gl_tests gl ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp ${CMAKE_SOURCE_DIR}/tests/support/gl.cpp)
+  shadebench_test_binary(app_tests app ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
+  foreach(t core_tests gl_tests app_tests)
+    gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+  endforeach()
+  # The GLFW window needs an X display: these run under xvfb-run, and fail (never skip) without it.
+  add_executable(glfw_tests ${CMAKE_SOURCE_DIR}/tests/window/glfw_test.cpp ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
+  target_include_directories(glfw_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(glfw_tests PRIVATE shadebench_gl GTest::gtest GTest::gtest_main)
+  target_compile_definitions(glfw_tests PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>")
+  add_dependencies(glfw_tests shadebench)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    set(WINDOW_LAUNCHER ${XVFB_RUN} -a)
+  else()
+    set(WINDOW_LAUNCHER sh -c "echo 'xvfb-run is missing (apt-get install xvfb xauth): the GLFW tests cannot run' >&2; exit 1" --)
+  endif()
+  foreach(t ClearsToAKnownColourAndReadsItBack RunsTheSweepInAWindowContext)
+    add_test(NAME GlfwContext.${t} COMMAND ${WINDOW_LAUNCHER} $<TARGET_FILE:glfw_tests> --gtest_filter=GlfwContext.${t})
+    set_tests_properties(GlfwContext.${t} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

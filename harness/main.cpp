@@ -5,26 +5,27 @@
 #include <string>
 #include <vector>
 
-#include "harness/cli/compare_command.h"
-#include "harness/cli/diff_command.h"
-#include "harness/cli/fit_response_command.h"
-#include "harness/cli/info_command.h"
-#include "harness/cli/merge_command.h"
-#include "harness/cli/run_options.h"
+#include "harness/app/cli/ab_command.h"
+#include "harness/app/cli/compare_command.h"
+#include "harness/app/cli/diff_command.h"
+#include "harness/app/cli/info_command.h"
+#include "harness/app/cli/merge_command.h"
+#include "harness/app/cli/run_options.h"
 #include "harness/gl/context.h"
-#include "harness/input_error.h"
-#include "harness/sweep/runner.h"
+#include "harness/core/input_error.h"
+#include "harness/app/sweep/runner.h"
 
 namespace {
 const char* kUsage = R"(usage: shadebench COMMAND [options]
   info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
   run  [options]                     a sweep of cases into a run folder (shadebench run --help)
-  compare BASELINE_DIR NEW_DIR       a CI gate: timing and quality regressions between two runs
+  ab A_BINARY B_BINARY [run options] two builds in alternating processes, then compared as pairs
+  compare BASELINE_DIR NEW_DIR       the regression gate: timing and quality between two run folders
   merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
-  fit-response OUT.json RUN_DIR...   each case's response to the dense calibration, for compare --response
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   --version                          the version
-Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on stderr).
+Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on
+stderr), 3 (compare, ab) inconclusive.
 )";
 
 bool wants_help(const std::vector<std::string>& args) {
@@ -58,13 +59,13 @@ int main(int argc, char** argv) {
         {"info", info_usage, run_info},
         {"run", run_usage,
          [&](const std::vector<std::string>& a) {
-           RunOptions options = parse_run_options(a);
-           options.command_line = all;
-           return run_sweep(options);
+           SweepConfig config = parse_run_options(a);
+           config.command_line = all;
+           return run_sweep(config);
          }},
+        {"ab", ab_usage, run_ab},
         {"compare", compare_usage, run_compare},
         {"merge", merge_usage, run_merge},
-        {"fit-response", fit_response_usage, run_fit_response},
         {"diff", diff_usage, run_diff},
     };
     for (const auto& c : commands)
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
         }
         return c.run(args);
       }
-    throw InputError("unknown command '" + command + "' (known: info, run, compare, merge, fit-response, diff; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

@@ -1,10 +1,9 @@
-// Albedo textures: loaded once (OpenImageIO), sampled by the reference exactly as GL samples them.
+// Albedo textures: loaded once, sampled by the reference exactly as GL samples them.
 #include <cmath>
 #include <filesystem>
 
-#include <OpenImageIO/imageio.h>
-
-#include "harness/input_error.h"
+#include "harness/core/image_io.h"
+#include "harness/core/input_error.h"
 #include "scenes/scene.h"
 
 namespace shadebench {
@@ -17,21 +16,22 @@ double srgb_decode(unsigned char c) {  // IEC 61966-2-1
 
 std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no such albedo texture");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read the albedo texture: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
-    throw InputError(path + ": albedo texture size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is out of range");
-  std::vector<unsigned char> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-    throw InputError(path + ": cannot read the albedo texture: " + in->geterror());
+  Image8 img;
+  try {
+    const ImageSpecification spec = read_image_specification(path);
+    if (spec.width > 16384 || spec.height > 16384)
+      throw InputError(path + ": albedo texture size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " is out of range (at most 16384 a side)");
+    img = load_image_rgb8(path);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError(std::string(e.what()) + " (the albedo texture)");
+  }
   auto tex = std::make_shared<AlbedoTexture>();
   tex->path = path;
-  tex->width = spec.width;
-  tex->height = spec.height;
-  tex->srgb8.resize(static_cast<size_t>(spec.width) * spec.height * 3);
-  for (size_t i = 0; i < tex->srgb8.size() / 3; ++i)
-    for (int c = 0; c < 3; ++c) tex->srgb8[i * 3 + c] = raw[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  tex->width = img.width;
+  tex->height = img.height;
+  tex->srgb8 = std::move(img.rgb);
   tex->linear.resize(tex->srgb8.size());
   for (size_t i = 0; i < tex->srgb8.size(); ++i) tex->linear[i] = static_cast<float>(srgb_decode(tex->srgb8[i]));
   return tex;

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 namespace {
@@ -51,7 +51,7 @@ Bounds scene_bounds(const Scene& scene) {
   return b;
 }
 
-Scene build_scene(const SceneSpec& spec, size_t triangles, int lights) {
+Scene build_scene(const SceneSpec& spec, size_t triangles) {
   const Generator* gen = find_generator(spec.generator);
   if (!gen) throw InputError(spec.source + ": field 'generator': unknown generator '" + spec.generator + "'");
   Scene scene;
@@ -62,7 +62,6 @@ Scene build_scene(const SceneSpec& spec, size_t triangles, int lights) {
   scene.global_ambient = spec.global_ambient;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
     if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);
-  scene.lights = layout_lights(spec.light_rig, lights, scene);
   return scene;
 }
 

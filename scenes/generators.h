@@ -30,8 +30,8 @@ std::vector<std::string> generator_names();
 Generator make_spheres_generator();
 Generator make_mesh_generator();
 
-// The whole scene for one case: geometry at `triangles`, `lights` lights from the seeded layout.
-Scene build_scene(const SceneSpec& spec, size_t triangles, int lights);
+// A scene's geometry, materials and camera at `triangles` (0: the generator's own count).
+Scene build_scene(const SceneSpec& spec, size_t triangles);
 
 // Seeded, deterministic light layout (light i is the same whatever the count), colours scaled by 1/N.
 std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene);

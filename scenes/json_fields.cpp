@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench::json_fields {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/obj_loader.h"

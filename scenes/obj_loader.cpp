@@ -7,7 +7,7 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 namespace {

@@ -16,7 +16,7 @@ struct Material {
   glm::vec3 diffuse{0.8f};   // Md
   glm::vec3 specular{0.0f};  // Ms
   float shininess = 0.0f;    // s in [0, 128]; 0 means pow(x, 0) = 1 for x >= 0
-  std::string albedo_path;   // optional albedo texture: multiplies Ma and Md (design.md, Scenes)
+  std::string albedo_path;   // optional albedo texture: multiplies Ma and Md (docs/design.md, Scenes)
 };
 
 // An albedo texture as stored (8-bit sRGB, RGB, row 0 first). GL and the reference both decode sRGB,
@@ -85,11 +85,12 @@ struct SceneObject {
   // For LatitudeLongitude charts: chart u wraps around (periodic), v runs pole to pole.
 };
 
+// A scene's geometry, materials and camera. Its lights are a case's own (layout_lights), kept apart so
+// that one tessellation serves every light count.
 struct Scene {
   std::string name;            // scene name (built-in name or file stem)
   std::string generator;       // "spheres", "mesh"
   std::vector<SceneObject> objects;
-  std::vector<Light> lights;
   glm::vec3 global_ambient{0.0f};  // G
   std::shared_ptr<const AlbedoTexture> albedo;  // the scene's one albedo texture, if a material uses it
   Camera camera;

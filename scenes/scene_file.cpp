@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/embedded_files.h"
-#include "harness/input_error.h"
+#include "harness/core/embedded_files.h"
+#include "harness/core/input_error.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/scene_spec.h"
@@ -83,7 +83,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     throw InputError(source + ": field 'generator': unknown generator '" + spec.generator + "' (known:" + known + ")");
   }
   if (j.contains("triangles"))
-    spec.default_triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
+    spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
   if (j.contains("lights")) {
     const json& l = j.at("lights");
@@ -99,7 +99,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
       }
     };
     if (l.contains("count"))
-      spec.default_lights = prefixed([&] { return static_cast<int>(number(l, "count", source, 1, kMaxLights)); });
+      spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
     if (l.contains("seed"))
       spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
     if (l.contains("attenuation")) {

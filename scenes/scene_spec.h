@@ -1,6 +1,7 @@
 #pragma once
 // A parsed, validated scene file: which generator, its parameters and the lighting set-up. The sweep
-// turns a spec plus a triangle count and a light count into a Scene (build_scene).
+// turns a spec plus a triangle count into a Scene (build_scene) and lays out each case's lights
+// (layout_lights).
 #include <optional>
 #include <string>
 
@@ -22,8 +23,10 @@ struct SceneSpec {
   std::string name;         // built-in name or the file's stem
   std::string source;       // where it came from (file path or "built-in NAME"), for error messages
   std::string generator;    // "spheres" or "mesh"
-  size_t default_triangles = 100000;
-  int default_lights = 1;
+  // The file's own `triangles` and `lights.count`: the sweep's defaults for this scene where the
+  // command line gives none (absent: the preset's lists, or a mesh's own count).
+  std::optional<size_t> triangles;
+  std::optional<size_t> lights;
   LightRig light_rig;
   glm::vec3 global_ambient{0.05f};
   std::optional<Camera> camera;                 // overrides the generator's framing

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/tessellate.h"

@@ -1,6 +1,6 @@
 #include "harness/gl/context.h"
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 

@@ -32,7 +32,7 @@ class GlContext {
   int major_ = 0, minor_ = 0;
 };
 
-// A core-profile context, 4.5 where available, else at least 3.3. Throws ContextError.
+// An OpenGL 4.5 core-profile context (every shader is GLSL 4.50). Throws ContextError.
 std::unique_ptr<GlContext> create_context(Backend backend);
 
 }  // namespace shadebench

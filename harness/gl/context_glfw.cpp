@@ -25,7 +25,7 @@ class GlfwContext : public GlContext {
       throw ContextError("glfw: no X display (DISPLAY is not set); use --backend egl, or run under xvfb-run -a");
     if (!glfwInit())
       throw ContextError("glfw: cannot initialise (" + last_glfw_error() + "); use --backend egl, or run under xvfb-run -a");
-    for (auto [maj, min] : {std::pair{4, 5}, std::pair{4, 3}, std::pair{3, 3}}) {
+    for (auto [maj, min] : {std::pair{4, 5}}) {  // the shaders are GLSL 4.50: nothing older will do
       glfwDefaultWindowHints();
       glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
       glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, maj);
@@ -42,7 +42,7 @@ class GlfwContext : public GlContext {
     if (!window_) {
       std::string why = last_glfw_error();
       glfwTerminate();
-      throw ContextError("glfw: no GL 3.3+ core context (" + why + "); use --backend egl");
+      throw ContextError("glfw: no OpenGL 4.5 core context (" + why + "); use --backend egl");
     }
     make_current();
     glfwSwapInterval(0);  // never wait for vsync

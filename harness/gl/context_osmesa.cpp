@@ -12,7 +12,7 @@ namespace {
 class OsMesaContext : public GlContext {
  public:
   OsMesaContext() : buffer_(16 * 16 * 4) {
-    for (auto [maj, min] : {std::pair{4, 5}, std::pair{4, 3}, std::pair{3, 3}}) {
+    for (auto [maj, min] : {std::pair{4, 5}}) {  // the shaders are GLSL 4.50: nothing older will do
       const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                              OSMESA_CONTEXT_MAJOR_VERSION, maj, OSMESA_CONTEXT_MINOR_VERSION, min, 0};
       context_ = OSMesaCreateContextAttribs(attribs, nullptr);
@@ -22,7 +22,7 @@ class OsMesaContext : public GlContext {
         break;
       }
     }
-    if (!context_) throw ContextError("osmesa: no GL 3.3+ core context; install libosmesa6, or try --backend egl");
+    if (!context_) throw ContextError("osmesa: no OpenGL 4.5 core context; install libosmesa6, or try --backend egl");
     make_current();
   }
   ~OsMesaContext() override {

@@ -1,6 +1,7 @@
 #include "harness/gl/gl_info.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include <glad/gl.h>
 
@@ -41,6 +42,16 @@ GlInfo query_gl_info() {
   while (glGetError() != GL_NO_ERROR) {
   }
   return info;
+}
+
+std::string gl_errors() {
+  std::string errors;
+  for (GLenum e; (e = glGetError()) != GL_NO_ERROR;) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%s0x%04x", errors.empty() ? "" : ",", e);
+    errors += buf;
+  }
+  return errors;
 }
 
 }  // namespace shadebench

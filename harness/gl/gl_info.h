@@ -16,4 +16,7 @@ struct GlInfo {
 
 GlInfo query_gl_info();  // from the current context
 
+// The pending GL errors as "0x0505,0x0502" (and clears them); empty when there are none.
+std::string gl_errors();
+
 }  // namespace shadebench

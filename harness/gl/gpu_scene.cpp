@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "harness/input_error.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 

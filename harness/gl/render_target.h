@@ -7,20 +7,13 @@
 
 #include <glad/gl.h>
 
+#include "harness/core/image.h"
+
 namespace shadebench {
 
 enum class ColorFormat { Rgba8, Rgba16f, Rgba32f };
 std::string to_string(ColorFormat f);
 ColorFormat parse_color_format(const std::string& name);  // throws InputError
-
-struct ImageRgbaF {  // linear RGBA floats, row 0 = top row
-  int width = 0, height = 0;
-  std::vector<float> pixels;  // width * height * 4
-};
-struct ImageIds {  // object ids (0 = background), row 0 = top row
-  int width = 0, height = 0;
-  std::vector<int32_t> ids;
-};
 
 class RenderTarget {
  public:

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/embedded_files.h"
+#include "harness/core/embedded_files.h"
 
 namespace shadebench {
 namespace {

@@ -1,5 +1,5 @@
 #include <cmath>
-#include "harness/parallel.h"
+#include "harness/core/parallel.h"
 
 #include "variants/lightmap/lightmap_baker.h"
 

@@ -1,0 +1,109 @@
+#include "harness/app/cli/ab_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "harness/app/cli/compare_command.h"
+#include "harness/app/cli/run_options.h"
+#include "harness/app/run_folder/meta.h"
+#include "harness/app/sweep/processes.h"
+#include "harness/core/atomic_file.h"
+#include "harness/core/input_error.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+
+std::string ab_usage() {
+  return R"(usage: shadebench ab A_BINARY B_BINARY [--out DIR] [run options]
+Measures two builds of shadebench (or one build twice, for an A/A check) as alternating fresh
+processes, A B B A A B ..., --processes of each, into DIR/a and DIR/b (default
+results/ab-<UTC time>-<id>), then compares them as pairs, process k of A with process k of B, and
+prints compare's verdict (also in DIR/compare.txt and DIR/compare.json). Alternation puts both builds
+in the same machine states, so no calibration has to correct for the machine.
+  run options   as shadebench run takes them (default: --preset ci); both binaries must accept them
+Exit status: compare's: 0 nothing regressed, 1 a regression, 2 bad input or a build that could not
+run, 3 inconclusive.
+)";
+}
+
+int run_ab(const std::vector<std::string>& args) {
+  if (args.size() < 2) throw InputError("ab: needs A_BINARY and B_BINARY (see shadebench ab --help)");
+  std::string binary[2] = {args[0], args[1]};
+  for (auto& b : binary) {
+    std::error_code ec;
+    const fs::path p = fs::canonical(b, ec);
+    if (ec || !fs::is_regular_file(p) || access(p.c_str(), X_OK) != 0) throw InputError("ab: '" + b + "' is not an executable file");
+    b = p.string();
+  }
+  std::vector<std::string> run_args;
+  std::string out;
+  for (size_t i = 2; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw InputError("--out: missing value");
+      out = args[++i];
+    } else if (args[i] == "--process" || args[i] == "--resume") {
+      throw InputError("ab: " + args[i] + " is ab's own to set");
+    } else {
+      run_args.push_back(args[i]);
+    }
+  }
+  if (run_args.empty()) run_args = {"--preset", "ci"};
+  const SweepConfig config = parse_run_options(run_args);  // this build's check; each binary checks again
+  if (!config.time) throw InputError("ab: --no-timing leaves nothing to compare");
+  if (out.empty()) {
+    std::random_device rd;
+    char id[16];
+    std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
+    out = (fs::path("results") / ("ab-" + utc_timestamp_compact() + "-" + id)).string();
+  }
+  const std::string side[2] = {"a", "b"};
+  for (const auto& s : side)
+    if (fs::exists(fs::path(out) / s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError("--out: cannot create '" + out + "': " + ec.message());
+
+  nlohmann::json ab = {{"a", side[0]}, {"b", side[1]}, {"binaries", {{"a", binary[0]}, {"b", binary[1]}}},
+                       {"run_options", run_args}, {"processes", config.processes}, {"date", utc_timestamp_iso()},
+                       {"order", nlohmann::json::array()}};
+  write_file_atomic((fs::path(out) / "ab.json").string(), ab.dump(2) + "\n");
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t k = 1; k <= config.processes; ++k) {
+    const int order[2] = {k % 2 ? 0 : 1, k % 2 ? 1 : 0};  // A B, B A, A B, ...: neither build always runs second
+    for (int s : order) {
+      std::vector<std::string> a = {"run"};
+      a.insert(a.end(), run_args.begin(), run_args.end());
+      a.insert(a.end(), {"--out", (fs::path(out) / side[s]).string(), "--process", std::to_string(k), "--quiet"});
+      const auto t0 = std::chrono::steady_clock::now();
+      const int status = run_child(binary[s], a);
+      if (status == 2 || status > 128)
+        throw InputError("ab: process " + std::to_string(k) + " of build " + side[s] + " (" + binary[s] + ") " +
+                         (status > 128 ? "ended by signal " + std::to_string(status - 128) : "refused to run (exit 2, its message above)"));
+      ab["order"].push_back(side[s] + std::to_string(k));
+      write_file_atomic((fs::path(out) / "ab.json").string(), ab.dump(2) + "\n");
+      if (!config.quiet)
+        std::cerr << "ab: process " << k << "/" << config.processes << " " << side[s] << ": "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    }
+  }
+  const RunFolder a = read_run_folder((fs::path(out) / side[0]).string()), b = read_run_folder((fs::path(out) / side[1]).string());
+  check_comparable(a, b, false);
+  const CompareOptions o;
+  const Comparison c = compare_runs(a, b, o);
+  std::ostringstream text;
+  print_comparison(text, c, a, b, o);
+  std::cout << text.str();
+  std::cout << "ab: " << config.processes << " processes of each build in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; folder " << out << "\n";
+  write_file_atomic((fs::path(out) / "compare.txt").string(), text.str());
+  write_file_atomic((fs::path(out) / "compare.json").string(), comparison_json(c, a, b, o).dump(2) + "\n");
+  return c.exit_status();
+}
+
+}  // namespace shadebench

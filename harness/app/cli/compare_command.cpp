@@ -1,0 +1,175 @@
+#include "harness/app/cli/compare_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "harness/app/cli/parse.h"
+#include "harness/core/atomic_file.h"
+#include "harness/core/csv.h"
+#include "harness/core/input_error.h"
+
+namespace shadebench {
+
+std::string compare_usage() {
+  return R"(usage: shadebench compare BASELINE_DIR NEW_DIR [options]
+Matches the cases of two run folders by configuration and tests, per case and for the suite (every
+case as one workload), the ratio new/baseline of one value per process: the median of the case's
+frames in that process (its CPU time per frame on a software renderer timed by the wall clock). A
+run's processes are independent by construction; its rounds and frames are not.
+  design       the two sides of one `shadebench ab` pair process k with process k: Wilcoxon
+               signed-rank on the log ratios; any other two runs: Mann-Whitney U on the log values.
+               Ratios are Hodges-Lehmann estimates with 95% intervals; Holm's correction runs over
+               every case and the suite, so alpha bounds the chance of any false alarm
+  regression   significant and the ratio past 1 + threshold (improvement: below 1 / (1 + threshold))
+  unchanged    the interval's upper end within 1 + threshold
+  inconclusive too few processes for the test to ever reach its Holm level, an interval too wide to
+               tell, or, for runs that are not interleaved, a calibration that moved past its
+               tolerance (the machine changed between the runs)
+  quality      interior RMSE grown past 1%, NaN/Inf pixels gained, or a case ok -> failed: a
+               regression whatever the time
+  --threshold PCT              the change that matters (default 5)
+  --alpha P                    family-wise (default 0.01)
+  --samples WHICH              auto (default), cpu (cpu_ms) or frame (ms, the run's clock)
+  --calibration-tolerance PCT  for runs that are not interleaved (default 2)
+  --allow-machine-change       compare runs of different GL renderers or CPU counts
+  --json FILE                  the comparison as JSON too
+Exit status: 0 nothing regressed, 1 a regression, 2 bad input, 3 inconclusive (never a pass: docs/ci.md
+says what a CI job does with it).
+)";
+}
+
+void check_comparable(const RunFolder& base, const RunFolder& fresh, bool allow) {
+  if (allow) return;
+  if (base.renderer() != fresh.renderer())
+    throw InputError("compare: the renderer differs: '" + base.renderer() + "' in " + base.dir + ", '" + fresh.renderer() + "' in " +
+                     fresh.dir + " (--allow-machine-change to compare anyway)");
+  if (base.cpu_count() != fresh.cpu_count())
+    throw InputError("compare: the runs could use " + std::to_string(base.cpu_count()) + " and " + std::to_string(fresh.cpu_count()) +
+                     " CPUs (" + base.dir + ", " + fresh.dir + "; llvmpipe's threads follow them; --allow-machine-change to compare anyway)");
+}
+
+namespace {
+std::string interval(const Test& t) {
+  char buf[64];
+  if (!std::isfinite(t.ratio)) return "-";
+  if (!std::isfinite(t.lo) || !std::isfinite(t.hi)) std::snprintf(buf, sizeof buf, "%.4f [unbounded]", t.ratio);
+  else std::snprintf(buf, sizeof buf, "%.4f [%.4f, %.4f]", t.ratio, t.lo, t.hi);
+  return buf;
+}
+
+std::string row(const std::string& name, const Test& t, const std::string& extra) {
+  char buf[400];
+  const std::string n = std::to_string(t.n_base) + "/" + std::to_string(t.n_new);
+  std::string verdict = to_string(t.verdict);
+  if (!t.note.empty()) verdict += " (" + t.note + ")";
+  std::snprintf(buf, sizeof buf, "%-44s %7s %28s %9.2g %9.2g  %s%s\n", name.c_str(), n.c_str(), interval(t).c_str(), t.p, t.level,
+                verdict.c_str(), extra.c_str());
+  return buf;
+}
+}  // namespace
+
+void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
+  char buf[400];
+  out << "baseline: " << base.dir << "\nnew:      " << fresh.dir << "\nrenderer: " << fresh.renderer() << "\n";
+  std::snprintf(buf, sizeof buf,
+                "design: %s; samples: the per-process median of %s; threshold %.3g%%, alpha %.3g over %zu tests (Holm), "
+                "which needs %zu %s\n",
+                c.paired ? "paired (the two sides of one ab, process k with process k: Wilcoxon signed-rank)"
+                         : "independent runs (Mann-Whitney U)",
+                column_of(c.clock), o.threshold * 100, o.alpha, c.family, c.min_processes,
+                c.paired ? "pairs" : "processes a side");
+  out << buf;
+  out << "calibration: " << interval(c.calibration) << " over " << c.calibration.n_base << "/" << c.calibration.n_new << " processes"
+      << (c.calibration_note.empty() ? "" : "; " + c.calibration_note) << "\n\n";
+  std::snprintf(buf, sizeof buf, "%-44s %7s %28s %9s %9s  %s\n", "case", "n", "ratio [95% interval]", "p", "level", "verdict");
+  out << buf;
+  for (const auto& k : c.cases) {
+    std::string extra;
+    if (k.quality_regression) extra += " + QUALITY (" + k.quality_note + ")";
+    if (!k.remark.empty()) extra += " [" + k.remark + "]";
+    out << row(k.id, k, extra);
+  }
+  out << row("suite (every case as one workload)", c.suite, "");
+  for (const auto& id : c.only_in_baseline) out << "only in baseline: " << id << "\n";
+  for (const auto& id : c.only_in_new) out << "only in new:      " << id << "\n";
+  for (const auto& id : c.not_compared) out << "not compared:     " << id << "\n";
+  const int status = c.exit_status();
+  std::snprintf(buf, sizeof buf,
+                "\n%zu cases: %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu inconclusive; suite %s => %s\n",
+                c.cases.size(), c.regressions, c.quality_regressions, c.improvements, c.inconclusive, to_string(c.suite.verdict).c_str(),
+                status == 1 ? "REGRESSION (exit 1)" : status == 3 ? "INCONCLUSIVE (exit 3)" : "nothing regressed (exit 0)");
+  out << buf;
+}
+
+nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
+  auto test = [](const Test& t) {
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    return nlohmann::json{{"n_baseline", t.n_base}, {"n_new", t.n_new}, {"ratio", num(t.ratio)}, {"ratio_lo", num(t.lo)},
+                          {"ratio_hi", num(t.hi)}, {"p", t.p}, {"p_exact", t.exact}, {"level", t.level},
+                          {"significant", t.significant}, {"can_judge", t.can_judge}, {"verdict", to_string(t.verdict)}, {"note", t.note}};
+  };
+  nlohmann::json j = {{"baseline", base.dir}, {"new", fresh.dir}, {"renderer", fresh.renderer()}, {"paired", c.paired},
+                      {"samples", column_of(c.clock)}, {"threshold", o.threshold}, {"alpha", o.alpha}, {"family", c.family},
+                      {"min_processes", c.min_processes}, {"calibration", test(c.calibration)},
+                      {"calibration_moved", c.calibration_moved}, {"calibration_note", c.calibration_note},
+                      {"calibration_tolerance", o.calibration_tolerance}, {"suite", test(c.suite)},
+                      {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
+                      {"improvements", c.improvements}, {"inconclusive", c.inconclusive}, {"exit_status", c.exit_status()},
+                      {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}, {"not_compared", c.not_compared}};
+  j["cases"] = nlohmann::json::array();
+  for (const auto& k : c.cases) {
+    nlohmann::json e = test(k);
+    e["case"] = k.id;
+    e["spread_baseline"] = std::isfinite(k.spread_base) ? nlohmann::json(k.spread_base) : nlohmann::json(nullptr);
+    e["spread_new"] = std::isfinite(k.spread_new) ? nlohmann::json(k.spread_new) : nlohmann::json(nullptr);
+    e["quality_regression"] = k.quality_regression;
+    e["quality_note"] = k.quality_note;
+    e["remark"] = k.remark;
+    j["cases"].push_back(e);
+  }
+  return j;
+}
+
+int run_compare(const std::vector<std::string>& args) {
+  CompareOptions o;
+  bool allow = false;
+  std::string json_path;
+  std::vector<std::string> dirs;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++i];
+    };
+    auto percent = [&](double lo, double hi) {
+      const double v = parse_number(a, value());
+      if (!(v >= lo && v <= hi)) throw InputError(a + ": " + args[i] + " is out of range [" + format_number(lo) + ", " + format_number(hi) + "]");
+      return v / 100.0;
+    };
+    if (a == "--threshold") o.threshold = percent(0, 100);
+    else if (a == "--calibration-tolerance") o.calibration_tolerance = percent(0, 100);
+    else if (a == "--alpha") {
+      o.alpha = parse_number(a, value());
+      if (!(o.alpha > 0 && o.alpha < 1)) throw InputError("--alpha: " + args[i] + " must lie in (0, 1)");
+    } else if (a == "--samples") {
+      const std::string& v = value();
+      if (v == "auto") o.samples = SampleChoice::Auto;
+      else if (v == "cpu") o.samples = SampleChoice::Cpu;
+      else if (v == "frame") o.samples = SampleChoice::Frame;
+      else throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
+    } else if (a == "--allow-machine-change") allow = true;
+    else if (a == "--json") json_path = value();
+    else if (!a.empty() && a[0] == '-') throw InputError("compare: unknown option '" + a + "' (see shadebench compare --help)");
+    else dirs.push_back(a);
+  }
+  if (dirs.size() != 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
+  const RunFolder base = read_run_folder(dirs[0]), fresh = read_run_folder(dirs[1]);
+  check_comparable(base, fresh, allow);
+  const Comparison c = compare_runs(base, fresh, o);
+  print_comparison(std::cout, c, base, fresh, o);
+  if (!json_path.empty()) write_file_atomic(json_path, comparison_json(c, base, fresh, o).dump(2) + "\n");
+  return c.exit_status();
+}
+
+}  // namespace shadebench

@@ -1,0 +1,23 @@
+#pragma once
+// `shadebench compare BASELINE_DIR NEW_DIR`: the regression gate (docs/ci.md).
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/app/compare/comparison.h"
+
+namespace shadebench {
+
+std::string compare_usage();
+int run_compare(const std::vector<std::string>& args);
+
+// The runs must come from one renderer and CPU count unless `allow` (throws InputError otherwise).
+void check_comparable(const RunFolder& base, const RunFolder& fresh, bool allow);
+// The human-readable verdict, and the same as JSON (shared with `shadebench ab`).
+void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& base, const RunFolder& fresh,
+                      const CompareOptions& o);
+nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o);
+
+}  // namespace shadebench

@@ -1,0 +1,88 @@
+#include "harness/app/cli/merge_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "harness/app/run_folder/meta.h"
+#include "harness/app/run_folder/run_folder.h"
+#include "harness/core/input_error.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+
+std::string merge_usage() {
+  return "usage: shadebench merge OUT_DIR RUN_DIR...\n"
+         "  Joins shard run folders (shadebench run --shard I/N) into OUT_DIR. Every run must have the same\n"
+         "  configuration (but its shard), renderer and calibration, every process finished, and no case may\n"
+         "  appear twice. Shard j's processes are renumbered (j - 1) P + k, P the processes of each, so that\n"
+         "  every process stays one sample.\n";
+}
+
+int run_merge(const std::vector<std::string>& args) {
+  if (args.size() < 2) throw InputError("merge: needs OUT_DIR and at least one RUN_DIR (see shadebench merge --help)");
+  const std::string out = args[0];
+  if (fs::exists(out) && !fs::is_empty(out)) throw InputError("merge: '" + out + "' exists and is not empty");
+  std::vector<RunFolder> runs;
+  for (size_t i = 1; i < args.size(); ++i) runs.push_back(read_run_folder(args[i]));
+  auto config_of = [](const RunFolder& r) {
+    nlohmann::json c = r.meta.value("config", nlohmann::json::object());
+    c.erase("shard");
+    return c;
+  };
+  const nlohmann::json config = config_of(runs[0]);
+  const uint32_t per_run = static_cast<uint32_t>(runs[0].planned_processes());
+  for (const auto& r : runs) {
+    const nlohmann::json c = config_of(r);
+    for (auto it = config.begin(); it != config.end(); ++it)
+      if (!c.contains(it.key()) || c[it.key()] != it.value())
+        throw InputError("merge: " + r.dir + " was run with another configuration than " + runs[0].dir + " (field '" + it.key() + "')");
+    if (r.renderer() != runs[0].renderer())
+      throw InputError("merge: " + r.dir + " ran on '" + r.renderer() + "', " + runs[0].dir + " on '" + runs[0].renderer() + "'");
+    if (r.meta.value("calibration", nlohmann::json::object()) != runs[0].meta.value("calibration", nlohmann::json::object()))
+      throw InputError("merge: " + r.dir + " measured another calibration than " + runs[0].dir);
+    if (r.finished_processes().size() != per_run)
+      throw InputError("merge: " + r.dir + " finished " + std::to_string(r.finished_processes().size()) + " of its " +
+                       std::to_string(per_run) + " processes (run --resume --out " + r.dir + " first)");
+  }
+  RunFolder merged;
+  merged.dir = out;
+  merged.meta = runs[0].meta;
+  merged.meta["config"]["shard"] = "merged";
+  merged.meta["processes"] = nlohmann::json::array();
+  merged.meta["merged_from"] = nlohmann::json::array();
+  merged.meta["merge_date"] = utc_timestamp_iso();
+  std::set<std::string> seen;
+  std::error_code ec;
+  fs::create_directories(fs::path(out) / kImagesDir, ec);
+  if (ec) throw InputError("merge: cannot create '" + out + "': " + ec.message());
+  for (size_t j = 0; j < runs.size(); ++j) {
+    const RunFolder& r = runs[j];
+    const uint32_t offset = static_cast<uint32_t>(j) * per_run;
+    for (const auto& c : r.cases) {
+      if (!seen.insert(c.id).second) throw InputError("merge: case '" + c.id + "' appears in more than one run (" + r.dir + ")");
+      merged.cases.push_back(c);
+      auto it = r.frames.find(c.id);
+      if (it == r.frames.end()) continue;
+      for (FrameRecord f : it->second) f.process += offset, merged.frames[c.id].push_back(f);
+    }
+    for (FrameRecord f : r.calibration) f.process += offset, merged.calibration.push_back(f);
+    for (nlohmann::json p : r.meta["processes"]) {
+      p["index"] = p.value("index", 0u) + offset;
+      p["shard_run"] = r.dir;
+      merged.meta["processes"].push_back(p);
+    }
+    merged.meta["merged_from"].push_back({{"dir", r.dir}, {"shard", r.meta["config"].value("shard", "?")}, {"date", r.meta.value("date", "?")}});
+    if (fs::is_directory(fs::path(r.dir) / kImagesDir))
+      for (const auto& e : fs::directory_iterator(fs::path(r.dir) / kImagesDir))
+        fs::copy_file(e.path(), fs::path(out) / kImagesDir / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  merged.meta["config"]["processes"] = per_run * runs.size();
+  write_tables(merged);
+  write_meta(merged);
+  std::cout << "merged " << runs.size() << " runs, " << merged.cases.size() << " cases\nrun folder: "
+            << fs::absolute(out).lexically_normal().string() << "\n";
+  return 0;
+}
+
+}  // namespace shadebench

@@ -1,0 +1,87 @@
+#include "harness/app/cli/parse.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "harness/core/input_error.h"
+
+namespace shadebench {
+namespace {
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) parts.push_back(cur);
+  if (!s.empty() && s.back() == sep) parts.push_back("");
+  return parts;
+}
+[[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& why) {
+  throw InputError(option + ": '" + text + "': " + why);
+}
+}  // namespace
+
+double parse_number(const std::string& option, const std::string& text) {
+  if (text.empty()) bad(option, text, "expected a number");
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) bad(option, text, "not a number");
+  if (!std::isfinite(v)) bad(option, text, "not a finite number");
+  return v;
+}
+
+size_t parse_count(const std::string& option, const std::string& text) {
+  double v = parse_number(option, text);
+  if (v < 0) bad(option, text, "must not be negative");
+  if (v != std::floor(v)) bad(option, text, "must be a whole number");
+  if (v > 1e15) bad(option, text, "too large");
+  return static_cast<size_t>(v);
+}
+
+std::vector<size_t> parse_count_list(const std::string& option, const std::string& text) {
+  if (text.empty()) bad(option, text, "empty list");
+  std::vector<size_t> out;
+  for (const std::string& item : split(text, ',')) {
+    if (item.empty()) bad(option, text, "empty list item");
+    auto dots = item.find("..");
+    if (dots == std::string::npos) {
+      out.push_back(parse_count(option, item));
+      continue;
+    }
+    auto x = item.find('x', dots);
+    if (x == std::string::npos) bad(option, item, "a range needs a factor: FROM..TOxFACTOR, e.g. 1e3..1e6x10");
+    size_t from = parse_count(option, item.substr(0, dots));
+    size_t to = parse_count(option, item.substr(dots + 2, x - dots - 2));
+    double factor = parse_number(option, item.substr(x + 1));
+    if (factor <= 1.0) bad(option, item, "the range factor must exceed 1");
+    if (from == 0) bad(option, item, "a geometric range cannot start at 0");
+    if (to < from) bad(option, item, "the range ends below its start");
+    for (double v = static_cast<double>(from); v <= static_cast<double>(to) * (1.0 + 1e-9); v *= factor)
+      out.push_back(static_cast<size_t>(std::llround(v)));
+  }
+  return out;
+}
+
+std::vector<Size> parse_size_list(const std::string& option, const std::string& text) {
+  if (text.empty()) bad(option, text, "empty list");
+  std::vector<Size> out;
+  for (const std::string& item : split(text, ',')) {
+    auto x = item.find('x');
+    if (x == std::string::npos) bad(option, item, "expected WIDTHxHEIGHT, e.g. 640x360");
+    size_t w = parse_count(option, item.substr(0, x)), h = parse_count(option, item.substr(x + 1));
+    if (w == 0 || h == 0) bad(option, item, "width and height must be at least 1");
+    if (w > 1000000 || h > 1000000) bad(option, item, "size too large");
+    out.push_back(Size{static_cast<int>(w), static_cast<int>(h)});
+  }
+  return out;
+}
+
+std::vector<std::string> parse_name_list(const std::string& option, const std::string& text) {
+  std::vector<std::string> out = split(text, ',');
+  if (out.empty()) bad(option, text, "empty list");
+  for (const auto& s : out)
+    if (s.empty()) bad(option, text, "empty list item");
+  return out;
+}
+
+}  // namespace shadebench

@@ -1,0 +1,20 @@
+#pragma once
+// Parsing of command-line values: counts (1e3), lists (1,8,64), geometric ranges (1e3..1e6x10) and
+// sizes (640x360). Every failure is an InputError naming the option and the value.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "harness/core/image.h"
+
+namespace shadebench {
+
+// A non-negative integer, written plainly or in scientific notation ("1e6", "2.5e3").
+size_t parse_count(const std::string& option, const std::string& text);
+double parse_number(const std::string& option, const std::string& text);  // finite
+// "1,8,64", "1e3..1e6x10" (from 1e3, times 10, up to 1e6), or mixtures "1,2..16x2".
+std::vector<size_t> parse_count_list(const std::string& option, const std::string& text);
+std::vector<Size> parse_size_list(const std::string& option, const std::string& text);
+std::vector<std::string> parse_name_list(const std::string& option, const std::string& text);
+
+}  // namespace shadebench

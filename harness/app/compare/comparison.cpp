@@ -1,0 +1,245 @@
+#include "harness/app/compare/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "harness/core/input_error.h"
+#include "harness/core/rank_tests.h"
+#include "harness/core/stats.h"
+
+namespace shadebench {
+
+std::string to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Unchanged: return "unchanged";
+    case Verdict::Regression: return "REGRESSION";
+    case Verdict::Improvement: return "improvement";
+    case Verdict::Inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
+int Comparison::exit_status() const {
+  if (regressions || quality_regressions || suite.verdict == Verdict::Regression) return 1;
+  if (inconclusive || calibration_moved || suite.verdict == Verdict::Inconclusive) return 3;
+  return 0;
+}
+
+namespace {
+using Values = std::map<uint32_t, double>;  // per process
+
+double log_sd(const Values& v) {
+  if (v.size() < 2) return NAN;
+  double mean = 0, ss = 0;
+  for (const auto& [p, x] : v) mean += std::log(x) / static_cast<double>(v.size());
+  for (const auto& [p, x] : v) ss += (std::log(x) - mean) * (std::log(x) - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+// The test of one quantity: paired on the processes both runs measured, else on each run's processes.
+Test test_values(const Values& base, const Values& fresh, bool paired) {
+  Test t;
+  ShiftEstimate shift;
+  if (paired) {
+    std::vector<double> d;
+    for (const auto& [p, b] : base)
+      if (auto it = fresh.find(p); it != fresh.end()) d.push_back(std::log(it->second) - std::log(b));
+    t.n_base = t.n_new = d.size();
+    if (d.empty()) return t;
+    const RankTest w = wilcoxon_signed_rank(d);
+    t.p = w.p_two_sided, t.exact = w.exact;
+    shift = hodges_lehmann_paired(d);
+  } else {
+    std::vector<double> a, b;
+    for (const auto& [p, x] : base) a.push_back(std::log(x));
+    for (const auto& [p, x] : fresh) b.push_back(std::log(x));
+    t.n_base = a.size(), t.n_new = b.size();
+    if (a.empty() || b.empty()) return t;
+    const RankTest m = mann_whitney(a, b);
+    t.p = m.p_two_sided, t.exact = m.exact;
+    shift = hodges_lehmann(a, b);
+  }
+  t.ratio = std::exp(shift.estimate), t.lo = std::exp(shift.lo), t.hi = std::exp(shift.hi);
+  return t;
+}
+
+double smallest_p(const Test& t, bool paired) { return paired ? smallest_p_paired(t.n_base) : smallest_p_unpaired(t.n_base, t.n_new); }
+
+// The verdict once Holm's significance is known (`blocked`: why no timing verdict can be given).
+void judge(Test& t, const CompareOptions& o, const std::string& blocked, size_t needed, bool paired) {
+  const double up = 1.0 + o.threshold;
+  char buf[160];
+  if (!blocked.empty()) {
+    t.verdict = Verdict::Inconclusive, t.note = blocked;
+  } else if (!t.can_judge) {
+    t.verdict = Verdict::Inconclusive;
+    if (paired) std::snprintf(buf, sizeof buf, "%zu pairs: the test needs %zu to be able to judge", t.n_base, needed);
+    else std::snprintf(buf, sizeof buf, "%zu and %zu processes: the test needs %zu a side to be able to judge", t.n_base, t.n_new, needed);
+    t.note = buf;
+  } else if (t.significant && t.ratio > up) {
+    t.verdict = Verdict::Regression;
+  } else if (t.significant && t.ratio < 1.0 / up) {
+    t.verdict = Verdict::Improvement;
+  } else if (t.hi <= up) {
+    t.verdict = Verdict::Unchanged;
+  } else {
+    t.verdict = Verdict::Inconclusive;
+    std::snprintf(buf, sizeof buf, "its interval reaches %+.1f%%: measure more processes", (t.hi - 1.0) * 100.0);
+    t.note = buf;
+  }
+}
+
+void check_quality(const CaseResult& b, const CaseResult& n, const CompareOptions& o, CaseComparison& c) {
+  auto add = [&](const std::string& what) {
+    c.quality_regression = true;
+    c.quality_note += (c.quality_note.empty() ? "" : "; ") + what;
+  };
+  if (b.error && n.error && std::isfinite(b.error->interior_rmse) && std::isfinite(n.error->interior_rmse)) {
+    const double rb = b.error->interior_rmse, rn = n.error->interior_rmse;
+    if (rn > rb * (1.0 + o.quality_tolerance) && rn - rb > 1e-12) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "interior_rmse %.3g -> %.3g", rb, rn);
+      add(buf);
+    }
+  }
+  if (n.nan_pixels.value_or(0) > b.nan_pixels.value_or(0))
+    add("nan_pixels " + std::to_string(b.nan_pixels.value_or(0)) + " -> " + std::to_string(*n.nan_pixels));
+  if (n.inf_pixels.value_or(0) > b.inf_pixels.value_or(0))
+    add("inf_pixels " + std::to_string(b.inf_pixels.value_or(0)) + " -> " + std::to_string(*n.inf_pixels));
+}
+}  // namespace
+
+Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
+  Comparison cmp;
+  cmp.paired = interleaved_pair(base, fresh);
+  cmp.clock = choose_clock(base, fresh, o.samples);
+  const std::set<uint32_t> done_b = base.finished_processes(), done_n = fresh.finished_processes();
+
+  // The calibration: a diagnostic of the machine between runs of different times.
+  cmp.calibration = test_values(process_medians(base.calibration, cmp.clock, done_b),
+                                process_medians(fresh.calibration, cmp.clock, done_n), cmp.paired);
+  const int version_b = base.meta.value("calibration", nlohmann::json::object()).value("version", 0);
+  const int version_n = fresh.meta.value("calibration", nlohmann::json::object()).value("version", 0);
+  char buf[200];
+  if (version_b != version_n) {
+    cmp.calibration_note = "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " +
+                           std::to_string(version_n) + ")";
+    cmp.calibration_moved = !cmp.paired;
+  } else if (!std::isfinite(cmp.calibration.ratio)) {
+    cmp.calibration_note = "no calibration frames in a finished process";
+    cmp.calibration_moved = !cmp.paired;
+  } else if (std::fabs(std::log(cmp.calibration.ratio)) > std::log1p(o.calibration_tolerance)) {
+    std::snprintf(buf, sizeof buf, "the calibration moved by %+.1f%% (tolerance %.1f%%)", (cmp.calibration.ratio - 1.0) * 100.0,
+                  o.calibration_tolerance * 100.0);
+    cmp.calibration_note = buf;
+    cmp.calibration_moved = !cmp.paired;
+  }
+  if (cmp.paired && !cmp.calibration_note.empty()) cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
+
+  // Match the cases by configuration.
+  std::map<std::string, const CaseResult*> in_base, in_new;
+  for (const auto& c : base.cases) in_base[case_key(c)] = &c;
+  for (const auto& c : fresh.cases) in_new[case_key(c)] = &c;
+  for (const auto& [k, c] : in_base)
+    if (!in_new.count(k)) cmp.only_in_baseline.push_back(c->id);
+  for (const auto& [k, c] : in_new)
+    if (!in_base.count(k)) cmp.only_in_new.push_back(c->id);
+  std::vector<std::pair<Values, Values>> values;  // of the compared cases, in order
+  for (const auto& [key, b] : in_base) {
+    auto it = in_new.find(key);
+    if (it == in_new.end()) continue;
+    const CaseResult& n = *it->second;
+    CaseComparison c;
+    c.id = b->id, c.key = key;
+    check_quality(*b, n, o, c);
+    if (b->status != CaseStatus::Ok || n.status != CaseStatus::Ok) {
+      if (b->status == CaseStatus::Ok && n.status == CaseStatus::Failed) {
+        c.quality_regression = true;
+        c.quality_note += (c.quality_note.empty() ? "" : "; ") + std::string("ok -> failed: ") + n.note;
+        cmp.cases.push_back(c);
+        values.emplace_back();
+      } else {
+        cmp.not_compared.push_back(b->id + " (" + to_string(b->status) + " / " + to_string(n.status) + ")");
+      }
+      continue;
+    }
+    if (b->draw_path != n.draw_path) c.remark = "draw path " + b->draw_path + " -> " + n.draw_path;
+    auto fb = base.frames.find(b->id), fn = fresh.frames.find(n.id);
+    Values vb = fb == base.frames.end() ? Values{} : process_medians(fb->second, cmp.clock, done_b);
+    Values vn = fn == fresh.frames.end() ? Values{} : process_medians(fn->second, cmp.clock, done_n);
+    static_cast<Test&>(c) = test_values(vb, vn, cmp.paired);
+    c.spread_base = log_sd(vb), c.spread_new = log_sd(vn);
+    cmp.cases.push_back(c);
+    values.emplace_back(std::move(vb), std::move(vn));
+  }
+
+  // The suite: per process, the mean over the cases of their log values (each relative to its
+  // baseline median, so that every case weighs the same), over the processes that measured every case.
+  Values suite_b, suite_n;
+  std::vector<double> reference;
+  for (const auto& [vb, vn] : values)
+    if (!vb.empty() && !vn.empty()) {
+      std::vector<double> x;
+      for (const auto& [p, v] : vb) x.push_back(v);
+      reference.push_back(summarize(x).median);
+    }
+  auto suite_of = [&](bool fresh_side, const std::set<uint32_t>& processes, Values& out) {
+    for (uint32_t p : processes) {
+      double sum = 0;
+      size_t k = 0, used = 0;
+      bool every = true;
+      for (const auto& [vb, vn] : values) {
+        if (vb.empty() || vn.empty()) continue;
+        const Values& v = fresh_side ? vn : vb;
+        auto it = v.find(p);
+        if (it == v.end()) every = false;
+        else sum += std::log(it->second / reference[k]), ++used;
+        ++k;
+      }
+      if (every && used > 0) out[p] = std::exp(sum / static_cast<double>(used));
+    }
+  };
+  suite_of(false, done_b, suite_b);
+  suite_of(true, done_n, suite_n);
+  cmp.suite = test_values(suite_b, suite_n, cmp.paired);
+
+  // Holm over every case with samples on both sides and the suite.
+  std::vector<Test*> family;
+  for (auto& c : cmp.cases)
+    if (c.n_base > 0 && c.n_new > 0) family.push_back(&c);
+  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0) family.push_back(&cmp.suite);
+  cmp.family = family.size();
+  std::vector<double> p, levels;
+  for (const Test* t : family) p.push_back(t->p);
+  const std::vector<bool> reject = holm(p, o.alpha, &levels);
+  const double first_level = o.alpha / static_cast<double>(std::max<size_t>(1, family.size()));
+  for (size_t i = 0; i < family.size(); ++i) {
+    family[i]->level = levels[i];
+    family[i]->significant = reject[i];
+    family[i]->can_judge = smallest_p(*family[i], cmp.paired) <= first_level;
+  }
+  for (size_t n = 1; n <= 1000 && cmp.min_processes == 0; ++n)
+    if ((cmp.paired ? smallest_p_paired(n) : smallest_p_unpaired(n, n)) <= first_level) cmp.min_processes = n;
+  const std::string blocked = cmp.calibration_moved ? cmp.calibration_note + ": the machine may have changed between the runs; "
+                                                                             "compare interleaved runs (shadebench ab)"
+                                                    : "";
+  for (auto& c : cmp.cases) {
+    if (c.n_base == 0 || c.n_new == 0) {
+      c.verdict = Verdict::Inconclusive;
+      if (c.note.empty() && !c.quality_regression) c.note = "no finished process measured it on one side";
+    } else {
+      judge(c, o, blocked, cmp.min_processes, cmp.paired);
+    }
+    cmp.regressions += c.verdict == Verdict::Regression;
+    cmp.improvements += c.verdict == Verdict::Improvement;
+    cmp.inconclusive += c.verdict == Verdict::Inconclusive && !c.quality_regression;
+    cmp.quality_regressions += c.quality_regression;
+  }
+  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0) judge(cmp.suite, o, blocked, cmp.min_processes, cmp.paired);
+  else cmp.suite.note = cmp.cases.empty() ? "no case to compare" : "no process measured every case";
+  return cmp;
+}
+
+}  // namespace shadebench

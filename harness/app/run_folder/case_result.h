@@ -1,0 +1,50 @@
+#pragma once
+// A run folder's records, typed: one CaseResult per case (a row of results.csv) and one FrameRecord per
+// measured frame (frames.csv, and calibration.csv for the calibration workload). Cells that do not
+// apply stay empty (std::nullopt).
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "harness/core/metrics/image_metrics.h"
+
+namespace shadebench {
+
+enum class CaseStatus { Ok, Skipped, Failed };
+std::string to_string(CaseStatus s);
+
+struct FrameRecord {
+  uint32_t process = 1;  // which process of the run measured it (1-based)
+  uint32_t round = 1;    // the round within that process
+  uint32_t frame = 0;    // the frame's index within the case and process (its animation frame)
+  double ms = 0;         // on the run's clock
+  // The whole process's CPU time in the frame (the driver's threads too): the work done, which other
+  // tenants of the machine do not stretch. NaN where unknown.
+  double cpu_ms = std::numeric_limits<double>::quiet_NaN();
+  double t_s = std::numeric_limits<double>::quiet_NaN();  // its start, in seconds since the process's first timed round
+};
+
+struct CaseResult {
+  // The configuration.
+  std::string id, scene, variant, backend, renderer, clock, color_format, draw_path;
+  size_t triangles = 0, requested_triangles = 0, lights = 0;
+  int width = 0, height = 0;
+  // What the case cost before its first frame.
+  std::optional<double> compile_ms, upload_ms, bake_ms;
+  std::optional<size_t> texture_bytes, geometry_bytes;
+  std::optional<double> lights_shaded_avg;
+  // The scored frame: its census (before any clamp) and its error against the reference.
+  std::optional<double> coverage;
+  std::optional<size_t> nan_pixels, inf_pixels;
+  std::optional<ErrorMetrics> error;
+  size_t ref_spp = 0;
+  std::optional<double> reference_ms;
+  std::optional<bool> reference_cached;
+  CaseStatus status = CaseStatus::Ok;
+  std::string note;
+
+  bool scored() const { return nan_pixels.has_value(); }  // its scored frame was rendered
+};
+
+}  // namespace shadebench

@@ -1,0 +1,97 @@
+#include "harness/app/run_folder/meta.h"
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <regex>
+#include <thread>
+#include <unistd.h>
+
+#include "harness/core/cpu_affinity.h"
+
+namespace shadebench {
+namespace {
+std::string run_command(const std::string& cmd, bool* ok = nullptr) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!p) {
+    if (ok) *ok = false;
+    return out;
+  }
+  std::array<char, 256> buf;
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  int rc = pclose(p);
+  if (ok) *ok = rc == 0;
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+long long mem_total_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  long long kb = 0;
+  while (in >> key >> kb) {
+    if (key == "MemTotal:") return kb * 1024;
+    in.ignore(256, '\n');
+  }
+  return 0;
+}
+
+std::string format_time(const char* fmt) {
+  std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, fmt, &tm);
+  return buf;
+}
+}  // namespace
+
+std::string utc_timestamp_iso() { return format_time("%Y-%m-%dT%H:%M:%SZ"); }
+std::string utc_timestamp_compact() { return format_time("%Y%m%dT%H%M%SZ"); }
+
+nlohmann::json environment_json(const GlInfo& gl) {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  std::smatch m;
+  std::string mesa = "none";
+  if (std::regex_search(gl.version, m, std::regex("Mesa ([0-9][0-9.]*[0-9a-z-]*)"))) mesa = m[1];
+  nlohmann::json env = nlohmann::json::object();
+  for (const char* var : {"LP_NUM_THREADS", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE", "MESA_GL_VERSION_OVERRIDE",
+                          "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "__GLX_VENDOR_LIBRARY_NAME",
+                          "__EGL_VENDOR_LIBRARY_FILENAMES", "DISPLAY", "OMP_NUM_THREADS"})
+    if (const char* v = std::getenv(var)) env[var] = v;
+  bool git_ok = false;
+  const std::string src = SHADEBENCH_SOURCE_DIR;
+  std::string commit = run_command("git -C '" + src + "' rev-parse HEAD", &git_ok);
+  nlohmann::json git = {{"commit", git_ok ? commit : "unknown"}};
+  if (git_ok) git["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no").empty();
+  return {
+      {"host", host},
+      {"cpu", {{"model", cpu_model()}, {"cores", std::thread::hardware_concurrency()}, {"affinity", format_cpu_list(allowed_cpus())}}},
+      {"memory_bytes", mem_total_bytes()},
+      {"os", run_command("uname -srm")},
+      {"gl",
+       {{"vendor", gl.vendor}, {"renderer", gl.renderer}, {"version", gl.version}, {"glsl", gl.glsl_version},
+        {"software_rasteriser", gl.software_rasteriser}, {"max_texture_size", gl.max_texture_size},
+        {"max_ssbo_block_bytes", gl.max_ssbo_block_bytes}, {"max_ubo_block_bytes", gl.max_ubo_block_bytes},
+        {"timer_query_bits", gl.timer_query_bits}}},
+      {"mesa_version", mesa},
+      {"environment", env},
+      {"git", git},
+      {"build", {{"type", SHADEBENCH_BUILD_TYPE}, {"version", SHADEBENCH_VERSION}, {"compiler", __VERSION__}}},
+  };
+}
+
+}  // namespace shadebench

@@ -1,0 +1,12 @@
+#pragma once
+// meta.json's environment: host, CPU, GL, Mesa, environment variables, git and build, so that every
+// number of a run can be traced.
+#include <nlohmann/json.hpp>
+
+#include "harness/gl/gl_info.h"
+
+namespace shadebench {
+nlohmann::json environment_json(const GlInfo& gl);  // host, CPU, GL, Mesa, env vars, git, build
+std::string utc_timestamp_iso();                      // 2026-12-12T20:15:03Z
+std::string utc_timestamp_compact();                  // 20261212T201503Z
+}  // namespace shadebench

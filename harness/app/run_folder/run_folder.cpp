@@ -1,0 +1,369 @@
+#include "harness/app/run_folder/run_folder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "harness/core/atomic_file.h"
+#include "harness/core/cpu_affinity.h"
+#include "harness/core/csv.h"
+#include "harness/core/input_error.h"
+#include "harness/core/stats.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+
+std::string to_string(CaseStatus s) { return s == CaseStatus::Ok ? "ok" : s == CaseStatus::Skipped ? "skipped" : "failed"; }
+
+namespace {
+std::string path_in(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
+
+std::string num(double v) { return format_number(v); }
+template <class T>
+std::string opt(const std::optional<T>& v) {
+  if (!v) return "";
+  if constexpr (std::is_floating_point_v<T>) return format_number(*v);
+  else if constexpr (std::is_same_v<T, bool>) return *v ? "1" : "0";
+  else return std::to_string(*v);
+}
+
+// A cell being read, for messages that name the file, row and column.
+struct Cell {
+  const std::string& text;
+  const std::string& file;
+  size_t row;
+  const std::string& column;
+  [[noreturn]] void bad(const std::string& what) const {
+    throw InputError(file + ": row " + std::to_string(row) + ", column '" + column + "': '" + text + "' " + what);
+  }
+  double number() const {
+    if (text == "inf") return INFINITY;
+    if (text == "-inf") return -INFINITY;
+    if (text == "nan") return NAN;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) bad("is not a number");
+    return v;
+  }
+  size_t count() const {
+    const double v = number();
+    if (!(v >= 0) || v != std::floor(v) || v > 1e18) bad("is not a count");
+    return static_cast<size_t>(v);
+  }
+  std::optional<double> opt_number() const { return text.empty() ? std::nullopt : std::optional<double>(number()); }
+  std::optional<size_t> opt_count() const { return text.empty() ? std::nullopt : std::optional<size_t>(count()); }
+};
+
+// The frame statistics a row shows, from the case's frames.
+struct FrameStats {
+  const std::vector<FrameRecord>* frames = nullptr;
+  Summary summary;
+  size_t processes = 0;
+  double process_spread = NAN;  // sd of log(per-process median)
+  double gpu_median = NAN;
+};
+
+FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string& clock) {
+  FrameStats s;
+  s.frames = frames;
+  if (!frames || frames->empty()) return s;
+  std::vector<double> ms;
+  std::map<uint32_t, std::vector<double>> by_process;
+  for (const auto& f : *frames)
+    if (std::isfinite(f.ms)) ms.push_back(f.ms), by_process[f.process].push_back(f.ms);
+  if (ms.empty()) return s;
+  s.summary = summarize(ms);
+  s.processes = by_process.size();
+  if (clock == "gpu") s.gpu_median = s.summary.median;
+  if (by_process.size() >= 2) {
+    std::vector<double> logs;
+    for (auto& [p, v] : by_process) logs.push_back(std::log(summarize(v).median));
+    double mean = 0, ss = 0;
+    for (double x : logs) mean += x / static_cast<double>(logs.size());
+    for (double x : logs) ss += (x - mean) * (x - mean);
+    s.process_spread = std::sqrt(ss / static_cast<double>(logs.size() - 1));
+  }
+  return s;
+}
+
+// One column of results.csv: how a row shows it, and how a read row takes it back (null: derived from
+// the frames, not read).
+struct Column {
+  const char* name;
+  std::function<std::string(const CaseResult&, const FrameStats&)> write;
+  std::function<void(CaseResult&, const Cell&)> read;
+};
+
+template <class F>
+std::function<std::string(const CaseResult&, const FrameStats&)> timed(F f) {  // empty without frames
+  return [f](const CaseResult&, const FrameStats& s) { return s.summary.n ? f(s) : std::string(); };
+}
+template <class F>
+std::function<std::string(const CaseResult&, const FrameStats&)> scored(F f) {  // empty without the error metrics
+  return [f](const CaseResult& r, const FrameStats&) { return r.error ? f(*r.error) : std::string(); };
+}
+
+const std::vector<Column>& columns() {
+  using R = CaseResult;
+  using S = FrameStats;
+  using C = Cell;
+  static const std::vector<Column> cols = {
+      {"case", [](const R& r, const S&) { return r.id; }, [](R& r, const C& c) { r.id = c.text; }},
+      {"scene", [](const R& r, const S&) { return r.scene; }, [](R& r, const C& c) { r.scene = c.text; }},
+      {"triangles", [](const R& r, const S&) { return std::to_string(r.triangles); }, [](R& r, const C& c) { r.triangles = c.count(); }},
+      {"lights", [](const R& r, const S&) { return std::to_string(r.lights); }, [](R& r, const C& c) { r.lights = c.count(); }},
+      {"variant", [](const R& r, const S&) { return r.variant; }, [](R& r, const C& c) { r.variant = c.text; }},
+      {"width", [](const R& r, const S&) { return std::to_string(r.width); }, [](R& r, const C& c) { r.width = static_cast<int>(c.count()); }},
+      {"height", [](const R& r, const S&) { return std::to_string(r.height); }, [](R& r, const C& c) { r.height = static_cast<int>(c.count()); }},
+      {"backend", [](const R& r, const S&) { return r.backend; }, [](R& r, const C& c) { r.backend = c.text; }},
+      {"renderer", [](const R& r, const S&) { return r.renderer; }, [](R& r, const C& c) { r.renderer = c.text; }},
+      {"clock", [](const R& r, const S&) { return r.clock; }, [](R& r, const C& c) { r.clock = c.text; }},
+      {"color_format", [](const R& r, const S&) { return r.color_format; }, [](R& r, const C& c) { r.color_format = c.text; }},
+      {"frames", [](const R&, const S& s) { return std::to_string(s.summary.n); }, nullptr},
+      {"frame_ms_median", timed([](const S& s) { return num(s.summary.median); }), nullptr},
+      {"frame_ms_mean", timed([](const S& s) { return num(s.summary.mean); }), nullptr},
+      {"frame_ms_p95", timed([](const S& s) { return num(s.summary.p95); }), nullptr},
+      {"frame_ms_p99", timed([](const S& s) { return num(s.summary.p99); }), nullptr},
+      {"frame_ms_min", timed([](const S& s) { return num(s.summary.min); }), nullptr},
+      {"frame_ms_max", timed([](const S& s) { return num(s.summary.max); }), nullptr},
+      {"frame_ms_stddev", timed([](const S& s) { return num(s.summary.stddev); }), nullptr},
+      {"frame_ms_cv", timed([](const S& s) { return num(s.summary.cv); }), nullptr},
+      {"frame_ms_ci_lo", timed([](const S& s) { return s.summary.ci_coverage > 0 ? num(s.summary.ci_lo) : ""; }), nullptr},
+      {"frame_ms_ci_hi", timed([](const S& s) { return s.summary.ci_coverage > 0 ? num(s.summary.ci_hi) : ""; }), nullptr},
+      {"outliers", timed([](const S& s) { return std::to_string(s.summary.outliers); }), nullptr},
+      {"gpu_ms_median", timed([](const S& s) { return std::isfinite(s.gpu_median) ? num(s.gpu_median) : ""; }), nullptr},
+      {"compile_ms", [](const R& r, const S&) { return opt(r.compile_ms); }, [](R& r, const C& c) { r.compile_ms = c.opt_number(); }},
+      {"upload_ms", [](const R& r, const S&) { return opt(r.upload_ms); }, [](R& r, const C& c) { r.upload_ms = c.opt_number(); }},
+      {"bake_ms", [](const R& r, const S&) { return opt(r.bake_ms); }, [](R& r, const C& c) { r.bake_ms = c.opt_number(); }},
+      {"texture_bytes", [](const R& r, const S&) { return opt(r.texture_bytes); }, [](R& r, const C& c) { r.texture_bytes = c.opt_count(); }},
+      {"geometry_bytes", [](const R& r, const S&) { return opt(r.geometry_bytes); }, [](R& r, const C& c) { r.geometry_bytes = c.opt_count(); }},
+      {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
+      {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
+      {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
+       [](R& r, const C& c) { if (!c.text.empty()) r.error.emplace().rmse = c.number(); }},
+      {"psnr_db", scored([](const ErrorMetrics& e) { return num(e.psnr_db); }), [](R& r, const C& c) { if (r.error) r.error->psnr_db = c.number(); }},
+      {"mae", scored([](const ErrorMetrics& e) { return num(e.mae); }), [](R& r, const C& c) { if (r.error) r.error->mae = c.number(); }},
+      {"ssim", scored([](const ErrorMetrics& e) { return num(e.ssim); }), [](R& r, const C& c) { if (r.error) r.error->ssim = c.number(); }},
+      {"flip_mean", scored([](const ErrorMetrics& e) { return num(e.flip_mean); }), [](R& r, const C& c) { if (r.error) r.error->flip_mean = c.number(); }},
+      {"max_abs_err", scored([](const ErrorMetrics& e) { return num(e.max_abs_err); }), [](R& r, const C& c) { if (r.error) r.error->max_abs_err = c.number(); }},
+      {"max_abs_err_x", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_x); }),
+       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_x = static_cast<int>(c.count()); }},
+      {"max_abs_err_y", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_y); }),
+       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_y = static_cast<int>(c.count()); }},
+      {"interior_rmse", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_rmse) : ""; }),
+       [](R& r, const C& c) { if (r.error) r.error->interior_rmse = c.opt_number().value_or(NAN); }},
+      {"interior_psnr_db", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_psnr_db) : ""; }),
+       [](R& r, const C& c) { if (r.error) r.error->interior_psnr_db = c.opt_number().value_or(NAN); }},
+      {"coverage_mismatch_pixels", scored([](const ErrorMetrics& e) { return std::to_string(e.coverage_mismatch_pixels); }),
+       [](R& r, const C& c) { if (r.error) r.error->coverage_mismatch_pixels = c.count(); }},
+      {"nan_pixels", [](const R& r, const S&) { return opt(r.nan_pixels); }, [](R& r, const C& c) { r.nan_pixels = c.opt_count(); }},
+      {"inf_pixels", [](const R& r, const S&) { return opt(r.inf_pixels); }, [](R& r, const C& c) { r.inf_pixels = c.opt_count(); }},
+      {"status", [](const R& r, const S&) { return to_string(r.status); },
+       [](R& r, const C& c) {
+         if (c.text == "ok") r.status = CaseStatus::Ok;
+         else if (c.text == "skipped") r.status = CaseStatus::Skipped;
+         else if (c.text == "failed") r.status = CaseStatus::Failed;
+         else c.bad("is not a status (ok, skipped, failed)");
+       }},
+      {"note", [](const R& r, const S&) { return r.note; }, [](R& r, const C& c) { r.note = c.text; }},
+      {"draw_path", [](const R& r, const S&) { return r.draw_path; }, [](R& r, const C& c) { r.draw_path = c.text; }},
+      {"requested_triangles", [](const R& r, const S&) { return std::to_string(r.requested_triangles); },
+       [](R& r, const C& c) { r.requested_triangles = c.count(); }},
+      {"processes_measured", [](const R&, const S& s) { return s.summary.n ? std::to_string(s.processes) : ""; }, nullptr},
+      {"frame_ms_process_spread", timed([](const S& s) { return std::isfinite(s.process_spread) ? num(s.process_spread) : ""; }), nullptr},
+      {"frame_ms_ci_coverage", timed([](const S& s) { return s.summary.ci_coverage > 0 ? num(s.summary.ci_coverage) : ""; }), nullptr},
+      {"interior_pixels", scored([](const ErrorMetrics& e) { return std::to_string(e.interior_pixels); }),
+       [](R& r, const C& c) { if (r.error) r.error->interior_pixels = c.count(); }},
+      {"ref_spp", [](const R& r, const S&) { return r.error ? std::to_string(r.ref_spp) : ""; },
+       [](R& r, const C& c) { r.ref_spp = c.text.empty() ? 0 : c.count(); }},
+      {"reference_ms", [](const R& r, const S&) { return opt(r.reference_ms); }, [](R& r, const C& c) { r.reference_ms = c.opt_number(); }},
+      {"reference_cached", [](const R& r, const S&) { return opt(r.reference_cached); },
+       [](R& r, const C& c) { if (!c.text.empty()) r.reference_cached = c.count() != 0; }},
+  };
+  return cols;
+}
+
+const std::vector<std::string> kFrameColumns = {"case", "process", "round", "frame", "ms", "cpu_ms", "t_s"};
+const std::vector<std::string> kCalibrationColumns = {"process", "round", "frame", "ms", "cpu_ms", "t_s"};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read (missing, or not a run folder)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CsvTable read_table(const std::string& path, const std::vector<std::string>& expected) {
+  CsvTable t;
+  try {
+    t = parse_csv(slurp(path), path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
+  }
+  if (t.header != expected) {
+    std::string want;
+    for (const auto& c : expected) want += (want.empty() ? "" : ",") + c;
+    throw InputError(path + ": its header is not this version's (" + want + ")");
+  }
+  return t;
+}
+
+FrameRecord read_frame(const std::vector<std::string>& row, size_t offset, const std::string& file, size_t line,
+                       const std::vector<std::string>& header) {
+  auto cell = [&](size_t k) { return Cell{row[offset + k], file, line, header[offset + k]}; };
+  FrameRecord f;
+  f.process = static_cast<uint32_t>(cell(0).count());
+  f.round = static_cast<uint32_t>(cell(1).count());
+  f.frame = static_cast<uint32_t>(cell(2).count());
+  f.ms = cell(3).number();
+  f.cpu_ms = cell(4).opt_number().value_or(NAN);
+  f.t_s = cell(5).opt_number().value_or(NAN);
+  return f;
+}
+
+std::vector<std::string> frame_cells(const FrameRecord& f) {
+  auto maybe = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
+  return {std::to_string(f.process), std::to_string(f.round), std::to_string(f.frame), num(f.ms), maybe(f.cpu_ms), maybe(f.t_s)};
+}
+}  // namespace
+
+const std::vector<std::string>& results_columns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& c : columns()) n.push_back(c.name);
+    return n;
+  }();
+  return names;
+}
+
+const CaseResult* RunFolder::find(const std::string& id) const {
+  for (const auto& c : cases)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+std::string RunFolder::renderer() const {
+  if (!meta.contains("gl") || !meta["gl"].is_object()) return "unknown";
+  return meta["gl"].value("renderer", "?") + " / " + meta["gl"].value("version", "?");
+}
+
+int RunFolder::cpu_count() const {
+  if (!meta.contains("cpu") || !meta["cpu"].is_object() || !meta["cpu"].contains("affinity")) return 0;
+  try {
+    return static_cast<int>(parse_cpu_list(meta["cpu"]["affinity"].get<std::string>(), dir + "/meta.json cpu.affinity").size());
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+std::set<uint32_t> RunFolder::finished_processes() const {
+  std::set<uint32_t> done;
+  if (meta.contains("processes") && meta["processes"].is_array())
+    for (const auto& p : meta["processes"])
+      if (p.is_object() && p.contains("end") && p.value("index", 0) > 0) done.insert(p["index"].get<uint32_t>());
+  return done;
+}
+
+size_t RunFolder::planned_processes() const {
+  if (!meta.contains("config") || !meta["config"].is_object()) return 1;
+  return meta["config"].value("processes", size_t{1});
+}
+
+void RunFolder::drop_process(uint32_t p) {
+  auto drop = [p](std::vector<FrameRecord>& v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [p](const FrameRecord& f) { return f.process == p; }), v.end());
+  };
+  for (auto& [id, v] : frames) drop(v);
+  drop(calibration);
+  if (meta.contains("processes") && meta["processes"].is_array()) {
+    auto& list = meta["processes"];
+    for (size_t i = list.size(); i-- > 0;)
+      if (list[i].is_object() && list[i].value("index", 0u) == p) list.erase(i);
+  }
+}
+
+bool holds_run(const std::string& dir) { return fs::exists(fs::path(dir) / kMetaFile); }
+
+RunFolder read_run_folder(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": no such run folder");
+  RunFolder run;
+  run.dir = dir;
+  const std::string meta_path = path_in(dir, kMetaFile);
+  try {
+    run.meta = nlohmann::json::parse(slurp(meta_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(meta_path + ": malformed JSON (" + std::string(e.what()) + ")");
+  }
+  if (!run.meta.is_object() || !run.meta.contains("schema") || !run.meta["schema"].is_number_integer())
+    throw InputError(dir + ": a run folder of an older shadebench (meta.json has no schema; this version reads schema " +
+                     std::to_string(kRunSchema) + "): run it again with this version");
+  const int schema = run.meta["schema"].get<int>();
+  if (schema != kRunSchema)
+    throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
+                     std::to_string(kRunSchema) + ": use the version that wrote it, or run it again");
+
+  const std::string results_path = path_in(dir, kResultsFile);
+  const CsvTable results = read_table(results_path, results_columns());
+  for (size_t i = 0; i < results.rows.size(); ++i) {
+    CaseResult r;
+    for (size_t k = 0; k < columns().size(); ++k)
+      if (columns()[k].read) columns()[k].read(r, Cell{results.rows[i][k], results_path, i + 2, results.header[k]});
+    if (run.find(r.id)) throw InputError(results_path + ": row " + std::to_string(i + 2) + ": case '" + r.id + "' appears twice");
+    run.cases.push_back(std::move(r));
+  }
+  const std::string frames_path = path_in(dir, kFramesFile);
+  const CsvTable frames = read_table(frames_path, kFrameColumns);
+  for (size_t i = 0; i < frames.rows.size(); ++i) {
+    const std::string& id = frames.rows[i][0];
+    if (!run.find(id)) throw InputError(frames_path + ": row " + std::to_string(i + 2) + ": case '" + id + "' is not in results.csv");
+    run.frames[id].push_back(read_frame(frames.rows[i], 1, frames_path, i + 2, frames.header));
+  }
+  const std::string calibration_path = path_in(dir, kCalibrationFile);
+  const CsvTable calibration = read_table(calibration_path, kCalibrationColumns);
+  for (size_t i = 0; i < calibration.rows.size(); ++i)
+    run.calibration.push_back(read_frame(calibration.rows[i], 0, calibration_path, i + 2, calibration.header));
+  return run;
+}
+
+void write_tables(const RunFolder& run) {
+  CsvTable results;
+  results.header = results_columns();
+  for (const auto& r : run.cases) {
+    auto it = run.frames.find(r.id);
+    const FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
+    std::vector<std::string> row;
+    for (const auto& c : columns()) row.push_back(c.write(r, stats));
+    results.rows.push_back(std::move(row));
+  }
+  CsvTable frames;
+  frames.header = kFrameColumns;
+  for (const auto& r : run.cases) {
+    auto it = run.frames.find(r.id);
+    if (it == run.frames.end()) continue;
+    for (const auto& f : it->second) {
+      std::vector<std::string> row = {r.id};
+      for (auto& c : frame_cells(f)) row.push_back(std::move(c));
+      frames.rows.push_back(std::move(row));
+    }
+  }
+  CsvTable calibration;
+  calibration.header = kCalibrationColumns;
+  for (const auto& f : run.calibration) calibration.rows.push_back(frame_cells(f));
+  write_file_atomic(path_in(run.dir, kResultsFile), to_csv(results));
+  write_file_atomic(path_in(run.dir, kFramesFile), to_csv(frames));
+  write_file_atomic(path_in(run.dir, kCalibrationFile), to_csv(calibration));
+}
+
+void write_meta(const RunFolder& run) {
+  nlohmann::json meta = run.meta;
+  meta["schema"] = kRunSchema;
+  write_file_atomic(path_in(run.dir, kMetaFile), meta.dump(2) + "\n");
+}
+
+}  // namespace shadebench

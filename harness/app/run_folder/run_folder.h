@@ -1,0 +1,59 @@
+#pragma once
+// The run folder, read and written as typed records by everything that uses one: the sweep (and its
+// --resume and --processes), merge, compare and, through the same files and schema version, the report.
+//
+//   meta.json        the environment, the configuration, the schema version, and one record per process
+//   results.csv      one row per case (the frame statistics are derived from frames.csv when written)
+//   frames.csv       every measured frame of every case
+//   calibration.csv  every frame of the calibration workload (harness/gl/calibration.h)
+//   images/          each case's scored frame, its reference and heatmap
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/app/run_folder/case_result.h"
+
+namespace shadebench {
+
+constexpr int kRunSchema = 2;  // bumped whenever a file's columns or meaning change
+constexpr const char* kMetaFile = "meta.json";
+constexpr const char* kResultsFile = "results.csv";
+constexpr const char* kFramesFile = "frames.csv";
+constexpr const char* kCalibrationFile = "calibration.csv";
+constexpr const char* kImagesDir = "images";
+
+struct RunFolder {
+  std::string dir;
+  nlohmann::json meta = nlohmann::json::object();
+  std::vector<CaseResult> cases;                           // in the order of the sweep
+  std::map<std::string, std::vector<FrameRecord>> frames;  // by case id
+  std::vector<FrameRecord> calibration;
+
+  const CaseResult* find(const std::string& id) const;
+  std::string renderer() const;  // GL_RENDERER / GL_VERSION
+  // How many CPUs the run could use (meta.json cpu.affinity): llvmpipe sizes its threads by it, so runs
+  // with different counts measured different work. 0 when unknown.
+  int cpu_count() const;
+  // The processes that finished (meta.json processes[].end), and how many the run has in all.
+  std::set<uint32_t> finished_processes() const;
+  size_t planned_processes() const;
+  // Drops the frames (of the cases and the calibration) of process `p`: an interrupted process is
+  // measured again from its start.
+  void drop_process(uint32_t p);
+};
+
+bool holds_run(const std::string& dir);  // a meta.json is there
+// Throws InputError naming the file, row and column: a missing or malformed file, or a folder of
+// another schema (one line that says which).
+RunFolder read_run_folder(const std::string& dir);
+// results.csv, frames.csv and calibration.csv, each to a temporary file renamed into place.
+void write_tables(const RunFolder& run);
+void write_meta(const RunFolder& run);
+
+// The columns of results.csv, in order (docs/results.md).
+const std::vector<std::string>& results_columns();
+
+}  // namespace shadebench

@@ -1,0 +1,91 @@
+#include "harness/app/sweep/case_setup.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "harness/gl/frame_loop.h"
+#include "harness/gl/gl_info.h"
+#include "scenes/generators.h"
+
+namespace shadebench {
+
+RenderTargets::RenderTargets(const std::vector<Size>& sizes, ColorFormat timed_format) {
+  for (const Size& s : sizes)
+    targets_.emplace(s, std::make_pair(std::make_unique<RenderTarget>(s.width, s.height, timed_format, false),
+                                       std::make_unique<RenderTarget>(s.width, s.height, ColorFormat::Rgba32f, true)));
+}
+
+std::string CaseSetup::unsupported_reason(const PlannedCase& c) {
+  return find_variant(c.variant)->make()->unsupported_reason(geometry_.scene(c));
+}
+
+std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPath path) {
+  const Scene& scene = geometry_.scene(c);
+  auto owned = std::make_unique<PreparedCase>();
+  PreparedCase& p = *owned;
+  p.lights = layout_lights(plan_.scenes[c.scene].light_rig, static_cast<int>(c.lights), scene);
+  p.gpu_lights = std::make_unique<GpuLights>(p.lights);
+  p.geometry = &geometry_.upload(c, path);
+  p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, p.lights, *p.geometry, *p.gpu_lights,
+                                                    view_projection(scene.camera, c.size.width, c.size.height)});
+  p.variant = find_variant(c.variant)->make();
+  p.variant->prepare(*p.scene_gpu, p.stats);
+  const std::string err = gl_errors();
+  if (!err.empty()) throw std::runtime_error("GL error while preparing: " + err);
+  return owned;
+}
+
+// Warm-up frames on each path, then alternating pairs of frames until both have had enough; the
+// faster median wins. Short probes picked different paths in two runs of one build where the paths are
+// close (docs/history.md), so the probe is interleaved and at least 4 pairs long.
+DrawPath CaseSetup::probe(const PlannedCase& c, const PreparedCase& a, const PreparedCase& e, CaseResult& result) {
+  constexpr uint32_t kMinPairs = 4, kMaxPairs = 12;
+  constexpr double kProbeMs = 250.0;  // per path, beyond the minimum pairs
+  const RenderTarget& target = targets_.timed(c.size);
+  std::vector<FrameTime> ta, te;
+  uint32_t fa = 0, fe = 0;
+  double ms_a = 0, ms_e = 0;
+  const auto epoch = std::chrono::steady_clock::now();
+  for (uint32_t k = 1; k <= kMaxPairs; ++k) {
+    const FrameBudget b{k == 1 ? 2u : 0u, 2, 0.0, 2, 1e18};
+    ms_a += measure_frames(target, [&](int f) { a.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fa, ta, epoch);
+    ms_e += measure_frames(target, [&](int f) { e.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fe, te, epoch);
+    if (k >= kMinPairs && std::max(ms_a, ms_e) > kProbeMs) break;
+  }
+  auto median = [](std::vector<FrameTime> t) {
+    std::sort(t.begin(), t.end(), [](const FrameTime& x, const FrameTime& y) { return x.ms < y.ms; });
+    return t[t.size() / 2].ms;
+  };
+  const double ma = median(ta), me = median(te);
+  char note[128];
+  std::snprintf(note, sizeof note, "draw auto: arrays %.3g ms, elements %.3g ms (%zu-frame probe each)", ma, me, ta.size());
+  result.note = note;
+  return ma <= me ? DrawPath::Arrays : DrawPath::Elements;
+}
+
+std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoice draw, CaseResult& result) {
+  std::unique_ptr<PreparedCase> owned;
+  if (draw == DrawChoice::Auto) {
+    auto a = prepare_on(c, DrawPath::Arrays), e = prepare_on(c, DrawPath::Elements);
+    owned = probe(c, *a, *e, result) == DrawPath::Arrays ? std::move(a) : std::move(e);
+  } else {
+    owned = prepare_on(c, draw == DrawChoice::Elements ? DrawPath::Elements : DrawPath::Arrays);
+  }
+  const PreparedCase& p = *owned;
+  result.draw_path = to_string(p.geometry->path());
+  result.compile_ms = p.stats.compile_ms;
+  result.upload_ms = p.geometry->upload_ms() + p.gpu_lights->upload_ms() + p.stats.upload_ms;
+  if (p.stats.bake_ms >= 0) result.bake_ms = p.stats.bake_ms;
+  result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo
+  result.geometry_bytes = p.geometry->bytes() + p.stats.geometry_bytes;
+  result.lights_shaded_avg = static_cast<double>(c.lights);  // every light, until lights are culled
+  return owned;
+}
+
+std::unique_ptr<PreparedCase> CaseSetup::restore(const PlannedCase& c, const CaseResult& result) {
+  return prepare_on(c, parse_draw_path(result.draw_path));
+}
+
+}  // namespace shadebench

@@ -1,0 +1,57 @@
+#pragma once
+// What a sweep measures and how: the sweep's own configuration, filled by the command line
+// (harness/app/cli/run_options.cpp) or by a test, never read from argv here.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/core/image.h"
+#include "harness/gl/context.h"
+#include "harness/gl/frame_clock.h"
+#include "harness/gl/render_target.h"
+
+namespace shadebench {
+
+// The timed frames' draw path: one for every case, or each case's faster one in a short probe.
+enum class DrawChoice { Arrays, Elements, Auto };
+std::string to_string(DrawChoice c);
+
+struct SweepConfig {
+  std::string preset = "default";  // recorded; its values are already in the fields below
+  std::vector<std::string> scenes = {"spheres"};
+  std::vector<std::string> variants;
+  // A scene's triangle counts and light counts: these lists when given on the command line; else the
+  // scene file's own `triangles` and `lights.count`; else a mesh's own count (triangles), else these.
+  std::vector<size_t> triangles, lights;
+  bool triangles_given = false, lights_given = false;
+  std::vector<Size> sizes;
+  // Per case and process: at least `frames` measured frames and `min_time_s` of them, capped by
+  // `max_time_s` and `max_frames`, spread over `rounds` interleaved rounds after `warmup` frames each.
+  size_t frames = 20, max_frames = 20000, warmup = 3, rounds = 3;
+  double min_time_s = 0.5, max_time_s = 10.0;
+  // Fresh processes that each measure every case in its rounds: the unit compare tests (docs/ci.md).
+  size_t processes = 1;
+  ClockMode clock = ClockMode::Auto;
+  ColorFormat color_format = ColorFormat::Rgba8;
+  Backend backend = Backend::Egl;
+  DrawChoice draw = DrawChoice::Auto;
+  bool score = true, time = true;          // --no-error, --no-timing
+  size_t shard_index = 1, shard_count = 1;  // --shard I/N: the cases with index % N == I - 1
+  std::string cpus = "all";
+  std::vector<int> pinned_cpus;            // what `cpus` resolved to here (empty: the mask is left alone)
+  size_t ref_spp = 1;                      // N x N stratified samples per reference pixel
+  std::string ref_cache_dir = "results/.cache/reference";  // empty: no disk cache
+
+  // Where and how this invocation works on the run folder.
+  std::string out_dir;     // empty: results/<UTC time>-<id>
+  bool resume = false;     // continue the run in out_dir: every process it lacks
+  size_t only_process = 0; // measure only this process (1..processes) into out_dir
+  bool quiet = false;
+  std::vector<std::string> command_line;
+
+  // What defines the run's numbers: compared when a run folder is continued, merged or resumed.
+  nlohmann::json to_json() const;
+};
+
+}  // namespace shadebench

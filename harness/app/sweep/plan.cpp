@@ -1,0 +1,82 @@
+#include "harness/app/sweep/plan.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include "harness/core/input_error.h"
+#include "scenes/generators.h"
+
+namespace shadebench {
+namespace {
+// Bytes the kernel says are available (MemAvailable), 0 if unknown.
+size_t available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  size_t kb = 0;
+  while (in >> key >> kb) {
+    if (key == "MemAvailable:") return kb * 1024;
+    in.ignore(256, '\n');
+  }
+  return 0;
+}
+
+std::string list_text(const std::vector<size_t>& v) {
+  std::string s;
+  for (size_t x : v) s += (s.empty() ? "" : ",") + std::to_string(x);
+  return s;
+}
+}  // namespace
+
+std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size) {
+  return scene + "-t" + std::to_string(triangles) + "-l" + std::to_string(lights) + "-" + variant + "-" +
+         std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+SweepPlan plan_sweep(const SweepConfig& c) {
+  SweepPlan plan;
+  for (const auto& name : c.scenes) plan.scenes.push_back(load_scene_spec(name));
+  const size_t available = available_memory_bytes();
+  for (size_t s = 0; s < plan.scenes.size(); ++s) {
+    const SceneSpec& spec = plan.scenes[s];
+    const Generator* gen = find_generator(spec.generator);
+    // The command line's lists, else the scene file's own values, else a mesh's own count, else the preset's.
+    std::vector<size_t> requests = c.triangles;
+    if (!c.triangles_given && spec.triangles) requests = {*spec.triangles};
+    else if (!c.triangles_given && gen->own_triangle_count) requests = {0};
+    std::vector<size_t> lights = c.lights;
+    if (!c.lights_given && spec.lights) lights = {*spec.lights};
+    // Geometry stays resident for all rounds: the sum over triangle counts must fit.
+    double total = 0.0;
+    for (size_t t : requests) total += static_cast<double>(gen->estimate_bytes(spec, t));
+    if (available > 0 && total > 0.8 * static_cast<double>(available)) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, " needs about %.1f GiB for scene '%s', but only %.1f GiB of memory is available",
+                    total / 1073741824.0, spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
+      throw InputError("--triangles: " + list_text(requests) + msg);
+    }
+    std::vector<size_t> exact_seen;
+    for (size_t t : requests) {
+      const size_t exact = gen->exact_triangles(spec, t);
+      if (std::find(exact_seen.begin(), exact_seen.end(), exact) != exact_seen.end()) {
+        std::fprintf(stderr, "shadebench: scene '%s': %zu triangles give the same %zu-triangle mesh as an earlier value; dropped\n",
+                     spec.name.c_str(), t, exact);
+        continue;
+      }
+      exact_seen.push_back(exact);
+      for (size_t l : lights)
+        for (const Size& size : c.sizes)
+          for (const auto& v : c.variants)
+            plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, case_id(spec.name, t ? t : exact, l, v, size)});
+    }
+  }
+  if (c.shard_count > 1) {  // a deterministic slice by case index, the same on every machine
+    std::vector<PlannedCase> kept;
+    for (size_t i = 0; i < plan.cases.size(); ++i)
+      if (i % c.shard_count == c.shard_index - 1) kept.push_back(plan.cases[i]);
+    plan.cases = std::move(kept);
+  }
+  return plan;
+}
+
+}  // namespace shadebench

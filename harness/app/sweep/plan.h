@@ -1,0 +1,31 @@
+#pragma once
+// The cases of a sweep, in the order every round runs them, with every scene file and option checked
+// before anything is written.
+#include <string>
+#include <vector>
+
+#include "harness/app/sweep/config.h"
+#include "scenes/scene_spec.h"
+
+namespace shadebench {
+
+struct PlannedCase {
+  size_t scene = 0;                // index into SweepPlan::scenes
+  size_t requested_triangles = 0;  // what was asked for (0: a mesh's own count)
+  size_t triangles = 0;            // what the generator makes of it
+  size_t lights = 0;
+  Size size;
+  std::string variant;
+  std::string id;  // stable, from the configuration
+};
+
+struct SweepPlan {
+  std::vector<SceneSpec> scenes;
+  std::vector<PlannedCase> cases;
+};
+
+// Throws InputError naming the option or the scene file's field.
+SweepPlan plan_sweep(const SweepConfig& config);
+std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size);
+
+}  // namespace shadebench

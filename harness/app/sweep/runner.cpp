@@ -1,0 +1,252 @@
+#include "harness/app/sweep/runner.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <random>
+
+#include "harness/app/run_folder/meta.h"
+#include "harness/app/run_folder/run_folder.h"
+#include "harness/app/sweep/case_setup.h"
+#include "harness/app/sweep/plan.h"
+#include "harness/app/sweep/processes.h"
+#include "harness/app/sweep/progress.h"
+#include "harness/app/sweep/rounds.h"
+#include "harness/app/sweep/scoring.h"
+#include "harness/core/cpu_affinity.h"
+#include "harness/core/input_error.h"
+#include "harness/gl/calibration.h"
+#include "harness/gl/context.h"
+#include "harness/gl/gl_info.h"
+#include "scenes/generators.h"
+
+namespace shadebench {
+namespace fs = std::filesystem;
+
+std::string default_run_dir() {
+  std::random_device rd;
+  char id[16];
+  std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
+  return (fs::path("results") / (utc_timestamp_compact() + "-" + id)).string();
+}
+
+namespace {
+CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepConfig& config, const GlInfo& info, ClockKind clock) {
+  CaseResult r;
+  r.id = c.id;
+  r.scene = plan.scenes[c.scene].name;
+  r.variant = c.variant;
+  r.backend = to_string(config.backend);
+  r.renderer = info.renderer;
+  r.clock = config.time ? to_string(clock) : "";
+  r.color_format = to_string(config.color_format);
+  r.draw_path = to_string(config.draw);
+  r.requested_triangles = c.requested_triangles;
+  r.triangles = c.triangles;
+  r.lights = c.lights;
+  r.width = c.size.width;
+  r.height = c.size.height;
+  return r;
+}
+
+nlohmann::json new_meta(const SweepConfig& config, const GlInfo& info, ClockKind clock) {
+  nlohmann::json meta = environment_json(info);
+  meta["schema"] = kRunSchema;
+  meta["date"] = utc_timestamp_iso();
+  meta["command_line"] = config.command_line;
+  meta["config"] = config.to_json();
+  meta["clock"] = to_string(clock);
+  meta["reference_cache"] = config.ref_cache_dir;
+  meta["calibration"] = {{"version", Calibration::kVersion}, {"frames_per_round", kCalibrationFrames}};
+  meta["variants"] = nlohmann::json::array();
+  for (const auto& v : variant_registry()) meta["variants"].push_back({{"name", v.name}, {"summary", v.summary}});
+  meta["processes"] = nlohmann::json::array();
+  return meta;
+}
+
+// The folder a process continues must hold this very run: the same configuration and calibration.
+void check_same_run(const RunFolder& run, const SweepConfig& config) {
+  const nlohmann::json then = run.meta.value("config", nlohmann::json::object()), now = config.to_json();
+  for (auto it = now.begin(); it != now.end(); ++it)
+    if (!then.contains(it.key()) || then[it.key()] != it.value())
+      throw InputError("--out: '" + run.dir + "' holds a run of another configuration (" + it.key() + ": " +
+                       (then.contains(it.key()) ? then[it.key()].dump() : "absent") + " there, " + it.value().dump() + " now)");
+  const int version = run.meta.value("calibration", nlohmann::json::object()).value("version", 0);
+  if (version != Calibration::kVersion)
+    throw InputError("--out: '" + run.dir + "' measured calibration version " + std::to_string(version) + ", this build " +
+                     std::to_string(Calibration::kVersion));
+}
+
+nlohmann::json& process_record(RunFolder& run, uint32_t process) {
+  for (auto& p : run.meta["processes"])
+    if (p.value("index", 0u) == process) return p;
+  run.meta["processes"].push_back({{"index", process}});
+  return run.meta["processes"].back();
+}
+
+std::string summary_line(const RunFolder& run) {
+  size_t ok = 0, skipped = 0, failed = 0;
+  for (const auto& c : run.cases) {
+    ok += c.status == CaseStatus::Ok;
+    skipped += c.status == CaseStatus::Skipped;
+    failed += c.status == CaseStatus::Failed;
+  }
+  return std::to_string(run.cases.size()) + " cases (" + std::to_string(ok) + " ok, " + std::to_string(skipped) + " skipped, " +
+         std::to_string(failed) + " failed) on " + run.meta.value("gl", nlohmann::json::object()).value("renderer", "?") +
+         ", clock " + run.meta.value("clock", "?");
+}
+
+// 1 when a case failed or rendered NaN/Inf pixels (said on stderr), else 0.
+int exit_status(const RunFolder& run, bool say) {
+  size_t failed = 0, nonfinite = 0;
+  for (const auto& c : run.cases) {
+    failed += c.status == CaseStatus::Failed;
+    nonfinite += c.nan_pixels.value_or(0) + c.inf_pixels.value_or(0) > 0;
+  }
+  if (say && nonfinite) std::cerr << "shadebench: " << nonfinite << " case(s) rendered NaN or Inf pixels (see nan_pixels, inf_pixels)\n";
+  return failed || nonfinite ? 1 : 0;
+}
+}  // namespace
+
+int run_process(const SweepConfig& config, uint32_t process) {
+  const SweepPlan plan = plan_sweep(config);  // every scene file and option checked before any GL or output
+  std::unique_ptr<GlContext> context = create_context(config.backend);  // ContextError: exit 2, nothing written
+  const GlInfo info = query_gl_info();
+  const int max_size = info.max_framebuffer_size();
+  for (const Size& s : config.sizes)
+    if (s.width > max_size || s.height > max_size)
+      throw InputError("--size: " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                       " exceeds this context's maximum framebuffer size of " + std::to_string(max_size));
+  const ClockKind clock = resolve_clock(config.clock, info.software_rasteriser);
+
+  RunFolder run;
+  if (holds_run(config.out_dir)) {
+    run = read_run_folder(config.out_dir);
+    check_same_run(run, config);
+    if (run.finished_processes().count(process))
+      throw InputError("--process: " + std::to_string(process) + " of '" + config.out_dir + "' is already measured");
+    run.drop_process(process);  // what an interrupted attempt left
+  } else {
+    if (process != 1)
+      throw InputError("--process: " + std::to_string(process) + ": '" + config.out_dir + "' holds no run yet (process 1 creates it)");
+    std::error_code ec;
+    fs::create_directories(fs::path(config.out_dir) / kImagesDir, ec);
+    if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
+    run.dir = config.out_dir;
+    run.meta = new_meta(config, info, clock);
+  }
+  {
+    nlohmann::json& record = process_record(run, process);
+    record["start"] = utc_timestamp_iso();
+    record["pid"] = getpid();
+    record["cpus"] = format_cpu_list(allowed_cpus());
+  }
+  write_meta(run);
+
+  const RenderTargets targets(config.sizes, config.color_format);
+  const Calibration calibration;
+  GeometryCache geometry(plan);
+  CaseSetup setup(plan, geometry, targets);
+  ReferenceProvider references(config.ref_cache_dir, static_cast<int>(config.ref_spp));
+  const std::string images = (fs::path(run.dir) / kImagesDir).string();
+
+  // Every case is set up (or restored) before the first timed round, so that the rounds run back to
+  // back with nothing heavy between a case's frames. A new row is written at once: an interruption keeps it.
+  std::vector<std::optional<CaseResult>> rows(plan.cases.size());
+  for (size_t i = 0; i < plan.cases.size(); ++i)
+    if (const CaseResult* kept = run.find(plan.cases[i].id)) rows[i] = *kept;
+  auto publish = [&] {
+    run.cases.clear();
+    for (const auto& r : rows)
+      if (r) run.cases.push_back(*r);
+    write_tables(run);
+  };
+  Progress progress(plan.cases.size() * (1 + (config.time ? config.rounds : 0)), !config.quiet);
+  size_t step = 0;
+  std::vector<std::unique_ptr<PreparedCase>> prepared(plan.cases.size());
+  for (size_t i = 0; i < plan.cases.size(); ++i) {
+    const PlannedCase& c = plan.cases[i];
+    progress.step(step++, "set up " + c.id);
+    const bool kept = rows[i].has_value();
+    CaseResult& r = kept ? *rows[i] : rows[i].emplace(base_result(c, plan, config, info, clock));
+    try {
+      if (kept) {
+        if (r.status == CaseStatus::Ok && config.time) prepared[i] = setup.restore(c, r);
+      } else if (std::string why = setup.unsupported_reason(c); !why.empty()) {
+        r.status = CaseStatus::Skipped;
+        r.note = why;
+      } else {
+        prepared[i] = setup.prepare(c, config.draw, r);
+        score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
+      }
+    } catch (const std::bad_alloc&) {
+      r.status = CaseStatus::Failed, r.note = "out of memory";
+      prepared[i].reset();
+    } catch (const std::exception& e) {
+      r.status = CaseStatus::Failed, r.note = e.what();
+      prepared[i].reset();
+    }
+    if (!kept) publish();
+  }
+  publish();  // every planned case has its row now, in plan order
+
+  if (config.time) {
+    std::vector<TimedCase> timed;
+    for (size_t i = 0; i < plan.cases.size(); ++i)
+      if (prepared[i] && run.cases[i].status == CaseStatus::Ok)
+        timed.push_back(TimedCase{&plan.cases[i], prepared[i].get(), &run.cases[i], &run.frames[plan.cases[i].id]});
+    run_rounds(process, config, clock, targets, calibration, timed, run.calibration,
+               [&](const std::string& what) { progress.step(step++, what); }, [&] { write_tables(run); });
+  }
+  progress.finish();
+  process_record(run, process)["end"] = utc_timestamp_iso();
+  if (run.finished_processes().size() == config.processes)  // the last process notes the caps
+    for (auto& c : run.cases) {
+      const std::string capped = c.status == CaseStatus::Ok ? capped_note(run.frames[c.id], config) : "";
+      if (!capped.empty() && c.note.find(capped) == std::string::npos) c.note += (c.note.empty() ? "" : "; ") + capped;
+    }
+  write_tables(run);
+  write_meta(run);
+  return exit_status(run, false);
+}
+
+int run_sweep(const SweepConfig& input) {
+  SweepConfig config = input;
+  // Before any GL context exists, so that the driver's threads inherit the mask (children pin again).
+  pin_to_cpus(config.pinned_cpus);
+  if (config.out_dir.empty()) config.out_dir = default_run_dir();
+  if (config.only_process > 0) {
+    const int status = run_process(config, static_cast<uint32_t>(config.only_process));
+    if (!config.quiet) std::cerr << "shadebench: process " << config.only_process << " of " << config.processes << " measured into " << config.out_dir << "\n";
+    return status;
+  }
+  (void)plan_sweep(config);  // bad input is reported once, before any process starts
+  std::vector<uint32_t> missing;
+  if (config.resume) {
+    if (!holds_run(config.out_dir)) throw InputError("--resume: '" + config.out_dir + "' holds no run to continue");
+    const RunFolder run = read_run_folder(config.out_dir);
+    check_same_run(run, config);
+    const std::set<uint32_t> done = run.finished_processes();
+    for (uint32_t k = 1; k <= config.processes; ++k)
+      if (!done.count(k)) missing.push_back(k);
+    std::cerr << "shadebench: resuming " << config.out_dir << ": " << done.size() << " of " << config.processes
+              << " processes measured, " << run.cases.size() << " cases set up\n";
+  } else {
+    if (holds_run(config.out_dir))
+      throw InputError("--out: '" + config.out_dir + "' already holds a run (--resume continues it; or choose another --out)");
+    for (uint32_t k = 1; k <= config.processes; ++k) missing.push_back(k);
+  }
+  int status = 0;
+  if (config.processes == 1 && !missing.empty()) status = run_process(config, 1);
+  else if (!missing.empty()) status = run_processes(config.command_line, config.out_dir, missing);
+  if (status == 2) return 2;
+  const RunFolder run = read_run_folder(config.out_dir);
+  std::cout << "shadebench: " << summary_line(run) << "\n"
+            << "run folder: " << fs::absolute(config.out_dir).lexically_normal().string() << "\n";
+  return std::max(status, exit_status(run, true));
+}
+
+}  // namespace shadebench

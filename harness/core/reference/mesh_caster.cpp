@@ -1,0 +1,105 @@
+#include "harness/core/reference/mesh_caster.h"
+
+#include <embree3/rtcore.h>
+
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace shadebench {
+
+struct MeshCaster::Impl {
+  RTCDevice device = nullptr;
+  RTCScene rtc_scene = nullptr;
+  struct Geometry {
+    const SceneObject* object;
+    int object_index;
+    bool cull;
+  };
+  std::vector<Geometry> geometries;  // by Embree geometry id
+};
+
+namespace {
+// Rejects back-facing hits (counter-clockwise triangles are front faces, as in GL).
+void cull_back_faces(const RTCFilterFunctionNArguments* args) {
+  const auto* g = static_cast<const MeshCaster::Impl::Geometry*>(args->geometryUserPtr);
+  if (!g->cull) return;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Mesh& m = g->object->mesh;
+    unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    glm::dvec3 a = m.positions[m.indices[3 * prim]], b = m.positions[m.indices[3 * prim + 1]], c = m.positions[m.indices[3 * prim + 2]];
+    glm::dvec3 face = glm::cross(b - a, c - a);
+    glm::dvec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i));
+    if (glm::dot(face, d) >= 0.0) args->valid[i] = 0;
+  }
+}
+}  // namespace
+
+MeshCaster::MeshCaster(const Scene& scene) : impl_(new Impl) {
+  impl_->device = rtcNewDevice(nullptr);
+  if (!impl_->device) {
+    delete impl_;
+    throw std::runtime_error("Embree: cannot create a device");
+  }
+  impl_->rtc_scene = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(impl_->rtc_scene, RTC_BUILD_QUALITY_HIGH);
+  impl_->geometries.reserve(scene.objects.size());
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    const SceneObject& obj = scene.objects[o];
+    if (!std::holds_alternative<NoAnalyticSurface>(obj.surface)) continue;
+    const Mesh& m = obj.mesh;
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), m.positions.size()));
+    for (size_t i = 0; i < m.positions.size(); ++i)
+      v[3 * i] = m.positions[i].x, v[3 * i + 1] = m.positions[i].y, v[3 * i + 2] = m.positions[i].z;
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned), m.triangle_count()));
+    std::copy(m.indices.begin(), m.indices.end(), idx);
+    impl_->geometries.push_back({&obj, static_cast<int>(o), scene.cull_back_faces});
+    rtcSetGeometryUserData(geom, &impl_->geometries.back());
+    rtcSetGeometryIntersectFilterFunction(geom, cull_back_faces);
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(impl_->rtc_scene, geom);
+    rtcReleaseGeometry(geom);
+    if (id != impl_->geometries.size() - 1) throw std::logic_error("Embree geometry ids out of order");
+  }
+  rtcCommitScene(impl_->rtc_scene);
+}
+
+MeshCaster::~MeshCaster() {
+  rtcReleaseScene(impl_->rtc_scene);
+  rtcReleaseDevice(impl_->device);
+  delete impl_;
+}
+
+MeshHit MeshCaster::cast(const glm::dvec3& o, const glm::dvec3& d, double t_max) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(o.x), rh.ray.org_y = static_cast<float>(o.y), rh.ray.org_z = static_cast<float>(o.z);
+  rh.ray.dir_x = static_cast<float>(d.x), rh.ray.dir_y = static_cast<float>(d.y), rh.ray.dir_z = static_cast<float>(d.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::isinf(t_max) ? std::numeric_limits<float>::infinity() : static_cast<float>(t_max);
+  rh.ray.mask = 0xffffffffu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->rtc_scene, &context, &rh);
+  MeshHit hit;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  const auto& g = impl_->geometries[rh.hit.geomID];
+  const Mesh& m = g.object->mesh;
+  const unsigned* tri = &m.indices[3 * rh.hit.primID];
+  // Embree's barycentrics: p = (1 - u - v) v0 + u v1 + v v2.
+  double u = rh.hit.u, v = rh.hit.v, w = 1.0 - u - v;
+  glm::dvec3 p0 = m.positions[tri[0]], p1 = m.positions[tri[1]], p2 = m.positions[tri[2]];
+  hit.object = g.object_index;
+  hit.p = w * p0 + u * p1 + v * p2;
+  hit.t = glm::dot(hit.p - o, d);
+  hit.n = glm::normalize(w * glm::dvec3(m.normals[tri[0]]) + u * glm::dvec3(m.normals[tri[1]]) + v * glm::dvec3(m.normals[tri[2]]));
+  if (!m.uvs.empty())
+    hit.uv = w * glm::dvec2(m.uvs[tri[0]]) + u * glm::dvec2(m.uvs[tri[1]]) + v * glm::dvec2(m.uvs[tri[2]]);
+  return hit;
+}
+
+}  // namespace shadebench

@@ -1,0 +1,50 @@
+#include "harness/gl/frame_clock.h"
+
+#include "harness/core/input_error.h"
+
+namespace shadebench {
+
+ClockMode parse_clock_mode(const std::string& name) {
+  if (name == "auto") return ClockMode::Auto;
+  if (name == "wall") return ClockMode::Wall;
+  if (name == "gpu") return ClockMode::Gpu;
+  throw InputError("--clock: unknown clock '" + name + "' (known: auto, wall, gpu)");
+}
+
+std::string to_string(ClockKind k) { return k == ClockKind::Wall ? "wall" : "gpu"; }
+
+ClockKind resolve_clock(ClockMode mode, bool software_rasteriser) {
+  if (mode == ClockMode::Wall) return ClockKind::Wall;
+  if (mode == ClockMode::Gpu) return ClockKind::Gpu;
+  return software_rasteriser ? ClockKind::Wall : ClockKind::Gpu;
+}
+
+GpuTimerRing::GpuTimerRing() { glGenQueries(kDepth, queries_.data()); }
+GpuTimerRing::~GpuTimerRing() { glDeleteQueries(kDepth, queries_.data()); }
+
+void GpuTimerRing::begin() {
+  if (pending_[next_]) collect(next_);
+  glBeginQuery(GL_TIME_ELAPSED, queries_[next_]);
+}
+
+void GpuTimerRing::end() {
+  glEndQuery(GL_TIME_ELAPSED);
+  pending_[next_] = true;
+  next_ = (next_ + 1) % kDepth;
+}
+
+void GpuTimerRing::collect(int slot) {
+  GLuint64 ns = 0;
+  glGetQueryObjectui64v(queries_[slot], GL_QUERY_RESULT, &ns);
+  pending_[slot] = false;
+  if (results) results->push_back(static_cast<double>(ns) * 1e-6);
+}
+
+void GpuTimerRing::drain() {
+  for (int k = 0; k < kDepth; ++k) {
+    int slot = (next_ + k) % kDepth;  // oldest first
+    if (pending_[slot]) collect(slot);
+  }
+}
+
+}  // namespace shadebench

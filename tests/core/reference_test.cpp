@@ -1,0 +1,227 @@
+// The reference renderer against closed forms, its cache, and the convergence of the variants towards
+// it through the real pipeline (issue: "What must hold"). Accuracy is deterministic, unlike time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "harness/core/csv.h"
+#include "harness/core/reference/reference_cache.h"
+#include "harness/core/metrics/image_metrics.h"
+#include "harness/core/reference/reference_renderer.h"
+#include "scenes/tessellate.h"
+#include "scenes/generators.h"
+#include "scenes/scene_spec.h"
+#include "tests/test_support.h"
+
+namespace shadebench {
+namespace {
+
+TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
+  // Unit sphere at the origin, one light at (0, 0, 3), camera at (0, 0, 5). At the sphere's point
+  // nearest the light, p = (0, 0, 1): N = L = E = H = (0, 0, 1), d = 2, k = (1, 0.5, 0.25):
+  // att = 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3. With values exact in float (G = 0.125, Ma = 0.25,
+  // Md = 0.5, Ms = 0.5, s = 16, La = 0.25, Ld = 0.75, Ls = 0.5), by hand:
+  // C = G Ma + att (La Ma + Ld Md N.L + Ls Ms (N.H)^s) = 0.03125 + (0.0625 + 0.375 + 0.25) / 3
+  //   = 0.03125 + 0.6875 / 3 = 0.260416666666666...
+  Material m;
+  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
+  Light l;
+  l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
+  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  const double expected = 0.26041666666666667;
+  glm::dvec3 c = shade_exact({0, 0, 1}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(0.125), {l});
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected, 1e-9);
+
+  // The same through the ray caster: the centre pixel of an odd-sized image looks at (0, 0, 1).
+  Scene s;
+  SceneObject o;
+  o.name = "sphere";
+  o.material = m;
+  o.surface = AnalyticSphere{glm::dvec3(0), 1.0};
+  s.objects.push_back(o);
+  s.global_ambient = glm::vec3(0.125f);
+  s.camera.position = glm::vec3(0, 0, 5), s.camera.target = glm::vec3(0), s.camera.fov_y_degrees = 30;
+  ReferenceImage img = render_reference(s, {l}, 33, 33, 1);
+  const float* centre = &img.color.pixels[(16 * 33 + 16) * 4];
+  EXPECT_NEAR(centre[0], expected, 3e-8);  // stored as float: within half an ulp of 0.26
+  EXPECT_EQ(img.ids.ids[16 * 33 + 16], 1);
+  EXPECT_EQ(img.ids.ids[0], 0);
+  EXPECT_EQ(img.color.pixels[0], 0.0f);
+}
+
+TEST(Reference, SpecularOnlyWhereTheLightReachesTheFront) {
+  Material m;
+  m.ambient = glm::vec3(0.2f), m.diffuse = glm::vec3(0.6f), m.specular = glm::vec3(0.5f), m.shininess = 1;
+  Light l;
+  l.position = glm::vec3(0, 1.5f, -2), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
+  l.ambient = glm::vec3(0.3f), l.diffuse = glm::vec3(0.9f), l.specular = glm::vec3(0.6f);
+  // At (0,0,0) facing +z, the light behind: ambient only, 0.02 + 0.06 / 3.8125 (as tests/variants_test.cpp).
+  glm::dvec3 c = shade_exact({0, 0, 0}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(0.1f), {l});
+  EXPECT_NEAR(c.x, 0.1f * 0.2f + (0.3f * 0.2f) / (1.0 + 0.5 * 2.5 + 0.25 * 6.25), 1e-9);
+}
+
+TEST(Reference, SupersamplingAveragesStratifiedSamples) {
+  Scene s = build_scene(load_scene_spec("spheres"), 1000, 1);
+  auto lights = layout_lights(load_scene_spec("spheres").light_rig, 1, s);
+  ReferenceImage one = render_reference(s, lights, 64, 36, 1), four = render_reference(s, lights, 64, 36, 4);
+  // Inside a flat-ish region both agree closely; along silhouettes the 4x4 image blends.
+  double diff = 0.0;
+  for (size_t i = 0; i < one.color.pixels.size(); ++i) diff = std::max(diff, std::abs(double(one.color.pixels[i]) - four.color.pixels[i]));
+  EXPECT_GT(diff, 0.01);                // edges differ
+  EXPECT_EQ(one.ids.ids, four.ids.ids);  // ids come from the pixel centre either way
+}
+
+TEST(Reference, MeshesAreCastWithEmbreeAndAgreeWithTheExactSphere) {
+  // A tessellated sphere handed over as a plain mesh (no analytic surface) against the exact sphere:
+  // the same picture up to the tessellation's own error.
+  Scene exact;
+  SceneObject o;
+  o.name = "sphere";
+  o.material.ambient = glm::vec3(0.2f), o.material.diffuse = glm::vec3(0.7f), o.material.specular = glm::vec3(0.3f);
+  o.material.shininess = 8;
+  o.mesh = tessellate_sphere(glm::vec3(0), 1.0f, 128);
+  o.surface = AnalyticSphere{glm::dvec3(0), 1.0};
+  exact.objects.push_back(o);
+  exact.camera.position = glm::vec3(0, 0, 4), exact.camera.target = glm::vec3(0), exact.camera.fov_y_degrees = 40;
+  Scene mesh = exact;
+  mesh.objects[0].surface = NoAnalyticSurface{};
+  auto lights = layout_lights(LightRig{}, 2, exact);
+  ReferenceImage a = render_reference(exact, lights, 96, 96, 1), b = render_reference(mesh, lights, 96, 96, 1);
+  ErrorMetrics e = compare_images(b.color, b.ids, a.color, a.ids);
+  EXPECT_GT(e.interior_pixels, 3000u);
+  EXPECT_GT(e.interior_psnr_db, 60.0);           // 128 rings: normals interpolated to ~1e-4
+  EXPECT_LT(e.coverage_mismatch_pixels, 40u);    // only along the polygonal silhouette
+}
+
+TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
+  std::string out = test::temp_dir("bunnyref") + "/run";
+  auto r = test::run_shadebench("run --scene bunny --variants pixel --lights 2 --size 200x150 --no-timing --quiet "
+                                "--ref-cache none --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  CsvTable t = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
+  ASSERT_EQ(t.rows.size(), 3u);  // the two calibrations and the case
+  // The reference casts the very mesh GL draws, with the same interpolated normals: float arithmetic
+  // and the exact local viewer remain.
+  EXPECT_GT(std::stod(t.rows[2][t.column("interior_psnr_db")]), 70.0);
+  EXPECT_EQ(t.rows[2][t.column("nan_pixels")], "0");
+}
+
+TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {
+  std::string dir = test::temp_dir("refcache");
+  ReferenceCache cache(dir);
+  ReferenceImage img;
+  img.color = {4, 2, std::vector<float>(32, 0.5f)};
+  img.ids = {4, 2, std::vector<int32_t>(8, 3)};
+  cache.store(42, img);
+  auto back = cache.load(42, 4, 2);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->color.pixels, img.color.pixels);
+  EXPECT_EQ(back->ids.ids, img.ids.ids);
+  EXPECT_FALSE(cache.load(42, 4, 3).has_value());  // another size
+  EXPECT_FALSE(cache.load(43, 4, 2).has_value());  // absent
+  // Truncated: never trusted.
+  std::filesystem::resize_file(cache.path_for(42), std::filesystem::file_size(cache.path_for(42)) - 5);
+  EXPECT_FALSE(cache.load(42, 4, 2).has_value());
+  // A flipped payload byte fails the checksum; a foreign version fails the header.
+  cache.store(42, img);
+  {
+    std::fstream f(cache.path_for(42), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(-3, std::ios::end);
+    f.put('\x7f');
+  }
+  EXPECT_FALSE(cache.load(42, 4, 2).has_value());
+  cache.store(42, img);
+  {
+    std::fstream f(cache.path_for(42), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(8);
+    f.put('\x09');  // format version field
+  }
+  EXPECT_FALSE(cache.load(42, 4, 2).has_value());
+}
+
+TEST(ReferenceCache, KeyChangesWithEveryInputAndNotWithTessellation) {
+  SceneSpec spec = load_scene_spec("spheres");
+  Scene a = build_scene(spec, 1000, 1), b = build_scene(spec, 40000, 1);
+  auto lights = layout_lights(spec.light_rig, 8, a);
+  // The analytic spheres are the surface: the tessellation does not change the reference.
+  EXPECT_EQ(reference_key(a, lights, 64, 36, 1), reference_key(b, lights, 64, 36, 1));
+  EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(a, lights, 64, 36, 2));
+  EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(a, lights, 64, 37, 1));
+  auto fewer = layout_lights(spec.light_rig, 7, a);
+  EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(a, fewer, 64, 36, 1));
+  Scene c = a;
+  c.objects[3].material.shininess = 33;
+  EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(c, lights, 64, 36, 1));
+}
+
+// The issue's accuracy targets on the pinned spheres scene, 640x360, 8 lights, through the CLI.
+class Convergence : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string out = test::temp_dir("convergence") + "/run";
+    auto r = test::run_shadebench(
+        "run --variants simple,vertex,pixel --triangles 1e4,4e4,1.6e5,6.4e5,1e6 --lights 8 --size 640x360 "
+        "--no-timing --quiet --ref-cache none --out " + out);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    table_ = new CsvTable(parse_csv(test::read_file(out + "/results.csv"), "results.csv"));
+  }
+  static void TearDownTestSuite() { delete table_; }
+  static double psnr(const std::string& variant, size_t requested) {
+    for (const auto& row : table_->rows)
+      if (row[table_->column("variant")] == variant && row[table_->column("requested_triangles")] == std::to_string(requested))
+        return std::stod(row[table_->column("interior_psnr_db")]);
+    ADD_FAILURE() << "no row for " << variant << " " << requested;
+    return NAN;
+  }
+  static size_t triangles(size_t requested) {
+    for (const auto& row : table_->rows)
+      if (row[table_->column("requested_triangles")] == std::to_string(requested)) return std::stoul(row[table_->column("triangles")]);
+    return 0;
+  }
+  // Least-squares slope of interior PSNR against log4(triangles) over 1e4 .. 6.4e5.
+  static double slope(const std::string& variant) {
+    const size_t counts[] = {10000, 40000, 160000, 640000};
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t t : counts) {
+      double x = std::log(static_cast<double>(triangles(t))) / std::log(4.0), y = psnr(variant, t);
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    return (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
+  }
+  static CsvTable* table_;
+};
+CsvTable* Convergence::table_ = nullptr;
+
+const size_t kCounts[] = {10000, 40000, 160000, 640000, 1000000};
+
+TEST_F(Convergence, PixelReachesEightyDecibelsAtAMillionTriangles) { EXPECT_GE(psnr("pixel", 1000000), 80.0); }
+
+TEST_F(Convergence, VertexAndPixelConvergeAtSecondOrder) {
+  for (const char* v : {"vertex", "pixel"}) {
+    double s = slope(v);
+    EXPECT_GE(s, 9.0) << v;
+    EXPECT_LE(s, 15.0) << v;
+  }
+}
+
+TEST_F(Convergence, VertexStaysTenDecibelsBelowPixel) {
+  for (size_t t : kCounts) EXPECT_LE(psnr("vertex", t), psnr("pixel", t) - 10.0) << t;
+}
+
+TEST_F(Convergence, SimpleLacksTheSpecularThatTessellationCannotBringBack) {
+  for (size_t t : kCounts) EXPECT_LE(psnr("simple", t), psnr("vertex", t) - 10.0) << t;
+  EXPECT_LT(psnr("simple", 640000) - psnr("simple", 160000), 3.0);
+}
+
+TEST(Cli, ReferenceSamplesOutOfRangeAreBadInput) {
+  std::string dir = test::temp_dir("refspp");
+  auto r = test::run_shadebench("run --ref-spp 0 --out " + dir + "/run");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("--ref-spp: 0 is out of range [1, 16]"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
+}
+
+}  // namespace
+}  // namespace shadebench

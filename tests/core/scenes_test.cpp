@@ -1,0 +1,145 @@
+// Scene generators: triangle budgets, exact normals, winding, charts, deterministic light layouts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "harness/core/input_error.h"
+#include "scenes/generators.h"
+#include "scenes/obj_loader.h"
+#include "scenes/scene_spec.h"
+#include "scenes/tessellate.h"
+#include "tests/test_support.h"
+
+namespace shadebench {
+namespace {
+
+TEST(SpheresScene, LandsWithinTenPercentOfEveryTargetFrom100To5Million) {
+  for (double t = 100; t <= 5e6 * 1.0001; t *= 1.07) {
+    size_t target = static_cast<size_t>(t);
+    size_t got = choose_spheres_tessellation(target).total_triangles;
+    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << target << " got " << got;
+  }
+  EXPECT_LE(std::abs(static_cast<double>(choose_spheres_tessellation(5000000).total_triangles) - 5e6) / 5e6, 0.10);
+}
+
+TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
+  SceneSpec spec = load_scene_spec("spheres");
+  for (size_t target : {100ul, 1000ul, 40000ul, 160000ul}) {
+    Scene s = build_scene(spec, target, 8);
+    ASSERT_EQ(s.objects.size(), 10u);  // ground + 3x3 spheres
+    EXPECT_EQ(s.triangle_count(), spec.generator == "spheres" ? choose_spheres_tessellation(target).total_triangles : 0);
+    EXPECT_LE(std::abs(static_cast<double>(s.triangle_count()) - target) / target, 0.10);
+    // Ground: 12 x 12 at y = 0; spheres: unit, centres 3 apart at y = 1.
+    Bounds g;
+    g.lo = g.hi = s.objects[0].mesh.positions[0];
+    for (auto p : s.objects[0].mesh.positions) g.lo = glm::min(g.lo, p), g.hi = glm::max(g.hi, p);
+    EXPECT_FLOAT_EQ(g.lo.x, -6.0f);
+    EXPECT_FLOAT_EQ(g.hi.z, 6.0f);
+    const auto& c = std::get<AnalyticSphere>(s.objects[1].surface);
+    EXPECT_EQ(c.center, glm::dvec3(-3, 1, -3));
+    EXPECT_EQ(std::get<AnalyticSphere>(s.objects[9].surface).center, glm::dvec3(3, 1, 3));
+    // At large budgets the ground takes about 10%.
+    if (target >= 40000) {
+      double ground = static_cast<double>(s.objects[0].mesh.triangle_count()) / s.triangle_count();
+      EXPECT_NEAR(ground, 0.10, 0.02);
+    }
+  }
+}
+
+TEST(SpheresScene, NormalsAreUnitAndTrianglesFaceOutwards) {
+  Scene s = build_scene(load_scene_spec("spheres"), 20000, 1);
+  for (const auto& o : s.objects) {
+    const Mesh& m = o.mesh;
+    for (const auto& n : m.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-6f);
+    for (const auto& uv : m.chart_uvs) {
+      ASSERT_GE(uv.x, 0.0f);
+      ASSERT_LE(uv.x, 1.0f);
+      ASSERT_GE(uv.y, 0.0f);
+      ASSERT_LE(uv.y, 1.0f);
+    }
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+      glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      glm::vec3 face = glm::cross(b - a, c - a);
+      glm::vec3 n = m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
+      ASSERT_GT(glm::dot(face, n), 0.0f) << o.name << " triangle " << t / 3 << " winds clockwise";
+    }
+  }
+}
+
+TEST(SphereTessellation, VerticesLieOnTheExactSphere) {
+  Mesh m = tessellate_sphere(glm::vec3(1, 2, 3), 2.0f, 16);
+  EXPECT_EQ(m.triangle_count(), 4u * 16 * 15);
+  for (size_t i = 0; i < m.positions.size(); ++i)
+    ASSERT_NEAR(glm::length(m.positions[i] - glm::vec3(1, 2, 3)), 2.0f, 1e-5f);
+}
+
+TEST(LightLayout, DeterministicForASeedAndStableAcrossCounts) {
+  SceneSpec spec = load_scene_spec("spheres");
+  Scene s = build_scene(spec, 1000, 1);
+  auto a = layout_lights(spec.light_rig, 64, s), b = layout_lights(spec.light_rig, 64, s);
+  auto eight = layout_lights(spec.light_rig, 8, s);
+  ASSERT_EQ(a.size(), 64u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].position, b[i].position);
+    EXPECT_EQ(a[i].diffuse, b[i].diffuse);
+  }
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(eight[i].position, a[i].position);                   // light i does not move with N
+    EXPECT_NEAR(eight[i].diffuse.x, a[i].diffuse.x * 8.0f, 1e-6f);  // colours scale by 1/N
+  }
+  LightRig other = spec.light_rig;
+  other.seed = 2;
+  EXPECT_NE(layout_lights(other, 1, s)[0].position, a[0].position);
+}
+
+TEST(LightLayout, LightsSitAboveTheGroundOnTheCamerasSide) {
+  SceneSpec spec = load_scene_spec("spheres");
+  Scene s = build_scene(spec, 1000, 1);
+  for (const auto& l : layout_lights(spec.light_rig, 1024, s)) {
+    EXPECT_GT(l.position.y, 1.0f);                                // above the spheres' centres
+    EXPECT_GT(glm::dot(l.position - glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)), -6.0f);
+    EXPECT_GT(l.attenuation.x + l.attenuation.y + l.attenuation.z, 0.0f);
+  }
+}
+
+TEST(MeshScene, BunnyHasUnitSmoothNormalsAndIsFramed) {
+  Scene s = build_scene(load_scene_spec("bunny"), 0, 1);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.triangle_count(), 69666u);  // /usr/share/glmark2/models/bunny.obj
+  for (const auto& n : s.objects[0].mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  Bounds b = scene_bounds(s);
+  EXPECT_LT(glm::length(s.camera.target - b.center()), 1e-4f);
+}
+
+TEST(MeshScene, SubdivisionQuadruplesPerLevelAndKeepsUnitNormals) {
+  SceneSpec spec = load_scene_spec("bunny");
+  const Generator* g = find_generator("mesh");
+  EXPECT_EQ(g->exact_triangles(spec, 0), 69666u);
+  EXPECT_EQ(g->exact_triangles(spec, 1000000), 69666u * 16);  // log4(1e6 / 69666) = 1.9: level 2
+  Scene s = build_scene(spec, 300000, 1);
+  EXPECT_EQ(s.triangle_count(), 69666u * 4);
+  for (const auto& n : s.objects[0].mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
+}
+
+TEST(ObjLoader, ReadsQuadsNegativeIndicesAndComputesNormals) {
+  std::string dir = test::temp_dir("obj");
+  std::ofstream(dir + "/q.obj") << "# a quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4 -3 -2 -1\n";
+  Mesh m = load_obj(dir + "/q.obj");
+  EXPECT_EQ(m.triangle_count(), 2u);
+  for (const auto& n : m.normals) EXPECT_NEAR(glm::distance(n, glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
+}
+
+TEST(ObjLoader, MalformedFileNamesTheLine) {
+  std::string dir = test::temp_dir("objbad");
+  std::ofstream(dir + "/bad.obj") << "v 0 0 0\nv 1 0 0\nf 1 2 7\n";
+  try {
+    load_obj(dir + "/bad.obj");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.obj:3"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace shadebench
