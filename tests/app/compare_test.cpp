@@ -1,261 +1,211 @@
-// compare: the rank statistics against hand-worked values, and the verdicts on synthetic run data.
+// compare on run folders built here, whose numbers are known: the verdicts, the designs (paired under
+// ab, independent otherwise), the calibration as a diagnostic, the quality gate and the exit statuses.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
+#include <functional>
 
 #include "harness/app/compare/comparison.h"
-#include "harness/core/rank_tests.h"
-#include "harness/core/atomic_file.h"
-#include "tests/test_support.h"
+#include "tests/support/process.h"
 
 namespace shadebench {
 namespace {
+namespace fs = std::filesystem;
 
-TEST(MannWhitney, ExactSmallSamplesWithoutTies) {
-  // {1,2,3} vs {4,5,6}: R1 = 6, U1 = 6 - 3*4/2 = 0; of the C(6,3) = 20 equally likely arrangements one
-  // has U = 0, so the two-sided p = 2/20 = 0.1.
-  MannWhitney m = mann_whitney({1, 2, 3}, {4, 5, 6});
-  EXPECT_TRUE(m.exact);
-  EXPECT_DOUBLE_EQ(m.u1, 0.0);
-  EXPECT_DOUBLE_EQ(m.p_two_sided, 0.1);
-  // {1,3,5} vs {2,4,6}: R1 = 9, U1 = 3; the null frequencies of U = 0..3 for n1 = n2 = 3 are
-  // 1, 1, 2, 3 (of 20), so P(U <= 3) = 7/20 and p = 0.7.
-  MannWhitney k = mann_whitney({1, 3, 5}, {2, 4, 6});
-  EXPECT_DOUBLE_EQ(k.u, 3.0);
-  EXPECT_DOUBLE_EQ(k.p_two_sided, 0.7);
-  // Published critical value (tables of the Mann-Whitney U, two-sided alpha = 0.05, n1 = n2 = 8): 13.
-  // U counts the pairs a_i > b_j: with a = 0..7, b = {0.5, 1.5, large...} gives 7 + 6 = 13, and
-  // b = {0.5, 0.6, large...} gives 7 + 7 = 14.
-  const std::vector<double> a = {0, 1, 2, 3, 4, 5, 6, 7};
-  MannWhitney u13 = mann_whitney(a, {0.5, 1.5, 100, 101, 102, 103, 104, 105});
-  MannWhitney u14 = mann_whitney(a, {0.5, 0.6, 100, 101, 102, 103, 104, 105});
-  EXPECT_TRUE(u13.exact);
-  EXPECT_DOUBLE_EQ(u13.u, 13.0);
-  EXPECT_DOUBLE_EQ(u14.u, 14.0);
-  EXPECT_LE(u13.p_two_sided, 0.05);
-  EXPECT_GT(u14.p_two_sided, 0.05);
-}
-
-TEST(MannWhitney, NormalApproximationWithTies) {
-  // {1,2,2,3} vs {2,3,4,5}: average ranks 1, 3, 3, 5.5 for the first sample, R1 = 12.5, U1 = 2.5.
-  // Ties: a group of three 2s and two 3s, sum(t^3 - t) = 24 + 6 = 30;
-  // var = 16/12 (9 - 30 / 56) = 11.2857, z = (|2.5 - 8| - 0.5) / sqrt(var) = 1.488351,
-  // p = 2 (1 - Phi(z)) = 0.1366582 (computed with math.erfc, independently).
-  MannWhitney m = mann_whitney({1, 2, 2, 3}, {2, 3, 4, 5});
-  EXPECT_FALSE(m.exact);
-  EXPECT_DOUBLE_EQ(m.u1, 2.5);
-  EXPECT_NEAR(m.p_two_sided, 0.1366582477381475, 1e-9);
-  EXPECT_DOUBLE_EQ(mann_whitney({2, 2, 2}, {2, 2, 2}).p_two_sided, 1.0);
-  EXPECT_THROW(mann_whitney({}, {1}), std::invalid_argument);
-}
-
-TEST(HodgesLehmann, MedianOfPairwiseDifferences) {
-  // b - a pairwise for {1,2,3} and {4,5,7}: 3,4,6, 2,3,5, 1,2,4 -> sorted 1,2,2,3,3,4,4,5,6: median 3.
-  ShiftEstimate s = hodges_lehmann({1, 2, 3}, {4, 5, 7});
-  EXPECT_DOUBLE_EQ(s.estimate, 3.0);
-  EXPECT_LE(s.lo, 3.0);
-  EXPECT_GE(s.hi, 3.0);
-  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-9);
-}
-
-// --- Synthetic runs ---------------------------------------------------------------------------
-// Deterministic noise: a fixed sequence of factors in [1 - a, 1 + a].
-double noise(int i, double amplitude) { return 1.0 + amplitude * std::sin(i * 12.9898 + 78.233 * std::sin(i * 0.7)); }
-
-struct Spec {
-  std::string id;
-  double ms;              // median frame time
-  double rmse = 0.01;
-  int nan = 0;
+// A multiplicative jitter of up to +-1% per frame, fixed by its seed (runs are reproducible).
+struct Jitter {
+  uint64_t state;
+  double operator()() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return 1.0 + 0.02 * (static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5);
+  }
 };
 
-RunData make_run(const std::vector<Spec>& cases, int rounds, double calibration_ms, int seed,
-                 const std::string& renderer = "llvmpipe (LLVM 15.0.6, 256 bits)") {
-  RunData r;
-  r.dir = "synthetic";
-  r.meta = {{"gl", {{"renderer", renderer}, {"version", "4.5 (Core Profile) Mesa 22.3.6"}}}};
-  r.results.header = {"case", "scene", "triangles", "lights", "variant", "width", "height", "backend", "color_format",
-                      "status", "interior_rmse", "nan_pixels", "inf_pixels"};
-  r.results.rows.push_back({"calibration", "calibration", "20449", "0", "calibration", "640", "360", "egl", "rgba8", "ok", "", "", ""});
-  int k = seed * 1000;
-  for (int round = 1; round <= rounds; ++round)
-    for (int f = 0; f < 5; ++f) r.frames["calibration"].push_back({static_cast<uint32_t>(round), 0, calibration_ms * noise(k++, 0.03)});
-  for (const auto& c : cases) {
-    r.results.rows.push_back({c.id, "spheres", "1008", "1", c.id, "640", "360", "egl", "rgba8", "ok", std::to_string(c.rmse),
-                              std::to_string(c.nan), "0"});
-    for (int round = 1; round <= rounds; ++round)
-      for (int f = 0; f < 5; ++f) r.frames[c.id].push_back({static_cast<uint32_t>(round), 0, c.ms * noise(k++, 0.03)});
+constexpr int kCases = 24;
+std::string id_of(int c) { return "spheres-t" + std::to_string(1000 * (c + 1)) + "-l1-pixel-64x36"; }
+
+// A run folder of kCases cases and `processes` finished processes of 5 frames each: case c in process p
+// takes base(c) * time(c, p) ms, and the calibration 2 ms * calibration(p) (1 when not given).
+RunFolder make_run(const std::string& dir, size_t processes, const std::function<double(int, uint32_t)>& time,
+                   const std::function<double(uint32_t)>& calibration = {}, uint64_t seed = 1) {
+  RunFolder run;
+  run.dir = dir;
+  fs::create_directories(dir);
+  run.meta = {{"schema", kRunSchema}, {"gl", {{"renderer", "llvmpipe"}, {"version", "4.5"}, {"software_rasteriser", true}}},
+              {"clock", "wall"}, {"cpu", {{"affinity", "1"}}}, {"calibration", {{"version", 2}}},
+              {"config", {{"processes", processes}}}, {"processes", nlohmann::json::array()}};
+  Jitter jitter{seed};
+  for (int c = 0; c < kCases; ++c) {
+    CaseResult r;
+    r.id = id_of(c), r.scene = "spheres", r.variant = "pixel", r.backend = "egl", r.color_format = "rgba8", r.clock = "wall";
+    r.triangles = 1000 * (c + 1), r.lights = 1, r.width = 64, r.height = 36, r.draw_path = "elements";
+    r.nan_pixels = 0, r.inf_pixels = 0;
+    r.error.emplace().interior_rmse = 0.01;
+    run.cases.push_back(r);
   }
-  return r;
-}
-
-const CaseComparison& only(const Comparison& c) {
-  EXPECT_EQ(c.cases.size(), 1u);
-  return c.cases.at(0);
-}
-
-TEST(Compare, IdenticalSamplesAreUnchanged) {
-  RunData a = make_run({{"pixel", 10.0}}, 30, 2.0, 1);
-  Comparison c = compare_runs(a, a, {});
-  EXPECT_EQ(only(c).verdict, Verdict::Unchanged);
-  EXPECT_DOUBLE_EQ(only(c).ratio, 1.0);
-  EXPECT_FALSE(c.any_regression());
-}
-
-TEST(Compare, TwentyPercentSlowerWithThirtySamplesIsARegression) {
-  Comparison c = compare_runs(make_run({{"pixel", 10.0}}, 30, 2.0, 1), make_run({{"pixel", 12.0}}, 30, 2.0, 2), {});
-  EXPECT_EQ(only(c).verdict, Verdict::Regression);
-  EXPECT_NEAR(only(c).ratio, 1.2, 0.02);
-  EXPECT_LT(only(c).p_value, 1e-6);
-  EXPECT_LT(only(c).ratio_lo, only(c).ratio);
-  EXPECT_GT(only(c).ratio_hi, only(c).ratio);
-  EXPECT_TRUE(c.any_regression());
-  Comparison faster = compare_runs(make_run({{"pixel", 12.0}}, 30, 2.0, 1), make_run({{"pixel", 10.0}}, 30, 2.0, 2), {});
-  EXPECT_EQ(only(faster).verdict, Verdict::Improvement);
-}
-
-TEST(Compare, TwoPercentSlowerIsNotARegression) {
-  Comparison c = compare_runs(make_run({{"pixel", 10.0}}, 30, 2.0, 1), make_run({{"pixel", 10.2}}, 30, 2.0, 2), {});
-  EXPECT_NE(only(c).verdict, Verdict::Regression);
-  EXPECT_FALSE(c.any_regression());
-}
-
-TEST(Compare, TinySamplesAreUnreliable) {
-  Comparison c = compare_runs(make_run({{"pixel", 10.0}}, 3, 2.0, 1), make_run({{"pixel", 20.0}}, 3, 2.0, 2), {});
-  EXPECT_EQ(only(c).verdict, Verdict::Unreliable);
-  EXPECT_FALSE(c.any_regression());
-}
-
-TEST(Compare, MachineDriftCancelsButOneSlowCaseDoesNot) {
-  RunData base = make_run({{"pixel", 10.0}, {"vertex", 5.0}}, 30, 2.0, 1);
-  // Everything, calibration included, 30% slower: the machine, not the code.
-  Comparison drift = compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 6.5}}, 30, 2.6, 2), {});
-  EXPECT_FALSE(drift.any_regression());
-  EXPECT_NEAR(drift.calibration_ratio, 1.3, 0.02);
-  for (const auto& k : drift.cases) EXPECT_NEAR(k.raw_ratio, 1.3, 0.03) << k.case_id;
-  // By default no round of one run ran in the other's machine state: unreliable, not judged. Keeping
-  // every round (infinite state tolerance) divides by the calibration ratio: unchanged.
-  for (const auto& k : drift.cases) EXPECT_EQ(k.verdict, Verdict::Unreliable) << k.case_id;
-  CompareOptions every_round;
-  every_round.state_tolerance = std::numeric_limits<double>::infinity();
-  Comparison divided = compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 6.5}}, 30, 2.6, 2), every_round);
-  for (const auto& k : divided.cases) {
-    EXPECT_EQ(k.verdict, Verdict::Unchanged) << k.case_id;
-    EXPECT_NEAR(k.ratio, 1.0, 0.03) << k.case_id;
+  for (uint32_t p = 1; p <= processes; ++p) {
+    run.meta["processes"].push_back({{"index", p}, {"end", "done"}});
+    for (int c = 0; c < kCases; ++c)
+      for (uint32_t f = 0; f < 5; ++f) {
+        const double ms = (1.0 + 0.1 * c) * time(c, p) * jitter();
+        run.frames[id_of(c)].push_back({p, 1, f, ms, ms, 0.0});
+      }
+    for (uint32_t f = 0; f < 3; ++f) {
+      const double ms = 2.0 * (calibration ? calibration(p) : 1.0) * jitter();
+      run.calibration.push_back({p, 1, f, ms, ms, 0.0});
+    }
   }
-  // The same slowdown of one case alone is a regression.
-  Comparison one = compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 5.0}}, 30, 2.0, 2), {});
-  EXPECT_EQ(one.regressions, 1u);
-  for (const auto& k : one.cases) EXPECT_EQ(k.verdict, k.case_id == "pixel" ? Verdict::Regression : Verdict::Unchanged);
-  // Without calibration the uniform drift is (wrongly, but as asked) a regression.
-  CompareOptions raw;
-  raw.calibrate = false;
-  EXPECT_EQ(compare_runs(base, make_run({{"pixel", 13.0}, {"vertex", 6.5}}, 30, 2.6, 2), raw).regressions, 2u);
+  write_tables(run);
+  write_meta(run);
+  return run;
+}
+
+// Process k's own draw: a seeded shift of up to +-1.5% that every case of that process shares.
+double draw(uint32_t p, uint64_t seed) {
+  Jitter j{p * 7919 + seed};
+  j();
+  return 1.0 + 1.5 * (j() - 1.0);
+}
+
+const auto same = [](int, uint32_t p) { return draw(p, 11); };
+
+Comparison compare(const RunFolder& a, const RunFolder& b) { return compare_runs(a, b, CompareOptions{}); }
+
+TEST(Compare, TheSameWorkAgainIsUnchanged) {
+  const std::string d = test::temp_dir("same");
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2));
+  EXPECT_FALSE(c.paired);
+  EXPECT_EQ(c.family, 25u);     // 24 cases and the suite
+  EXPECT_EQ(c.min_processes, 8u);  // 2 / C(16, 8) = 1.6e-4 is the first n a side below 0.01 / 25
+  EXPECT_EQ(c.regressions, 0u);
+  EXPECT_EQ(c.inconclusive, 0u) << c.cases[0].note;
+  EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);
+  EXPECT_EQ(c.exit_status(), 0);
+}
+
+TEST(Compare, EveryCaseTwentyPercentSlowerIsARegression) {
+  const std::string d = test::temp_dir("slower");
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 2));
+  EXPECT_EQ(c.regressions, 24u);
+  EXPECT_EQ(c.suite.verdict, Verdict::Regression);
+  EXPECT_NEAR(c.suite.ratio, 1.2, 0.01);
+  EXPECT_EQ(c.exit_status(), 1);
+}
+
+TEST(Compare, TwoPercentSlowerIsUnchanged) {
+  const std::string d = test::temp_dir("two");
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return 1.02 * draw(p, 12); }, {}, 2));
+  EXPECT_EQ(c.regressions, 0u);
+  EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);  // significant or not, within the threshold
+  EXPECT_LT(c.suite.hi, 1.05);
+  EXPECT_EQ(c.exit_status(), 0);
+}
+
+TEST(Compare, ThreeProcessesCannotJudgeEvenThirtyPercent) {
+  // The quick preset's single process (or 3) can never reach Holm's first level: inconclusive, exit 3,
+  // and the suite's ratio is still shown.
+  const std::string d = test::temp_dir("few");
+  const Comparison c = compare(make_run(d + "/a", 3, same), make_run(d + "/b", 3, [](int, uint32_t) { return 1.3; }, {}, 2));
+  EXPECT_EQ(c.regressions, 0u);
+  EXPECT_EQ(c.inconclusive, 24u);
+  EXPECT_EQ(c.suite.verdict, Verdict::Inconclusive);
+  EXPECT_NEAR(c.suite.ratio, 1.3, 0.03);
+  EXPECT_NE(c.suite.note.find("needs 8 a side"), std::string::npos) << c.suite.note;
+  EXPECT_EQ(c.exit_status(), 3);
+}
+
+TEST(Compare, TheSidesOfOneAbArePairedAndThePairingCancelsTheMachine) {
+  // The machine swings by up to 30% from one pair of processes to the next, the same for both sides of
+  // a pair; the new build is 8% slower. Paired, that is a regression; as independent runs it cannot be told.
+  const std::string d = test::temp_dir("paired");
+  auto machine = [](uint32_t p) { return 1.0 + 0.3 * std::sin(1.7 * p); };
+  const RunFolder a = make_run(d + "/a", 15, [&](int, uint32_t p) { return machine(p) * draw(p, 11); }, machine);
+  const RunFolder b = make_run(d + "/b", 15, [&](int, uint32_t p) { return 1.08 * machine(p) * draw(p, 12); }, machine, 2);
+  const Comparison independent = compare(a, b);
+  EXPECT_FALSE(independent.paired);
+  EXPECT_EQ(independent.regressions, 0u);
+  EXPECT_NE(independent.exit_status(), 1);
+  std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
+  const Comparison paired = compare(a, b);
+  EXPECT_TRUE(paired.paired);
+  EXPECT_EQ(paired.min_processes, 13u);  // 2 / 2^13 = 2.4e-4 is the first below 0.01 / 25
+  EXPECT_EQ(paired.regressions, 24u);
+  EXPECT_EQ(paired.suite.verdict, Verdict::Regression);
+  EXPECT_EQ(paired.exit_status(), 1);
+}
+
+TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
+  // Everything, the calibration too, 10% slower in the new run: the machine, or the build? Runs that
+  // were not interleaved cannot tell, and say so (exit 3) rather than correct for it or flag it.
+  const std::string d = test::temp_dir("moved");
+  const RunFolder a = make_run(d + "/a", 15, same);
+  const RunFolder b = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.1; }, 2);
+  const Comparison c = compare(a, b);
+  EXPECT_TRUE(c.calibration_moved);
+  EXPECT_NEAR(c.calibration.ratio, 1.1, 0.01);
+  EXPECT_EQ(c.regressions, 0u);
+  EXPECT_NE(c.cases[0].note.find("the calibration moved by +"), std::string::npos) << c.cases[0].note;
+  EXPECT_EQ(c.exit_status(), 3);
+  // Interleaved, the calibration is shown but does not gate: both sides saw the same machine.
+  std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
+  const Comparison p = compare(a, b);
+  EXPECT_FALSE(p.calibration_moved);
+  EXPECT_EQ(p.regressions, 24u);
 }
 
 TEST(Compare, QualityIsGatedWhateverTheTime) {
-  RunData base = make_run({{"pixel", 10.0, 0.010}}, 30, 2.0, 1);
-  Comparison worse = compare_runs(base, make_run({{"pixel", 10.0, 0.0102}}, 30, 2.0, 2), {});
-  EXPECT_TRUE(only(worse).quality_regression);  // +2% interior RMSE
-  EXPECT_TRUE(worse.any_regression());
-  Comparison same = compare_runs(base, make_run({{"pixel", 10.0, 0.01005}}, 30, 2.0, 2), {});
-  EXPECT_FALSE(only(same).quality_regression);  // +0.5%
-  Comparison nan = compare_runs(base, make_run({{"pixel", 10.0, 0.010, 3}}, 30, 2.0, 2), {});
-  EXPECT_TRUE(only(nan).quality_regression);
-  EXPECT_NE(only(nan).quality_note.find("nan_pixels 0 -> 3"), std::string::npos);
+  const std::string d = test::temp_dir("quality");
+  const RunFolder a = make_run(d + "/a", 3, same);
+  RunFolder b = make_run(d + "/b", 3, same, {}, 2);
+  b.cases[4].error->interior_rmse = 0.0102;  // +2%
+  b.cases[5].nan_pixels = 3;
+  b.cases[6].status = CaseStatus::Failed, b.cases[6].note = "GL out of memory";
+  write_tables(b);
+  const Comparison c = compare(a, b);
+  EXPECT_EQ(c.quality_regressions, 3u);
+  EXPECT_EQ(c.exit_status(), 1);  // a regression, although the timing is inconclusive
+  EXPECT_NE(c.cases[6].quality_note.find("ok -> failed: GL out of memory"), std::string::npos) << c.cases[6].quality_note;
 }
 
-TEST(Compare, ListsCasesPresentOnOneSideOnly) {
-  Comparison c = compare_runs(make_run({{"pixel", 10.0}, {"simple", 3.0}}, 9, 2.0, 1), make_run({{"pixel", 10.0}, {"lightmap", 4.0}}, 9, 2.0, 2), {});
-  EXPECT_EQ(c.only_in_baseline, (std::vector<std::string>{"simple"}));
-  EXPECT_EQ(c.only_in_new, (std::vector<std::string>{"lightmap"}));
+TEST(Compare, CasesOnOneSideOnlyAreListed) {
+  const std::string d = test::temp_dir("onesided");
+  const RunFolder a = make_run(d + "/a", 15, same);
+  RunFolder b = make_run(d + "/b", 15, same, {}, 2);
+  b.cases[0].lights = 8;  // another configuration
+  write_tables(b);
+  const Comparison c = compare(a, b);
+  EXPECT_EQ(c.only_in_baseline, (std::vector<std::string>{id_of(0)}));
+  EXPECT_EQ(c.only_in_new, (std::vector<std::string>{id_of(0)}));
+  EXPECT_EQ(c.cases.size(), 23u);
 }
 
-void write_run(const RunData& r, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  write_file_atomic(dir + "/meta.json", r.meta.dump());
-  write_file_atomic(dir + "/results.csv", to_csv(r.results));
-  CsvTable f;
-  f.header = {"case", "round", "frame", "ms"};
-  for (const auto& [id, frames] : r.frames)
-    for (const auto& s : frames) f.rows.push_back({id, std::to_string(s.round), std::to_string(s.frame), format_number(s.ms)});
-  write_file_atomic(dir + "/frames.csv", to_csv(f));
-}
-
-TEST(CompareCli, ExitStatusesAndTheRendererGuard) {
-  std::string d = test::temp_dir("comparecli");
-  write_run(make_run({{"pixel", 10.0}}, 12, 2.0, 1), d + "/base");
-  write_run(make_run({{"pixel", 10.0}}, 12, 2.0, 2), d + "/same");
-  write_run(make_run({{"pixel", 13.0}}, 12, 2.0, 2), d + "/slow");
-  write_run(make_run({{"pixel", 10.0}}, 12, 2.0, 2, "NVIDIA H100"), d + "/gpu");
-  auto same = test::run_shadebench("compare " + d + "/base " + d + "/same --json " + d + "/c.json");
-  EXPECT_EQ(same.exit_status, 0) << same.err;
-  EXPECT_NE(same.out.find("geometric mean ratio"), std::string::npos);
-  EXPECT_NE(test::read_file(d + "/c.json").find("\"verdict\": \"unchanged\""), std::string::npos);
-  write_run(make_run({{"pixel", 10.0}}, 12, 2.0, 3), d + "/base2");
-  auto pooled = test::run_shadebench("compare " + d + "/base " + d + "/base2 " + d + "/same");
-  EXPECT_EQ(pooled.exit_status, 0) << pooled.err;
-  EXPECT_NE(pooled.out.find("/base, " + d + "/base2"), std::string::npos) << pooled.out;
-  EXPECT_NE(pooled.out.find(" 24/24 12/12 "), std::string::npos) << pooled.out;  // both baselines' 12 rounds
-  auto slow = test::run_shadebench("compare " + d + "/base " + d + "/slow");
-  EXPECT_EQ(slow.exit_status, 1) << slow.out;
-  EXPECT_NE(slow.out.find("REGRESSION"), std::string::npos);
-  auto gpu = test::run_shadebench("compare " + d + "/base " + d + "/gpu");
-  EXPECT_EQ(gpu.exit_status, 2);
-  EXPECT_NE(gpu.err.find("the renderer differs"), std::string::npos) << gpu.err;
-  EXPECT_EQ(test::run_shadebench("compare " + d + "/base " + d + "/gpu --allow-renderer-change").exit_status, 0);
-  // A run pinned to one CPU (llvmpipe without worker threads) against one on two: refused.
-  RunData one_cpu = make_run({{"pixel", 10.0}}, 12, 2.0, 2), two_cpus = make_run({{"pixel", 10.0}}, 12, 2.0, 1);
-  one_cpu.meta["cpu"] = {{"cores", 2}, {"affinity", "1"}};
-  two_cpus.meta["cpu"] = {{"cores", 2}, {"affinity", "0-1"}};
-  write_run(one_cpu, d + "/one_cpu");
-  write_run(two_cpus, d + "/two_cpus");
-  auto cpus = test::run_shadebench("compare " + d + "/two_cpus " + d + "/one_cpu");
-  EXPECT_EQ(cpus.exit_status, 2);
-  EXPECT_NE(cpus.err.find("different numbers of CPUs: 2 in " + d + "/two_cpus, 1 in " + d + "/one_cpu"), std::string::npos) << cpus.err;
-  EXPECT_EQ(test::run_shadebench("compare " + d + "/two_cpus " + d + "/one_cpu --allow-cpu-change").exit_status, 0);
-  // --response: a missing or malformed file is bad input; fit-response needs 6 runs with the dense calibration.
-  auto no_model = test::run_shadebench("compare " + d + "/base " + d + "/same --response " + d + "/none.json");
-  EXPECT_EQ(no_model.exit_status, 2);
-  EXPECT_NE(no_model.err.find("--response: cannot read '" + d + "/none.json'"), std::string::npos) << no_model.err;
-  auto few = test::run_shadebench("fit-response " + d + "/r.json " + d + "/base " + d + "/same");
-  EXPECT_EQ(few.exit_status, 2);
-  EXPECT_NE(few.err.find("fit-response: needs at least 6 runs, got 2"), std::string::npos) << few.err;
-  auto undense = test::run_shadebench("fit-response " + d + "/r.json " + d + "/base " + d + "/same " + d + "/slow " + d +
-                                      "/base2 " + d + "/base " + d + "/same");
-  EXPECT_EQ(undense.exit_status, 2);
-  EXPECT_NE(undense.err.find(d + "/base has no calibration-dense frames"), std::string::npos) << undense.err;
-  EXPECT_FALSE(std::filesystem::exists(d + "/r.json"));
-  auto missing = test::run_shadebench("compare " + d + "/base " + d + "/nope");
+TEST(CompareCli, ExitStatusesZeroOneTwoThree) {
+  const std::string d = test::temp_dir("cli");
+  make_run(d + "/a", 15, same);
+  make_run(d + "/same", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
+  make_run(d + "/slow", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 3);
+  make_run(d + "/few", 3, same, {}, 4);
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/same").exit_status, 0);
+  auto slow = test::run_shadebench("compare " + d + "/a " + d + "/slow --json " + d + "/c.json");
+  EXPECT_EQ(slow.exit_status, 1);
+  EXPECT_NE(slow.out.find("REGRESSION (exit 1)"), std::string::npos) << slow.out;
+  EXPECT_NE(test::read_file(d + "/c.json").find("\"exit_status\": 1"), std::string::npos);
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/few").exit_status, 3);
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/slow --threshold 30").exit_status, 0);
+  auto missing = test::run_shadebench("compare " + d + "/a " + d + "/nothing");
   EXPECT_EQ(missing.exit_status, 2);
-  EXPECT_NE(missing.err.find("no such run folder"), std::string::npos);
-  std::ofstream(d + "/same/frames.csv") << "case,round,frame,ms\npixel,1,0\n";
-  auto broken = test::run_shadebench("compare " + d + "/base " + d + "/same");
-  EXPECT_EQ(broken.exit_status, 2);
-  EXPECT_NE(broken.err.find("frames.csv"), std::string::npos) << broken.err;
+  EXPECT_NE(missing.err.find("no such run folder"), std::string::npos) << missing.err;
+  RunFolder other = make_run(d + "/other", 15, same, {}, 5);
+  other.meta["gl"]["renderer"] = "NVIDIA H100";
+  write_meta(other);
+  auto renderer = test::run_shadebench("compare " + d + "/a " + d + "/other");
+  EXPECT_EQ(renderer.exit_status, 2);
+  EXPECT_NE(renderer.err.find("the renderer differs"), std::string::npos) << renderer.err;
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/other --allow-machine-change").exit_status, 0);
+  EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/same --alpha 2").exit_status, 2);
 }
 
-}  // namespace
-}  // namespace shadebench
-
-namespace shadebench {
-namespace {
-TEST(Compare, HolmCorrectionTestsTheSmallestPValueAtAlphaOverM) {
-  // Three cases, one slowed by 20%: the corrected level of the first tested case is alpha / 3.
-  RunData base = make_run({{"a", 10.0}, {"b", 5.0}, {"c", 7.0}}, 12, 2.0, 1);
-  Comparison c = compare_runs(base, make_run({{"a", 12.0}, {"b", 5.0}, {"c", 7.0}}, 12, 2.0, 2), {});
-  ASSERT_EQ(c.cases.size(), 3u);
-  for (const auto& k : c.cases) {
-    if (k.case_id == "a") {
-      EXPECT_EQ(k.verdict, Verdict::Regression);
-      EXPECT_DOUBLE_EQ(k.alpha_used, 0.01 / 3);
-    } else {
-      EXPECT_EQ(k.verdict, Verdict::Unchanged);
-    }
-  }
-}
 }  // namespace
 }  // namespace shadebench

@@ -1,186 +1,216 @@
-// Sweeps that grow past one run: --shard, merge, --resume, --processes.
+// The sweep through the binary, as a user runs it: a complete run folder, processes, resume, shards and
+// merge, the other backends and clocks, and ab.
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <map>
+#include <fstream>
 #include <set>
 
-#include "harness/core/atomic_file.h"
-#include "harness/core/csv.h"
-#include "tests/test_support.h"
+#include <nlohmann/json.hpp>
+
+#include "harness/app/run_folder/run_folder.h"
+#include "harness/core/image_io.h"
+#include "tests/support/process.h"
 
 namespace shadebench {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kSweep =
-    "run --triangles 1e3,4e3 --lights 1 --size 64x36 --variants simple,pixel,lightmap --frames 3 --min-time 0 --rounds 3 "
-    "--quiet --ref-cache none ";
+// A small, fast sweep: 2 triangle counts x 3 variants at 64x36, 3 frames a case over 2 rounds.
+const std::string kSweep = "run --triangles 1e3,4e3 --lights 1 --size 64x36 --variants simple,pixel,lightmap --frames 3 "
+                           "--min-time 0 --rounds 2 --quiet --ref-cache none ";
 
-CsvTable results(const std::string& dir) { return parse_csv(test::read_file(dir + "/results.csv"), dir); }
-std::set<std::string> ids(const CsvTable& t) {
-  std::set<std::string> s;
-  for (const auto& r : t.rows) s.insert(r[t.column("case")]);
-  return s;
+std::set<uint32_t> processes_of(const std::vector<FrameRecord>& frames) {
+  std::set<uint32_t> p;
+  for (const auto& f : frames) p.insert(f.process);
+  return p;
+}
+
+TEST(Sweep, WritesACompleteRunFolder) {
+  const std::string out = test::temp_dir("sweep") + "/run";
+  auto r = test::run_shadebench(kSweep + "--out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("6 cases (6 ok, 0 skipped, 0 failed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("run folder: "), std::string::npos);
+  const RunFolder run = read_run_folder(out);
+  ASSERT_EQ(run.cases.size(), 6u);
+  EXPECT_EQ(run.meta["schema"], kRunSchema);
+  for (const char* key : {"date", "host", "cpu", "gl", "mesa_version", "environment", "git", "build", "command_line", "config",
+                          "clock", "calibration", "variants", "processes"})
+    EXPECT_TRUE(run.meta.contains(key)) << key;
+  EXPECT_EQ(run.meta["clock"], "wall");  // llvmpipe: timer queries miss rasterisation
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1}));
+  for (const auto& c : run.cases) {
+    EXPECT_EQ(c.status, CaseStatus::Ok) << c.id << ": " << c.note;
+    EXPECT_EQ(c.clock, "wall");
+    ASSERT_TRUE(c.error.has_value()) << c.id;
+    EXPECT_EQ(c.nan_pixels, 0u);
+    EXPECT_GT(*c.coverage, 0.3);
+    EXPECT_EQ(c.ref_spp, 1u);
+    const auto& frames = run.frames.at(c.id);
+    EXPECT_EQ(frames.size(), 3u);  // 2 in round 1 (its half of 3, rounded up), 1 in round 2
+    for (const auto& f : frames) EXPECT_TRUE(f.cpu_ms > 0 && f.t_s >= 0) << c.id;
+    for (const char* ext : {".png", ".exr", ".ids.exr", ".ref.png", ".ref.exr", ".ref.ids.exr", ".heat.png"})
+      EXPECT_TRUE(fs::exists(out + "/images/" + c.id + ext)) << c.id << ext;
+  }
+  EXPECT_EQ(run.cases[0].id, "spheres-t1000-l1-simple-64x36");
+  EXPECT_EQ(run.cases[0].triangles, 1008u);
+  EXPECT_GT(run.cases[1].error->interior_psnr_db, run.cases[0].error->interior_psnr_db);  // pixel beats simple
+  EXPECT_TRUE(run.cases[2].bake_ms.has_value());  // the lightmap bakes, the others do not
+  EXPECT_FALSE(run.cases[0].bake_ms.has_value());
+  EXPECT_GT(*run.cases[2].texture_bytes, 0u);
+  // The calibration: 3 frames after one warm-up in each round, before the round's cases.
+  ASSERT_EQ(run.calibration.size(), 6u);
+  EXPECT_LE(run.calibration[0].t_s, run.frames.at(run.cases[0].id)[0].t_s);
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
+TEST(Processes, EachProcessMeasuresEveryCaseAndTheFirstScoresThem) {
+  const std::string d = test::temp_dir("processes");
+  auto r = test::run_shadebench(kSweep + "--processes 3 --out " + d + "/run");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(d + "/run");
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1, 2, 3}));
+  std::set<int> pids;
+  for (const auto& p : run.meta["processes"]) pids.insert(p["pid"].get<int>());
+  EXPECT_EQ(pids.size(), 3u);  // three fresh processes
+  for (const auto& c : run.cases) {
+    EXPECT_EQ(processes_of(run.frames.at(c.id)), (std::set<uint32_t>{1, 2, 3})) << c.id;
+    EXPECT_EQ(run.frames.at(c.id).size(), 9u) << c.id;
+    EXPECT_TRUE(c.reference_ms.has_value()) << c.id;  // scored once, by the first
+  }
+  EXPECT_EQ(run.calibration.size(), 3u * 2u * 3u);
+  EXPECT_NE(test::read_file(d + "/run/results.csv").find(",elements,1000,3,"), std::string::npos);  // processes_measured
+}
+
+TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
+  const std::string d = test::temp_dir("resume"), out = d + "/run";
+  ASSERT_EQ(test::run_shadebench(kSweep + "--processes 3 --process 1 --out " + out).exit_status, 0);
+  RunFolder after_one = read_run_folder(out);
+  // An interrupted process 2: a record without an end and some frames of its own.
+  after_one.meta["processes"].push_back({{"index", 2}, {"start", "then"}});
+  after_one.frames[after_one.cases[0].id].push_back({2, 1, 0, 1.0, 1.0, 0.0});
+  write_tables(after_one);
+  write_meta(after_one);
+
+  auto fresh = test::run_shadebench(kSweep + "--processes 3 --out " + out);
+  EXPECT_EQ(fresh.exit_status, 2);  // an existing run is never overwritten without --resume
+  EXPECT_NE(fresh.err.find("--resume"), std::string::npos) << fresh.err;
+  auto other = test::run_shadebench(kSweep + "--processes 3 --lights 8 --resume --out " + out);
+  EXPECT_EQ(other.exit_status, 2);
+  EXPECT_NE(other.err.find("another configuration (lights"), std::string::npos) << other.err;
+  auto again = test::run_shadebench(kSweep + "--processes 3 --process 1 --out " + out);
+  EXPECT_EQ(again.exit_status, 2);
+  EXPECT_NE(again.err.find("--process: 1 of '" + out + "' is already measured"), std::string::npos) << again.err;
+
+  auto resumed = test::run_shadebench(kSweep + "--processes 3 --resume --out " + out);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  const RunFolder run = read_run_folder(out);
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1, 2, 3}));
+  for (size_t i = 0; i < run.cases.size(); ++i) {
+    EXPECT_EQ(run.frames.at(run.cases[i].id).size(), 9u) << run.cases[i].id;  // process 2 once, from its start
+    // The scores and set-up are the first process's, kept, not measured again.
+    EXPECT_EQ(run.cases[i].compile_ms, after_one.cases[i].compile_ms);
+    EXPECT_EQ(run.cases[i].error->rmse, after_one.cases[i].error->rmse);
+  }
+  auto empty = test::run_shadebench(kSweep + "--processes 3 --process 2 --out " + d + "/empty");
+  EXPECT_EQ(empty.exit_status, 2);
+  EXPECT_NE(empty.err.find("holds no run yet"), std::string::npos) << empty.err;
 }
 
 TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
-  std::string d = test::temp_dir("shards");
+  const std::string d = test::temp_dir("shards");
   ASSERT_EQ(test::run_shadebench(kSweep + "--out " + d + "/all").exit_status, 0);
-  ASSERT_EQ(test::run_shadebench(kSweep + "--shard 1/2 --out " + d + "/s1").exit_status, 0);
-  ASSERT_EQ(test::run_shadebench(kSweep + "--shard 2/2 --out " + d + "/s2").exit_status, 0);
-  auto all = ids(results(d + "/all")), s1 = ids(results(d + "/s1")), s2 = ids(results(d + "/s2"));
-  EXPECT_EQ(all.size(), 9u);  // the three calibrations + 6 cases
-  EXPECT_EQ(s1.size() + s2.size(), all.size() + 3);  // each shard has its calibrations (and a lightmap)
-  for (const auto& id : s1)
-    if (id.rfind("calibration", 0) != 0) EXPECT_FALSE(s2.count(id)) << id;
+  ASSERT_EQ(test::run_shadebench(kSweep + "--processes 2 --shard 1/2 --out " + d + "/s1").exit_status, 0);
+  ASSERT_EQ(test::run_shadebench(kSweep + "--processes 2 --shard 2/2 --out " + d + "/s2").exit_status, 0);
+  const RunFolder all = read_run_folder(d + "/all"), s1 = read_run_folder(d + "/s1"), s2 = read_run_folder(d + "/s2");
+  EXPECT_EQ(s1.cases.size() + s2.cases.size(), all.cases.size());
+  for (const auto& c : s1.cases) EXPECT_FALSE(s2.find(c.id)) << c.id;
   auto merged = test::run_shadebench("merge " + d + "/merged " + d + "/s1 " + d + "/s2");
   ASSERT_EQ(merged.exit_status, 0) << merged.err;
-  EXPECT_EQ(ids(results(d + "/merged")), all);
-  CsvTable m = results(d + "/merged");
-  EXPECT_EQ(m.rows[0][m.column("case")], "calibration");
-  EXPECT_EQ(m.rows[0][m.column("rounds_measured")], "2003");  // shard 2's rounds are renumbered 2001..2003
-  EXPECT_EQ(m.rows[1][m.column("case")], "calibration-dense");
-  EXPECT_EQ(m.rows[1][m.column("rounds_measured")], "2003");
-  EXPECT_EQ(m.rows[1][m.column("frames")], "30");  // 5 a round, 3 rounds, 2 shards
-  EXPECT_EQ(m.rows[2][m.column("case")], "calibration-texture");
-  EXPECT_EQ(m.rows[2][m.column("frames")], "18");  // 3 before each shard's lightmap, 3 rounds, 2 shards
-  EXPECT_TRUE(fs::exists(d + "/merged/images/spheres-t4000-l1-pixel-64x36.heat.png"));
+  const RunFolder m = read_run_folder(d + "/merged");
+  EXPECT_EQ(m.cases.size(), all.cases.size());
+  EXPECT_EQ(m.finished_processes(), (std::set<uint32_t>{1, 2, 3, 4}));  // shard 2's processes are 3 and 4
+  EXPECT_EQ(processes_of(m.frames.at(s2.cases[0].id)), (std::set<uint32_t>{3, 4}));
+  EXPECT_EQ(m.calibration.size(), all.calibration.size() * 4);  // 2 shards of 2 processes
+  EXPECT_TRUE(fs::exists(d + "/merged/images/" + s2.cases[0].id + ".heat.png"));
   auto cmp = test::run_shadebench("compare " + d + "/all " + d + "/merged");
   EXPECT_NE(cmp.exit_status, 2) << cmp.err;
-  EXPECT_NE(cmp.out.find("6 matched cases"), std::string::npos) << cmp.out;
-}
+  EXPECT_NE(cmp.out.find("6 cases:"), std::string::npos) << cmp.out;
 
-TEST(Shard, MergeRefusesMixedConfigurationsAndDuplicates) {
-  std::string d = test::temp_dir("mixed");
-  ASSERT_EQ(test::run_shadebench(kSweep + "--shard 1/2 --out " + d + "/a").exit_status, 0);
-  ASSERT_EQ(test::run_shadebench(kSweep + "--shard 2/2 --rounds 2 --out " + d + "/b").exit_status, 0);
-  auto mixed = test::run_shadebench("merge " + d + "/m " + d + "/a " + d + "/b");
+  ASSERT_EQ(test::run_shadebench(kSweep + "--shard 2/2 --out " + d + "/other").exit_status, 0);  // 1 process, not 2
+  auto mixed = test::run_shadebench("merge " + d + "/m2 " + d + "/s1 " + d + "/other");
   EXPECT_EQ(mixed.exit_status, 2);
   EXPECT_NE(mixed.err.find("another configuration"), std::string::npos) << mixed.err;
-  auto twice = test::run_shadebench("merge " + d + "/m2 " + d + "/a " + d + "/a");
+  auto twice = test::run_shadebench("merge " + d + "/m3 " + d + "/s1 " + d + "/s1");
   EXPECT_EQ(twice.exit_status, 2);
   EXPECT_NE(twice.err.find("appears in more than one run"), std::string::npos) << twice.err;
-  EXPECT_EQ(test::run_shadebench(kSweep + "--shard 3/2 --out " + d + "/bad").exit_status, 2);
 }
 
-TEST(Resume, KeepsFinishedCasesAndRunsOnlyWhatIsMissing) {
-  std::string d = test::temp_dir("resume");
-  ASSERT_EQ(test::run_shadebench(kSweep + "--out " + d + "/full").exit_status, 0);
-  // Simulate an interruption: the last case never ran, the one before it lost its third round.
-  fs::copy(d + "/full", d + "/cut", fs::copy_options::recursive);
-  CsvTable r = results(d + "/cut");
-  const std::string last = r.rows.back()[0], partial = r.rows[r.rows.size() - 2][0];
-  r.rows.pop_back();
-  write_file_atomic(d + "/cut/results.csv", to_csv(r));
-  CsvTable f = parse_csv(test::read_file(d + "/cut/frames.csv"), "frames.csv");
-  CsvTable kept = f;
-  kept.rows.clear();
-  for (const auto& row : f.rows)
-    if (row[0] != last && !(row[0] == partial && row[1] == "3")) kept.rows.push_back(row);
-  write_file_atomic(d + "/cut/frames.csv", to_csv(kept));
-
-  auto again = test::run_shadebench(kSweep + "--out " + d + "/cut");
-  EXPECT_EQ(again.exit_status, 2);  // an existing run is never overwritten without --resume
-  EXPECT_NE(again.err.find("--resume"), std::string::npos);
-  auto other = test::run_shadebench(kSweep + "--lights 8 --resume --out " + d + "/cut");
-  EXPECT_EQ(other.exit_status, 2);
-  EXPECT_NE(other.err.find("another configuration"), std::string::npos) << other.err;
-
-  auto resumed = test::run_shadebench(kSweep + "--resume --out " + d + "/cut");
-  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
-  CsvTable full = results(d + "/full"), done = results(d + "/cut");
-  ASSERT_EQ(done.rows.size(), full.rows.size());
-  for (size_t i = 3; i + 2 < full.rows.size(); ++i) EXPECT_EQ(done.rows[i], full.rows[i]) << "finished case re-run";
-  EXPECT_EQ(done.rows.back()[0], last);
-  for (const auto& row : done.rows) EXPECT_EQ(row[done.column("rounds_measured")], "3") << row[0];
+TEST(Ab, AlternatesTheBuildsAndComparesThemAsPairs) {
+  const std::string d = test::temp_dir("ab") + "/ab";
+  auto r = test::run_shadebench(std::string("ab ") + SHADEBENCH_BINARY + " " + SHADEBENCH_BINARY + " --out " + d +
+                                " --triangles 1e3 --lights 1 --size 64x36 --variants simple,pixel --frames 2 --min-time 0 --rounds 1 "
+                                "--processes 3 --ref-cache none");
+  // Three pairs can never reach Holm's level: inconclusive, never a pass.
+  EXPECT_EQ(r.exit_status, 3) << r.err << r.out;
+  EXPECT_NE(r.out.find("design: paired"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("over 3 tests (Holm), which needs 10 pairs"), std::string::npos) << r.out;  // 2 / 2^10 < 0.01 / 3
+  const auto ab = nlohmann::json::parse(test::read_file(d + "/ab.json"));
+  EXPECT_EQ(ab["order"], (nlohmann::json{"a1", "b1", "b2", "a2", "a3", "b3"}));
+  for (const char* side : {"/a", "/b"}) EXPECT_EQ(read_run_folder(d + side).finished_processes(), (std::set<uint32_t>{1, 2, 3}));
+  EXPECT_NE(test::read_file(d + "/compare.json").find("\"paired\": true"), std::string::npos);
+  EXPECT_EQ(test::read_file(d + "/compare.txt"), r.out.substr(0, test::read_file(d + "/compare.txt").size()));
+  auto reused = test::run_shadebench(std::string("ab ") + SHADEBENCH_BINARY + " " + SHADEBENCH_BINARY + " --out " + d);
+  EXPECT_EQ(reused.exit_status, 2);
+  EXPECT_NE(reused.err.find("already holds an ab comparison"), std::string::npos) << reused.err;
+  EXPECT_EQ(test::run_shadebench("ab /nonexistent " + std::string(SHADEBENCH_BINARY)).exit_status, 2);
 }
 
-size_t count_of(const std::string& text, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
+TEST(Backends, OsMesaRunsTheSameSweep) {
+  const std::string out = test::temp_dir("osmesa") + "/run";
+  auto r = test::run_shadebench(kSweep + "--triangles 1e3 --variants vertex --backend osmesa --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(out);
+  EXPECT_EQ(run.cases[0].backend, "osmesa");
+  EXPECT_EQ(run.cases[0].status, CaseStatus::Ok);
 }
 
-// Every column that scoring and set-up fill, which a later process must keep as the first one wrote it.
-const char* const kScoreColumns[] = {"rmse", "ssim", "flip_mean", "interior_rmse", "coverage", "nan_pixels",
-                                     "inf_pixels", "draw_path", "status", "triangles"};
-
-TEST(Processes, MeasureTheRoundsOfOneRunFolderInFreshProcesses) {
-  std::string d = test::temp_dir("processes");
-  auto one = test::run_shadebench(kSweep + "--out " + d + "/one");
-  ASSERT_EQ(one.exit_status, 0) << one.err;
-  auto three = test::run_shadebench(kSweep + "--processes 3 --out " + d + "/three");
-  ASSERT_EQ(three.exit_status, 0) << three.err;
-  EXPECT_EQ(count_of(three.out, "run folder:"), 1u) << three.out;  // one summary, from the last process
-  CsvTable a = results(d + "/one"), b = results(d + "/three");
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  for (size_t i = 0; i < a.rows.size(); ++i) {
-    EXPECT_EQ(b.rows[i][b.column("rounds_measured")], "3") << b.rows[i][0];
-    if (i < 3) continue;  // the calibration rows have no scores
-    for (const char* col : kScoreColumns) EXPECT_EQ(b.rows[i][b.column(col)], a.rows[i][a.column(col)]) << b.rows[i][0] << " " << col;
-  }
-  // Every case has frames in each of the three rounds, each round measured by its own process.
-  CsvTable f = parse_csv(test::read_file(d + "/three/frames.csv"), "frames.csv");
-  std::set<std::pair<std::string, std::string>> case_rounds;
-  for (const auto& row : f.rows) case_rounds.insert({row[0], row[1]});
-  EXPECT_EQ(case_rounds.size(), 9u * 3u);  // the dense and texture calibrations too
-  EXPECT_NE(test::read_file(d + "/three/meta.json").find("\"processes\": 3"), std::string::npos);
-  // Each process counts t_s from its own first timed round: a later round starts at a smaller t_s than
-  // the round before it ended, which in one process it never does.
-  auto round_starts = [](const CsvTable& frames) {
-    std::map<int, std::pair<double, double>> span;  // round -> (first, last) t_s of the calibration
-    for (const auto& row : frames.rows) {
-      if (row[0] != "calibration") continue;
-      const int round = std::stoi(row[1]);
-      const double t = std::stod(row[5]);
-      auto it = span.emplace(round, std::make_pair(t, t)).first;
-      it->second.first = std::min(it->second.first, t), it->second.second = std::max(it->second.second, t);
-    }
-    return span;
-  };
-  auto three_spans = round_starts(f);
-  auto one_spans = round_starts(parse_csv(test::read_file(d + "/one/frames.csv"), "frames.csv"));
-  for (int r : {2, 3}) {
-    EXPECT_LT(three_spans.at(r).first, three_spans.at(r - 1).second) << "round " << r;
-    EXPECT_GT(one_spans.at(r).first, one_spans.at(r - 1).second) << "round " << r;
-  }
+TEST(Backends, TheGpuClockRunsTimerQueriesEvenOnLlvmpipe) {
+  const std::string out = test::temp_dir("gpuclock") + "/run";
+  auto r = test::run_shadebench(kSweep + "--triangles 1e3 --variants pixel --clock gpu --no-error --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(out);
+  EXPECT_EQ(run.cases[0].clock, "gpu");
+  EXPECT_EQ(run.frames.at(run.cases[0].id).size(), 3u);
+  EXPECT_NE(test::read_file(out + "/results.csv").find(",gpu,rgba8,"), std::string::npos);
 }
 
-TEST(Processes, AProcessThatStopsEarlyLeavesTheRestToResume) {
-  std::string d = test::temp_dir("stop");
-  auto first = test::run_shadebench(kSweep + "--stop-after-round 1 --out " + d + "/run");
-  ASSERT_EQ(first.exit_status, 0) << first.err;
-  EXPECT_EQ(first.out.find("run folder:"), std::string::npos) << first.out;
-  CsvTable part = results(d + "/run");
-  for (const auto& row : part.rows) EXPECT_EQ(row[part.column("rounds_measured")], "1") << row[0];
-  auto rest = test::run_shadebench(kSweep + "--resume --out " + d + "/run");
-  ASSERT_EQ(rest.exit_status, 0) << rest.err;
-  CsvTable done = results(d + "/run");
-  ASSERT_EQ(done.rows.size(), part.rows.size());
-  for (size_t i = 0; i < done.rows.size(); ++i) {
-    EXPECT_EQ(done.rows[i][done.column("rounds_measured")], "3") << done.rows[i][0];
-    if (i < 3) continue;  // each process compiles the calibrations anew and says so
-    // The scores and set-up times are the first process's, kept, not measured again.
-    for (const char* col : {"rmse", "ssim", "compile_ms", "upload_ms", "reference_ms", "draw_path"})
-      EXPECT_EQ(done.rows[i][done.column(col)], part.rows[i][part.column(col)]) << done.rows[i][0] << " " << col;
-  }
+TEST(Scenes, AMeshWithoutChartsSkipsTheLightmap) {
+  const std::string dir = test::temp_dir("meshskip");
+  std::ofstream(dir + "/tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  auto r = test::run_shadebench("run --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet --ref-cache none "
+                                "--variants pixel,lightmap --scene " + dir + "/tet.obj --out " + dir + "/run");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(dir + "/run");
+  ASSERT_EQ(run.cases.size(), 2u);
+  EXPECT_EQ(run.cases[0].triangles, 4u);  // the file's own count, not a preset's
+  EXPECT_EQ(run.cases[0].status, CaseStatus::Ok);
+  EXPECT_EQ(run.cases[1].status, CaseStatus::Skipped);
+  EXPECT_NE(run.cases[1].note.find("no lightmap chart"), std::string::npos);
 }
 
-TEST(Processes, BadCountsExitTwoNamingTheOption) {
-  std::string d = test::temp_dir("badprocesses");
-  for (const std::string bad : {"--processes 0", "--processes 4", "--stop-after-round 4", "--processes 2 --no-timing"}) {
-    auto r = test::run_shadebench(kSweep + bad + " --out " + d + "/x");
-    EXPECT_EQ(r.exit_status, 2) << bad;
-    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
-    EXPECT_EQ(count_of(r.err, "\n"), 1u) << bad << ": " << r.err;
-    EXPECT_FALSE(fs::exists(d + "/x/results.csv")) << bad;
-  }
-  // The ci preset's 3 processes follow fewer explicit rounds instead of refusing them.
-  auto ci = test::run_shadebench("run --preset ci --rounds 2 --triangles 1e3 --lights 1 --variants simple --size 64x36 "
-                                 "--frames 2 --min-time 0 --quiet --ref-cache none --out " + d + "/ci");
-  ASSERT_EQ(ci.exit_status, 0) << ci.err;
-  EXPECT_NE(test::read_file(d + "/ci/meta.json").find("\"processes\": 2"), std::string::npos);
+TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {
+  const std::string dir = test::temp_dir("albedoscene");
+  save_png_rgb8(2, 2, std::vector<unsigned char>(12, 200), "test texture", dir + "/tex.png");
+  std::ofstream(dir + "/s.json") << R"({"generator": "spheres", "params": {"sphere_material": {"albedo_texture": "tex.png"}}})";
+  auto ok = test::run_shadebench("run --scene " + dir + "/s.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,lightmap "
+                                 "--no-timing --quiet --ref-cache none --out " + dir + "/run");
+  ASSERT_EQ(ok.exit_status, 0) << ok.err;
+  const RunFolder run = read_run_folder(dir + "/run");
+  EXPECT_GT(run.cases[0].error->interior_psnr_db, 40.0);
+  EXPECT_GT(*run.cases[0].texture_bytes, 0u);  // the albedo counts
 }
 
 }  // namespace

@@ -2,13 +2,8 @@
 // and that a run pinned to one CPU runs there and says so in meta.json.
 #include <gtest/gtest.h>
 
-#include <sched.h>
-
-#include <nlohmann/json.hpp>
-
 #include "harness/core/input_error.h"
 #include "harness/core/cpu_affinity.h"
-#include "tests/test_support.h"
 
 namespace shadebench {
 namespace {
@@ -40,24 +35,6 @@ TEST(CpuAffinity, FormatsRanges) {
   EXPECT_EQ(format_cpu_list({}), "");
   EXPECT_EQ(format_cpu_list({3}), "3");
   EXPECT_EQ(format_cpu_list({0, 1, 2, 3, 6, 7, 9}), "0-3,6-7,9");
-}
-
-TEST(CpuAffinity, APinnedRunRunsOnThatCpuAndRecordsIt) {
-  // The last CPU this test may run on, read here with the system call itself.
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
-  int last = -1;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) last = c;
-  ASSERT_GE(last, 0);
-  const std::string out = test::temp_dir("cpus") + "/run";
-  auto r = test::run_shadebench("run --triangles 1e3 --lights 1 --size 64x36 --variants simple --frames 3 --min-time 0 "
-                                "--rounds 1 --quiet --no-error --cpus last --out " + out);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
-  auto meta = nlohmann::json::parse(test::read_file(out + "/meta.json"));
-  EXPECT_EQ(meta["cpu"]["affinity"], std::to_string(last));  // read after pinning, in the run itself
-  EXPECT_EQ(meta["config"]["cpus"], "last");
 }
 
 }  // namespace

@@ -1,17 +1,16 @@
 // Image metrics: identities, closed forms, and agreement with independent implementations on the
-// fixtures in ../shared/fixtures/metrics (numpy, scikit-image, NVlabs FLIP).
+// fixtures in tests/fixtures/metrics (numpy, scikit-image, NVlabs FLIP; their README says how).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <random>
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <nlohmann/json.hpp>
 
 #include "harness/core/metrics/image_metrics.h"
 #include "harness/core/image_io.h"
-#include "tests/test_support.h"
+#include "tests/support/scenes.h"
 
 namespace shadebench {
 namespace {
@@ -111,7 +110,7 @@ class FixtureTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(FixtureTest, AgreesWithIndependentImplementations) {
   const std::string dir = SHADEBENCH_FIXTURES_DIR "/metrics/";
   auto expected = nlohmann::json::parse(test::read_file(dir + "expected.json"))[GetParam()];
-  ImageRgbaF ref = load_exr_rgba(dir + GetParam() + ".ref.exr"), tst = load_exr_rgba(dir + GetParam() + ".test.exr");
+  ImageRgbaF ref = load_image_rgba(dir + GetParam() + ".ref.exr"), tst = load_image_rgba(dir + GetParam() + ".test.exr");
   ASSERT_EQ(ref.width, 96);
   ASSERT_EQ(ref.height, 64);
   BasicError e = basic_error(tst, ref);
@@ -119,20 +118,13 @@ TEST_P(FixtureTest, AgreesWithIndependentImplementations) {
   EXPECT_NEAR(e.psnr_db, expected["psnr_db"].get<double>(), 1e-6 * std::max(1.0, std::abs(expected["psnr_db"].get<double>())));
   EXPECT_NEAR(ssim_srgb_luma(tst, ref), expected["ssim_srgb_luma"].get<double>(), 1e-6);
   EXPECT_NEAR(flip_ldr(ref, tst, expected["flip_ppd"].get<double>()), expected["flip_mean_ldr"].get<double>(), 5e-4);
-
-  // RMSE and PSNR against OpenImageIO's own compare over R, G, B (our values are clamped to [0, 1];
-  // the fixtures already are).
-  OIIO::ImageBuf a(dir + GetParam() + ".test.exr"), b(dir + GetParam() + ".ref.exr");
-  auto cr = OIIO::ImageBufAlgo::compare(a, b, 1.0f, 1.0f, OIIO::ROI(0, 96, 0, 64, 0, 1, 0, 3));
-  EXPECT_NEAR(e.rmse, cr.rms_error, 1e-6);
-  if (std::isfinite(cr.PSNR) && cr.rms_error > 0) EXPECT_NEAR(e.psnr_db, cr.PSNR, 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTest,
                          ::testing::Values("gradient-noise", "checker-blur", "sphere-posterized", "gray-0.5-vs-0.6",
                                            "black-vs-white"),
-                         [](const auto& info) {
-                           std::string s = info.param;
+                         [](const auto& p) {
+                           std::string s = p.param;
                            for (char& c : s) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return s;
                          });

@@ -1,19 +1,18 @@
-// The reference renderer against closed forms, its cache, and the convergence of the variants towards
-// it through the real pipeline (issue: "What must hold"). Accuracy is deterministic, unlike time.
+// The reference renderer against closed forms, the mesh caster against the exact sphere, and the disk
+// cache. (The variants' convergence towards it runs through the whole pipeline: tests/app/pipeline_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "harness/core/csv.h"
 #include "harness/core/reference/reference_cache.h"
 #include "harness/core/metrics/image_metrics.h"
 #include "harness/core/reference/reference_renderer.h"
 #include "scenes/tessellate.h"
 #include "scenes/generators.h"
 #include "scenes/scene_spec.h"
-#include "tests/test_support.h"
+#include "tests/support/scenes.h"
 
 namespace shadebench {
 namespace {
@@ -63,7 +62,7 @@ TEST(Reference, SpecularOnlyWhereTheLightReachesTheFront) {
 }
 
 TEST(Reference, SupersamplingAveragesStratifiedSamples) {
-  Scene s = build_scene(load_scene_spec("spheres"), 1000, 1);
+  Scene s = build_scene(load_scene_spec("spheres"), 1000);
   auto lights = layout_lights(load_scene_spec("spheres").light_rig, 1, s);
   ReferenceImage one = render_reference(s, lights, 64, 36, 1), four = render_reference(s, lights, 64, 36, 4);
   // Inside a flat-ish region both agree closely; along silhouettes the 4x4 image blends.
@@ -93,19 +92,6 @@ TEST(Reference, MeshesAreCastWithEmbreeAndAgreeWithTheExactSphere) {
   EXPECT_GT(e.interior_pixels, 3000u);
   EXPECT_GT(e.interior_psnr_db, 60.0);           // 128 rings: normals interpolated to ~1e-4
   EXPECT_LT(e.coverage_mismatch_pixels, 40u);    // only along the polygonal silhouette
-}
-
-TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
-  std::string out = test::temp_dir("bunnyref") + "/run";
-  auto r = test::run_shadebench("run --scene bunny --variants pixel --lights 2 --size 200x150 --no-timing --quiet "
-                                "--ref-cache none --out " + out);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
-  CsvTable t = parse_csv(test::read_file(out + "/results.csv"), "results.csv");
-  ASSERT_EQ(t.rows.size(), 3u);  // the two calibrations and the case
-  // The reference casts the very mesh GL draws, with the same interpolated normals: float arithmetic
-  // and the exact local viewer remain.
-  EXPECT_GT(std::stod(t.rows[2][t.column("interior_psnr_db")]), 70.0);
-  EXPECT_EQ(t.rows[2][t.column("nan_pixels")], "0");
 }
 
 TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {
@@ -143,7 +129,7 @@ TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {
 
 TEST(ReferenceCache, KeyChangesWithEveryInputAndNotWithTessellation) {
   SceneSpec spec = load_scene_spec("spheres");
-  Scene a = build_scene(spec, 1000, 1), b = build_scene(spec, 40000, 1);
+  Scene a = build_scene(spec, 1000), b = build_scene(spec, 40000);
   auto lights = layout_lights(spec.light_rig, 8, a);
   // The analytic spheres are the surface: the tessellation does not change the reference.
   EXPECT_EQ(reference_key(a, lights, 64, 36, 1), reference_key(b, lights, 64, 36, 1));
@@ -154,73 +140,6 @@ TEST(ReferenceCache, KeyChangesWithEveryInputAndNotWithTessellation) {
   Scene c = a;
   c.objects[3].material.shininess = 33;
   EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(c, lights, 64, 36, 1));
-}
-
-// The issue's accuracy targets on the pinned spheres scene, 640x360, 8 lights, through the CLI.
-class Convergence : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    std::string out = test::temp_dir("convergence") + "/run";
-    auto r = test::run_shadebench(
-        "run --variants simple,vertex,pixel --triangles 1e4,4e4,1.6e5,6.4e5,1e6 --lights 8 --size 640x360 "
-        "--no-timing --quiet --ref-cache none --out " + out);
-    ASSERT_EQ(r.exit_status, 0) << r.err;
-    table_ = new CsvTable(parse_csv(test::read_file(out + "/results.csv"), "results.csv"));
-  }
-  static void TearDownTestSuite() { delete table_; }
-  static double psnr(const std::string& variant, size_t requested) {
-    for (const auto& row : table_->rows)
-      if (row[table_->column("variant")] == variant && row[table_->column("requested_triangles")] == std::to_string(requested))
-        return std::stod(row[table_->column("interior_psnr_db")]);
-    ADD_FAILURE() << "no row for " << variant << " " << requested;
-    return NAN;
-  }
-  static size_t triangles(size_t requested) {
-    for (const auto& row : table_->rows)
-      if (row[table_->column("requested_triangles")] == std::to_string(requested)) return std::stoul(row[table_->column("triangles")]);
-    return 0;
-  }
-  // Least-squares slope of interior PSNR against log4(triangles) over 1e4 .. 6.4e5.
-  static double slope(const std::string& variant) {
-    const size_t counts[] = {10000, 40000, 160000, 640000};
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (size_t t : counts) {
-      double x = std::log(static_cast<double>(triangles(t))) / std::log(4.0), y = psnr(variant, t);
-      sx += x, sy += y, sxx += x * x, sxy += x * y;
-    }
-    return (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
-  }
-  static CsvTable* table_;
-};
-CsvTable* Convergence::table_ = nullptr;
-
-const size_t kCounts[] = {10000, 40000, 160000, 640000, 1000000};
-
-TEST_F(Convergence, PixelReachesEightyDecibelsAtAMillionTriangles) { EXPECT_GE(psnr("pixel", 1000000), 80.0); }
-
-TEST_F(Convergence, VertexAndPixelConvergeAtSecondOrder) {
-  for (const char* v : {"vertex", "pixel"}) {
-    double s = slope(v);
-    EXPECT_GE(s, 9.0) << v;
-    EXPECT_LE(s, 15.0) << v;
-  }
-}
-
-TEST_F(Convergence, VertexStaysTenDecibelsBelowPixel) {
-  for (size_t t : kCounts) EXPECT_LE(psnr("vertex", t), psnr("pixel", t) - 10.0) << t;
-}
-
-TEST_F(Convergence, SimpleLacksTheSpecularThatTessellationCannotBringBack) {
-  for (size_t t : kCounts) EXPECT_LE(psnr("simple", t), psnr("vertex", t) - 10.0) << t;
-  EXPECT_LT(psnr("simple", 640000) - psnr("simple", 160000), 3.0);
-}
-
-TEST(Cli, ReferenceSamplesOutOfRangeAreBadInput) {
-  std::string dir = test::temp_dir("refspp");
-  auto r = test::run_shadebench("run --ref-spp 0 --out " + dir + "/run");
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("--ref-spp: 0 is out of range [1, 16]"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/run"));
 }
 
 }  // namespace

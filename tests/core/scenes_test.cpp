@@ -9,7 +9,7 @@
 #include "scenes/obj_loader.h"
 #include "scenes/scene_spec.h"
 #include "scenes/tessellate.h"
-#include "tests/test_support.h"
+#include "tests/support/scenes.h"
 
 namespace shadebench {
 namespace {
@@ -26,7 +26,7 @@ TEST(SpheresScene, LandsWithinTenPercentOfEveryTargetFrom100To5Million) {
 TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
   SceneSpec spec = load_scene_spec("spheres");
   for (size_t target : {100ul, 1000ul, 40000ul, 160000ul}) {
-    Scene s = build_scene(spec, target, 8);
+    Scene s = build_scene(spec, target);
     ASSERT_EQ(s.objects.size(), 10u);  // ground + 3x3 spheres
     EXPECT_EQ(s.triangle_count(), spec.generator == "spheres" ? choose_spheres_tessellation(target).total_triangles : 0);
     EXPECT_LE(std::abs(static_cast<double>(s.triangle_count()) - target) / target, 0.10);
@@ -48,7 +48,7 @@ TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
 }
 
 TEST(SpheresScene, NormalsAreUnitAndTrianglesFaceOutwards) {
-  Scene s = build_scene(load_scene_spec("spheres"), 20000, 1);
+  Scene s = build_scene(load_scene_spec("spheres"), 20000);
   for (const auto& o : s.objects) {
     const Mesh& m = o.mesh;
     for (const auto& n : m.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-6f);
@@ -76,7 +76,7 @@ TEST(SphereTessellation, VerticesLieOnTheExactSphere) {
 
 TEST(LightLayout, DeterministicForASeedAndStableAcrossCounts) {
   SceneSpec spec = load_scene_spec("spheres");
-  Scene s = build_scene(spec, 1000, 1);
+  Scene s = build_scene(spec, 1000);
   auto a = layout_lights(spec.light_rig, 64, s), b = layout_lights(spec.light_rig, 64, s);
   auto eight = layout_lights(spec.light_rig, 8, s);
   ASSERT_EQ(a.size(), 64u);
@@ -95,7 +95,7 @@ TEST(LightLayout, DeterministicForASeedAndStableAcrossCounts) {
 
 TEST(LightLayout, LightsSitAboveTheGroundOnTheCamerasSide) {
   SceneSpec spec = load_scene_spec("spheres");
-  Scene s = build_scene(spec, 1000, 1);
+  Scene s = build_scene(spec, 1000);
   for (const auto& l : layout_lights(spec.light_rig, 1024, s)) {
     EXPECT_GT(l.position.y, 1.0f);                                // above the spheres' centres
     EXPECT_GT(glm::dot(l.position - glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)), -6.0f);
@@ -104,7 +104,7 @@ TEST(LightLayout, LightsSitAboveTheGroundOnTheCamerasSide) {
 }
 
 TEST(MeshScene, BunnyHasUnitSmoothNormalsAndIsFramed) {
-  Scene s = build_scene(load_scene_spec("bunny"), 0, 1);
+  Scene s = build_scene(load_scene_spec("bunny"), 0);
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.triangle_count(), 69666u);  // /usr/share/glmark2/models/bunny.obj
   for (const auto& n : s.objects[0].mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
@@ -117,7 +117,7 @@ TEST(MeshScene, SubdivisionQuadruplesPerLevelAndKeepsUnitNormals) {
   const Generator* g = find_generator("mesh");
   EXPECT_EQ(g->exact_triangles(spec, 0), 69666u);
   EXPECT_EQ(g->exact_triangles(spec, 1000000), 69666u * 16);  // log4(1e6 / 69666) = 1.9: level 2
-  Scene s = build_scene(spec, 300000, 1);
+  Scene s = build_scene(spec, 300000);
   EXPECT_EQ(s.triangle_count(), 69666u * 4);
   for (const auto& n : s.objects[0].mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
 }
@@ -139,6 +139,16 @@ TEST(ObjLoader, MalformedFileNamesTheLine) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.obj:3"), std::string::npos) << e.what();
   }
+}
+
+TEST(SceneFile, TrianglesAndLightCountAreTheScenesOwnDefaults) {
+  const SceneSpec given = parse_scene_spec(R"({"generator": "spheres", "triangles": 5000, "lights": {"count": 3}})", "s.json", ".");
+  ASSERT_TRUE(given.triangles && given.lights);
+  EXPECT_EQ(*given.triangles, 5000u);
+  EXPECT_EQ(*given.lights, 3u);
+  const SceneSpec absent = parse_scene_spec(R"({"generator": "spheres"})", "s.json", ".");
+  EXPECT_FALSE(absent.triangles || absent.lights);
+  EXPECT_FALSE(load_scene_spec("spheres").triangles);  // the built-in scenes leave them to the presets
 }
 
 }  // namespace

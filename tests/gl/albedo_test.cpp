@@ -2,35 +2,29 @@
 // reference.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
-#include <OpenImageIO/imageio.h>
-
 #include "harness/core/metrics/image_metrics.h"
-#include "harness/core/csv.h"
+#include "harness/core/image_io.h"
 #include "harness/core/reference/reference_renderer.h"
 #include "scenes/scene_spec.h"
-#include "tests/test_support.h"
+#include "tests/support/gl.h"
 
 namespace shadebench {
 namespace {
 
 std::string write_png(const std::string& path, int w, int h, const std::vector<unsigned char>& rgb) {
-  auto out = OIIO::ImageOutput::create(path);
-  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-  EXPECT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) && out->close());
+  save_png_rgb8(w, h, rgb, "test texture", path);
   return path;
 }
 
 Scene textured_quad(const std::string& png) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
+  Scene s = test::quad_scene(16);
   s.objects[0].material.albedo_path = png;
   s.albedo = load_albedo_texture(png);
   return s;
 }
 
 // A uniform texture of sRGB 128: decoded a = ((128/255 + 0.055) / 1.055)^2.4 = 0.2158605 (by hand /
-// an independent script). At the quad's centre (tests/variants_test.cpp's derivation), with Ma and Md
+// an independent script). At the quad's centre (tests/gl/variants_test.cpp's derivation), with Ma and Md
 // scaled by a and the specular not:
 //   pixel:    0.02 a + (0.06 a + 0.54 a) / 3 + 0.3 / 3 = 0.22 a + 0.1              = 0.1474893
 //   simple:   a * 0.1544812 (the untextured corner colour, no specular)             = 0.0333464
@@ -47,10 +41,10 @@ TEST(Albedo, UniformTextureScalesAmbientAndDiffuseOnly) {
                {"vertex", 0.04891216687429056, 2e-6},
                {"lightmap", 0.04748931002505784, 1.5e-4}};  // RGBA16F storage (variants_test.cpp)
   for (const auto& c : cases) {
-    ImageRgbaF img = test::render_variant(c.variant, s, s.lights, 65);
+    ImageRgbaF img = test::render_variant(c.variant, s, test::quad_lights({0, 0, 2}), 65);
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(img.pixels[(32 * 65 + 32) * 4 + ch], c.expected, c.tolerance) << c.variant;
   }
-  ReferenceImage ref = render_reference(s, s.lights, 65, 65, 1);
+  ReferenceImage ref = render_reference(s, test::quad_lights({0, 0, 2}), 65, 65, 1);
   EXPECT_NEAR(ref.color.pixels[(32 * 65 + 32) * 4], 0.14748931002505783, 1e-7);
 }
 
@@ -65,8 +59,8 @@ TEST(Albedo, GlAndTheReferenceSampleTheSameTexels) {
     }
   std::string png = write_png(test::temp_dir("checker") + "/checker.png", 8, 8, rgb);
   Scene s = textured_quad(png);
-  ImageRgbaF gl = test::render_variant("pixel", s, s.lights, 129);
-  ReferenceImage ref = render_reference(s, s.lights, 129, 129, 1);
+  ImageRgbaF gl = test::render_variant("pixel", s, test::quad_lights({0, 0, 2}), 129);
+  ReferenceImage ref = render_reference(s, test::quad_lights({0, 0, 2}), 129, 129, 1);
   ImageIds gl_ids = ref.ids;  // same coverage: compare over the reference's interior
   ErrorMetrics e = compare_images(gl, gl_ids, ref.color, ref.ids);
   EXPECT_GT(e.interior_psnr_db, 40.0) << "GL and the reference disagree on the texture";
@@ -77,24 +71,6 @@ TEST(Albedo, GlAndTheReferenceSampleTheSameTexels) {
       for (int c = 0; c < 4; ++c)
         mirrored.color.pixels[(y * 129 + x) * 4 + c] = ref.color.pixels[((128 - y) * 129 + x) * 4 + c];
   EXPECT_LT(compare_images(mirrored.color, ref.ids, ref.color, ref.ids).interior_psnr_db, 30.0);
-}
-
-TEST(Albedo, SceneFilesResolveAndCheckTheTexture) {
-  std::string dir = test::temp_dir("albedoscene");
-  write_png(dir + "/tex.png", 2, 2, std::vector<unsigned char>(12, 200));
-  std::ofstream(dir + "/s.json") << R"({"generator": "spheres", "params": {"sphere_material": {"albedo_texture": "tex.png"}}})";
-  SceneSpec spec = load_scene_spec(dir + "/s.json");
-  EXPECT_EQ(spec.generator_params["sphere_material"]["albedo_texture"], dir + "/tex.png");
-  std::ofstream(dir + "/bad.json") << R"({"generator": "spheres", "params": {"ground_material": {"albedo_texture": "nope.png"}}})";
-  auto r = test::run_shadebench("run --scene " + dir + "/bad.json --out " + dir + "/run");
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("field 'params.ground_material.albedo_texture': no such file"), std::string::npos) << r.err;
-  auto ok = test::run_shadebench("run --scene " + dir + "/s.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,lightmap "
-                                 "--no-timing --quiet --ref-cache none --out " + dir + "/run");
-  ASSERT_EQ(ok.exit_status, 0) << ok.err;
-  CsvTable t = parse_csv(test::read_file(dir + "/run/results.csv"), "results.csv");
-  EXPECT_GT(std::stod(t.rows[2][t.column("interior_psnr_db")]), 40.0);
-  EXPECT_NE(t.rows[2][t.column("texture_bytes")], "0");  // the albedo counts
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-// Contexts create, clear to a known colour and read it back, on every backend.
+// Contexts create, clear to a known colour and read it back, on the headless backends (the window
+// backend: tests/window/glfw_test.cpp).
 #include <gtest/gtest.h>
 
 #include "harness/gl/context.h"
 #include "harness/gl/gl_info.h"
 #include "harness/gl/render_target.h"
-#include "tests/test_support.h"
+#include "tests/support/gl.h"
 
 namespace shadebench {
 namespace {
@@ -31,7 +32,7 @@ void expect_clear_reads_back() {
 
 TEST(EglContext, ClearsToAKnownColourAndReadsItBack) {
   test::egl();
-  EXPECT_GE(test::egl().major_version() * 10 + test::egl().minor_version(), 33);
+  EXPECT_EQ(test::egl().major_version() * 10 + test::egl().minor_version(), 45);  // what every shader needs
   expect_clear_reads_back();
 }
 
@@ -48,6 +49,7 @@ TEST(OsMesaContext, ClearsToAKnownColourAndReadsItBack) {
   {
     auto context = create_context(Backend::OsMesa);
     EXPECT_EQ(context->backend(), Backend::OsMesa);
+    EXPECT_EQ(context->major_version() * 10 + context->minor_version(), 45);
     expect_clear_reads_back();
   }
   test::egl();  // the shared context is current again for the tests that follow
@@ -69,24 +71,6 @@ TEST(RenderTarget, FlipsRowsOnceSoRowZeroIsTheTop) {
   ImageRgbaF img = target.read_color();
   EXPECT_EQ(img.pixels[(3 * 4 + 0) * 4], 1.0f);  // last saved row = GL's bottom row
   EXPECT_EQ(img.pixels[0], 0.0f);                // first saved row = the top
-}
-
-// Needs an X display: CTest runs this one under xvfb-run -a. Without a display it fails, never skips.
-TEST(GlfwContext, ClearsToAKnownColourAndReadsItBack) {
-  std::unique_ptr<GlContext> context;
-  try {
-    context = create_context(Backend::Glfw);
-  } catch (const ContextError& e) {
-    FAIL() << "no GLFW context (run under xvfb-run -a): " << e.what();
-  }
-  EXPECT_EQ(context->backend(), Backend::Glfw);
-  expect_clear_reads_back();
-}
-
-TEST(GlfwContext, WithoutADisplayTheRunSaysWhatToTry) {
-  auto r = test::run_shadebench("info --backend glfw", "env -u DISPLAY");
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Each variant's pixel at a known point equals the lecture's formula worked out by hand.
 //
-// The scene (tests/test_support.cpp): a 2x2 quad at z = 0 facing +z, camera at (0, 0, 5), rendered at
+// The scene (tests/support/scenes.cpp): a 2x2 quad at z = 0 facing +z, camera at (0, 0, 5), rendered at
 // 65x65 so that pixel (32, 32)'s centre looks exactly at the origin. G = 0.1, Ma = 0.2, Md = 0.6,
 // Ms = 0.5, s = 16; one point light with La = 0.3, Ld = 0.9, Ls = 0.6, k = (1, 0.5, 0.25).
 //
@@ -19,7 +19,7 @@
 //   The lecture's pixel shader, without the N.L > 0 test, would add att Ls Ms N.H = 0.0248835.
 #include <gtest/gtest.h>
 
-#include "tests/test_support.h"
+#include "tests/support/gl.h"
 
 namespace shadebench {
 namespace {
@@ -35,51 +35,59 @@ void expect_grey(const ImageRgbaF& img, double expected, double tolerance) {
 constexpr double kFloatTolerance = 2e-6;
 
 TEST(VariantPixel, FacingLightAtKnownDistance) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
-  expect_grey(test::render_variant("pixel", s, s.lights, kSize), 0.32, kFloatTolerance);
+  Scene s = test::quad_scene(16);
+  const auto lights = test::quad_lights({0, 0, 2});
+  expect_grey(test::render_variant("pixel", s, lights, kSize), 0.32, kFloatTolerance);
 }
 
 TEST(VariantVertex, InterpolatesTheCornersExactValue) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
-  expect_grey(test::render_variant("vertex", s, s.lights, kSize), 0.170046976458311, kFloatTolerance);
+  Scene s = test::quad_scene(16);
+  const auto lights = test::quad_lights({0, 0, 2});
+  expect_grey(test::render_variant("vertex", s, lights, kSize), 0.170046976458311, kFloatTolerance);
 }
 
 TEST(VariantSimple, HasNoSpecular) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
-  expect_grey(test::render_variant("simple", s, s.lights, kSize), 0.15448119830924947, kFloatTolerance);
+  Scene s = test::quad_scene(16);
+  const auto lights = test::quad_lights({0, 0, 2});
+  expect_grey(test::render_variant("simple", s, lights, kSize), 0.15448119830924947, kFloatTolerance);
 }
 
 TEST(VariantLightmap, BakedAmbientAndDiffuse) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
+  Scene s = test::quad_scene(16);
+  const auto lights = test::quad_lights({0, 0, 2});
   // The map is stored as RGBA16F (11-bit mantissa: relative error up to 2^-11 = 4.9e-4 of 0.22, i.e.
   // 1.1e-4) and the centre is interpolated between texel centres 1/255 apart (a change below 1e-5).
-  expect_grey(test::render_variant("lightmap", s, s.lights, kSize), 0.22, 1.5e-4);
+  expect_grey(test::render_variant("lightmap", s, lights, kSize), 0.22, 1.5e-4);
 }
 
 TEST(VariantPixel, NoSpecularWhereTheLightIsBehind) {
-  Scene s = test::quad_scene({0, 1.5f, -2}, 1);
-  expect_grey(test::render_variant("pixel", s, s.lights, kSize), 0.0357377049180328, kFloatTolerance);
+  Scene s = test::quad_scene(1);
+  const auto lights = test::quad_lights({0, 1.5f, -2});
+  expect_grey(test::render_variant("pixel", s, lights, kSize), 0.0357377049180328, kFloatTolerance);
 }
 
 TEST(VariantVertex, NoSpecularWhereTheLightIsBehind) {
-  Scene s = test::quad_scene({0, 1.5f, -2}, 1);
+  Scene s = test::quad_scene(1);
+  const auto lights = test::quad_lights({0, 1.5f, -2});
   // Corners (1, 1, 0) and (-1, -1, 0) (or the other diagonal: the same by symmetry), ambient only:
   // 0.02 + 0.06 (att(sqrt 5.25) + att(sqrt 11.25)) / 2 = 0.0341401.
-  expect_grey(test::render_variant("vertex", s, s.lights, kSize), 0.03414010176670962, kFloatTolerance);
+  expect_grey(test::render_variant("vertex", s, lights, kSize), 0.03414010176670962, kFloatTolerance);
 }
 
 TEST(VariantPixel, ShininessZeroMeansPowerOne) {
-  // s = 0: (N.H)^0 = 1 wherever N.L > 0 (design.md, Conventions); at the origin N.H = 1 anyway, so use a
+  // s = 0: (N.H)^0 = 1 wherever N.L > 0 (docs/design.md, Conventions); at the origin N.H = 1 anyway, so use a
   // light off-axis at (1, 0, 2): d = sqrt 5, att = 1 / (1 + 0.5 sqrt 5 + 1.25) = 0.2969093, N.L = 2 / sqrt 5;
   // C = 0.02 + att (0.06 + 0.54 * 0.8944272 + 0.3 * 1) = 0.2702916 (independent script).
-  Scene s = test::quad_scene({1, 0, 2}, 0);
-  expect_grey(test::render_variant("pixel", s, s.lights, kSize), 0.2702916199645733, kFloatTolerance);
+  Scene s = test::quad_scene(0);
+  const auto lights = test::quad_lights({1, 0, 2});
+  expect_grey(test::render_variant("pixel", s, lights, kSize), 0.2702916199645733, kFloatTolerance);
 }
 
 TEST(Variants, EveryPixelIsFiniteAndBackgroundStaysBlack) {
-  Scene s = test::quad_scene({0, 0, 2}, 16);
+  Scene s = test::quad_scene(16);
+  const auto lights = test::quad_lights({0, 0, 2});
   for (const char* v : {"simple", "vertex", "pixel", "lightmap"}) {
-    ImageRgbaF img = test::render_variant(v, s, s.lights, kSize);
+    ImageRgbaF img = test::render_variant(v, s, lights, kSize);
     for (float x : img.pixels) ASSERT_TRUE(std::isfinite(x)) << v;
     EXPECT_EQ(img.pixels[0], 0.0f) << v;  // the corner pixel sees no quad
   }

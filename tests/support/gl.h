@@ -1,37 +1,16 @@
 #pragma once
-// Helpers shared by the test suites: a real EGL context on llvmpipe (no mocks), a hand-built scene
-// with known values, and running the shadebench binary as a user would.
+// A real EGL context on llvmpipe (no mocks), and a variant rendered into an RGBA32F target.
 #include <string>
 #include <vector>
 
-#include "harness/app/compare/comparison.h"
 #include "harness/gl/context.h"
 #include "harness/gl/render_target.h"
-#include "scenes/scene.h"
+#include "tests/support/scenes.h"
 
 namespace shadebench::test {
 
-// The process-wide EGL context, made current (and glad reloaded) on every call.
-GlContext& egl();
-
-// A 2x2 quad at z = 0 facing +z (two triangles), camera at (0, 0, 5) looking at the origin, one
-// point light at `light_position`; materials and light terms as tests/variants_test.cpp derives.
-Scene quad_scene(glm::vec3 light_position, float shininess);
-std::vector<Light> quad_lights(glm::vec3 light_position);
-
-// Renders `variant` of `scene` into an RGBA32F target of size x size and returns the image.
+GlContext& egl();  // the process's EGL context, made current (and glad reloaded) on every call
+// `variant` of `scene` under `lights`, drawn into a size x size RGBA32F target.
 ImageRgbaF render_variant(const std::string& variant, const Scene& scene, const std::vector<Light>& lights, int size);
-
-struct CommandResult {
-  int exit_status = -1;
-  std::string out, err;
-};
-// Runs the built shadebench binary with `args` (a shell-quoted string), capturing stdout and stderr.
-CommandResult run_shadebench(const std::string& args, const std::string& env = "");
-std::string temp_dir(const std::string& name);  // a fresh, empty folder under the build's temp
-std::string read_file(const std::string& path);
-
-// The comparison of one case by its id; throws std::runtime_error when it was not compared.
-const CaseComparison& case_in(const Comparison& c, const std::string& id);
 
 }  // namespace shadebench::test

@@ -138,16 +138,18 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   }
   if (cmp.paired && !cmp.calibration_note.empty()) cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
 
-  // Match the cases by configuration.
+  // Match the cases by configuration, in the baseline's order.
   std::map<std::string, const CaseResult*> in_base, in_new;
   for (const auto& c : base.cases) in_base[case_key(c)] = &c;
   for (const auto& c : fresh.cases) in_new[case_key(c)] = &c;
-  for (const auto& [k, c] : in_base)
-    if (!in_new.count(k)) cmp.only_in_baseline.push_back(c->id);
-  for (const auto& [k, c] : in_new)
-    if (!in_base.count(k)) cmp.only_in_new.push_back(c->id);
+  for (const auto& c : base.cases)
+    if (!in_new.count(case_key(c))) cmp.only_in_baseline.push_back(c.id);
+  for (const auto& c : fresh.cases)
+    if (!in_base.count(case_key(c))) cmp.only_in_new.push_back(c.id);
   std::vector<std::pair<Values, Values>> values;  // of the compared cases, in order
-  for (const auto& [key, b] : in_base) {
+  for (const CaseResult& base_case : base.cases) {
+    const CaseResult* b = &base_case;
+    const std::string key = case_key(base_case);
     auto it = in_new.find(key);
     if (it == in_new.end()) continue;
     const CaseResult& n = *it->second;

@@ -179,7 +179,8 @@ int run_process(const SweepConfig& config, uint32_t process) {
         r.status = CaseStatus::Skipped;
         r.note = why;
       } else {
-        prepared[i] = setup.prepare(c, config.draw, r);
+        // Without timed frames there is nothing for the draw-path probe to choose for.
+        prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
         score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
       }
     } catch (const std::bad_alloc&) {

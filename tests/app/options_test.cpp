@@ -1,0 +1,158 @@
+// The command line, checked in-process: lists and ranges, presets, and every kind of bad input named
+// by one message that says which option or scene-file field and value (tests/app/cli_test.cpp runs a
+// few of them through the binary: exit 2, one line, nothing written).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "harness/app/cli/parse.h"
+#include "harness/app/cli/run_options.h"
+#include "harness/app/sweep/plan.h"
+#include "harness/core/input_error.h"
+#include "tests/support/scenes.h"
+
+namespace shadebench {
+namespace {
+
+TEST(Parse, CountsListsAndGeometricRanges) {
+  EXPECT_EQ(parse_count("--t", "1e6"), 1000000u);
+  EXPECT_EQ(parse_count("--t", "2.5e3"), 2500u);
+  EXPECT_EQ(parse_count_list("--t", "1,8,64"), (std::vector<size_t>{1, 8, 64}));
+  EXPECT_EQ(parse_count_list("--t", "1e3..1e6x10"), (std::vector<size_t>{1000, 10000, 100000, 1000000}));
+  EXPECT_EQ(parse_count_list("--l", "1..64x4"), (std::vector<size_t>{1, 4, 16, 64}));
+  EXPECT_EQ(parse_count_list("--l", "1..10x3"), (std::vector<size_t>{1, 3, 9}));
+  EXPECT_EQ(parse_count_list("--l", "2,1..4x2"), (std::vector<size_t>{2, 1, 2, 4}));
+  auto sizes = parse_size_list("--size", "640x360,1280x720");
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(sizes[1].width, 1280);
+  EXPECT_EQ(sizes[1].height, 720);
+}
+
+TEST(Parse, BadValuesNameTheOptionAndTheValue) {
+  auto expect_bad = [](auto f, const std::string& needle) {
+    try {
+      f();
+      ADD_FAILURE() << "accepted: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_bad([] { parse_count("--frames", "-3"); }, "--frames: '-3': must not be negative");
+  expect_bad([] { parse_count("--frames", "ten"); }, "--frames: 'ten': not a number");
+  expect_bad([] { parse_count("--frames", "1.5"); }, "whole number");
+  expect_bad([] { parse_count("--frames", "nan"); }, "not a finite number");
+  expect_bad([] { parse_count_list("--triangles", "1e3..1e6"); }, "needs a factor");
+  expect_bad([] { parse_count_list("--triangles", "1e6..1e3x10"); }, "ends below its start");
+  expect_bad([] { parse_count_list("--triangles", "1e3..1e6x1"); }, "factor must exceed 1");
+  expect_bad([] { parse_count_list("--triangles", "1,,2"); }, "empty list item");
+  expect_bad([] { parse_size_list("--size", "0x0"); }, "at least 1");
+  expect_bad([] { parse_size_list("--size", "640"); }, "WIDTHxHEIGHT");
+}
+
+size_t cases_of(const std::vector<std::string>& args) { return plan_sweep(parse_run_options(args)).cases.size(); }
+
+TEST(RunOptions, PresetsHaveTheDesignedCaseCounts) {
+  EXPECT_EQ(cases_of({"--preset", "quick"}), 24u);
+  EXPECT_EQ(cases_of({"--preset", "default"}), 48u);
+  EXPECT_EQ(cases_of({"--preset", "ci"}), 24u);
+  const SweepConfig ci = parse_run_options({"--preset", "ci"});
+  EXPECT_EQ(ci.processes, 15u);  // 15 pairs under ab: enough for Holm over 25 tests (docs/ci.md)
+  EXPECT_EQ(ci.cpus, "last");
+  EXPECT_EQ(ci.draw, DrawChoice::Elements);
+  const SweepConfig o = parse_run_options({"--preset", "quick", "--lights", "64", "--frames", "7"});
+  EXPECT_EQ(o.lights, (std::vector<size_t>{64}));  // explicit options override the preset
+  EXPECT_EQ(o.frames, 7u);
+  EXPECT_EQ(o.triangles.size(), 3u);
+  // The presets keep the lecture's four variants; --variants reaches the others.
+  EXPECT_EQ(o.variants, (std::vector<std::string>{"simple", "vertex", "pixel", "lightmap"}));
+}
+
+TEST(RunOptions, ASceneFilesTrianglesAndLightsAreItsDefaults) {
+  const std::string dir = test::temp_dir("defaults");
+  std::ofstream(dir + "/s.json") << R"({"name": "small", "generator": "spheres", "triangles": 4000, "lights": {"count": 3}})";
+  const SweepPlan own = plan_sweep(parse_run_options({"--scene", dir + "/s.json", "--variants", "pixel"}));
+  ASSERT_EQ(own.cases.size(), 1u);  // not the preset's 3 x 3 triangle and light counts
+  EXPECT_EQ(own.cases[0].requested_triangles, 4000u);
+  EXPECT_EQ(own.cases[0].lights, 3u);
+  const SweepPlan given = plan_sweep(parse_run_options({"--scene", dir + "/s.json", "--variants", "pixel", "--lights", "1,2"}));
+  EXPECT_EQ(given.cases.size(), 2u);  // the command line overrides the file
+  EXPECT_EQ(given.cases[1].lights, 2u);
+  EXPECT_EQ(given.cases[1].requested_triangles, 4000u);
+}
+
+struct BadInput {
+  const char* name;
+  std::vector<std::string> args;
+  std::string file;    // scene file contents ("" = none), passed as --scene
+  std::string expect;  // a piece of the one-line message
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }  // names the CTest entry
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, NamesTheOptionOrFieldAndTheValue) {
+  const BadInput& b = GetParam();
+  std::vector<std::string> args = b.args;
+  if (!b.file.empty()) {
+    const std::string dir = test::temp_dir(std::string("bad-") + b.name);
+    std::ofstream(dir + "/scene.json") << b.file;
+    args.insert(args.end(), {"--scene", dir + "/scene.json"});
+  }
+  try {
+    (void)plan_sweep(parse_run_options(args));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(b.expect), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Run, BadInputTest,
+    ::testing::Values(
+        BadInput{"missing_scene", {"--scene", "/nonexistent/scene.json"}, "", "/nonexistent/scene.json: cannot open"},
+        BadInput{"malformed_json", {}, "{\n  \"generator\": \"spheres\",\n  \"lights\": {,\n}", "scene.json:3: malformed JSON"},
+        BadInput{"unknown_generator", {}, R"({"generator": "teapot"})", "field 'generator': unknown generator 'teapot'"},
+        BadInput{"unknown_field", {}, R"({"generator": "spheres", "shinyness": 3})", "field 'shinyness': unknown field"},
+        BadInput{"zero_attenuation", {}, R"({"generator": "spheres", "lights": {"attenuation": [0, 0, 0]}})",
+                 "field 'lights.attenuation': k0 = k1 = k2 = 0"},
+        BadInput{"non_finite", {}, "{\"generator\": \"spheres\",\n \"global_ambient\": [0.1, 1e999, 0.1]}",
+                 "scene.json:2: number '1e999' is not finite"},
+        BadInput{"shininess_range", {}, R"({"generator": "spheres", "params": {"sphere_material": {"shininess": 200}}})",
+                 "field 'params.sphere_material.shininess': value 200 is out of range [0, 128]"},
+        BadInput{"negative_colour", {}, R"({"generator": "spheres", "global_ambient": -1})", "field 'global_ambient': value -1 is out of range"},
+        BadInput{"light_count_range", {}, R"({"generator": "spheres", "lights": {"count": 2000}})", "field 'lights.count': value 2000"},
+        BadInput{"missing_texture", {}, R"({"generator": "spheres", "params": {"ground_material": {"albedo_texture": "nope.png"}}})",
+                 "field 'params.ground_material.albedo_texture': no such file"},
+        BadInput{"unknown_scene", {"--scene", "nosuchscene"}, "", "--scene: unknown scene 'nosuchscene'"},
+        BadInput{"missing_obj", {"--scene", "/nonexistent/mesh.obj"}, "", "/nonexistent/mesh.obj: no such file"},
+        BadInput{"unknown_variant", {"--variants", "pixel,phong"}, "", "--variants: unknown variant 'phong'"},
+        BadInput{"unknown_backend", {"--backend", "vulkan"}, "", "--backend: unknown backend 'vulkan'"},
+        BadInput{"unknown_preset", {"--preset", "huge"}, "", "--preset: unknown preset 'huge'"},
+        BadInput{"unknown_option", {"--frmaes", "3"}, "", "unknown option '--frmaes'"},
+        BadInput{"missing_value", {"--frames"}, "", "--frames: missing value"},
+        BadInput{"negative_count", {"--lights", "-1"}, "", "--lights: '-1': must not be negative"},
+        BadInput{"non_numeric", {"--triangles", "lots"}, "", "--triangles: 'lots': not a number"},
+        BadInput{"too_few_triangles", {"--triangles", "1"}, "", "--triangles: 1 is below the minimum of 2"},
+        BadInput{"too_many_lights", {"--lights", "1025"}, "", "--lights: 1025 is out of range [1, 1024]"},
+        BadInput{"size_zero", {"--size", "0x0"}, "", "--size: '0x0': width and height must be at least 1"},
+        BadInput{"zero_frames", {"--frames", "0"}, "", "--frames: must be at least 1"},
+        BadInput{"zero_rounds", {"--rounds", "0"}, "", "--rounds: must be at least 1"},
+        BadInput{"ref_spp", {"--ref-spp", "0"}, "", "--ref-spp: 0 is out of range [1, 16]"},
+        BadInput{"nothing_to_do", {"--no-error", "--no-timing"}, "", "leave nothing to do"},
+        BadInput{"processes_untimed", {"--no-timing", "--processes", "3"}, "", "--processes: 3 needs timed frames"},
+        BadInput{"process_past_processes", {"--processes", "3", "--process", "4", "--out", "x"}, "", "--process: 4 is out of range [1, --processes 3]"},
+        BadInput{"process_without_out", {"--processes", "3", "--process", "2"}, "", "--process: needs --out DIR"},
+        BadInput{"resume_without_out", {"--resume"}, "", "--resume: needs --out DIR"},
+        BadInput{"shard_malformed", {"--shard", "3"}, "", "--shard: '3': expected I/N"},
+        BadInput{"shard_range", {"--shard", "3/2"}, "", "--shard: '3/2': needs 1 <= I <= N"},
+        BadInput{"cpus_unknown", {"--cpus", "4095"}, "", "--cpus: '4095': CPU 4095 is not one this process may run on"},
+        BadInput{"cpus_malformed", {"--cpus", "0,x"}, "", "--cpus: '0,x': 'x' is not a CPU number"},
+        BadInput{"cpus_backwards", {"--cpus", "1-0"}, "", "--cpus: '1-0': the range '1-0' runs backwards"},
+        BadInput{"memory", {"--triangles", "1e11"}, "", "GiB of memory is available"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace shadebench

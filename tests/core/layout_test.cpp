@@ -1,0 +1,98 @@
+// The layout is the architecture (docs/design.md, Layout): three layers that depend one way, read here
+// from the #include lines of the source tree itself.
+//   0 core: harness/core/, scenes/     no GL at all
+//   1 GL:   harness/gl/, variants/     contexts, targets, frame timing, the variants
+//   2 app:  harness/app/, harness/main.cpp
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
+#include <set>
+
+namespace shadebench {
+namespace {
+namespace fs = std::filesystem;
+
+int layer_of(const std::string& path) {
+  for (const char* p : {"harness/core/", "scenes/"})
+    if (path.rfind(p, 0) == 0) return 0;
+  for (const char* p : {"harness/gl/", "variants/"})
+    if (path.rfind(p, 0) == 0) return 1;
+  if (path.rfind("harness/app/", 0) == 0 || path == "harness/main.cpp") return 2;
+  return -1;
+}
+
+struct Source {
+  std::vector<std::string> project, system;  // "quoted" and <angled> includes
+};
+
+std::map<std::string, Source> sources() {
+  std::map<std::string, Source> out;
+  const fs::path root = SHADEBENCH_SOURCE_DIR;
+  const std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  for (const char* top : {"harness", "scenes", "variants"})
+    for (const auto& e : fs::recursive_directory_iterator(root / top)) {
+      const std::string ext = e.path().extension().string();
+      if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
+      Source s;
+      std::ifstream in(e.path());
+      std::smatch m;
+      for (std::string line; std::getline(in, line);)
+        if (std::regex_search(line, m, include)) (m[1] == "\"" ? s.project : s.system).push_back(m[2]);
+      out[fs::relative(e.path(), root).generic_string()] = s;
+    }
+  return out;
+}
+
+TEST(Layout, EveryFileBelongsToALayerAndIncludesOnlyItsOwnOrLower) {
+  const auto all = sources();
+  ASSERT_GT(all.size(), 50u);
+  for (const auto& [file, s] : all) {
+    const int layer = layer_of(file);
+    EXPECT_GE(layer, 0) << file << " is in no layer";
+    for (const auto& inc : s.project) {
+      EXPECT_TRUE(all.count(inc)) << file << " includes " << inc << ", which is not a project header";
+      EXPECT_LE(layer_of(inc), layer) << file << " (layer " << layer << ") includes " << inc << " (layer " << layer_of(inc) << ")";
+    }
+  }
+}
+
+TEST(Layout, TheCoreKnowsNoGl) {
+  for (const auto& [file, s] : sources())
+    if (layer_of(file) == 0)
+      for (const auto& inc : s.system)
+        for (const char* gl : {"glad/", "EGL/", "GL/", "GLFW/", "OpenImageIO/"})
+          if (inc.rfind(gl, 0) == 0 && file != "harness/core/image_io_oiio.cpp")
+            ADD_FAILURE() << file << " includes <" << inc << ">";
+}
+
+TEST(Layout, NoIncludeCycles) {
+  const auto all = sources();
+  std::map<std::string, int> state;  // 1 on the path, 2 done
+  std::vector<std::string> path;
+  std::function<void(const std::string&)> visit = [&](const std::string& f) {
+    state[f] = 1;
+    path.push_back(f);
+    for (const auto& inc : all.at(f).project) {
+      if (!all.count(inc)) continue;
+      if (state[inc] == 1) {
+        std::string cycle;
+        for (auto it = std::find(path.begin(), path.end(), inc); it != path.end(); ++it) cycle += *it + " -> ";
+        ADD_FAILURE() << "include cycle: " << cycle << inc;
+      } else if (state[inc] == 0) {
+        visit(inc);
+      }
+    }
+    path.pop_back();
+    state[f] = 2;
+  };
+  for (const auto& [f, s] : all)
+    if (state[f] == 0) visit(f);
+}
+
+}  // namespace
+}  // namespace shadebench
