@@ -87,7 +87,7 @@ Material material(const nlohmann::json& j, const std::string& source, const std:
     if (j.contains("ambient")) m.ambient = vec3(j, "ambient", source, 0.0f, 1e3f);
     if (j.contains("diffuse")) m.diffuse = vec3(j, "diffuse", source, 0.0f, 1e3f);
     if (j.contains("specular")) m.specular = vec3(j, "specular", source, 0.0f, 1e3f);
-    // Fixed-function OpenGL accepts shininess in [0, 128] (shading-models.md, section 2).
+    // Fixed-function OpenGL accepts shininess in [0, 128] (docs/shading-models.md, section 2).
     if (j.contains("shininess")) m.shininess = static_cast<float>(number(j, "shininess", source, 0.0, 128.0));
     if (j.contains("albedo_texture")) m.albedo_path = string(j, "albedo_texture", source);
   } catch (const InputError& e) {

@@ -26,7 +26,7 @@ struct AlbedoTexture {
   int width = 0, height = 0;
   std::vector<unsigned char> srgb8;  // width * height * 3
   std::vector<float> linear;         // the same, sRGB-decoded exactly (what GL is given: drivers'
-                                     // own sRGB decoding is approximate, llvmpipe's by ~0.4%)
+                                     // own sRGB decoding is approximate)
   glm::dvec3 sample_linear(double u, double v) const;
 };
 // Throws InputError naming the file.

@@ -1,4 +1,4 @@
-// The pinned `spheres` scene (design.md, Scenes): 3x3 unit spheres, centres 3 apart, resting on a
+// The pinned `spheres` scene (docs/design.md, Scenes): 3x3 unit spheres, centres 3 apart, resting on a
 // 12x12 ground square; the ground takes ~10% of the triangle budget, the spheres share the rest.
 #include <cmath>
 #include <cstdlib>

@@ -1,154 +1,168 @@
 #!/usr/bin/env bash
-# How trustworthy is `compare` as a CI gate on this (noisy) machine?
-#  1. Ten A/A pairs: the same build, `--preset ci`, back to back; counts the pairs compare flags
-#     (target: none of ten).
-#  2. Sensitivity: the second run of each pair with every case's frame times (ms and cpu_ms) but the
-#     calibration's scaled by 1 + s; reports the smallest s that compare flags (target: at most the
-#     threshold plus 3 points, 8% at the default 5%).
-#  3. Sensitivity to a slowdown of one case alone (ONE, default the 1e4-triangle 8-light pixel case).
-#  4. The protocol of a CI job that keeps its last runs: the two runs of pair i-1 pooled as the
-#     baseline of run a_i; counts false alarms and runs with unreliable cases.
-#  5. With INTERLEAVED=N: N more A/A pairs whose processes alternate (scripts/ab_compare.sh with this
-#     build on both sides, the protocol of an A/B job), with the same counts and sensitivities.
-# Pairs whose runs shared no machine state for 9 rounds are judged across states (a change must pass a
-# wider margin, `compare --help`), so the scan of s goes on to 100%. "flagged" is compare's exit 1: a
-# case's regression or the suite's (the geometric mean over the cases); the note says which.
+# How far the regression gate can be trusted on this machine (docs/ci.md, The gate, measured): PAIRS
+# A/A comparisons of the ci workload with `shadebench ab` (this build on both sides), then the same
+# pairs again with the new side's frames scaled:
+#   A/A        the pairs compare flags (false regressions), and those it calls improved or inconclusive
+#   every case slower by EVERY (default 0.08): the pairs that flag it
+#   one case   slower by ONE (default 0.10), each case in turn: the share of pairs that flag it
+# each with its exact (Clopper-Pearson) 95% interval; each case's process-to-process spread (the sd of
+# its paired log ratios over sqrt 2, the noise one process adds); side a of each ab against side b of
+# every other (stored baselines of other times, judged as independent runs); and each ab's wall time.
 # Usage: scripts/bench_compare.sh [PAIRS] [BUILD_DIR]
-#   KEEP=DIR   keep the run folders in DIR (a1, b1, a2, ...) instead of a temporary folder
-#   REUSE=DIR  judge the run folders already in DIR instead of running new ones
-#   ONE=CASE   the case slowed alone in step 3
-#   COMPARE_ARGS="..."  more options for every compare call, e.g. "--response FILE" (shadebench fit-response)
-#   FIT=N      first run N more pairs into DIR/fit (or reuse them with REUSE) and fit each case's response
-#              to the dense calibration from those 2N runs (shadebench fit-response); every compare then
-#              uses it (--response), so the A/A pairs are judged by a response fitted on other runs
+#   KEEP=DIR      keep the ab folders in DIR (ab1, ab2, ...; a later call adds the pairs it lacks)
+#   REUSE=DIR     judge the ab folders already in DIR, run none
+#   RUN_ARGS=...  run options for ab (default: --preset ci)
 set -euo pipefail
-pairs=${1:-10}
+pairs=${1:-20}
 build=${2:-build}
-sb="$build/shadebench"
-read -r -a compare_args <<< "${COMPARE_ARGS:-}"
+sb="$(cd "$(dirname "$build/shadebench")" && pwd)/shadebench"
 [ -x "$sb" ] || { echo "bench_compare: $sb not built (run the README's test command first)" >&2; exit 2; }
+read -r -a run_args <<< "${RUN_ARGS:---preset ci}"
 if [ -n "${REUSE:-}" ]; then
   runs=$REUSE
 elif [ -n "${KEEP:-}" ]; then
   runs=$KEEP
-  mkdir -p "$runs"
 else
   runs=$(mktemp -d)
   trap 'rm -rf "$runs"' EXIT
 fi
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"; [ -n "${REUSE:-}${KEEP:-}" ] || rm -rf "$runs"' EXIT
-fit=${FIT:-0}
-if [ "$fit" -gt 0 ]; then
-  for i in $(seq 1 "$fit"); do
-    for side in a b; do
-      if [ -z "${REUSE:-}" ]; then
-        rm -rf "$runs/fit/$side$i"
-        "$sb" run --preset ci --quiet --out "$runs/fit/$side$i" >/dev/null
-      fi
-    done
-  done
-  fit_runs=()
-  for i in $(seq 1 "$fit"); do fit_runs+=("$runs/fit/a$i" "$runs/fit/b$i"); done
-  "$sb" fit-response "$runs/response.json" "${fit_runs[@]}" >"$tmp/fit.txt"
-  echo "fitted the response on $((2 * fit)) runs: $runs/response.json ($(grep -c lightmap "$tmp/fit.txt") lightmapped cases:$(grep lightmap "$tmp/fit.txt" | awk '{printf " %s", $2}'))"
-  compare_args+=(--response "$runs/response.json")
-fi
-# judge LABEL DIR... : compare the run folders (baselines..., new), print the summary (and what
-# regressed); counts into alarms, improved and unjudged.
-alarms=0 improved=0 unjudged=0
-judge() {
-  local label=$1 rc summary
-  shift
-  set +e
-  "$sb" compare "$@" "${compare_args[@]}" >"$tmp/cmp.txt"
-  rc=$?
-  set -e
-  summary=$(grep 'matched cases' "$tmp/cmp.txt" || echo "compare gave no summary (exit $rc)")
-  echo "$label: exit $rc; $summary"
-  [ "$rc" = 1 ] && alarms=$((alarms + 1)) && grep -E 'REGRESSION|QUALITY' "$tmp/cmp.txt" || true
-  grep -q ' 0 improvement(s).*suite [a-zA-Z]*$' <<<"$summary" && ! grep -q 'suite improvement' <<<"$summary" || improved=$((improved + 1))
-  grep -q ' [1-9][0-9]* unreliable' <<<"$summary" && unjudged=$((unjudged + 1)) || true
-}
-for i in $(seq 1 "$pairs"); do
-  if [ -z "${REUSE:-}" ]; then
-    rm -rf "$runs/a$i" "$runs/b$i"
-    "$sb" run --preset ci --quiet --out "$runs/a$i" >/dev/null
-    "$sb" run --preset ci --quiet --out "$runs/b$i" >/dev/null
-  fi
-  judge "A/A pair $i" "$runs/a$i" "$runs/b$i"
-done
-echo "A/A: compare flagged $alarms of $pairs pairs (target 0)"
-echo "A/A: $improved of $pairs pairs had a false improvement; $unjudged had unreliable cases (no common machine state)"
-
-scale() {  # scale SRC DST FACTOR [CASE]: the frame times (ms and cpu_ms) of every case but the
-           # calibrations (calibration, calibration-dense, calibration-texture), or of CASE alone, times FACTOR
-  rm -rf "$2"
-  mkdir -p "$2"
-  cp "$1/meta.json" "$1/results.csv" "$2/"  # all compare reads, besides frames.csv
-  /usr/bin/python3 - "$1/frames.csv" "$2/frames.csv" "$3" "${4:-}" <<'PY'
-import csv, sys
-src, dst, f, only = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
-rows = list(csv.reader(open(src)))
-cols = [rows[0].index(c) for c in ("ms", "cpu_ms") if c in rows[0]]
-with open(dst, "w", newline="") as out:
-    w = csv.writer(out)
-    w.writerow(rows[0])
-    for r in rows[1:]:
-        if not r[0].startswith("calibration") and (not only or r[0] == only):
-            for c in cols:
-                if r[c]:
-                    r[c] = repr(float(r[c]) * f)
-        w.writerow(r)
-PY
-}
-smallest_flagged() {  # smallest_flagged BASE_DIR NEW_DIR [CASE]
-  local found="" s
-  for s in 0.01 0.02 0.03 0.04 0.05 0.06 0.07 0.08 0.09 0.10 0.12 0.15 0.20 0.25 0.30 0.40 0.50 0.70 1.00; do
-    scale "$2" "$tmp/s" "$(awk -v s="$s" 'BEGIN{print 1+s}')" "${3:-}"
+mkdir -p "$runs"
+if [ -z "${REUSE:-}" ]; then
+  for i in $(seq 1 "$pairs"); do
+    [ -f "$runs/ab$i/compare.json" ] && continue
+    rm -rf "$runs/ab$i"
+    start=$(date +%s.%N)
     set +e
-    "$sb" compare "$1" "$tmp/s" "${compare_args[@]}" >"$tmp/scmp.txt"
+    "$sb" ab "$sb" "$sb" --out "$runs/ab$i" "${run_args[@]}" --quiet >"$runs/ab$i.log" 2>&1
     rc=$?
     set -e
-    if [ "$rc" = 1 ]; then
-      found="$s ($(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* regression(s)' | head -1) of $(grep -o '^[0-9]* matched cases' "$tmp/scmp.txt"))"
-      if grep -q 'suite REGRESSION' "$tmp/scmp.txt"; then found="$found and the suite"; fi
-      break
-    fi
+    [ "$rc" = 2 ] && { echo "bench_compare: ab $i failed (exit 2):" >&2; tail -3 "$runs/ab$i.log" >&2; exit 2; }
+    awk -v s="$start" -v e="$(date +%s.%N)" -v i="$i" -v rc="$rc" 'BEGIN {printf "ab %d: exit %d in %.0f s\n", i, rc, e - s}' | tee "$runs/ab$i.time"
   done
-  unreliable=$(grep 'matched cases' "$tmp/scmp.txt" | grep -o '[0-9]* unreliable' || echo "no summary:")
-  echo "${found:-none up to 100%} [$unreliable at the last step]"
-}
-for i in $(seq 1 "$pairs"); do
-  echo "sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$runs/a$i" "$runs/b$i")"
-done
-one=${ONE:-spheres-t10000-l8-pixel-640x360}  # the lecture's per-pixel shading, mid-size
-for i in $(seq 1 "$pairs"); do
-  echo "sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$runs/a$i" "$runs/b$i" "$one")"
-done
-alarms=0 improved=0 unjudged=0
-for i in $(seq 2 "$pairs"); do
-  p=$((i - 1))
-  judge "pooled baselines a$p b$p -> a$i" "$runs/a$p" "$runs/b$p" "$runs/a$i"
-done
-echo "pooled: compare flagged $alarms of $((pairs > 0 ? pairs - 1 : 0)) runs against the previous pair's two runs; $improved had false improvements, $unjudged unreliable cases"
-interleaved=${INTERLEAVED:-0}
-[ "$interleaved" -gt 0 ] || exit 0
-alarms=0 improved=0 unjudged=0
-for i in $(seq 1 "$interleaved"); do
-  if [ -z "${REUSE:-}" ]; then
-    rm -rf "$runs/ab$i"
-    set +e
-    "$(dirname "$0")/ab_compare.sh" "$sb" "$sb" "$runs/ab$i" >/dev/null
-    [ $? = 2 ] && echo "interleaved pair $i: ab_compare.sh failed (exit 2)"
-    set -e
-  fi
-  judge "interleaved A/A pair $i" "$runs/ab$i/base" "$runs/ab$i/new"
-done
-echo "interleaved A/A: compare flagged $alarms of $interleaved pairs; $improved had a false improvement, $unjudged unreliable cases"
-for i in $(seq 1 "$interleaved"); do
-  echo "interleaved sensitivity, pair $i: every case slower: smallest slowdown flagged: $(smallest_flagged "$runs/ab$i/base" "$runs/ab$i/new")"
-done
-for i in $(seq 1 "$interleaved"); do
-  echo "interleaved sensitivity, pair $i: $one alone slower: smallest slowdown flagged: $(smallest_flagged "$runs/ab$i/base" "$runs/ab$i/new" "$one")"
-done
+fi
+/usr/bin/python3 - "$sb" "$runs" "$pairs" "${EVERY:-0.08}" "${ONE:-0.10}" <<'PY'
+import csv, json, math, os, shutil, statistics, subprocess, sys, tempfile
+sb, runs, pairs, every, one = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+folders = [os.path.join(runs, f"ab{i}") for i in range(1, pairs + 1) if os.path.exists(os.path.join(runs, f"ab{i}", "ab.json"))]
+
+def compare(folder):
+    out = subprocess.run([sb, "compare", f"{folder}/a", f"{folder}/b", "--json", f"{folder}/bench.json"], capture_output=True, text=True)
+    if out.returncode == 2:
+        sys.exit(f"bench_compare: compare failed on {folder}: {out.stderr.strip()}")
+    return out.returncode, json.load(open(f"{folder}/bench.json"))
+
+def scaled(folder, factor, only=None):
+    """A copy of the ab folder whose b side's frames (every case, or `only`) take `factor` times as long."""
+    tmp = tempfile.mkdtemp()
+    shutil.copy(f"{folder}/ab.json", tmp)
+    os.symlink(os.path.abspath(f"{folder}/a"), f"{tmp}/a")
+    os.makedirs(f"{tmp}/b")
+    for f in ("meta.json", "results.csv", "calibration.csv"):
+        shutil.copy(f"{folder}/b/{f}", f"{tmp}/b/{f}")
+    rows = list(csv.reader(open(f"{folder}/b/frames.csv")))
+    cols = [rows[0].index("ms"), rows[0].index("cpu_ms")]
+    with open(f"{tmp}/b/frames.csv", "w", newline="") as out:
+        w = csv.writer(out)
+        w.writerow(rows[0])
+        for r in rows[1:]:
+            if only is None or r[0] == only:
+                for c in cols:
+                    if r[c]:
+                        r[c] = repr(float(r[c]) * factor)
+            w.writerow(r)
+    return tmp
+
+def clopper_pearson(k, n):
+    def cdf(p, k):  # P(X <= k), X ~ Binomial(n, p)
+        return sum(math.comb(n, j) * p**j * (1 - p)**(n - j) for j in range(k + 1))
+    def solve(f):
+        lo, hi = 0.0, 1.0
+        for _ in range(100):
+            mid = (lo + hi) / 2
+            (lo, hi) = (mid, hi) if f(mid) else (lo, mid)
+        return (lo + hi) / 2
+    lo = 0.0 if k == 0 else solve(lambda p: 1 - cdf(p, k - 1) < 0.025)
+    hi = 1.0 if k == n else solve(lambda p: cdf(p, k) > 0.025)
+    return lo, hi
+
+def share(k, n):
+    lo, hi = clopper_pearson(k, n)
+    return f"{k} of {n} [95% interval {lo:.2f}-{hi:.2f}]"
+
+n = len(folders)
+if n == 0:
+    sys.exit("bench_compare: no ab folders")
+aa = [compare(f) for f in folders]
+print(f"A/A: {share(sum(rc == 1 for rc, _ in aa), n)} flagged (false regressions)")
+print(f"A/A: {share(sum(j['improvements'] > 0 or j['suite']['verdict'] == 'improvement' for _, j in aa), n)} with a false improvement")
+print(f"A/A: {share(sum(rc == 3 for rc, _ in aa), n)} inconclusive (exit 3)")
+for (rc, j), f in zip(aa, folders):
+    bad = [c["case"] for c in j["cases"] if c["verdict"] != "unchanged"]
+    if rc != 0 or bad:
+        print(f"  {os.path.basename(f)}: exit {rc}; not unchanged: {', '.join(bad) or '-'}; suite {j['suite']['verdict']}")
+calib = [j["calibration"]["ratio"] for _, j in aa if j["calibration"]["ratio"]]
+print(f"A/A calibration ratio b/a: {min(calib):.4f} to {max(calib):.4f}")
+dropped = sum(len(j.get("dropped_pairs", [])) for _, j in aa)
+print(f"pairs left out (the calibration moved past {aa[0][1].get('pair_tolerance', 0):.0%} within them): {dropped} of {sum(j.get('pairs', 0) for _, j in aa)}")
+cases = [c["case"] for c in aa[0][1]["cases"]]
+
+# Each case's process-to-process spread: the sd of its paired log ratios over sqrt 2, over the pairs
+# compare kept, mean over the comparisons.
+def per_process(folder, side):
+    v = {}
+    for r in csv.DictReader(open(f"{folder}/{side}/frames.csv")):
+        v.setdefault(r["case"], {}).setdefault(int(r["process"]), []).append(float(r[aa[0][1]["samples"]]))
+    return {c: {p: statistics.median(x) for p, x in ps.items()} for c, ps in v.items()}
+spread = {c: [] for c in cases}
+for f, (_, j) in zip(folders, aa):
+    a, b = per_process(f, "a"), per_process(f, "b")
+    dropped = set(j.get("dropped_pairs", []))
+    for c in cases:
+        d = [math.log(b[c][p] / a[c][p]) for p in a[c] if p in b[c] and p not in dropped]
+        if len(d) > 1:
+            spread[c].append(statistics.stdev(d) / math.sqrt(2))
+
+flagged = 0
+for f in folders:
+    tmp = scaled(f, 1 + every)
+    rc, _ = compare(tmp)
+    flagged += rc == 1
+    shutil.rmtree(tmp)
+print(f"every case {every:.0%} slower: {share(flagged, n)} flagged")
+print(f"one case {one:.0%} slower, each case in turn (spread: mean over the pairs):")
+for c in cases:
+    k = 0
+    for f in folders:
+        tmp = scaled(f, 1 + one, c)
+        rc, j = compare(tmp)
+        k += rc == 1 and any(x["case"] == c and x["verdict"] == "REGRESSION" for x in j["cases"])
+        shutil.rmtree(tmp)
+    s = statistics.mean(spread[c]) if spread[c] else float("nan")
+    print(f"  {c:<40} spread {s:.4f}  {share(k, n)}")
+# Stored baselines: side a of one ab against side b of another, measured minutes to an hour apart and
+# not interleaved, so compared as independent runs with the calibration as the diagnostic.
+outcomes = {0: 0, 1: 0, 3: 0}
+moved = []
+for i, fa in enumerate(folders):
+    for k, fb in enumerate(folders):
+        if i == k:
+            continue
+        out = subprocess.run([sb, "compare", f"{fa}/a", f"{fb}/b", "--json", f"{fb}/stored.json"], capture_output=True, text=True)
+        if out.returncode == 2:
+            sys.exit(f"bench_compare: compare failed: {out.stderr.strip()}")
+        outcomes[out.returncode] += 1
+        moved.append(json.load(open(f"{fb}/stored.json"))["calibration"]["ratio"])
+total = sum(outcomes.values())
+if total:
+    print(f"stored baselines (a of one ab against b of another, every ordered pair): {share(outcomes[1], total)} flagged, "
+          f"{share(outcomes[3], total)} inconclusive, {share(outcomes[0], total)} unchanged")
+    print(f"  their calibration ratios: {min(moved):.3f} to {max(moved):.3f}; within 2%: {sum(abs(math.log(m)) <= math.log(1.02) for m in moved)} of {total}")
+times = []
+for f in folders:
+    t = f"{f}.time"
+    words = open(t).read().split() if os.path.exists(t) else []
+    if len(words) >= 2:
+        times.append(float(words[-2]))
+if times:
+    print(f"ab wall time: {min(times):.0f} to {max(times):.0f} s (median {statistics.median(times):.0f}) over {len(times)} comparisons")
+PY

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Speed against the peer: glmark2's phong shading of bunny.obj and shadebench's `pixel` variant on the
 # same mesh at 800x600 with 1 light, in alternating rounds. This machine switches between speed states
-# (shadebench's calibration row moves by 2x between runs), so each round is a pair measured back to
+# (docs/machine.md), so each round is a pair measured back to
 # back, and the verdict is the median of the per-round ratios, not a ratio of medians.
 # Both draw paths of shadebench are measured, since llvmpipe's indexed draws may be slower.
 # Usage: scripts/bench_glmark2.sh [ROUNDS] [SECONDS_PER_RUN] [BUILD_DIR]

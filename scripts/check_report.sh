@@ -11,7 +11,7 @@ if ! command -v chromium >/dev/null; then
 fi
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT
-# Flags from machine-notes.md: without the background-networking ones Chromium floods the closed network.
+# Flags from docs/machine.md: without the background-networking ones Chromium floods the closed network.
 flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
        --disable-component-update --disable-sync --user-data-dir="$profile" --enable-logging=stderr --v=0)
 chromium "${flags[@]}" --window-size=1400,9000 --screenshot="$run/report-screenshot.png" "file://$run/report.html" \

@@ -1,19 +1,21 @@
 #!/usr/bin/python3
 """The README's image grid from a run folder: for one configuration, the reference and each variant's
 render in the top row, their error heatmaps beneath (black under the reference), each at half size.
+The variants are the configuration's cases, in the run's order.
 
 Usage: /usr/bin/python3 scripts/make_grid.py RUN_DIR CONFIG [OUT.png]
-  CONFIG is the case id without the variant, e.g. spheres-t10000-l8-640x360.
+  CONFIG is a case id without its variant, e.g. spheres-t10000-l8-640x360.
 """
 import os
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.image as mpimg
-import numpy as np
+import matplotlib.image as mpimg  # noqa: E402
+import numpy as np  # noqa: E402
 
-VARIANTS = ["simple", "vertex", "pixel", "lightmap"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_folder import RunFolder  # noqa: E402
 
 
 def rgb(path):
@@ -35,19 +37,18 @@ def main():
     run, config = sys.argv[1], sys.argv[2]
     out = sys.argv[3] if len(sys.argv) > 3 else os.path.join(run, "grid.png")
     scene, size = config.rsplit("-", 1)
+    folder = RunFolder(run)
+    ids = [c["case"] for c in folder.cases if c["case"] == f"{scene}-{c['variant']}-{size}" and c["status"] == "ok"]
+    if not ids:
+        sys.exit(f"make_grid: {run} has no ok case of {config}")
     images = os.path.join(run, "images")
-    top, bottom = [], []
-    first = os.path.join(images, f"{scene}-{VARIANTS[0]}-{size}")
-    if not os.path.exists(first + ".ref.png"):
-        sys.exit(f"make_grid: {first}.ref.png not found (run without --no-error?)")
-    top.append(half(rgb(first + ".ref.png")))
-    bottom.append(np.zeros_like(top[0]))
-    for v in VARIANTS:
-        base = os.path.join(images, f"{scene}-{v}-{size}")
-        if not os.path.exists(base + ".png"):
-            sys.exit(f"make_grid: {base}.png not found")
-        top.append(half(rgb(base + ".png")))
-        bottom.append(half(rgb(base + ".heat.png")))
+    if not os.path.exists(os.path.join(images, ids[0] + ".ref.png")):
+        sys.exit(f"make_grid: {ids[0]}.ref.png not found (run without --no-error?)")
+    top = [half(rgb(os.path.join(images, ids[0] + ".ref.png")))]
+    bottom = [np.zeros_like(top[0])]
+    for i in ids:
+        top.append(half(rgb(os.path.join(images, i + ".png"))))
+        bottom.append(half(rgb(os.path.join(images, i + ".heat.png"))))
     grid = np.concatenate([np.concatenate(top, axis=1), np.concatenate(bottom, axis=1)], axis=0)
     mpimg.imsave(out, np.clip(grid, 0.0, 1.0))
     print(out)

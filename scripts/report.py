@@ -6,7 +6,6 @@ Usage: /usr/bin/python3 scripts/report.py RUN_DIR
 
 The report opens from disk with no network: plots and images are files beside it.
 """
-import csv
 import html
 import json
 import math
@@ -19,38 +18,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-VARIANT_STYLE = {  # fixed colours and markers, so that plots of different runs read alike
-    "simple": ("#1f77b4", "o"),
-    "vertex": ("#ff7f0e", "s"),
-    "pixel": ("#2ca02c", "^"),
-    "lightmap": ("#d62728", "D"),
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_folder import RunFolder, num  # noqa: E402
+
+# Colours and markers by the variant's place in the registry (meta.json), so that plots of runs of one
+# version read alike and a new variant needs no edit here.
+PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "h", "<"]
+ORDER = []
 
 
 def style(variant):
-    return VARIANT_STYLE.get(variant, ("#7f7f7f", "x"))
-
-
-def num(row, col):
-    try:
-        v = float(row.get(col, ""))
-    except ValueError:
-        return None
-    return v if math.isfinite(v) else None
-
-
-def load(run):
-    try:
-        rows = list(csv.DictReader(open(os.path.join(run, "results.csv"))))
-        meta = json.load(open(os.path.join(run, "meta.json")))
-    except (OSError, json.JSONDecodeError) as e:
-        sys.exit(f"report.py: {run}: {e}")
-    frames = defaultdict(list)
-    path = os.path.join(run, "frames.csv")
-    if os.path.exists(path):
-        for f in csv.DictReader(open(path)):
-            frames[f["case"]].append(float(f["ms"]))
-    return rows, meta, frames
+    i = ORDER.index(variant) if variant in ORDER else len(ORDER)
+    return PALETTE[i % len(PALETTE)], MARKERS[i % len(MARKERS)]
 
 
 class Plots:
@@ -155,22 +135,28 @@ def panels(plots, rows, name, title, x_col, panel_col, y_fn, ylabel, xlabel, tex
     plots.save(fig, name, title, text)
 
 
-def plot_distributions(plots, rows, frames):
+def plot_distributions(plots, rows, frames, calibration):
     cases = [r for r in rows if frames.get(r["case"])]
     if not cases:
         return
-    fig, ax = plt.subplots(figsize=(11, 0.32 * len(cases) + 1.5))
-    data = [frames[r["case"]] for r in cases]
+    fig, ax = plt.subplots(figsize=(11, 0.32 * (len(cases) + 1) + 1.5))
+    data = [[float(f["ms"]) for f in frames[r["case"]]] for r in cases]
+    labels = [r["case"] for r in cases]
+    colours = [style(r["variant"])[0] for r in cases]
+    if calibration:
+        data.append([float(f["ms"]) for f in calibration])
+        labels.append("calibration (harness/gl/calibration.h)")
+        colours.append("#bbbbbb")
     box = ax.boxplot(data, vert=False, whis=1.5, patch_artist=True, flierprops={"markersize": 2})
-    for patch, r in zip(box["boxes"], cases):
-        patch.set_facecolor(style(r["variant"])[0] if r["variant"] != "calibration" else "#bbbbbb")
+    for patch, colour in zip(box["boxes"], colours):
+        patch.set_facecolor(colour)
         patch.set_alpha(0.6)
-    ax.set_yticks(range(1, len(cases) + 1))
-    ax.set_yticklabels([r["case"] for r in cases], fontsize=7)
+    ax.set_yticks(range(1, len(data) + 1))
+    ax.set_yticklabels(labels, fontsize=7)
     ax.set_xscale("log")
     ax.set_xlabel("frame time (ms, log); box: quartiles, whiskers: 1.5 IQR, dots: Tukey outliers")
     ax.grid(True, axis="x", which="both", alpha=0.3)
-    fig.suptitle("Frame-time distribution of each case (every measured frame, all rounds)")
+    fig.suptitle("Frame-time distribution of each case (every measured frame, all processes)")
     plots.save(fig, "distributions", "Frame-time distributions",
                "One box per case from frames.csv. Outliers are flagged, never dropped.")
 
@@ -212,7 +198,7 @@ def table(rows, cols):
             v = r.get(c, "")
             n = num(r, c)
             integer = ("case", "triangles", "lights", "width", "height", "frames", "outliers", "coverage_mismatch_pixels",
-                       "nan_pixels", "inf_pixels", "interior_pixels")
+                       "nan_pixels", "inf_pixels", "interior_pixels", "processes_measured")
             text = v if n is None or c in integer else fmt(n)
             cells.append(f"<td>{html.escape(text)}</td>")
         out.append("<tr>" + "".join(cells) + "</tr>")
@@ -223,7 +209,7 @@ def image_grid(run, rows):
     parts = []
     by_config = defaultdict(list)
     for r in rows:
-        if r["variant"] != "calibration" and r["status"] == "ok":
+        if r["status"] == "ok":
             by_config[(r["scene"], r["triangles"], r["lights"], r["width"], r["height"])].append(r)
     for (scene, tri, lights, w, h), cases in sorted(by_config.items(), key=lambda kv: (kv[0][0], int(kv[0][1]), int(kv[0][2]))):
         first = cases[0]["case"]
@@ -245,9 +231,11 @@ def main():
     if len(sys.argv) != 2:
         sys.exit("usage: report.py RUN_DIR")
     run = sys.argv[1]
-    rows, meta, frames = load(run)
+    folder = RunFolder(run)
+    rows, meta, frames = folder.cases, folder.meta, folder.frames
+    ORDER.extend(folder.variants())
     plots = Plots(run, meta)
-    ok = [r for r in rows if r["status"] == "ok" and r["variant"] != "calibration"]
+    ok = [r for r in rows if r["status"] == "ok"]
     for scene in dict.fromkeys(r["scene"] for r in ok):
         plot_time_vs_error(plots, rows, scene)
     ms = lambda r: num(r, "frame_ms_median")  # noqa: E731
@@ -261,7 +249,7 @@ def main():
            lambda r: num(r, "interior_rmse"), "interior RMSE (linear, log)", "triangles (log)",
            "Interpolating variants converge as O(h^2) (a slope of -1 per decade of triangles in RMSE); "
            "simple and lightmap flatten where the missing specular dominates.")
-    plot_distributions(plots, rows, frames)
+    plot_distributions(plots, rows, frames, folder.calibration)
     plot_lightmap_cost(plots, rows)
 
     skipped = [r for r in rows if r["status"] != "ok"]
@@ -271,8 +259,9 @@ def main():
         "git": meta.get("git"), "build": meta.get("build"), "command line": " ".join(meta.get("command_line", [])),
         "configuration": meta.get("config"),
     }
-    cols = ["case", "triangles", "lights", "frames", "frame_ms_median", "frame_ms_ci_lo", "frame_ms_ci_hi",
-            "frame_ms_p99", "frame_ms_cv", "outliers", "draw_path", "compile_ms", "upload_ms", "bake_ms",
+    cols = ["case", "triangles", "lights", "frames", "processes_measured", "frame_ms_median", "frame_ms_ci_lo",
+            "frame_ms_ci_hi", "frame_ms_p99", "frame_ms_cv", "frame_ms_process_spread", "outliers", "draw_path",
+            "compile_ms", "upload_ms", "bake_ms",
             "interior_psnr_db", "psnr_db", "ssim", "flip_mean", "coverage_mismatch_pixels", "nan_pixels"]
     plot_html = "\n".join(f'<figure><img src="{p}" alt="{html.escape(t)}"><figcaption><b>{html.escape(t)}.</b> '
                           f'{html.escape(x)} (<a href="{p[:-4]}.svg">SVG</a>)</figcaption></figure>'

@@ -4,11 +4,8 @@
 // so on one CPU it has none and rasterises in the calling thread; on several, its threads inherit the
 // mask.
 //
-// Why: on a shared machine each core switches speed on its own (measured here with `taskset`: the
-// calibration's CPU time per frame on core 0 went 3.2 -> 2.46 ms while core 1 stayed at 2.44 ms), and a
-// process spread over two cores also pays for their interplay (2.78 ms unpinned, then 3.5 ms after core
-// 0 sped up). A process kept on one core sees one speed state at a time, to which the calibration
-// responds like the cases do.
+// Why: on a shared machine each core changes speed on its own, and a process spread over two cores also
+// pays for their interplay; a process kept on one core sees one speed state at a time (docs/machine.md).
 #include <string>
 #include <vector>
 

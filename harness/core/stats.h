@@ -1,5 +1,5 @@
 #pragma once
-// Frame-time statistics exactly as design.md (Timing) defines them.
+// Frame-time statistics exactly as docs/design.md (Timing) defines them.
 #include <cstddef>
 #include <vector>
 

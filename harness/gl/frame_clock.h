@@ -1,6 +1,6 @@
 #pragma once
 // Which clock a frame time comes from. On software rasterisers GL timer queries do not cover
-// rasterisation (machine-notes.md), so `auto` uses the wall clock there and timer queries elsewhere.
+// rasterisation (docs/machine.md), so `auto` uses the wall clock there and timer queries elsewhere.
 #include <array>
 #include <string>
 #include <vector>

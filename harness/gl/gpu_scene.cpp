@@ -115,13 +115,13 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
   glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
   if (scene.albedo) {
     // Decoded on the CPU and filtered as linear floats, as the reference does: a driver's own sRGB8
-    // decoding is approximate (llvmpipe's is off by ~0.4%), which would show up as shading error.
+    // decoding is approximate, which would show up as shading error.
     const AlbedoTexture& a = *scene.albedo;
     glGenTextures(1, &albedo_);
     glBindTexture(GL_TEXTURE_2D, albedo_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, a.width, a.height, 0, GL_RGB, GL_FLOAT, a.linear.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // no mipmaps (design.md, Scenes)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // no mipmaps (docs/design.md, Scenes)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);

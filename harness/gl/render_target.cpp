@@ -98,7 +98,7 @@ ImageRgbaF RenderTarget::read_color() const {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, raw.data());
-  // GL's origin is the bottom-left: flip once here so that row 0 is the top row (design.md, Conventions).
+  // GL's origin is the bottom-left: flip once here so that row 0 is the top row (docs/design.md, Conventions).
   img.pixels.resize(raw.size());
   const size_t row = static_cast<size_t>(width_) * 4;
   for (int y = 0; y < height_; ++y)

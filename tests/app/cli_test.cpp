@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "harness/core/image_io.h"
 #include "tests/support/process.h"
 
 namespace shadebench {
@@ -39,6 +40,23 @@ TEST(Cli, EveryCommandHasHelpAndAnUnknownOneIsRefused) {
   auto r = test::run_shadebench("frobnicate");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, DiffScoresTwoImageFilesAsTheSweepDoes) {
+  // The fixture pair's RMSE by numpy and FLIP by NVlabs' FLIP.h (tests/fixtures/metrics/expected.json).
+  const std::string dir = SHADEBENCH_FIXTURES_DIR "/metrics/";
+  auto r = test::run_shadebench("diff " + dir + "gradient-noise.ref.exr " + dir + "gradient-noise.test.exr");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("size:        96x64"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rmse:        0.01991578"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("flip_mean:   0.0489"), std::string::npos) << r.out;
+  const std::string small = test::temp_dir("diff") + "/small.png";
+  save_png_rgb8(2, 2, std::vector<unsigned char>(12, 7), "test", small);
+  auto sizes = test::run_shadebench("diff " + dir + "gradient-noise.ref.exr " + small);
+  EXPECT_EQ(sizes.exit_status, 2);
+  auto missing = test::run_shadebench("diff " + dir + "gradient-noise.ref.exr /nonexistent.exr");
+  EXPECT_EQ(missing.exit_status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent.exr: no such file"), std::string::npos) << missing.err;
 }
 
 TEST(Cli, InfoNamesTheRendererAndTheClock) {

@@ -136,22 +136,40 @@ TEST(Compare, TheSidesOfOneAbArePairedAndThePairingCancelsTheMachine) {
   EXPECT_EQ(paired.exit_status(), 1);
 }
 
+TEST(Compare, APairThatStraddledAChangeOfMachineStateIsLeftOut) {
+  // In pairs 3, 9 and 16 the machine switched to a state 40% slower between the pair's two processes
+  // (the calibration shows it); in the others both processes shared a state. The new build is 8% slower.
+  const std::string d = test::temp_dir("straddle");
+  auto slow_in_b = [](uint32_t p) { return p == 3 || p == 9 || p == 16 ? 1.4 : 1.0; };
+  const RunFolder a = make_run(d + "/a", 20, [](int, uint32_t p) { return draw(p, 11); });
+  const RunFolder b = make_run(d + "/b", 20, [&](int, uint32_t p) { return 1.08 * slow_in_b(p) * draw(p, 12); }, slow_in_b, 2);
+  std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
+  const Comparison c = compare(a, b);
+  EXPECT_EQ(c.pairs, 20u);
+  EXPECT_EQ(c.dropped_pairs, (std::vector<uint32_t>{3, 9, 16}));
+  EXPECT_EQ(c.suite.n_base, 17u);
+  EXPECT_EQ(c.regressions, 24u);
+  EXPECT_NEAR(c.suite.ratio, 1.08, 0.01);
+}
+
 TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
-  // Everything, the calibration too, 10% slower in the new run: the machine, or the build? Runs that
+  // Every case 10% slower in the new run and the calibration 5%: the machine, or the build? Runs that
   // were not interleaved cannot tell, and say so (exit 3) rather than correct for it or flag it.
   const std::string d = test::temp_dir("moved");
   const RunFolder a = make_run(d + "/a", 15, same);
-  const RunFolder b = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.1; }, 2);
+  const RunFolder b = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.05; }, 2);
   const Comparison c = compare(a, b);
   EXPECT_TRUE(c.calibration_moved);
-  EXPECT_NEAR(c.calibration.ratio, 1.1, 0.01);
+  EXPECT_NEAR(c.calibration.ratio, 1.05, 0.01);
   EXPECT_EQ(c.regressions, 0u);
   EXPECT_NE(c.cases[0].note.find("the calibration moved by +"), std::string::npos) << c.cases[0].note;
   EXPECT_EQ(c.exit_status(), 3);
-  // Interleaved, the calibration is shown but does not gate: both sides saw the same machine.
+  // Interleaved, the calibration is shown but does not gate the comparison: both sides saw the same
+  // machine, and each pair's calibrations lie within kPairTolerance of each other.
   std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
   const Comparison p = compare(a, b);
   EXPECT_FALSE(p.calibration_moved);
+  EXPECT_TRUE(p.dropped_pairs.empty());
   EXPECT_EQ(p.regressions, 24u);
 }
 

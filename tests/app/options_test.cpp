@@ -56,7 +56,7 @@ TEST(RunOptions, PresetsHaveTheDesignedCaseCounts) {
   EXPECT_EQ(cases_of({"--preset", "default"}), 48u);
   EXPECT_EQ(cases_of({"--preset", "ci"}), 24u);
   const SweepConfig ci = parse_run_options({"--preset", "ci"});
-  EXPECT_EQ(ci.processes, 15u);  // 15 pairs under ab: enough for Holm over 25 tests (docs/ci.md)
+  EXPECT_EQ(ci.processes, 20u);  // 20 pairs under ab: past the 13 that Holm over 25 tests needs (docs/ci.md)
   EXPECT_EQ(ci.cpus, "last");
   EXPECT_EQ(ci.draw, DrawChoice::Elements);
   const SweepConfig o = parse_run_options({"--preset", "quick", "--lights", "64", "--frames", "7"});

@@ -83,7 +83,7 @@ TEST(Metrics, InteriorMaskNeedsTheSameObjectAroundInBothMaps) {
 }
 
 TEST(Metrics, FlipUniformBlackAgainstWhiteIsColourTermOnly) {
-  // metrics.md: 0.967, independent of image size for a uniform difference.
+  // docs/metrics.md: 0.967, independent of image size for a uniform difference.
   ImageRgbaF black = constant(32, 24, 0, 0, 0), white = constant(32, 24, 1, 1, 1);
   EXPECT_NEAR(flip_ldr(black, white, kFlipDefaultPixelsPerDegree), 0.9673252, 5e-4);
   EXPECT_NEAR(flip_ldr(constant(70, 50, 0, 0, 0), constant(70, 50, 1, 1, 1), kFlipDefaultPixelsPerDegree),

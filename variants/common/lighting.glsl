@@ -1,4 +1,4 @@
-// The lecture's lighting terms (shading-models.md), shared by the variants so that they differ only in
+// The lecture's lighting terms (docs/shading-models.md), shared by the variants so that they differ only in
 // where (vertex or fragment) and what they evaluate.
 
 // Unit vector towards light `light` from `p`, and the attenuation att = 1 / (k0 + k1 d + k2 d^2)
@@ -18,7 +18,7 @@ vec3 light_vector(Light light, vec3 p, out float att) {
   return to_light * inv_d;
 }
 
-// max(N.H, 0)^s with s = 0 meaning 1 (design.md, Conventions: GLSL leaves pow(0, 0) undefined).
+// max(N.H, 0)^s with s = 0 meaning 1 (docs/design.md, Conventions: GLSL leaves pow(0, 0) undefined).
 float specular_power(float n_dot_h, float shininess) {
   return shininess == 0.0 ? 1.0 : pow(max(n_dot_h, 0.0), shininess);
 }
@@ -35,7 +35,7 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
 }
 
 // The full model: Lambert plus Blinn-Phong specular with the exact local viewer e (unit, towards the
-// camera) and H = normalize(L + E), specular only where N.L > 0 (shading-models.md, section 4).
+// camera) and H = normalize(L + E), specular only where N.L > 0 (docs/shading-models.md, section 4).
 // The ambient + diffuse part (which an albedo multiplies) and the specular part come back apart.
 void shade_blinn_phong_terms(vec3 p, vec3 n, vec3 e, Material m, out vec3 ambient_diffuse, out vec3 specular) {
   ambient_diffuse = u_global_ambient * m.ambient.rgb;

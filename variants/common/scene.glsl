@@ -1,7 +1,6 @@
 // The scene as every variant sees it: lights and per-object materials in uniform blocks (std140
 // layouts mirrored by harness/gl/gpu_scene.cpp), the camera and the global ambient as uniforms.
-// A light is 64 bytes, so that 1024 of them fit the 64 KiB that GL guarantees a uniform block;
-// uniform blocks are read faster than storage blocks on llvmpipe.
+// A light is 64 bytes, so that 1024 of them fit the 64 KiB that GL guarantees a uniform block.
 struct Light {
   vec4 position;     // w = 1: point light at xyz; w = 0: directional, xyz towards the light
   vec4 ambient_k0;   // La, k0
@@ -36,7 +35,7 @@ layout(std140, binding = 1) uniform MaterialBlock { Material u_materials[NUM_OBJ
 #endif
 
 #ifdef HAS_ALBEDO
-// The albedo multiplies Ma and Md (design.md, Scenes); ambient.w says whether a material uses it.
+// The albedo multiplies Ma and Md (docs/design.md, Scenes); ambient.w says whether a material uses it.
 layout(binding = 1) uniform sampler2D u_albedo;
 vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albedo, uv).rgb : vec3(1.0); }
 #endif

@@ -1,6 +1,6 @@
 #version 450 core
 // Per-pixel Blinn-Phong with point-light attenuation: the interpolated normal is renormalised and
-// L, d, E and H are exact at each fragment (shading-models.md, 5, with its faults removed).
+// L, d, E and H are exact at each fragment (docs/shading-models.md, 5, with its faults removed).
 #include "../common/scene.glsl"
 #include "../common/lighting.glsl"
 #include "../common/output.glsl"

@@ -1,5 +1,5 @@
 #version 450 core
-// Simple shading: ambient + attenuated Lambert at each vertex, interpolated (shading-models.md, 1).
+// Simple shading: ambient + attenuated Lambert at each vertex, interpolated (docs/shading-models.md, 1).
 #include "../common/scene.glsl"
 #include "../common/object_vert.glsl"
 #include "../common/albedo_vert.glsl"

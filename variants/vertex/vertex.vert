@@ -1,6 +1,6 @@
 #version 450 core
 // Per-vertex (Gouraud) Blinn-Phong: the full model at each vertex, with the exact local viewer and the
-// exact distance to each light at the vertex; the colour is interpolated (shading-models.md, 4). With
+// exact distance to each light at the vertex; the colour is interpolated (docs/shading-models.md, 4). With
 // an albedo texture the ambient + diffuse part and the specular travel apart, so that the fragment
 // stage multiplies only the former (as fixed-function GL's separate specular colour did).
 #include "../common/scene.glsl"

@@ -81,7 +81,18 @@ void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& b
                 c.paired ? "pairs" : "processes a side");
   out << buf;
   out << "calibration: " << interval(c.calibration) << " over " << c.calibration.n_base << "/" << c.calibration.n_new << " processes"
-      << (c.calibration_note.empty() ? "" : "; " + c.calibration_note) << "\n\n";
+      << (c.calibration_note.empty() ? "" : "; " + c.calibration_note) << "\n";
+  if (c.paired) {
+    out << "pairs: " << c.pairs - c.dropped_pairs.size() << " of " << c.pairs << " kept";
+    if (!c.dropped_pairs.empty()) {
+      std::snprintf(buf, sizeof buf, "; left out, the calibration moving past %.0f%% between their two processes (the machine changed state):",
+                    kPairTolerance * 100);
+      out << buf;
+      for (uint32_t p : c.dropped_pairs) out << " " << p;
+    }
+    out << "\n";
+  }
+  out << "\n";
   std::snprintf(buf, sizeof buf, "%-44s %7s %28s %9s %9s  %s\n", "case", "n", "ratio [95% interval]", "p", "level", "verdict");
   out << buf;
   for (const auto& k : c.cases) {
@@ -114,6 +125,7 @@ nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const
                       {"min_processes", c.min_processes}, {"calibration", test(c.calibration)},
                       {"calibration_moved", c.calibration_moved}, {"calibration_note", c.calibration_note},
                       {"calibration_tolerance", o.calibration_tolerance}, {"suite", test(c.suite)},
+                      {"pairs", c.pairs}, {"dropped_pairs", c.dropped_pairs}, {"pair_tolerance", kPairTolerance},
                       {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                       {"improvements", c.improvements}, {"inconclusive", c.inconclusive}, {"exit_status", c.exit_status()},
                       {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}, {"not_compared", c.not_compared}};

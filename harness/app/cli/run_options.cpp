@@ -23,13 +23,13 @@ struct Preset {
 };
 // The lecture's four variants, named so that a new variant joins a preset only when it is added here.
 const std::vector<std::string> kLectureVariants = {"simple", "vertex", "pixel", "lightmap"};
-// ci: the quick cases as the gate's workload (docs/ci.md): 15 processes (the samples compare tests) of
+// ci: the quick cases as the gate's workload (docs/ci.md): 20 processes (the samples compare tests) of
 // 3 rounds, 9 frames each per case, on one CPU, the draw path pinned so that a gate compares like with like.
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> p = {
       {"quick", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}},
       {"default", {"spheres"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}},
-      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, DrawChoice::Elements, 15, 3, 9, 2, 0.0, "last"},
+      {"ci", {"spheres"}, {1000, 10000, 100000}, {1, 8}, {{640, 360}}, DrawChoice::Elements, 20, 3, 9, 2, 0.0, "last"},
       {"full", {"spheres", "bunny"}, {1000, 10000, 100000, 1000000}, {1, 8, 64}, {{1280, 720}}},
   };
   return p;
@@ -41,7 +41,7 @@ std::string run_usage() {
 Renders every case (scene x triangles x lights x size x variant) headless, times it in interleaved
 rounds, renders its scored frame against the reference, and writes a run folder (docs/results.md).
   --preset NAME        quick (24 cases), default (48), ci (the quick cases as the regression gate's
-                       workload: 15 processes of 3 rounds, 9 frames a case each, one CPU, indexed
+                       workload: 20 processes of 3 rounds, 9 frames a case each, one CPU, indexed
                        draws), full (default over every built-in scene)
   --scene LIST         built-in scenes (spheres, bunny), scene files (.json) or OBJ files
   --variants LIST      the lecture's simple,vertex,pixel,lightmap (default), or any of: VARIANTS
@@ -56,7 +56,7 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --warmup N           unmeasured frames per case and round (default 3)
   --rounds N           interleaved rounds per process (default 3)
   --processes N        fresh processes, one after the other, each measuring every case in its
-                       rounds: the independent samples compare tests (default 1; ci: 15)
+                       rounds: the independent samples compare tests (default 1; ci: 20)
   --cpus LIST          all (default), last (the highest-numbered CPU this process may use; ci) or a
                        list such as 1 or 0,2-3. llvmpipe sizes its threads by them
   --clock MODE         auto (timer queries on real GPUs, the wall clock on software rasterisers),

@@ -117,9 +117,10 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   cmp.clock = choose_clock(base, fresh, o.samples);
   const std::set<uint32_t> done_b = base.finished_processes(), done_n = fresh.finished_processes();
 
-  // The calibration: a diagnostic of the machine between runs of different times.
-  cmp.calibration = test_values(process_medians(base.calibration, cmp.clock, done_b),
-                                process_medians(fresh.calibration, cmp.clock, done_n), cmp.paired);
+  // The calibration: a diagnostic of the machine between runs of different times, and between the two
+  // processes of each pair.
+  const Values cal_b = process_medians(base.calibration, cmp.clock, done_b), cal_n = process_medians(fresh.calibration, cmp.clock, done_n);
+  cmp.calibration = test_values(cal_b, cal_n, cmp.paired);
   const int version_b = base.meta.value("calibration", nlohmann::json::object()).value("version", 0);
   const int version_n = fresh.meta.value("calibration", nlohmann::json::object()).value("version", 0);
   char buf[200];
@@ -137,6 +138,19 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     cmp.calibration_moved = !cmp.paired;
   }
   if (cmp.paired && !cmp.calibration_note.empty()) cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
+  // Paired: the processes both finished, less the pairs whose calibration moved between their two
+  // processes (where the calibration cannot tell, every pair stays).
+  std::set<uint32_t> kept;
+  for (uint32_t p : done_b)
+    if (done_n.count(p)) {
+      ++cmp.pairs;
+      auto ib = cal_b.find(p), in = cal_n.find(p);
+      const bool checkable = version_b == version_n && ib != cal_b.end() && in != cal_n.end();
+      if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance)) cmp.dropped_pairs.push_back(p);
+      else kept.insert(p);
+    }
+  const std::set<uint32_t>& use_b = cmp.paired ? kept : done_b;
+  const std::set<uint32_t>& use_n = cmp.paired ? kept : done_n;
 
   // Match the cases by configuration, in the baseline's order.
   std::map<std::string, const CaseResult*> in_base, in_new;
@@ -169,8 +183,8 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     }
     if (b->draw_path != n.draw_path) c.remark = "draw path " + b->draw_path + " -> " + n.draw_path;
     auto fb = base.frames.find(b->id), fn = fresh.frames.find(n.id);
-    Values vb = fb == base.frames.end() ? Values{} : process_medians(fb->second, cmp.clock, done_b);
-    Values vn = fn == fresh.frames.end() ? Values{} : process_medians(fn->second, cmp.clock, done_n);
+    Values vb = fb == base.frames.end() ? Values{} : process_medians(fb->second, cmp.clock, use_b);
+    Values vn = fn == fresh.frames.end() ? Values{} : process_medians(fn->second, cmp.clock, use_n);
     static_cast<Test&>(c) = test_values(vb, vn, cmp.paired);
     c.spread_base = log_sd(vb), c.spread_new = log_sd(vn);
     cmp.cases.push_back(c);
@@ -203,8 +217,8 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
       if (every && used > 0) out[p] = std::exp(sum / static_cast<double>(used));
     }
   };
-  suite_of(false, done_b, suite_b);
-  suite_of(true, done_n, suite_n);
+  suite_of(false, use_b, suite_b);
+  suite_of(true, use_n, suite_n);
   cmp.suite = test_values(suite_b, suite_n, cmp.paired);
 
   // Holm over every case with samples on both sides and the suite.

@@ -8,6 +8,8 @@
 //                 tell, or (runs from different times) a calibration that moved past its tolerance
 // The design follows the runs: the two sides of one `shadebench ab` pair process k with process k
 // (Wilcoxon signed-rank on the log ratios); any other two runs are independent samples (Mann-Whitney U).
+// A pair whose two processes' calibrations differ by more than kPairTolerance straddled a change of the
+// machine's speed, which no longer pairs them: it is left out (docs/ci.md measured why and how far).
 #include <string>
 #include <vector>
 
@@ -24,6 +26,8 @@ struct CompareOptions {
   double quality_tolerance = 0.01;  // relative growth of interior RMSE that is a quality regression
   SampleChoice samples = SampleChoice::Auto;
 };
+
+constexpr double kPairTolerance = 0.10;
 
 enum class Verdict { Unchanged, Regression, Improvement, Inconclusive };
 std::string to_string(Verdict v);
@@ -56,6 +60,8 @@ struct Comparison {
   Test calibration;             // its ratio and interval (no verdict of its own)
   bool calibration_moved = false;
   std::string calibration_note;
+  size_t pairs = 0;                      // paired: the processes both runs finished
+  std::vector<uint32_t> dropped_pairs;   // paired: left out, the machine changed state within them
   size_t family = 0;            // tests under Holm's correction
   size_t min_processes = 0;     // processes a side (pairs) the tests need to be able to judge
   size_t regressions = 0, improvements = 0, inconclusive = 0, quality_regressions = 0;

@@ -1,6 +1,6 @@
 // LDR FLIP: Andersson, Nilsson, Akenine-Moller, Oskarsson, Astrom, Fairchild, "FLIP: A Difference
 // Evaluator for Alternating Images", Proc. ACM Comput. Graph. Interact. Tech. 3(2), 2020; implemented
-// from the paper's description as metrics.md restates it (no code of the reference implementation).
+// from the paper's description as docs/metrics.md restates it (no code of the reference implementation).
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,7 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRgbToXyz[3][3] = {{10135552.0 / 24577794.0, 8788810.0 / 24577794.0, 4435075.0 / 24577794.0},
                                     {2613072.0 / 12288897.0, 8788810.0 / 12288897.0, 887015.0 / 12288897.0},
                                     {1425312.0 / 73733382.0, 8788810.0 / 73733382.0, 70074185.0 / 73733382.0}};
-constexpr double kWhite[3] = {0.950428545, 1.0, 1.088900371};  // D65 (metrics.md)
+constexpr double kWhite[3] = {0.950428545, 1.0, 1.088900371};  // D65 (docs/metrics.md)
 // Contrast sensitivity filters per channel (a1, b1, a2, b2), paper section 4.1 (Yy, Cx, Cz).
 constexpr double kCsf[3][4] = {{1.0, 0.0047, 0.0, 1e-5}, {1.0, 0.0053, 0.0, 1e-5}, {34.1, 0.04, 13.5, 0.025}};
 constexpr double kCsfBMax = 0.04;   // widest Gaussian: sets the filter radius

@@ -1,5 +1,5 @@
 // SSIM, Wang, Bovik, Sheikh, Simoncelli, "Image quality assessment: from error visibility to structural
-// similarity", IEEE TIP 13(4), 2004, on the luma of the sRGB-encoded images (metrics.md).
+// similarity", IEEE TIP 13(4), 2004, on the luma of the sRGB-encoded images (docs/metrics.md).
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,9 +17,9 @@ constexpr double kC1 = (kK1 * 1.0) * (kK1 * 1.0), kC2 = (kK2 * 1.0) * (kK2 * 1.0
 constexpr int kRadius = 5;                 // 11x11 window
 constexpr double kSigma = 1.5;             // circular-symmetric Gaussian, sigma 1.5 samples
 
-// Rec. 709 luma weights on the sRGB-encoded channels (metrics.md).
+// Rec. 709 luma weights on the sRGB-encoded channels (docs/metrics.md).
 
-// Rec. 709 luma weights on the sRGB-encoded channels (metrics.md).
+// Rec. 709 luma weights on the sRGB-encoded channels (docs/metrics.md).
 std::vector<double> srgb_luma(const ImageRgbaF& img) {
   std::vector<double> y(static_cast<size_t>(img.width) * img.height);
   parallel_rows(img.height, [&](int r) {

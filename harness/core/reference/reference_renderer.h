@@ -1,9 +1,9 @@
 #pragma once
 // The independent reference: a CPU ray caster in double precision of the exact per-pixel model of
-// shading-models.md section 5 with the lecture's faults removed (every light, exact H = normalize(L + E)
+// docs/shading-models.md section 5 with the lecture's faults removed (every light, exact H = normalize(L + E)
 // and distance per point, specular only where N.L > 0), on the exact analytic surfaces that generators
 // hand over, or on the mesh itself (Embree) with interpolated vertex normals. It shares no code with
-// the GLSL. Pixel (i, j) is sampled at (i + 0.5, j + 0.5), row 0 at the top (design.md, Conventions).
+// the GLSL. Pixel (i, j) is sampled at (i + 0.5, j + 0.5), row 0 at the top (docs/design.md, Conventions).
 #include <cstdint>
 #include <string>
 #include <vector>
