@@ -279,7 +279,7 @@ figure {{ margin: 1em 0; }} figure img {{ max-width: 100%; }}
 pre {{ background: #f6f6f6; padding: 1em; font-size: 12px; overflow-x: auto; }}
 </style></head><body>
 <h1>shadebench report</h1>
-<p>Run folder <code>{html.escape(os.path.abspath(run))}</code>: {len(ok)} cases ok, {len(skipped)} skipped or failed,
+<p>Run folder <code>{html.escape(run)}</code>: {len(ok)} cases ok, {len(skipped)} skipped or failed,
 on {html.escape(meta.get("gl", {}).get("renderer", "?"))}, {html.escape(str(meta.get("date")))}.
 Frame times are the {html.escape(ok[0]["clock"] if ok else "?")} clock (clear + draw + glFinish); errors are against the
 double-precision reference; interior metrics exclude silhouettes.</p>
