@@ -241,10 +241,13 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   const std::string blocked = cmp.calibration_moved ? cmp.calibration_note + ": the machine may have changed between the runs; "
                                                                              "compare interleaved runs (shadebench ab)"
                                                     : "";
+  const bool no_pairs = cmp.paired && cmp.pairs > 0 && cmp.dropped_pairs.size() == cmp.pairs;
+  const std::string missing = no_pairs ? "every pair was left out: the machine changed state within each"
+                                       : "no finished process measured it on one side";
   for (auto& c : cmp.cases) {
     if (c.n_base == 0 || c.n_new == 0) {
       c.verdict = Verdict::Inconclusive;
-      if (c.note.empty() && !c.quality_regression) c.note = "no finished process measured it on one side";
+      if (c.note.empty() && !c.quality_regression) c.note = missing;
     } else {
       judge(c, o, blocked, cmp.min_processes, cmp.paired);
     }
@@ -254,7 +257,7 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     cmp.quality_regressions += c.quality_regression;
   }
   if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0) judge(cmp.suite, o, blocked, cmp.min_processes, cmp.paired);
-  else cmp.suite.note = cmp.cases.empty() ? "no case to compare" : "no process measured every case";
+  else cmp.suite.note = cmp.cases.empty() ? "no case to compare" : no_pairs ? missing : "no process measured every case";
   return cmp;
 }
 
