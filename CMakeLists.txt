@@ -112,9 +112,10 @@ if(BUILD_TESTING)
   foreach(t core_tests gl_tests app_tests oiio_tests)
     gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
   endforeach()
-  # The GLFW window needs an X display: these run under xvfb-run, and fail (never skip) without it.
+  # The GLFW window needs an X display: these run (and are listed) under xvfb-run, and fail, never skip,
+  # without it.
   add_executable(glfw_tests ${CMAKE_SOURCE_DIR}/tests/window/glfw_test.cpp ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp
-                          ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
+                            ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
   target_include_directories(glfw_tests PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(glfw_tests PRIVATE shadebench_gl GTest::gtest GTest::gtest_main)
   target_compile_definitions(glfw_tests PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>")
@@ -125,8 +126,6 @@ if(BUILD_TESTING)
   else()
     set(WINDOW_LAUNCHER sh -c "echo 'xvfb-run is missing (apt-get install xvfb xauth): the GLFW tests cannot run' >&2; exit 1" --)
   endif()
-  foreach(t ClearsToAKnownColourAndReadsItBack RunsTheSweepInAWindowContext)
-    add_test(NAME GlfwContext.${t} COMMAND ${WINDOW_LAUNCHER} $<TARGET_FILE:glfw_tests> --gtest_filter=GlfwContext.${t})
-    set_tests_properties(GlfwContext.${t} PROPERTIES TIMEOUT 300)
-  endforeach()
+  set_target_properties(glfw_tests PROPERTIES CROSSCOMPILING_EMULATOR "${WINDOW_LAUNCHER}")
+  gtest_discover_tests(glfw_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 endif()

@@ -62,4 +62,12 @@ Summary summarize(std::vector<double> x) {
   return s;
 }
 
+double log_spread(const std::vector<double>& v) {
+  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double mean = 0, ss = 0;
+  for (double x : v) mean += std::log(x) / static_cast<double>(v.size());
+  for (double x : v) ss += (std::log(x) - mean) * (std::log(x) - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
 }  // namespace shadebench

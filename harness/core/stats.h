@@ -32,4 +32,8 @@ RankInterval median_ci_ranks(size_t n, double confidence);
 
 Summary summarize(std::vector<double> samples);  // samples non-empty
 
+// The sample standard deviation of the logs of positive values (about their relative spread); NaN for
+// fewer than 2.
+double log_spread(const std::vector<double>& positive);
+
 }  // namespace shadebench

@@ -32,7 +32,10 @@ class GlContext {
   int major_ = 0, minor_ = 0;
 };
 
-// An OpenGL 4.5 core-profile context (every shader is GLSL 4.50). Throws ContextError.
+// Every shader is GLSL 4.50, so every context is OpenGL 4.5 core: nothing older will do.
+constexpr int kGlMajor = 4, kGlMinor = 5;
+
+// An OpenGL 4.5 core-profile context. Throws ContextError.
 std::unique_ptr<GlContext> create_context(Backend backend);
 
 }  // namespace shadebench

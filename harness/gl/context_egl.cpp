@@ -37,16 +37,10 @@ class EglContext : public GlContext {
                          "); install libegl-mesa0 and libgl1-mesa-dri, or try --backend osmesa");
     if (!eglBindAPI(EGL_OPENGL_API))
       throw ContextError("egl: the EGL implementation has no desktop OpenGL; try --backend osmesa");
-    for (auto [maj, min] : {std::pair{4, 5}}) {  // the shaders are GLSL 4.50: nothing older will do
-      const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, maj, EGL_CONTEXT_MINOR_VERSION, min,
-                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-      context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
-      if (context_ != EGL_NO_CONTEXT) {
-        major_ = maj;
-        minor_ = min;
-        break;
-      }
-    }
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, kGlMajor, EGL_CONTEXT_MINOR_VERSION, kGlMinor,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+    major_ = kGlMajor, minor_ = kGlMinor;
     if (context_ == EGL_NO_CONTEXT)
       throw ContextError("egl: no OpenGL 4.5 core context (" + egl_error_name(eglGetError()) + "); try --backend osmesa");
     make_current();

@@ -25,20 +25,14 @@ class GlfwContext : public GlContext {
       throw ContextError("glfw: no X display (DISPLAY is not set); use --backend egl, or run under xvfb-run -a");
     if (!glfwInit())
       throw ContextError("glfw: cannot initialise (" + last_glfw_error() + "); use --backend egl, or run under xvfb-run -a");
-    for (auto [maj, min] : {std::pair{4, 5}}) {  // the shaders are GLSL 4.50: nothing older will do
-      glfwDefaultWindowHints();
-      glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-      glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, maj);
-      glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, min);
-      glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-      glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-      window_ = glfwCreateWindow(64, 64, "shadebench", nullptr, nullptr);
-      if (window_) {
-        major_ = maj;
-        minor_ = min;
-        break;
-      }
-    }
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGlMajor);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kGlMinor);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window_ = glfwCreateWindow(64, 64, "shadebench", nullptr, nullptr);
+    major_ = kGlMajor, minor_ = kGlMinor;
     if (!window_) {
       std::string why = last_glfw_error();
       glfwTerminate();

@@ -12,16 +12,10 @@ namespace {
 class OsMesaContext : public GlContext {
  public:
   OsMesaContext() : buffer_(16 * 16 * 4) {
-    for (auto [maj, min] : {std::pair{4, 5}}) {  // the shaders are GLSL 4.50: nothing older will do
-      const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                             OSMESA_CONTEXT_MAJOR_VERSION, maj, OSMESA_CONTEXT_MINOR_VERSION, min, 0};
-      context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-      if (context_) {
-        major_ = maj;
-        minor_ = min;
-        break;
-      }
-    }
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION, kGlMajor, OSMESA_CONTEXT_MINOR_VERSION, kGlMinor, 0};
+    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    major_ = kGlMajor, minor_ = kGlMinor;
     if (!context_) throw ContextError("osmesa: no OpenGL 4.5 core context; install libosmesa6, or try --backend egl");
     make_current();
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <functional>
 
 #include "harness/app/compare/comparison.h"
@@ -173,6 +174,22 @@ TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
   EXPECT_EQ(p.regressions, 24u);
 }
 
+TEST(Compare, TheSuiteOfMergedShardsTakesTheIthProcessOfEveryCase) {
+  // As merge leaves them: the first 12 cases measured by processes 1-15, the others by 16-30.
+  const std::string d = test::temp_dir("merged");
+  const RunFolder a = make_run(d + "/a", 15, same);
+  RunFolder m = make_run(d + "/m", 30, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
+  for (int c = 0; c < kCases; ++c) {
+    auto& f = m.frames[id_of(c)];
+    f.erase(std::remove_if(f.begin(), f.end(), [c](const FrameRecord& r) { return (c < 12) != (r.process <= 15); }), f.end());
+  }
+  write_tables(m);
+  const Comparison c = compare(a, m);
+  EXPECT_EQ(c.suite.n_new, 15u);
+  EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);
+  EXPECT_EQ(c.exit_status(), 0);
+}
+
 TEST(Compare, QualityIsGatedWhateverTheTime) {
   const std::string d = test::temp_dir("quality");
   const RunFolder a = make_run(d + "/a", 3, same);
@@ -180,9 +197,11 @@ TEST(Compare, QualityIsGatedWhateverTheTime) {
   b.cases[4].error->interior_rmse = 0.0102;  // +2%
   b.cases[5].nan_pixels = 3;
   b.cases[6].status = CaseStatus::Failed, b.cases[6].note = "GL out of memory";
+  b.cases[7].status = CaseStatus::Skipped, b.cases[7].note = "no chart";
   write_tables(b);
   const Comparison c = compare(a, b);
-  EXPECT_EQ(c.quality_regressions, 3u);
+  EXPECT_EQ(c.quality_regressions, 4u);
+  EXPECT_NE(c.cases[7].quality_note.find("ok -> skipped: no chart"), std::string::npos) << c.cases[7].quality_note;
   EXPECT_EQ(c.exit_status(), 1);  // a regression, although the timing is inconclusive
   EXPECT_NE(c.cases[6].quality_note.find("ok -> failed: GL out of memory"), std::string::npos) << c.cases[6].quality_note;
 }
@@ -197,6 +216,8 @@ TEST(Compare, CasesOnOneSideOnlyAreListed) {
   EXPECT_EQ(c.only_in_baseline, (std::vector<std::string>{id_of(0)}));
   EXPECT_EQ(c.only_in_new, (std::vector<std::string>{id_of(0)}));
   EXPECT_EQ(c.cases.size(), 23u);
+  EXPECT_EQ(c.exit_status(), 3);  // nothing vouches for the case the new run lacks
+  EXPECT_EQ(compare(b, a).exit_status(), 3);
 }
 
 TEST(CompareCli, ExitStatusesZeroOneTwoThree) {

@@ -3,6 +3,7 @@
 // few of them through the binary: exit 2, one line, nothing written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "harness/app/cli/parse.h"
@@ -83,7 +84,7 @@ TEST(RunOptions, ASceneFilesTrianglesAndLightsAreItsDefaults) {
 struct BadInput {
   const char* name;
   std::vector<std::string> args;
-  std::string file;    // scene file contents ("" = none), passed as --scene
+  std::string file;    // scene file contents ("" = none), passed as --scene (or added to its list)
   std::string expect;  // a piece of the one-line message
 };
 
@@ -97,7 +98,9 @@ TEST_P(BadInputTest, NamesTheOptionOrFieldAndTheValue) {
   if (!b.file.empty()) {
     const std::string dir = test::temp_dir(std::string("bad-") + b.name);
     std::ofstream(dir + "/scene.json") << b.file;
-    args.insert(args.end(), {"--scene", dir + "/scene.json"});
+    auto scene = std::find(args.begin(), args.end(), "--scene");  // joins a --scene list the case gives
+    if (scene != args.end()) *(scene + 1) += "," + dir + "/scene.json";
+    else args.insert(args.end(), {"--scene", dir + "/scene.json"});
   }
   try {
     (void)plan_sweep(parse_run_options(args));
@@ -127,6 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"missing_texture", {}, R"({"generator": "spheres", "params": {"ground_material": {"albedo_texture": "nope.png"}}})",
                  "field 'params.ground_material.albedo_texture': no such file"},
         BadInput{"unknown_scene", {"--scene", "nosuchscene"}, "", "--scene: unknown scene 'nosuchscene'"},
+        BadInput{"same_name", {"--scene", "spheres"}, R"({"name": "spheres", "generator": "spheres"})", "are both named 'spheres'"},
         BadInput{"missing_obj", {"--scene", "/nonexistent/mesh.obj"}, "", "/nonexistent/mesh.obj: no such file"},
         BadInput{"unknown_variant", {"--variants", "pixel,phong"}, "", "--variants: unknown variant 'phong'"},
         BadInput{"unknown_backend", {"--backend", "vulkan"}, "", "--backend: unknown backend 'vulkan'"},

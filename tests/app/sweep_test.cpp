@@ -114,9 +114,31 @@ TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
     EXPECT_EQ(run.cases[i].compile_ms, after_one.cases[i].compile_ms);
     EXPECT_EQ(run.cases[i].error->rmse, after_one.cases[i].error->rmse);
   }
+  RunFolder moved = read_run_folder(out);  // one folder holds one machine's and one binary's processes
+  moved.meta["build"]["binary_hash"] = "another";
+  moved.meta["processes"].erase(2);
+  write_meta(moved);
+  auto other_binary = test::run_shadebench(kSweep + "--processes 3 --resume --out " + out);
+  EXPECT_EQ(other_binary.exit_status, 2);
+  EXPECT_NE(other_binary.err.find("was measured with another binary"), std::string::npos) << other_binary.err;
   auto empty = test::run_shadebench(kSweep + "--processes 3 --process 2 --out " + d + "/empty");
   EXPECT_EQ(empty.exit_status, 2);
   EXPECT_NE(empty.err.find("holds no run yet"), std::string::npos) << empty.err;
+}
+
+TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
+  // Killed a little later each time, from before its first file to its last round: the folder either
+  // holds no run yet or one that --resume completes.
+  for (const char* after : {"0.15", "0.35", "0.6"}) {
+    const std::string out = test::temp_dir(std::string("kill-") + after) + "/run";
+    test::run_shadebench(kSweep + "--out " + out, std::string("timeout -s KILL ") + after);
+    const bool holds = fs::exists(out + "/meta.json");
+    auto r = test::run_shadebench(kSweep + (holds ? "--resume " : "") + "--out " + out);
+    ASSERT_EQ(r.exit_status, 0) << "killed after " << after << " s: " << r.err;
+    const RunFolder run = read_run_folder(out);
+    EXPECT_EQ(run.cases.size(), 6u) << after;
+    for (const auto& c : run.cases) EXPECT_EQ(run.frames.at(c.id).size(), 3u) << after << " " << c.id;
+  }
 }
 
 TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
@@ -166,6 +188,15 @@ TEST(Ab, AlternatesTheBuildsAndComparesThemAsPairs) {
   EXPECT_EQ(reused.exit_status, 2);
   EXPECT_NE(reused.err.find("already holds an ab comparison"), std::string::npos) << reused.err;
   EXPECT_EQ(test::run_shadebench("ab /nonexistent " + std::string(SHADEBENCH_BINARY)).exit_status, 2);
+  // A build whose options expand otherwise (here a wrapper adding --frames 4) is refused after the first pair.
+  const std::string wrapper = test::temp_dir("wrapper") + "/other-shadebench";
+  std::ofstream(wrapper) << "#!/bin/sh\nexec " << SHADEBENCH_BINARY << " \"$@\" --frames 4\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  auto differ = test::run_shadebench(std::string("ab ") + SHADEBENCH_BINARY + " " + wrapper + " --out " + d + "2 " +
+                                     "--triangles 1e3 --lights 1 --size 64x36 --variants simple --frames 2 --min-time 0 --rounds 1 "
+                                     "--processes 3 --ref-cache none");
+  EXPECT_EQ(differ.exit_status, 2);
+  EXPECT_NE(differ.err.find("expand the run options differently (frames: 2 in a, 4 in b)"), std::string::npos) << differ.err;
 }
 
 TEST(Backends, OsMesaRunsTheSameSweep) {

@@ -7,17 +7,18 @@
 
 #include "harness/gl/calibration.h"
 #include "harness/gl/gl_info.h"
+#include "harness/gl/shader_program.h"
 #include "tests/support/gl.h"
 
 namespace shadebench {
 namespace {
 
-uint64_t fnv1a(const std::vector<float>& v) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-  for (size_t i = 0; i < v.size() * sizeof(float); ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+uint64_t fnv1a(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
   return h;
 }
+uint64_t fnv1a(const std::vector<float>& v) { return fnv1a(v.data(), v.size() * sizeof(float)); }
 
 TEST(Calibration, ItsSphereIsTheSphereOfItsConstants) {
   const std::vector<float> v = Calibration::sphere_vertices();
@@ -31,11 +32,18 @@ TEST(Calibration, ItsSphereIsTheSphereOfItsConstants) {
   }
 }
 
-TEST(Calibration, ItsVerticesAreFrozen) {
-  // The hash of version 2's vertex data. If this fails, what the calibration draws changed: if that
-  // is meant, bump Calibration::kVersion and record the new hash here.
+TEST(Calibration, ItsVerticesAndShadersAreFrozen) {
+  // The hashes of version 2's vertex data and shaders. If this fails, what the calibration draws
+  // changed: if that is meant, bump Calibration::kVersion and record the new hashes here.
   EXPECT_EQ(Calibration::kVersion, 2);
   EXPECT_EQ(fnv1a(Calibration::sphere_vertices()), 0x8d4abf462ebfd834ull) << std::hex << fnv1a(Calibration::sphere_vertices());
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const char* f : {"harness/gl/calibration_fullscreen.vert", "harness/gl/calibration_flat.frag", "harness/gl/calibration_mesh.vert",
+                        "harness/gl/calibration_mesh.frag"}) {
+    const std::string source = load_shader_source(f);
+    h = fnv1a(source.data(), source.size(), h);
+  }
+  EXPECT_EQ(h, 0xa4d5ee3e23d216e3ull) << std::hex << h;
 }
 
 TEST(Calibration, DrawsWithoutAGlError) {

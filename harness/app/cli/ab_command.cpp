@@ -2,14 +2,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <random>
 #include <sstream>
 
 #include "harness/app/cli/compare_command.h"
+#include "harness/app/compare/samples.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/sweep/processes.h"
@@ -26,11 +27,24 @@ processes, A B B A A B ..., --processes of each, into DIR/a and DIR/b (default
 results/ab-<UTC time>-<id>), then compares them as pairs, process k of A with process k of B, and
 prints compare's verdict (also in DIR/compare.txt and DIR/compare.json). Alternation puts both builds
 in the same machine states, so no calibration has to correct for the machine.
-  run options   as shadebench run takes them (default: --preset ci); both binaries must accept them
+  run options   as shadebench run takes them, over --preset ci unless another --preset is given; both
+                binaries must accept them and expand them alike (checked after the first pair)
 Exit status: compare's: 0 nothing regressed, 1 a regression, 2 bad input or a build that could not
 run, 3 inconclusive.
 )";
 }
+
+namespace {
+// The two builds must have measured the same protocol: each expands the run options (a preset) itself.
+void same_configuration(const std::string& a, const std::string& b) {
+  const nlohmann::json ca = read_run_folder(a).meta.value("config", nlohmann::json::object());
+  const nlohmann::json cb = read_run_folder(b).meta.value("config", nlohmann::json::object());
+  for (auto it = ca.begin(); it != ca.end(); ++it)
+    if (!cb.contains(it.key()) || cb[it.key()] != it.value())
+      throw InputError("ab: the two builds expand the run options differently (" + it.key() + ": " + it.value().dump() + " in a, " +
+                       (cb.contains(it.key()) ? cb[it.key()].dump() : "absent") + " in b): give that option explicitly");
+}
+}  // namespace
 
 int run_ab(const std::vector<std::string>& args) {
   if (args.size() < 2) throw InputError("ab: needs A_BINARY and B_BINARY (see shadebench ab --help)");
@@ -53,15 +67,12 @@ int run_ab(const std::vector<std::string>& args) {
       run_args.push_back(args[i]);
     }
   }
-  if (run_args.empty()) run_args = {"--preset", "ci"};
+  if (std::find(run_args.begin(), run_args.end(), "--preset") == run_args.end()) run_args.insert(run_args.begin(), {"--preset", "ci"});
   const SweepConfig config = parse_run_options(run_args);  // this build's check; each binary checks again
   if (!config.time) throw InputError("ab: --no-timing leaves nothing to compare");
-  if (out.empty()) {
-    std::random_device rd;
-    char id[16];
-    std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
-    out = (fs::path("results") / ("ab-" + utc_timestamp_compact() + "-" + id)).string();
-  }
+  // Both builds measure this many processes, whatever their presets say (the configurations are compared below).
+  run_args.insert(run_args.end(), {"--processes", std::to_string(config.processes)});
+  if (out.empty()) out = new_run_name("ab-");
   const std::string side[2] = {"a", "b"};
   for (const auto& s : side)
     if (fs::exists(fs::path(out) / s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
@@ -72,7 +83,8 @@ int run_ab(const std::vector<std::string>& args) {
   nlohmann::json ab = {{"a", side[0]}, {"b", side[1]}, {"binaries", {{"a", binary[0]}, {"b", binary[1]}}},
                        {"run_options", run_args}, {"processes", config.processes}, {"date", utc_timestamp_iso()},
                        {"order", nlohmann::json::array()}};
-  write_file_atomic((fs::path(out) / "ab.json").string(), ab.dump(2) + "\n");
+  const std::string ab_path = (fs::path(out) / kAbFile).string();
+  write_file_atomic(ab_path, ab.dump(2) + "\n");
   const auto start = std::chrono::steady_clock::now();
   for (size_t k = 1; k <= config.processes; ++k) {
     const int order[2] = {k % 2 ? 0 : 1, k % 2 ? 1 : 0};  // A B, B A, A B, ...: neither build always runs second
@@ -86,11 +98,12 @@ int run_ab(const std::vector<std::string>& args) {
         throw InputError("ab: process " + std::to_string(k) + " of build " + side[s] + " (" + binary[s] + ") " +
                          (status > 128 ? "ended by signal " + std::to_string(status - 128) : "refused to run (exit 2, its message above)"));
       ab["order"].push_back(side[s] + std::to_string(k));
-      write_file_atomic((fs::path(out) / "ab.json").string(), ab.dump(2) + "\n");
+      write_file_atomic(ab_path, ab.dump(2) + "\n");
       if (!config.quiet)
         std::cerr << "ab: process " << k << "/" << config.processes << " " << side[s] << ": "
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
     }
+    if (k == 1) same_configuration((fs::path(out) / side[0]).string(), (fs::path(out) / side[1]).string());
   }
   const RunFolder a = read_run_folder((fs::path(out) / side[0]).string()), b = read_run_folder((fs::path(out) / side[1]).string());
   check_comparable(a, b, false);

@@ -102,7 +102,7 @@ void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& b
     out << row(k.id, k, extra);
   }
   out << row("suite (every case as one workload)", c.suite, "");
-  for (const auto& id : c.only_in_baseline) out << "only in baseline: " << id << "\n";
+  for (const auto& id : c.only_in_baseline) out << "only in baseline: " << id << " (the new run lacks it: not judged, exit 3)\n";
   for (const auto& id : c.only_in_new) out << "only in new:      " << id << "\n";
   for (const auto& id : c.not_compared) out << "not compared:     " << id << "\n";
   const int status = c.exit_status();

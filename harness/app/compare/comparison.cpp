@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
+#include <iterator>
 #include <map>
 
 #include "harness/core/input_error.h"
@@ -23,7 +25,8 @@ std::string to_string(Verdict v) {
 
 int Comparison::exit_status() const {
   if (regressions || quality_regressions || suite.verdict == Verdict::Regression) return 1;
-  if (inconclusive || calibration_moved || suite.verdict == Verdict::Inconclusive) return 3;
+  // A case the baseline measured that the new run did not: nothing can vouch for it.
+  if (inconclusive || calibration_moved || suite.verdict == Verdict::Inconclusive || !only_in_baseline.empty()) return 3;
   return 0;
 }
 
@@ -31,11 +34,9 @@ namespace {
 using Values = std::map<uint32_t, double>;  // per process
 
 double log_sd(const Values& v) {
-  if (v.size() < 2) return NAN;
-  double mean = 0, ss = 0;
-  for (const auto& [p, x] : v) mean += std::log(x) / static_cast<double>(v.size());
-  for (const auto& [p, x] : v) ss += (std::log(x) - mean) * (std::log(x) - mean);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+  std::vector<double> x;
+  for (const auto& [p, value] : v) x.push_back(value);
+  return log_spread(x);
 }
 
 // The test of one quantity: paired on the processes both runs measured, else on each run's processes.
@@ -120,9 +121,33 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   // The calibration: a diagnostic of the machine between runs of different times, and between the two
   // processes of each pair.
   const Values cal_b = process_medians(base.calibration, cmp.clock, done_b), cal_n = process_medians(fresh.calibration, cmp.clock, done_n);
-  cmp.calibration = test_values(cal_b, cal_n, cmp.paired);
   const int version_b = base.meta.value("calibration", nlohmann::json::object()).value("version", 0);
   const int version_n = fresh.meta.value("calibration", nlohmann::json::object()).value("version", 0);
+  // Paired: the processes both finished, less the pairs whose calibration moved between their two
+  // processes (where the calibration cannot tell, every pair stays).
+  std::set<uint32_t> kept;
+  if (cmp.paired)
+    for (uint32_t p : done_b)
+      if (done_n.count(p)) {
+        ++cmp.pairs;
+        auto ib = cal_b.find(p), in = cal_n.find(p);
+        const bool checkable = version_b == version_n && ib != cal_b.end() && in != cal_n.end();
+        if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance)) cmp.dropped_pairs.push_back(p);
+        else kept.insert(p);
+      }
+  const std::set<uint32_t>& use_b = cmp.paired ? kept : done_b;
+  const std::set<uint32_t>& use_n = cmp.paired ? kept : done_n;
+  auto restrict = [](const Values& v, const std::set<uint32_t>& to) {
+    Values out;
+    for (const auto& [p, x] : v)
+      if (to.count(p)) out[p] = x;
+    return out;
+  };
+  cmp.calibration = test_values(restrict(cal_b, use_b), restrict(cal_n, use_n), cmp.paired);
+  // Between runs of different times a calibration beyond its tolerance means the machine moved; between
+  // the sides of one ab (over the pairs kept) it means the builds measure the frozen workload differently,
+  // and then it cannot vouch for the pairs either.
+  const double tolerance = cmp.paired ? kPairTolerance / 2 : o.calibration_tolerance;
   char buf[200];
   if (version_b != version_n) {
     cmp.calibration_note = "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " +
@@ -131,26 +156,14 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   } else if (!std::isfinite(cmp.calibration.ratio)) {
     cmp.calibration_note = "no calibration frames in a finished process";
     cmp.calibration_moved = !cmp.paired;
-  } else if (std::fabs(std::log(cmp.calibration.ratio)) > std::log1p(o.calibration_tolerance)) {
-    std::snprintf(buf, sizeof buf, "the calibration moved by %+.1f%% (tolerance %.1f%%)", (cmp.calibration.ratio - 1.0) * 100.0,
-                  o.calibration_tolerance * 100.0);
+  } else if (std::fabs(std::log(cmp.calibration.ratio)) > std::log1p(tolerance)) {
+    std::snprintf(buf, sizeof buf, "the calibration moved by %+.1f%% (tolerance %.1f%%)%s", (cmp.calibration.ratio - 1.0) * 100.0,
+                  tolerance * 100.0, cmp.paired ? " between the builds, over the pairs kept" : "");
     cmp.calibration_note = buf;
-    cmp.calibration_moved = !cmp.paired;
+    cmp.calibration_moved = true;
   }
-  if (cmp.paired && !cmp.calibration_note.empty()) cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
-  // Paired: the processes both finished, less the pairs whose calibration moved between their two
-  // processes (where the calibration cannot tell, every pair stays).
-  std::set<uint32_t> kept;
-  for (uint32_t p : done_b)
-    if (done_n.count(p)) {
-      ++cmp.pairs;
-      auto ib = cal_b.find(p), in = cal_n.find(p);
-      const bool checkable = version_b == version_n && ib != cal_b.end() && in != cal_n.end();
-      if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance)) cmp.dropped_pairs.push_back(p);
-      else kept.insert(p);
-    }
-  const std::set<uint32_t>& use_b = cmp.paired ? kept : done_b;
-  const std::set<uint32_t>& use_n = cmp.paired ? kept : done_n;
+  if (cmp.paired && !cmp.calibration_note.empty() && !cmp.calibration_moved)
+    cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
 
   // Match the cases by configuration, in the baseline's order.
   std::map<std::string, const CaseResult*> in_base, in_new;
@@ -171,9 +184,9 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     c.id = b->id, c.key = key;
     check_quality(*b, n, o, c);
     if (b->status != CaseStatus::Ok || n.status != CaseStatus::Ok) {
-      if (b->status == CaseStatus::Ok && n.status == CaseStatus::Failed) {
+      if (b->status == CaseStatus::Ok) {  // the new build lost the case
         c.quality_regression = true;
-        c.quality_note += (c.quality_note.empty() ? "" : "; ") + std::string("ok -> failed: ") + n.note;
+        c.quality_note += std::string(c.quality_note.empty() ? "" : "; ") + "ok -> " + to_string(n.status) + ": " + n.note;
         cmp.cases.push_back(c);
         values.emplace_back();
       } else {
@@ -191,34 +204,49 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     values.emplace_back(std::move(vb), std::move(vn));
   }
 
-  // The suite: per process, the mean over the cases of their log values (each relative to its
-  // baseline median, so that every case weighs the same), over the processes that measured every case.
-  Values suite_b, suite_n;
+  // The suite: per process, the mean over the cases of their log values, each relative to its baseline
+  // median so that every case weighs the same. Paired, process k of each side; independent runs, the
+  // i-th process of every case (so that shards merged into one folder, whose cases were measured by
+  // processes of their own, still make one sample per i).
+  std::vector<std::pair<const Values*, const Values*>> compared;
   std::vector<double> reference;
   for (const auto& [vb, vn] : values)
     if (!vb.empty() && !vn.empty()) {
       std::vector<double> x;
       for (const auto& [p, v] : vb) x.push_back(v);
       reference.push_back(summarize(x).median);
+      compared.emplace_back(&vb, &vn);
     }
-  auto suite_of = [&](bool fresh_side, const std::set<uint32_t>& processes, Values& out) {
-    for (uint32_t p : processes) {
-      double sum = 0;
-      size_t k = 0, used = 0;
-      bool every = true;
-      for (const auto& [vb, vn] : values) {
-        if (vb.empty() || vn.empty()) continue;
-        const Values& v = fresh_side ? vn : vb;
-        auto it = v.find(p);
-        if (it == v.end()) every = false;
-        else sum += std::log(it->second / reference[k]), ++used;
-        ++k;
+  auto suite_of = [&](bool fresh_side) {
+    Values out;
+    if (compared.empty()) return out;
+    if (cmp.paired) {
+      for (uint32_t p : kept) {
+        double sum = 0;
+        bool every = true;
+        for (size_t k = 0; k < compared.size(); ++k) {
+          const Values& v = fresh_side ? *compared[k].second : *compared[k].first;
+          auto it = v.find(p);
+          if (it == v.end()) every = false;
+          else sum += std::log(it->second / reference[k]);
+        }
+        if (every) out[p] = std::exp(sum / static_cast<double>(compared.size()));
       }
-      if (every && used > 0) out[p] = std::exp(sum / static_cast<double>(used));
+      return out;
     }
+    size_t slots = SIZE_MAX;
+    for (const auto& [vb, vn] : compared) slots = std::min(slots, (fresh_side ? vn : vb)->size());
+    for (size_t i = 0; i < slots; ++i) {
+      double sum = 0;
+      for (size_t k = 0; k < compared.size(); ++k) {
+        const Values& v = fresh_side ? *compared[k].second : *compared[k].first;
+        sum += std::log(std::next(v.begin(), static_cast<long>(i))->second / reference[k]);
+      }
+      out[static_cast<uint32_t>(i + 1)] = std::exp(sum / static_cast<double>(compared.size()));
+    }
+    return out;
   };
-  suite_of(false, use_b, suite_b);
-  suite_of(true, use_n, suite_n);
+  const Values suite_b = suite_of(false), suite_n = suite_of(true);
   cmp.suite = test_values(suite_b, suite_n, cmp.paired);
 
   // Holm over every case with samples on both sides and the suite.
@@ -238,9 +266,9 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   }
   for (size_t n = 1; n <= 1000 && cmp.min_processes == 0; ++n)
     if ((cmp.paired ? smallest_p_paired(n) : smallest_p_unpaired(n, n)) <= first_level) cmp.min_processes = n;
-  const std::string blocked = cmp.calibration_moved ? cmp.calibration_note + ": the machine may have changed between the runs; "
-                                                                             "compare interleaved runs (shadebench ab)"
-                                                    : "";
+  const std::string blocked = !cmp.calibration_moved ? ""
+                              : cmp.paired ? cmp.calibration_note + ": the builds do not measure the calibration alike, so it cannot vouch for the pairs"
+                                           : cmp.calibration_note + ": the machine may have changed between the runs; compare interleaved runs (shadebench ab)";
   const bool no_pairs = cmp.paired && cmp.pairs > 0 && cmp.dropped_pairs.size() == cmp.pairs;
   const std::string missing = no_pairs ? "every pair was left out: the machine changed state within each"
                                        : "no finished process measured it on one side";

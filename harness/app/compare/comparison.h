@@ -5,7 +5,8 @@
 //   regression    significant and the ratio past 1 + threshold (improvement: below 1 / (1 + threshold))
 //   unchanged     the interval's upper end within 1 + threshold
 //   inconclusive  too few processes for the test ever to reach its level, an interval too wide to
-//                 tell, or (runs from different times) a calibration that moved past its tolerance
+//                 tell, a calibration that moved past its tolerance (between runs of different times;
+//                 between the builds of one ab), or a case of the baseline that the new run lacks
 // The design follows the runs: the two sides of one `shadebench ab` pair process k with process k
 // (Wilcoxon signed-rank on the log ratios); any other two runs are independent samples (Mann-Whitney U).
 // A pair whose two processes' calibrations differ by more than kPairTolerance straddled a change of the
@@ -65,7 +66,8 @@ struct Comparison {
   size_t family = 0;            // tests under Holm's correction
   size_t min_processes = 0;     // processes a side (pairs) the tests need to be able to judge
   size_t regressions = 0, improvements = 0, inconclusive = 0, quality_regressions = 0;
-  // 0 nothing regressed, 1 a regression (time or quality), 3 inconclusive.
+  // 0 nothing regressed; 1 a regression (time or quality, or a case ok in the baseline that is skipped
+  // or failed in the new run); 3 inconclusive (also: a case of the baseline missing from the new run).
   int exit_status() const;
 };
 

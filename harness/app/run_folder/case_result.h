@@ -17,7 +17,7 @@ std::string to_string(CaseStatus s);
 struct FrameRecord {
   uint32_t process = 1;  // which process of the run measured it (1-based)
   uint32_t round = 1;    // the round within that process
-  uint32_t frame = 0;    // the frame's index within the case and process (its animation frame)
+  uint32_t frame = 0;    // the frame's number among the case's measured frames in this process
   double ms = 0;         // on the run's clock
   // The whole process's CPU time in the frame (the driver's threads too): the work done, which other
   // tenants of the machine do not stretch. NaN where unknown.
@@ -43,8 +43,6 @@ struct CaseResult {
   std::optional<bool> reference_cached;
   CaseStatus status = CaseStatus::Ok;
   std::string note;
-
-  bool scored() const { return nan_pixels.has_value(); }  // its scored frame was rendered
 };
 
 }  // namespace shadebench

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <thread>
 #include <unistd.h>
@@ -56,10 +57,29 @@ std::string format_time(const char* fmt) {
   std::strftime(buf, sizeof buf, fmt, &tm);
   return buf;
 }
+
+// FNV-1a of the running executable: which binary measured a run.
+std::string binary_hash() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  uint64_t h = 0xcbf29ce484222325ull;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0)
+    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 0x100000001b3ull;
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
 }  // namespace
 
 std::string utc_timestamp_iso() { return format_time("%Y-%m-%dT%H:%M:%SZ"); }
 std::string utc_timestamp_compact() { return format_time("%Y%m%dT%H%M%SZ"); }
+
+std::string new_run_name(const std::string& prefix) {
+  std::random_device rd;
+  char id[16];
+  std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
+  return "results/" + prefix + utc_timestamp_compact() + "-" + id;
+}
 
 nlohmann::json environment_json(const GlInfo& gl) {
   char host[256] = {0};
@@ -90,7 +110,7 @@ nlohmann::json environment_json(const GlInfo& gl) {
       {"mesa_version", mesa},
       {"environment", env},
       {"git", git},
-      {"build", {{"type", SHADEBENCH_BUILD_TYPE}, {"version", SHADEBENCH_VERSION}, {"compiler", __VERSION__}}},
+      {"build", {{"type", SHADEBENCH_BUILD_TYPE}, {"version", SHADEBENCH_VERSION}, {"compiler", __VERSION__}, {"binary_hash", binary_hash()}}},
   };
 }
 

@@ -78,14 +78,9 @@ FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string
   s.summary = summarize(ms);
   s.processes = by_process.size();
   if (clock == "gpu") s.gpu_median = s.summary.median;
-  if (by_process.size() >= 2) {
-    std::vector<double> logs;
-    for (auto& [p, v] : by_process) logs.push_back(std::log(summarize(v).median));
-    double mean = 0, ss = 0;
-    for (double x : logs) mean += x / static_cast<double>(logs.size());
-    for (double x : logs) ss += (x - mean) * (x - mean);
-    s.process_spread = std::sqrt(ss / static_cast<double>(logs.size() - 1));
-  }
+  std::vector<double> medians;
+  for (auto& [p, v] : by_process) medians.push_back(summarize(v).median);
+  s.process_spread = log_spread(medians);
   return s;
 }
 

@@ -35,7 +35,13 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
 
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
-  for (const auto& name : c.scenes) plan.scenes.push_back(load_scene_spec(name));
+  for (const auto& name : c.scenes) {
+    plan.scenes.push_back(load_scene_spec(name));
+    for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)
+      if (plan.scenes[k].name == plan.scenes.back().name)  // the name makes the case ids
+        throw InputError("--scene: " + plan.scenes[k].source + " and " + plan.scenes.back().source + " are both named '" +
+                         plan.scenes.back().name + "' (case ids must differ: give one a \"name\")");
+  }
   const size_t available = available_memory_bytes();
   for (size_t s = 0; s < plan.scenes.size(); ++s) {
     const SceneSpec& spec = plan.scenes[s];

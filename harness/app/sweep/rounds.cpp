@@ -34,7 +34,7 @@ FrameBudget round_budget(const SweepConfig& c, size_t round, const Progress& don
 
 void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, const RenderTargets& targets,
                 const Calibration& calibration, std::vector<TimedCase>& cases, std::vector<FrameRecord>& calibration_frames,
-                const std::function<void(const std::string&)>& progress, const std::function<void()>& after_case) {
+                const std::function<void(const std::string&)>& progress) {
   const auto epoch = std::chrono::steady_clock::now();
   std::vector<Progress> done(cases.size());
   uint32_t calibration_next = 0, calibration_measured = 0;
@@ -63,7 +63,6 @@ void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, co
         tc.result->status = CaseStatus::Failed;
         tc.result->note = e.what();
       }
-      after_case();
     }
   }
 }

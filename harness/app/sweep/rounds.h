@@ -22,11 +22,10 @@ struct TimedCase {
 
 constexpr size_t kCalibrationFrames = 3;  // per round, after one warm-up frame
 
-// Measures rounds 1..config.rounds of process `process`. `after_case` runs after every case of every
-// round (the runner writes the folder then); `progress` names each step before it starts.
+// Measures rounds 1..config.rounds of process `process`; `progress` names each step before it starts.
 void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, const RenderTargets& targets,
                 const Calibration& calibration, std::vector<TimedCase>& cases, std::vector<FrameRecord>& calibration_frames,
-                const std::function<void(const std::string&)>& progress, const std::function<void()>& after_case);
+                const std::function<void(const std::string&)>& progress);
 
 // Whether a case measured fewer frames in some process than --frames asked for (its --max-time cap).
 std::string capped_note(const std::vector<FrameRecord>& frames, const SweepConfig& config);

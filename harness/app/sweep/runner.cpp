@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <random>
 
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
@@ -25,13 +24,6 @@
 
 namespace shadebench {
 namespace fs = std::filesystem;
-
-std::string default_run_dir() {
-  std::random_device rd;
-  char id[16];
-  std::snprintf(id, sizeof id, "%06x", rd() & 0xffffffu);
-  return (fs::path("results") / (utc_timestamp_compact() + "-" + id)).string();
-}
 
 namespace {
 CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepConfig& config, const GlInfo& info, ClockKind clock) {
@@ -52,6 +44,14 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   return r;
 }
 
+// What must not change between the processes of one run: the machine, the renderer, the CPUs it may
+// use, and the binary itself.
+nlohmann::json identity(const nlohmann::json& meta) {
+  auto at = [&](const char* a, const char* b) { return meta.contains(a) && meta[a].contains(b) ? meta[a][b] : nlohmann::json(); };
+  return {{"host", meta.value("host", "")}, {"renderer", at("gl", "renderer")}, {"gl version", at("gl", "version")},
+          {"cpus", at("cpu", "affinity")}, {"binary", at("build", "binary_hash")}};
+}
+
 nlohmann::json new_meta(const SweepConfig& config, const GlInfo& info, ClockKind clock) {
   nlohmann::json meta = environment_json(info);
   meta["schema"] = kRunSchema;
@@ -67,8 +67,9 @@ nlohmann::json new_meta(const SweepConfig& config, const GlInfo& info, ClockKind
   return meta;
 }
 
-// The folder a process continues must hold this very run: the same configuration and calibration.
-void check_same_run(const RunFolder& run, const SweepConfig& config) {
+// The folder a process continues must hold this very run: the same configuration, calibration,
+// machine, renderer, CPUs and binary (`environment`: this process's, from environment_json).
+void check_same_run(const RunFolder& run, const SweepConfig& config, const nlohmann::json& environment) {
   const nlohmann::json then = run.meta.value("config", nlohmann::json::object()), now = config.to_json();
   for (auto it = now.begin(); it != now.end(); ++it)
     if (!then.contains(it.key()) || then[it.key()] != it.value())
@@ -78,6 +79,11 @@ void check_same_run(const RunFolder& run, const SweepConfig& config) {
   if (version != Calibration::kVersion)
     throw InputError("--out: '" + run.dir + "' measured calibration version " + std::to_string(version) + ", this build " +
                      std::to_string(Calibration::kVersion));
+  const nlohmann::json then_id = identity(run.meta), now_id = identity(environment);
+  for (auto it = now_id.begin(); it != now_id.end(); ++it)
+    if (then_id[it.key()] != it.value())
+      throw InputError("--out: '" + run.dir + "' was measured with another " + it.key() + " (" + then_id[it.key()].dump() + " there, " +
+                       it.value().dump() + " now): one run folder holds the processes of one machine and binary");
 }
 
 nlohmann::json& process_record(RunFolder& run, uint32_t process) {
@@ -125,7 +131,7 @@ int run_process(const SweepConfig& config, uint32_t process) {
   RunFolder run;
   if (holds_run(config.out_dir)) {
     run = read_run_folder(config.out_dir);
-    check_same_run(run, config);
+    check_same_run(run, config, environment_json(info));
     if (run.finished_processes().count(process))
       throw InputError("--process: " + std::to_string(process) + " of '" + config.out_dir + "' is already measured");
     run.drop_process(process);  // what an interrupted attempt left
@@ -137,6 +143,7 @@ int run_process(const SweepConfig& config, uint32_t process) {
     if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
     run.dir = config.out_dir;
     run.meta = new_meta(config, info, clock);
+    write_tables(run);  // empty, before meta.json: a folder with a meta.json can always be read
   }
   {
     nlohmann::json& record = process_record(run, process);
@@ -199,8 +206,9 @@ int run_process(const SweepConfig& config, uint32_t process) {
     for (size_t i = 0; i < plan.cases.size(); ++i)
       if (prepared[i] && run.cases[i].status == CaseStatus::Ok)
         timed.push_back(TimedCase{&plan.cases[i], prepared[i].get(), &run.cases[i], &run.frames[plan.cases[i].id]});
+    // Nothing is written until the process ends: an interrupted process is measured again from its start.
     run_rounds(process, config, clock, targets, calibration, timed, run.calibration,
-               [&](const std::string& what) { progress.step(step++, what); }, [&] { write_tables(run); });
+               [&](const std::string& what) { progress.step(step++, what); });
   }
   progress.finish();
   process_record(run, process)["end"] = utc_timestamp_iso();
@@ -218,7 +226,7 @@ int run_sweep(const SweepConfig& input) {
   SweepConfig config = input;
   // Before any GL context exists, so that the driver's threads inherit the mask (children pin again).
   pin_to_cpus(config.pinned_cpus);
-  if (config.out_dir.empty()) config.out_dir = default_run_dir();
+  if (config.out_dir.empty()) config.out_dir = new_run_name("");
   if (config.only_process > 0) {
     const int status = run_process(config, static_cast<uint32_t>(config.only_process));
     if (!config.quiet) std::cerr << "shadebench: process " << config.only_process << " of " << config.processes << " measured into " << config.out_dir << "\n";
@@ -229,7 +237,7 @@ int run_sweep(const SweepConfig& input) {
   if (config.resume) {
     if (!holds_run(config.out_dir)) throw InputError("--resume: '" + config.out_dir + "' holds no run to continue");
     const RunFolder run = read_run_folder(config.out_dir);
-    check_same_run(run, config);
+    check_same_run(run, config, run.meta);  // each process checks its machine and binary itself
     const std::set<uint32_t> done = run.finished_processes();
     for (uint32_t k = 1; k <= config.processes; ++k)
       if (!done.count(k)) missing.push_back(k);

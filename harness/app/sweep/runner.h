@@ -15,6 +15,4 @@ int run_sweep(const SweepConfig& config);
 // One process of a run (config.only_process, or 1): creates the run folder (process 1) or continues it.
 int run_process(const SweepConfig& config, uint32_t process);
 
-std::string default_run_dir();  // results/<UTC time>-<random id>
-
 }  // namespace shadebench
