@@ -12,6 +12,8 @@ every case and the suite at 0.01, a 5% threshold), under three rules for the pai
   drop TOL   pairs whose two processes' calibrations differ by more than TOL are left out
   divide     every pair, each process's values divided by its calibration
 The statistics are re-implemented here (exact enumeration), independently of the C++ that compare runs.
+Last, the process-to-process spread (sd of the paired log ratios over sqrt 2, pairs within 10%) when a
+process's value is the median of its first round's frames, of two rounds', or of all three.
 """
 import csv
 import glob
@@ -85,10 +87,11 @@ def verdicts(diffs, alpha=0.01, threshold=0.05):
     return out
 
 
-def load(side):
+def load(side, rounds=None):
     values = defaultdict(lambda: defaultdict(list))
     for r in csv.DictReader(open(os.path.join(side, "frames.csv"))):
-        values[r["case"]][int(r["process"])].append(float(r["cpu_ms"]))
+        if rounds is None or int(r["round"]) in rounds:
+            values[r["case"]][int(r["process"])].append(float(r["cpu_ms"]))
     calibration = defaultdict(list)
     for r in csv.DictReader(open(os.path.join(side, "calibration.csv"))):
         calibration[int(r["process"])].append(float(r["cpu_ms"]))
@@ -136,6 +139,15 @@ def main():
         name = rule[0] if rule[1] is None else f"drop {rule[1]:.0%}"
         print(f"{name:<11} {kept:>5} of {total:<5} {flagged:>4} of {len(folders):<6} {inconclusive:>6} of {len(folders):<10}"
               f" {every:>8} of {len(folders):<14} {one:>6} of {cases}")
+    print("spread of a case between processes, over the cases and comparisons, with the frames of:")
+    for label, rounds in (("round 1", {1}), ("rounds 1-2", {1, 2}), ("every round", None)):
+        spreads = []
+        for f in folders:
+            a, ca = load(os.path.join(f, "a"), rounds)
+            b, cb = load(os.path.join(f, "b"), rounds)
+            d, _ = diffs(a, ca, b, cb, ("drop", 0.10), {})
+            spreads += [st.stdev(x) / math.sqrt(2) for c, x in d.items() if c != "suite" and len(x) > 1]
+        print(f"  {label:<12} median {st.median(spreads):.4f}, mean {st.mean(spreads):.4f}")
 
 
 if __name__ == "__main__":
