@@ -161,15 +161,17 @@ int run_process(const SweepConfig& config, uint32_t process) {
   const std::string images = (fs::path(run.dir) / kImagesDir).string();
 
   // Every case is set up (or restored) before the first timed round, so that the rounds run back to
-  // back with nothing heavy between a case's frames. A new row is written at once: an interruption keeps it.
-  std::vector<std::optional<CaseResult>> rows(plan.cases.size());
+  // back with nothing heavy between a case's frames. A new row is written at once, so that an
+  // interruption keeps its scores; what this process changes in a kept row (a case that no longer
+  // prepares) is written when the process ends, as its frames are.
+  std::vector<std::optional<CaseResult>> rows(plan.cases.size()), on_disk(plan.cases.size());
   for (size_t i = 0; i < plan.cases.size(); ++i)
-    if (const CaseResult* kept = run.find(plan.cases[i].id)) rows[i] = *kept;
-  auto publish = [&] {
-    run.cases.clear();
-    for (const auto& r : rows)
-      if (r) run.cases.push_back(*r);
-    write_tables(run);
+    if (const CaseResult* kept = run.find(plan.cases[i].id)) rows[i] = on_disk[i] = *kept;
+  auto collect = [](const std::vector<std::optional<CaseResult>>& from) {
+    std::vector<CaseResult> out;
+    for (const auto& r : from)
+      if (r) out.push_back(*r);
+    return out;
   };
   Progress progress(plan.cases.size() * (1 + (config.time ? config.rounds : 0)), !config.quiet);
   size_t step = 0;
@@ -197,9 +199,13 @@ int run_process(const SweepConfig& config, uint32_t process) {
       r.status = CaseStatus::Failed, r.note = e.what();
       prepared[i].reset();
     }
-    if (!kept) publish();
+    if (!kept) {
+      on_disk[i] = r;
+      run.cases = collect(on_disk);
+      write_tables(run);
+    }
   }
-  publish();  // every planned case has its row now, in plan order
+  run.cases = collect(rows);  // every planned case has its row now, in plan order
 
   if (config.time) {
     std::vector<TimedCase> timed;
