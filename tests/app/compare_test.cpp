@@ -156,6 +156,7 @@ TEST(Compare, APairThatStraddledAChangeOfMachineStateIsLeftOut) {
 TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
   // Every case 10% slower in the new run and the calibration 5%: the machine, or the build? Runs that
   // were not interleaved cannot tell, and say so (exit 3) rather than correct for it or flag it.
+  // (Between the sides of one ab: the next test.)
   const std::string d = test::temp_dir("moved");
   const RunFolder a = make_run(d + "/a", 15, same);
   const RunFolder b = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.05; }, 2);
@@ -165,13 +166,27 @@ TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
   EXPECT_EQ(c.regressions, 0u);
   EXPECT_NE(c.cases[0].note.find("the calibration moved by +"), std::string::npos) << c.cases[0].note;
   EXPECT_EQ(c.exit_status(), 3);
-  // Interleaved, the calibration is shown but does not gate the comparison: both sides saw the same
-  // machine, and each pair's calibrations lie within kPairTolerance of each other.
+}
+
+TEST(Compare, BetweenTheSidesOfAnAbOnlyACalibrationTheBuildsMoveGates) {
+  // Interleaved, a calibration 3% apart is shown but does not gate: both sides saw the same machine.
+  // One 7% apart (past half the pair tolerance) means the builds measure the frozen workload
+  // differently, and then it cannot vouch for the pairs: inconclusive.
+  const std::string d = test::temp_dir("abcalibration");
+  const RunFolder a = make_run(d + "/a", 15, same);
+  const RunFolder near = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.03; }, 2);
   std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
-  const Comparison p = compare(a, b);
+  const Comparison p = compare(a, near);
   EXPECT_FALSE(p.calibration_moved);
   EXPECT_TRUE(p.dropped_pairs.empty());
   EXPECT_EQ(p.regressions, 24u);
+  const RunFolder far = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.07; }, 2);
+  const Comparison q = compare(a, far);
+  EXPECT_TRUE(q.calibration_moved);
+  EXPECT_EQ(q.calibration_tolerance, kPairTolerance / 2);
+  EXPECT_EQ(q.regressions, 0u);
+  EXPECT_NE(q.cases[0].note.find("the builds do not measure the calibration alike"), std::string::npos) << q.cases[0].note;
+  EXPECT_EQ(q.exit_status(), 3);
 }
 
 TEST(Compare, TheSuiteOfMergedShardsTakesTheIthProcessOfEveryCase) {

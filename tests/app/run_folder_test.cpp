@@ -121,6 +121,18 @@ TEST(RunFolder, ABadCellNamesTheFileRowAndColumn) {
   EXPECT_THROW(read_run_folder(dir), InputError);  // another version's header
 }
 
+TEST(RunFolder, AProcessWhoseEndLandedButNotItsFramesIsNotFinished) {
+  // A process writes its end record, then its frames: killed between the two, it was interrupted.
+  RunFolder run = sample("unused");
+  run.meta["processes"].push_back({{"index", 3}, {"end", "x"}});
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1}));
+  run.calibration.push_back({3, 1, 0, 2.5, 2.5, 0.0});
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1, 3}));
+  run.meta["config"]["time"] = false;  // an untimed run has no frames at all
+  run.calibration.clear();
+  EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1, 3}));
+}
+
 TEST(RunFolder, DroppingAProcessRemovesItsFramesAndRecord) {
   RunFolder run = sample("unused");
   run.drop_process(2);

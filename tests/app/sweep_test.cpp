@@ -127,8 +127,8 @@ TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
 }
 
 TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
-  // Killed a little later each time, from before its first file to its last round: the folder either
-  // holds no run yet or one that --resume completes.
+  // Killed a little later each time, from before its first file into its set-up and rounds: the folder
+  // either holds no run yet or one that --resume completes.
   for (const char* after : {"0.15", "0.35", "0.6"}) {
     const std::string out = test::temp_dir(std::string("kill-") + after) + "/run";
     test::run_shadebench(kSweep + "--out " + out, std::string("timeout -s KILL ") + after);
@@ -180,6 +180,10 @@ TEST(Ab, AlternatesTheBuildsAndComparesThemAsPairs) {
   EXPECT_NE(r.out.find("design: paired"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("over 3 tests (Holm), which needs 10 pairs"), std::string::npos) << r.out;  // 2 / 2^10 < 0.01 / 3
   const auto ab = nlohmann::json::parse(test::read_file(d + "/ab.json"));
+  const auto config = read_run_folder(d + "/a").meta["config"];
+  EXPECT_EQ(config["preset"], "ci");  // under any run options, unless another preset is given
+  EXPECT_EQ(config["processes"], 3);
+  EXPECT_EQ(config["cpus"], "last");
   EXPECT_EQ(ab["order"], (nlohmann::json{"a1", "b1", "b2", "a2", "a3", "b3"}));
   for (const char* side : {"/a", "/b"}) EXPECT_EQ(read_run_folder(d + side).finished_processes(), (std::set<uint32_t>{1, 2, 3}));
   EXPECT_NE(test::read_file(d + "/compare.json").find("\"paired\": true"), std::string::npos);

@@ -117,7 +117,7 @@ TEST_P(FixtureTest, AgreesWithIndependentImplementations) {
   EXPECT_NEAR(e.rmse, expected["rmse"].get<double>(), 1e-6);
   EXPECT_NEAR(e.psnr_db, expected["psnr_db"].get<double>(), 1e-6 * std::max(1.0, std::abs(expected["psnr_db"].get<double>())));
   EXPECT_NEAR(ssim_srgb_luma(tst, ref), expected["ssim_srgb_luma"].get<double>(), 1e-6);
-  EXPECT_NEAR(flip_ldr(ref, tst, expected["flip_ppd"].get<double>()), expected["flip_mean_ldr"].get<double>(), 5e-4);
+  EXPECT_NEAR(flip_ldr(ref, tst, expected["flip_ppd"].get<double>()), expected["flip_mean_ldr"].get<double>(), 1e-4);  // as the fixture README allows: FLIP.h computes in float32
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTest,

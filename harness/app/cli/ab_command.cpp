@@ -39,10 +39,17 @@ namespace {
 void same_configuration(const std::string& a, const std::string& b) {
   const nlohmann::json ca = read_run_folder(a).meta.value("config", nlohmann::json::object());
   const nlohmann::json cb = read_run_folder(b).meta.value("config", nlohmann::json::object());
+  for (const auto* side : {&ca, &cb}) {
+    const nlohmann::json& other = side == &ca ? cb : ca;
+    for (auto it = side->begin(); it != side->end(); ++it)
+      if (!other.contains(it.key()))
+        throw InputError("ab: the two builds record different configurations ('" + it.key() + "' in one only): both must be "
+                         "versions that measure the same protocol");
+  }
   for (auto it = ca.begin(); it != ca.end(); ++it)
-    if (!cb.contains(it.key()) || cb[it.key()] != it.value())
+    if (cb[it.key()] != it.value())
       throw InputError("ab: the two builds expand the run options differently (" + it.key() + ": " + it.value().dump() + " in a, " +
-                       (cb.contains(it.key()) ? cb[it.key()].dump() : "absent") + " in b): give that option explicitly");
+                       cb[it.key()].dump() + " in b): give that option explicitly");
 }
 }  // namespace
 

@@ -24,14 +24,17 @@ run's processes are independent by construction; its rounds and frames are not.
   regression   significant and the ratio past 1 + threshold (improvement: below 1 / (1 + threshold))
   unchanged    the interval's upper end within 1 + threshold
   inconclusive too few processes for the test to ever reach its Holm level, an interval too wide to
-               tell, or, for runs that are not interleaved, a calibration that moved past its
-               tolerance (the machine changed between the runs)
-  quality      interior RMSE grown past 1%, NaN/Inf pixels gained, or a case ok -> failed: a
-               regression whatever the time
+               tell, a calibration that moved past its tolerance (runs that are not interleaved:
+               the machine changed between them; the sides of one ab, over 5%: the builds measure
+               the frozen calibration differently), or a case of the baseline the new run lacks
+  pairs        under ab, a pair whose two processes' calibrations differ by more than 10% ran in
+               two machine states and is left out
+  quality      interior RMSE grown past 1%, NaN/Inf pixels gained, or a case ok in the baseline
+               and skipped or failed in the new run: a regression whatever the time
   --threshold PCT              the change that matters (default 5)
   --alpha P                    family-wise (default 0.01)
   --samples WHICH              auto (default), cpu (cpu_ms) or frame (ms, the run's clock)
-  --calibration-tolerance PCT  for runs that are not interleaved (default 2)
+  --calibration-tolerance PCT  for runs that are not interleaved (default 2; the sides of one ab: 5)
   --allow-machine-change       compare runs of different GL renderers or CPU counts
   --json FILE                  the comparison as JSON too
 Exit status: 0 nothing regressed, 1 a regression, 2 bad input, 3 inconclusive (never a pass: docs/ci.md
@@ -124,7 +127,7 @@ nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const
                       {"samples", column_of(c.clock)}, {"threshold", o.threshold}, {"alpha", o.alpha}, {"family", c.family},
                       {"min_processes", c.min_processes}, {"calibration", test(c.calibration)},
                       {"calibration_moved", c.calibration_moved}, {"calibration_note", c.calibration_note},
-                      {"calibration_tolerance", o.calibration_tolerance}, {"suite", test(c.suite)},
+                      {"calibration_tolerance", c.calibration_tolerance}, {"suite", test(c.suite)},
                       {"pairs", c.pairs}, {"dropped_pairs", c.dropped_pairs}, {"pair_tolerance", kPairTolerance},
                       {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
                       {"improvements", c.improvements}, {"inconclusive", c.inconclusive}, {"exit_status", c.exit_status()},

@@ -143,17 +143,21 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
       if (to.count(p)) out[p] = x;
     return out;
   };
-  cmp.calibration = test_values(restrict(cal_b, use_b), restrict(cal_n, use_n), cmp.paired);
+  // Over the pairs kept; were all left out, over every pair, which then says whether the builds moved it.
+  const bool none_kept = cmp.paired && kept.empty() && cmp.pairs > 0;
+  cmp.calibration = none_kept ? test_values(restrict(cal_b, done_n), restrict(cal_n, done_b), true)
+                              : test_values(restrict(cal_b, use_b), restrict(cal_n, use_n), cmp.paired);
   // Between runs of different times a calibration beyond its tolerance means the machine moved; between
   // the sides of one ab (over the pairs kept) it means the builds measure the frozen workload differently,
   // and then it cannot vouch for the pairs either.
   const double tolerance = cmp.paired ? kPairTolerance / 2 : o.calibration_tolerance;
+  cmp.calibration_tolerance = tolerance;
   char buf[200];
   if (version_b != version_n) {
     cmp.calibration_note = "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " +
                            std::to_string(version_n) + ")";
     cmp.calibration_moved = !cmp.paired;
-  } else if (!std::isfinite(cmp.calibration.ratio)) {
+  } else if (!std::isfinite(cmp.calibration.ratio) && !none_kept) {
     cmp.calibration_note = "no calibration frames in a finished process";
     cmp.calibration_moved = !cmp.paired;
   } else if (std::fabs(std::log(cmp.calibration.ratio)) > std::log1p(tolerance)) {

@@ -60,6 +60,7 @@ struct Comparison {
   Test suite;
   Test calibration;             // its ratio and interval (no verdict of its own)
   bool calibration_moved = false;
+  double calibration_tolerance = 0;  // what applied: the option's for independent runs, kPairTolerance / 2 under ab
   std::string calibration_note;
   size_t pairs = 0;                      // paired: the processes both runs finished
   std::vector<uint32_t> dropped_pairs;   // paired: left out, the machine changed state within them

@@ -258,10 +258,18 @@ int RunFolder::cpu_count() const {
 }
 
 std::set<uint32_t> RunFolder::finished_processes() const {
+  // A process ends by writing its `end` record and then its frames: one whose frames never landed
+  // (no calibration frame in a timed run) was interrupted between the two.
+  const bool timed = !meta.contains("config") || meta["config"].value("time", true);
+  std::set<uint32_t> with_frames;
+  for (const auto& f : calibration) with_frames.insert(f.process);
   std::set<uint32_t> done;
   if (meta.contains("processes") && meta["processes"].is_array())
     for (const auto& p : meta["processes"])
-      if (p.is_object() && p.contains("end") && p.value("index", 0) > 0) done.insert(p["index"].get<uint32_t>());
+      if (p.is_object() && p.contains("end") && p.value("index", 0) > 0) {
+        const uint32_t index = p["index"].get<uint32_t>();
+        if (!timed || with_frames.count(index)) done.insert(index);
+      }
   return done;
 }
 

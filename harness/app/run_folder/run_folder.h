@@ -37,7 +37,8 @@ struct RunFolder {
   // How many CPUs the run could use (meta.json cpu.affinity): llvmpipe sizes its threads by it, so runs
   // with different counts measured different work. 0 when unknown.
   int cpu_count() const;
-  // The processes that finished (meta.json processes[].end), and how many the run has in all.
+  // The processes that finished (meta.json processes[].end, and their frames written), and how many
+  // the run has in all.
   std::set<uint32_t> finished_processes() const;
   size_t planned_processes() const;
   // Drops the frames (of the cases and the calibration) of process `p`: an interrupted process is

@@ -40,7 +40,7 @@ SweepPlan plan_sweep(const SweepConfig& c) {
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)
       if (plan.scenes[k].name == plan.scenes.back().name)  // the name makes the case ids
         throw InputError("--scene: " + plan.scenes[k].source + " and " + plan.scenes.back().source + " are both named '" +
-                         plan.scenes.back().name + "' (case ids must differ: give one a \"name\")");
+                         plan.scenes.back().name + "' (case ids must differ: give a scene file its own \"name\", or rename an OBJ file)");
   }
   const size_t available = available_memory_bytes();
   for (size_t s = 0; s < plan.scenes.size(); ++s) {

@@ -44,12 +44,20 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   return r;
 }
 
-// What must not change between the processes of one run: the machine, the renderer, the CPUs it may
-// use, and the binary itself.
+size_t cpu_count(const nlohmann::json& affinity) {
+  try {
+    return affinity.is_string() ? parse_cpu_list(affinity.get<std::string>(), "meta.json cpu.affinity").size() : 0;
+  } catch (const InputError&) {
+    return 0;
+  }
+}
+
+// What must not change between the processes of one run: the machine, the renderer, how many CPUs it
+// may use (llvmpipe's threads follow them), and the binary itself.
 nlohmann::json identity(const nlohmann::json& meta) {
   auto at = [&](const char* a, const char* b) { return meta.contains(a) && meta[a].contains(b) ? meta[a][b] : nlohmann::json(); };
   return {{"host", meta.value("host", "")}, {"renderer", at("gl", "renderer")}, {"gl version", at("gl", "version")},
-          {"cpus", at("cpu", "affinity")}, {"binary", at("build", "binary_hash")}};
+          {"CPU count", cpu_count(at("cpu", "affinity"))}, {"binary", at("build", "binary_hash")}};
 }
 
 nlohmann::json new_meta(const SweepConfig& config, const GlInfo& info, ClockKind clock) {
@@ -199,7 +207,7 @@ int run_process(const SweepConfig& config, uint32_t process) {
       r.status = CaseStatus::Failed, r.note = e.what();
       prepared[i].reset();
     }
-    if (!kept) {
+    if (!kept && r.status != CaseStatus::Failed) {  // a failure is written with the process's end, and retried if it never comes
       on_disk[i] = r;
       run.cases = collect(on_disk);
       write_tables(run);
@@ -223,8 +231,8 @@ int run_process(const SweepConfig& config, uint32_t process) {
       const std::string capped = c.status == CaseStatus::Ok ? capped_note(run.frames[c.id], config) : "";
       if (!capped.empty() && c.note.find(capped) == std::string::npos) c.note += (c.note.empty() ? "" : "; ") + capped;
     }
+  write_meta(run);  // the end record first: until the frames land too, the process counts as interrupted
   write_tables(run);
-  write_meta(run);
   return exit_status(run, false);
 }
 
