@@ -1,4 +1,5 @@
 // shadebench: how much image quality each shading technique buys, and at what cost.
+#include <csignal>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "harness/app/cli/merge_command.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/gl/context.h"
+#include "harness/core/atomic_file.h"
 #include "harness/core/input_error.h"
 #include "harness/app/sweep/runner.h"
 
@@ -37,6 +39,8 @@ bool wants_help(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   using namespace shadebench;
+  // A file-size limit (RLIMIT_FSIZE) must fail the write with EFBIG, reported like a full disk, not kill.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> all(argv, argv + argc);
   std::vector<std::string> args(all.begin() + (argc > 1 ? 2 : 1), all.end());
   const std::string command = argc > 1 ? argv[1] : "";
@@ -82,6 +86,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const ContextError& e) {
     std::cerr << "shadebench: no GL context: " << e.what() << "\n";
+    return 2;
+  } catch (const WriteError& e) {
+    std::cerr << "shadebench: " << e.what() << "; what was written is kept (free space, then --resume continues a run)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "shadebench: error: " << e.what() << "\n";

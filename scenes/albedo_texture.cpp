@@ -4,10 +4,14 @@
 
 #include "harness/core/image_io.h"
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
 #include "scenes/scene.h"
 
 namespace shadebench {
 namespace {
+constexpr int kMaxAlbedoSide = 4096;  // 4096^2 texels: 200 MiB decoded and linearised for the reference
+constexpr uintmax_t kMaxAlbedoBytes = uintmax_t{256} << 20;
+
 double srgb_decode(unsigned char c) {  // IEC 61966-2-1
   double x = c / 255.0;
   return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
@@ -16,12 +20,13 @@ double srgb_decode(unsigned char c) {  // IEC 61966-2-1
 
 std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no such albedo texture");
+  require_regular_file(path, kMaxAlbedoBytes, "albedo texture");
   Image8 img;
   try {
-    const ImageSpecification spec = read_image_specification(path);
-    if (spec.width > 16384 || spec.height > 16384)
-      throw InputError(path + ": albedo texture size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       " is out of range (at most 16384 a side)");
+    const ImageSpecification spec = read_image_specification(path);  // the header only: the size is checked before decoding
+    if (spec.width > kMaxAlbedoSide || spec.height > kMaxAlbedoSide)
+      throw InputError(path + ": the albedo texture is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       ", more than " + std::to_string(kMaxAlbedoSide) + " a side");
     img = load_image_rgb8(path);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;

@@ -4,9 +4,11 @@
 #include <filesystem>
 
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/obj_loader.h"
+#include "scenes/scene_spec.h"
 
 namespace shadebench {
 namespace {
@@ -29,6 +31,11 @@ void validate(SceneSpec& spec, const std::string& base_dir) {
   fs::path file = p.at("file").get<std::string>();
   if (file.is_relative()) file = fs::path(base_dir) / file;
   if (!fs::exists(file)) throw InputError(spec.source + ": field 'params.file': no such file '" + file.string() + "'");
+  try {
+    require_regular_file(file.string(), kMaxObjFileBytes, "OBJ file");
+  } catch (const InputError& e) {
+    throw InputError(spec.source + ": field 'params.file': " + e.what());
+  }
   p["file"] = file.string();
   if (p.contains("material")) json_fields::material(p.at("material"), spec.source, "params.material", default_material());
   if (p.contains("view_distance")) json_fields::number(p, "view_distance", spec.source, 0.5, 100.0);

@@ -1,6 +1,7 @@
 #include "scenes/obj_loader.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -8,6 +9,8 @@
 #include <unordered_map>
 
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
+#include "scenes/scene_spec.h"
 
 namespace shadebench {
 namespace {
@@ -22,11 +25,32 @@ int resolve(long idx, size_t count, const std::string& path, size_t line, const 
     fail(path, line, std::string("face refers to ") + kind + " " + std::to_string(idx) + " of " + std::to_string(n));
   return static_cast<int>(i);
 }
+// A mesh with no extent (every vertex in one place), or too small or large for float32 shading and a
+// camera framed on it, would give NaN rays and views: refused with the rule it breaks.
+void check_extent(const Mesh& mesh, const std::string& path) {
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : mesh.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  const double diagonal = glm::length(hi - lo);
+  char text[64];
+  std::snprintf(text, sizeof text, "%g", diagonal);
+  if (!(diagonal >= kMinMeshExtent && diagonal <= kMaxMeshExtent))
+    throw InputError(path + ": the mesh's bounding box diagonal is " + text + ", outside [1e-4, 1e6] (rescale the mesh)");
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::dvec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]], c = mesh.positions[mesh.indices[t + 2]];
+    if (glm::length(glm::cross(b - a, c - a)) > 1e-12 * diagonal * diagonal) return;
+  }
+  throw InputError(path + ": every face has zero area (nothing to draw)");
+}
 }  // namespace
 
 Mesh load_obj(const std::string& path) {
+  require_regular_file(path, kMaxObjFileBytes, "OBJ file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open OBJ file (no such file or not readable)");
+  return parse_obj(in, path);
+}
+
+Mesh parse_obj(std::istream& in, const std::string& path) {
   std::vector<glm::vec3> vs, vns;
   std::vector<glm::vec2> vts;
   Mesh mesh;
@@ -90,6 +114,9 @@ Mesh load_obj(const std::string& path) {
     // Other statements (o, g, s, usemtl, mtllib, l) do not change the geometry.
   }
   if (mesh.indices.empty()) throw InputError(path + ": OBJ file has no faces");
+  if (mesh.indices.size() / 3 > kMaxObjTriangles)
+    throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " + std::to_string(kMaxObjTriangles));
+  check_extent(mesh, path);
   if (any_missing_normal) compute_smooth_normals(mesh);
   for (auto& n : mesh.normals) {
     float len = glm::length(n);

@@ -1,10 +1,11 @@
 // Scene files: JSON naming a generator and its parameters, plus lighting and an optional camera.
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "harness/core/embedded_files.h"
+#include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
+#include "harness/core/json_text.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/scene_spec.h"
@@ -34,7 +35,11 @@ void check_albedo_textures(json& params, const std::string& source, const std::s
       fs::path p = it.value().get<std::string>();
       if (p.is_relative()) p = fs::path(base_dir) / p;
       if (!fs::exists(p)) throw InputError(source + ": field '" + field + "': no such file '" + p.string() + "'");
-      load_albedo_texture(p.string());
+      try {
+        load_albedo_texture(p.string());
+      } catch (const InputError& e) {
+        throw InputError(source + ": field '" + field + "': " + e.what());
+      }
       it.value() = p.lexically_normal().string();
       if (!first->empty() && *first != it.value().get<std::string>())
         throw InputError(source + ": field '" + field + "': a second albedo texture (this version supports one per scene)");
@@ -47,33 +52,17 @@ void check_albedo_textures(json& params, const std::string& source, const std::s
 }  // namespace
 
 SceneSpec parse_scene_spec(const std::string& text, const std::string& source, const std::string& base_dir) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset; turn it into a line number for the user.
-    size_t line = 1;
-    for (size_t i = 0; i < std::min(e.byte, text.size()); ++i) line += text[i] == '\n';
-    std::string what = e.what();
-    auto colon = what.find("parse error");
-    throw InputError(source + ":" + std::to_string(line) + ": malformed JSON: " +
-                     (colon == std::string::npos ? what : what.substr(colon)));
-  } catch (const json::out_of_range& e) {
-    // A number beyond double range (1e999): nlohmann names the token, not the position; find it.
-    std::string what = e.what();
-    auto q1 = what.find('\''), q2 = what.rfind('\'');
-    std::string token = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
-    size_t at = token.empty() ? std::string::npos : text.find(token), line = 1;
-    for (size_t i = 0; at != std::string::npos && i < at; ++i) line += text[i] == '\n';
-    throw InputError(source + ":" + std::to_string(line) + ": number '" + token + "' is not finite (beyond double range)");
-  }
+  json j = parse_json_text(text, source);
   using namespace json_fields;
   require_finite(j, source);
   require_known_fields(j, source, "",
                        {"name", "generator", "triangles", "lights", "global_ambient", "camera", "params"});
   SceneSpec spec;
   spec.source = source;
-  spec.name = j.contains("name") ? string(j, "name", source) : fs::path(source).stem().string();
+  // The name makes case ids and so file names: a plain name, never a path.
+  spec.name = j.contains("name") ? string(j, "name", source) : to_plain_name(fs::path(source).stem().string());
+  if (const std::string why = plain_name_problem(spec.name); !why.empty())
+    throw InputError(source + ": field 'name': '" + spec.name + "' " + why);
   if (!j.contains("generator")) throw InputError(source + ": field 'generator': missing");
   spec.generator = string(j, "generator", source);
   const Generator* gen = find_generator(spec.generator);
@@ -128,15 +117,13 @@ SceneSpec load_scene_spec(const std::string& name_or_path) {
   if (ext == ".obj" || ext == ".OBJ") {
     if (!fs::exists(p)) throw InputError(name_or_path + ": no such file");
     json params = {{"file", fs::absolute(p).string()}};
-    std::string text = json{{"name", p.stem().string()}, {"generator", "mesh"}, {"params", params}}.dump();
+    std::string text = json{{"name", to_plain_name(p.stem().string())}, {"generator", "mesh"}, {"params", params}}.dump();
     return parse_scene_spec(text, name_or_path, fs::absolute(p).parent_path().string());
   }
   if (ext == ".json" || name_or_path.find('/') != std::string::npos) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError(name_or_path + ": cannot open scene file (no such file or not readable)");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parse_scene_spec(ss.str(), name_or_path, fs::absolute(p).parent_path().string());
+    if (!fs::exists(p)) throw InputError(name_or_path + ": cannot open scene file (no such file)");
+    return parse_scene_spec(read_regular_file(name_or_path, kMaxSceneFileBytes, "scene file"), name_or_path,
+                            fs::absolute(p).parent_path().string());
   }
   if (auto text = embedded_file("scenes/" + name_or_path + ".json"))
     return parse_scene_spec(std::string(*text), "built-in scene '" + name_or_path + "'", SHADEBENCH_SOURCE_DIR "/scenes");

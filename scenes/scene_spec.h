@@ -3,6 +3,7 @@
 // turns a spec plus a triangle count into a Scene (build_scene) and lays out each case's lights
 // (layout_lights).
 #include <optional>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -41,5 +42,7 @@ std::vector<std::string> builtin_scene_names();
 
 // Largest supported light count (the light buffer is sized for it).
 constexpr int kMaxLights = 1024;
+constexpr uintmax_t kMaxSceneFileBytes = uintmax_t{16} << 20;
+constexpr uintmax_t kMaxObjFileBytes = uintmax_t{1} << 30;
 
 }  // namespace shadebench

@@ -5,9 +5,15 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace shadebench {
 namespace {
+// NaN breaks every ordering these tests sort by (a sort with NaN has no defined result): refused.
+void require_finite(const std::vector<double>& v, const char* what) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw std::invalid_argument(std::string(what) + ": a value is NaN or infinite");
+}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Midranks of `v` (1-based, ties averaged), doubled so that they are integers.
@@ -111,6 +117,7 @@ double normal_quantile(double p) {
 
 RankTest mann_whitney(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.empty() || b.empty()) throw std::invalid_argument("Mann-Whitney: empty sample");
+  require_finite(a, "Mann-Whitney"), require_finite(b, "Mann-Whitney");
   std::vector<double> pooled(a);
   pooled.insert(pooled.end(), b.begin(), b.end());
   const std::vector<long> r = doubled_midranks(pooled);
@@ -133,6 +140,7 @@ RankTest mann_whitney(const std::vector<double>& a, const std::vector<double>& b
 }
 
 RankTest wilcoxon_signed_rank(const std::vector<double>& d) {
+  require_finite(d, "signed-rank test");
   std::vector<double> magnitudes;
   std::vector<bool> positive;
   for (double x : d)
@@ -168,6 +176,7 @@ double smallest_p_unpaired(size_t n1, size_t n2) {
 
 ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<double>& b, double confidence) {
   if (a.empty() || b.empty()) throw std::invalid_argument("Hodges-Lehmann: empty sample");
+  require_finite(a, "Hodges-Lehmann"), require_finite(b, "Hodges-Lehmann");
   std::vector<double> d;
   d.reserve(a.size() * b.size());
   for (double x : a)
@@ -190,6 +199,7 @@ ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<dou
 
 ShiftEstimate hodges_lehmann_paired(const std::vector<double>& diff, double confidence) {
   if (diff.empty()) throw std::invalid_argument("Hodges-Lehmann: no differences");
+  require_finite(diff, "Hodges-Lehmann");
   const size_t n = diff.size();
   std::vector<double> walsh;
   walsh.reserve(n * (n + 1) / 2);

@@ -18,7 +18,7 @@ struct RankTest {
   size_t n = 0;            // values used: n1 + n2, or the non-zero differences
 };
 
-// Throws std::invalid_argument for an empty sample.
+// Each throws std::invalid_argument for an empty sample or a NaN or infinite value.
 RankTest mann_whitney(const std::vector<double>& a, const std::vector<double>& b);
 // Differences of paired values; zeros are dropped (Wilcoxon's convention). An empty or all-zero input
 // gives p = 1.

@@ -20,10 +20,12 @@ double measure_frames(const RenderTarget& target, const std::function<void(int)>
                       std::chrono::steady_clock::time_point epoch) {
   using Clock = std::chrono::steady_clock;
   target.bind();
-  for (size_t i = 0; i < budget.warmup; ++i) {
+  const auto warmup_start = Clock::now();
+  for (size_t i = 0; i < budget.warmup; ++i) {  // --max-time bounds the warm-up too
     target.clear(kBackground);
     draw(static_cast<int>(next_frame++));
     glFinish();
+    if (std::chrono::duration<double, std::milli>(Clock::now() - warmup_start).count() > budget.ms_cap) break;
   }
   std::unique_ptr<GpuTimerRing> ring;
   std::vector<double> gpu_ms;

@@ -27,7 +27,7 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNothingWritten) {
   expect_refused("run " + kSmall + "--frmaes 3", "run: unknown option '--frmaes'");
   expect_refused("run " + kSmall + "--scene /nonexistent/scene.json", "/nonexistent/scene.json: cannot open");
   // Checked against the GL context, still before anything is written.
-  expect_refused("run " + kSmall + "--size 20000x20000", "--size: 20000x20000 exceeds this context's maximum");
+  expect_refused("run " + kSmall + "--size 20000x20000", "--size: '20000x20000': larger than 16384 a side");
   expect_refused("run " + kSmall + "--backend glfw", "xvfb-run", "env -u DISPLAY");
 }
 

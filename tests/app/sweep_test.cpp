@@ -2,6 +2,10 @@
 // merge, the other backends and clocks, and ab.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -132,6 +136,9 @@ TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
   for (const char* after : {"0.15", "0.35", "0.6"}) {
     const std::string out = test::temp_dir(std::string("kill-") + after) + "/run";
     test::run_shadebench(kSweep + "--out " + out, std::string("timeout -s KILL ") + after);
+    // timeout returns when it has sent the signal; the killed process (and its lock) may live a moment longer.
+    const long pid = fs::exists(out + "/.lock") ? std::atol(test::read_file(out + "/.lock").c_str()) : 0;
+    for (int i = 0; i < 200 && pid > 0 && kill(static_cast<pid_t>(pid), 0) == 0; ++i) usleep(10000);
     const bool holds = fs::exists(out + "/meta.json");
     auto r = test::run_shadebench(kSweep + (holds ? "--resume " : "") + "--out " + out);
     ASSERT_EQ(r.exit_status, 0) << "killed after " << after << " s: " << r.err;
@@ -167,7 +174,14 @@ TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
   EXPECT_NE(mixed.err.find("another configuration"), std::string::npos) << mixed.err;
   auto twice = test::run_shadebench("merge " + d + "/m3 " + d + "/s1 " + d + "/s1");
   EXPECT_EQ(twice.exit_status, 2);
-  EXPECT_NE(twice.err.find("appears in more than one run"), std::string::npos) << twice.err;
+  EXPECT_NE(twice.err.find("is given twice"), std::string::npos) << twice.err;
+  EXPECT_FALSE(fs::exists(d + "/m3")) << "a refused merge writes nothing";
+  fs::copy(d + "/s1", d + "/s1copy", fs::copy_options::recursive);
+  auto same_cases = test::run_shadebench("merge " + d + "/m4 " + d + "/s1 " + d + "/s1copy");
+  EXPECT_EQ(same_cases.exit_status, 2);
+  EXPECT_NE(same_cases.err.find("appears in more than one run"), std::string::npos) << same_cases.err;
+  EXPECT_FALSE(fs::exists(d + "/m4")) << "a refused merge writes nothing";
+  for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().filename().string().find(".m"), std::string::npos) << e.path();
 }
 
 TEST(Ab, AlternatesTheBuildsAndComparesThemAsPairs) {

@@ -13,6 +13,7 @@
 #include "harness/app/compare/samples.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/run_folder/meta.h"
+#include "harness/app/run_folder/run_lock.h"
 #include "harness/app/sweep/processes.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/input_error.h"
@@ -86,6 +87,9 @@ int run_ab(const std::vector<std::string>& args) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw InputError("--out: cannot create '" + out + "': " + ec.message());
+  lock_run_folder(out);  // one ab at a time in this folder
+  for (const auto& s : side)
+    if (fs::exists(fs::path(out) / s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
 
   nlohmann::json ab = {{"a", side[0]}, {"b", side[1]}, {"binaries", {{"a", binary[0]}, {"b", binary[1]}}},
                        {"run_options", run_args}, {"processes", config.processes}, {"date", utc_timestamp_iso()},

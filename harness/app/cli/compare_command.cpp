@@ -180,6 +180,8 @@ int run_compare(const std::vector<std::string>& args) {
   }
   if (dirs.size() != 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
   const RunFolder base = read_run_folder(dirs[0]), fresh = read_run_folder(dirs[1]);
+  for (const RunFolder* r : {&base, &fresh})  // nothing to judge is bad input, never "0 regressions"
+    if (r->cases.empty()) throw InputError(r->dir + "/results.csv: no cases (an empty or unfinished run)");
   check_comparable(base, fresh, allow);
   const Comparison c = compare_runs(base, fresh, o);
   print_comparison(std::cout, c, base, fresh, o);

@@ -6,11 +6,15 @@
 
 #include "harness/app/cli/parse.h"
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
 #include "harness/core/metrics/image_metrics.h"
 #include "harness/core/image_io.h"
 #include "harness/core/image.h"
 
 namespace shadebench {
+namespace {
+constexpr uintmax_t kMaxImageFileBytes = uintmax_t{2} << 30;
+}  // namespace
 
 std::string diff_usage() {
   return "usage: shadebench diff REFERENCE TEST [--ppd P]\n"
@@ -25,7 +29,8 @@ int run_diff(const std::vector<std::string>& args) {
     if (args[i] == "--ppd") {
       if (i + 1 >= args.size()) throw InputError("--ppd: missing value");
       ppd = parse_number("--ppd", args[++i]);
-      if (ppd <= 0) throw InputError("--ppd: must be positive");
+      // FLIP's filters grow with P (at 1000 their radius is about 140 pixels); past that they only cost time.
+      if (ppd < 1 || ppd > 1000) throw InputError("--ppd: '" + args[i] + "' is out of range [1, 1000] pixels per degree");
     } else {
       files.push_back(args[i]);
     }
@@ -34,8 +39,16 @@ int run_diff(const std::vector<std::string>& args) {
   ImageRgbaF img[2];
   for (int k = 0; k < 2; ++k) {
     if (!std::filesystem::exists(files[k])) throw InputError(files[k] + ": no such file");
+    require_regular_file(files[k], kMaxImageFileBytes, "image");
     try {
+      const ImageSpecification spec = read_image_specification(files[k]);  // the header: its size before any pixel
+      if (spec.width > static_cast<int>(kMaxSide) || spec.height > static_cast<int>(kMaxSide) ||
+          static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) > kMaxPixels)
+        throw InputError(files[k] + ": the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         ", more than diff compares (" + std::to_string(kMaxSide) + " a side, " + std::to_string(kMaxPixels) + " pixels)");
       img[k] = load_image_rgba(files[k]);
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }

@@ -1,11 +1,15 @@
 #include "harness/app/cli/merge_command.h"
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <set>
 
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
+#include "harness/core/atomic_file.h"
 #include "harness/core/input_error.h"
 
 namespace shadebench {
@@ -45,22 +49,25 @@ int run_merge(const std::vector<std::string>& args) {
       throw InputError("merge: " + r.dir + " finished " + std::to_string(r.finished_processes().size()) + " of its " +
                        std::to_string(per_run) + " processes (run --resume --out " + r.dir + " first)");
   }
+  // Everything is checked before anything is written; then the folder is built beside OUT and renamed
+  // into place, so that a refusal or a crash leaves no half-merged OUT.
+  std::set<std::string> seen, dirs;
+  for (const auto& r : runs) {
+    if (!dirs.insert(fs::weakly_canonical(r.dir).string()).second) throw InputError("merge: '" + r.dir + "' is given twice");
+    if (r.cases.empty()) throw InputError("merge: " + r.dir + "/results.csv: no cases (an empty or unfinished run)");
+    for (const auto& c : r.cases)
+      if (!seen.insert(c.id).second) throw InputError("merge: case '" + c.id + "' appears in more than one run (" + r.dir + ")");
+  }
   RunFolder merged;
-  merged.dir = out;
   merged.meta = runs[0].meta;
   merged.meta["config"]["shard"] = "merged";
   merged.meta["processes"] = nlohmann::json::array();
   merged.meta["merged_from"] = nlohmann::json::array();
   merged.meta["merge_date"] = utc_timestamp_iso();
-  std::set<std::string> seen;
-  std::error_code ec;
-  fs::create_directories(fs::path(out) / kImagesDir, ec);
-  if (ec) throw InputError("merge: cannot create '" + out + "': " + ec.message());
   for (size_t j = 0; j < runs.size(); ++j) {
     const RunFolder& r = runs[j];
     const uint32_t offset = static_cast<uint32_t>(j) * per_run;
     for (const auto& c : r.cases) {
-      if (!seen.insert(c.id).second) throw InputError("merge: case '" + c.id + "' appears in more than one run (" + r.dir + ")");
       merged.cases.push_back(c);
       auto it = r.frames.find(c.id);
       if (it == r.frames.end()) continue;
@@ -73,13 +80,33 @@ int run_merge(const std::vector<std::string>& args) {
       merged.meta["processes"].push_back(p);
     }
     merged.meta["merged_from"].push_back({{"dir", r.dir}, {"shard", r.meta["config"].value("shard", "?")}, {"date", r.meta.value("date", "?")}});
-    if (fs::is_directory(fs::path(r.dir) / kImagesDir))
-      for (const auto& e : fs::directory_iterator(fs::path(r.dir) / kImagesDir))
-        fs::copy_file(e.path(), fs::path(out) / kImagesDir / e.path().filename(), fs::copy_options::overwrite_existing);
   }
   merged.meta["config"]["processes"] = per_run * runs.size();
-  write_tables(merged);
-  write_meta(merged);
+
+  const fs::path target = fs::absolute(out).lexically_normal();
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  std::string stage = (target.parent_path() / ("." + target.filename().string() + ".merge-XXXXXX")).string();
+  if (!mkdtemp(stage.data())) throw InputError("merge: cannot create a folder beside '" + out + "': " + std::strerror(errno));
+  try {
+    merged.dir = stage;
+    fs::create_directory(fs::path(stage) / kImagesDir);
+    for (const auto& r : runs) {
+      if (!fs::is_directory(fs::path(r.dir) / kImagesDir)) continue;
+      for (const auto& e : fs::directory_iterator(fs::path(r.dir) / kImagesDir)) {
+        const std::string name = e.path().filename().string();
+        // Regular files only (a planted link is not followed), and no writer's leftovers.
+        if (!e.is_regular_file() || e.is_symlink() || is_temporary_name(name)) continue;
+        fs::copy_file(e.path(), fs::path(stage) / kImagesDir / name, fs::copy_options::overwrite_existing);
+      }
+    }
+    write_tables(merged);
+    write_meta(merged);
+    fs::rename(stage, target);  // replaces an empty OUT
+  } catch (...) {
+    fs::remove_all(stage, ec);
+    throw;
+  }
   std::cout << "merged " << runs.size() << " runs, " << merged.cases.size() << " cases\nrun folder: "
             << fs::absolute(out).lexically_normal().string() << "\n";
   return 0;

@@ -43,6 +43,7 @@ std::vector<size_t> parse_count_list(const std::string& option, const std::strin
   std::vector<size_t> out;
   for (const std::string& item : split(text, ',')) {
     if (item.empty()) bad(option, text, "empty list item");
+    if (out.size() > kMaxListValues) bad(option, text.substr(0, 40) + "...", "more than " + std::to_string(kMaxListValues) + " values");
     auto dots = item.find("..");
     if (dots == std::string::npos) {
       out.push_back(parse_count(option, item));
@@ -56,8 +57,13 @@ std::vector<size_t> parse_count_list(const std::string& option, const std::strin
     if (factor <= 1.0) bad(option, item, "the range factor must exceed 1");
     if (from == 0) bad(option, item, "a geometric range cannot start at 0");
     if (to < from) bad(option, item, "the range ends below its start");
-    for (double v = static_cast<double>(from); v <= static_cast<double>(to) * (1.0 + 1e-9); v *= factor)
-      out.push_back(static_cast<size_t>(std::llround(v)));
+    // Counted before it is expanded: 2..1e15x1.000001 would be 35 million values.
+    const double steps = std::floor(std::log(static_cast<double>(to) / static_cast<double>(from)) / std::log(factor) + 1e-9) + 1.0;
+    if (steps > static_cast<double>(kMaxListValues))
+      bad(option, item, "the range gives " + std::to_string(static_cast<long long>(steps)) + " values, more than " +
+                            std::to_string(kMaxListValues));
+    double v = static_cast<double>(from);
+    for (int k = 0; k < static_cast<int>(steps); ++k, v *= factor) out.push_back(static_cast<size_t>(std::llround(v)));
   }
   return out;
 }
@@ -70,7 +76,8 @@ std::vector<Size> parse_size_list(const std::string& option, const std::string& 
     if (x == std::string::npos) bad(option, item, "expected WIDTHxHEIGHT, e.g. 640x360");
     size_t w = parse_count(option, item.substr(0, x)), h = parse_count(option, item.substr(x + 1));
     if (w == 0 || h == 0) bad(option, item, "width and height must be at least 1");
-    if (w > 1000000 || h > 1000000) bad(option, item, "size too large");
+    if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels)
+      bad(option, item, "larger than " + std::to_string(kMaxSide) + " a side or " + std::to_string(kMaxPixels) + " pixels (7680x4320)");
     out.push_back(Size{static_cast<int>(w), static_cast<int>(h)});
   }
   return out;
@@ -78,6 +85,7 @@ std::vector<Size> parse_size_list(const std::string& option, const std::string& 
 
 std::vector<std::string> parse_name_list(const std::string& option, const std::string& text) {
   std::vector<std::string> out = split(text, ',');
+  if (out.size() > kMaxListValues) bad(option, text.substr(0, 40) + "...", "more than " + std::to_string(kMaxListValues) + " items");
   if (out.empty()) bad(option, text, "empty list");
   for (const auto& s : out)
     if (s.empty()) bad(option, text, "empty list item");

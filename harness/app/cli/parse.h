@@ -9,6 +9,10 @@
 
 namespace shadebench {
 
+constexpr size_t kMaxListValues = 1000;           // values in one list option, ranges expanded
+constexpr size_t kMaxSide = 16384;                // --size, a side
+constexpr size_t kMaxPixels = size_t{7680} * 4320;  // --size, pixels: 8K UHD (about 2 GiB of targets and reference)
+
 // A non-negative integer, written plainly or in scientific notation ("1e6", "2.5e3").
 size_t parse_count(const std::string& option, const std::string& text);
 double parse_number(const std::string& option, const std::string& text);  // finite

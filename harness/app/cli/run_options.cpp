@@ -166,8 +166,16 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
   for (size_t l : c.lights)
     if (l < 1 || l > static_cast<size_t>(kMaxLights))
       throw InputError("--lights: " + std::to_string(l) + " is out of range [1, " + std::to_string(kMaxLights) + "]");
-  if (c.frames < 1) throw InputError("--frames: must be at least 1");
-  if (c.rounds < 1) throw InputError("--rounds: must be at least 1");
+  auto in_range = [](const char* option, size_t v, size_t lo, size_t hi, const char* why) {
+    if (v < lo || v > hi)
+      throw InputError(std::string(option) + ": " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]" + why);
+  };
+  in_range("--frames", c.frames, 1, c.max_frames, " (the frames a case may record in one process)");
+  in_range("--rounds", c.rounds, 1, 100, "");
+  in_range("--warmup", c.warmup, 0, 1000, "");
+  if (c.max_time_s > 3600) throw InputError("--max-time: " + std::to_string(c.max_time_s) + " s is more than an hour a case");
+
   if (c.ref_spp < 1 || c.ref_spp > 16)
     throw InputError("--ref-spp: " + std::to_string(c.ref_spp) + " is out of range [1, 16] (N gives N x N samples)");
   if (c.min_time_s < 0) throw InputError("--min-time: must not be negative");

@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
+#include "harness/core/json_text.h"
 #include "harness/core/stats.h"
 
 namespace shadebench {
@@ -58,10 +59,10 @@ bool interleaved_pair(const RunFolder& base, const RunFolder& fresh) {
   auto name = [](const fs::path& p) { return p.has_filename() ? p.filename().string() : p.parent_path().filename().string(); };
   auto parent = [](const fs::path& p) { return p.has_filename() ? p.parent_path() : p.parent_path().parent_path(); };
   if (parent(a) != parent(b)) return false;
-  std::ifstream in(parent(a) / kAbFile);
-  if (!in) return false;
+  const fs::path ab_path = parent(a) / kAbFile;
+  if (!fs::exists(ab_path)) return false;
   try {
-    const nlohmann::json ab = nlohmann::json::parse(in);
+    const nlohmann::json ab = parse_json_text(read_regular_file(ab_path.string(), kMiB, "ab record"), ab_path.string());
     const std::string sa = ab.value("a", ""), sb = ab.value("b", "");
     return (sa == name(a) && sb == name(b)) || (sa == name(b) && sb == name(a));
   } catch (const std::exception&) {

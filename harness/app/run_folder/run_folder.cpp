@@ -11,6 +11,8 @@
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/csv.h"
 #include "harness/core/input_error.h"
+#include "harness/core/input_file.h"
+#include "harness/core/json_text.h"
 #include "harness/core/stats.h"
 
 namespace shadebench {
@@ -184,18 +186,61 @@ const std::vector<Column>& columns() {
 const std::vector<std::string> kFrameColumns = {"case", "process", "round", "frame", "ms", "cpu_ms", "t_s"};
 const std::vector<std::string> kCalibrationColumns = {"process", "round", "frame", "ms", "cpu_ms", "t_s"};
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read (missing, or not a run folder)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+constexpr uintmax_t kMaxMetaBytes = uintmax_t{64} << 20, kMaxTableBytes = uintmax_t{4} << 30;
+
+std::string slurp(const std::string& path, uintmax_t max_bytes) {
+  if (!fs::exists(path)) throw InputError(path + ": cannot read (missing, or not a run folder)");
+  return read_regular_file(path, max_bytes, "run folder's " + fs::path(path).filename().string());
+}
+
+// The fields of meta.json that readers use, with their types, so that a malformed one is named in one
+// line instead of surfacing as a JSON library exception later.
+void validate_meta(const nlohmann::json& meta, const std::string& path) {
+  auto bad = [&](const std::string& field, const std::string& want, const nlohmann::json& v) {
+    std::string shown = v.dump();
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+    throw InputError(path + ": field '" + field + "': " + shown + " is not " + want);
+  };
+  auto check = [&](const nlohmann::json& obj, const std::string& prefix, const char* key, auto is, const char* want) {
+    if (obj.contains(key) && !is(obj[key])) bad(prefix + key, want, obj[key]);
+  };
+  auto is_string = [](const nlohmann::json& v) { return v.is_string(); };
+  auto is_object = [](const nlohmann::json& v) { return v.is_object(); };
+  auto is_integer = [](const nlohmann::json& v) { return v.is_number_integer(); };
+  auto is_bool = [](const nlohmann::json& v) { return v.is_boolean(); };
+  for (const char* key : {"date", "host", "clock", "reference_cache"}) check(meta, "", key, is_string, "a string");
+  for (const char* key : {"config", "calibration", "gl", "cpu", "build", "git"}) check(meta, "", key, is_object, "an object");
+  if (meta.contains("calibration")) check(meta["calibration"], "calibration.", "version", is_integer, "an integer");
+  if (meta.contains("gl")) {
+    for (const char* key : {"renderer", "version", "vendor"}) check(meta["gl"], "gl.", key, is_string, "a string");
+    check(meta["gl"], "gl.", "software_rasteriser", is_bool, "true or false");
+  }
+  if (meta.contains("cpu")) check(meta["cpu"], "cpu.", "affinity", is_string, "a string");
+  if (meta.contains("build")) check(meta["build"], "build.", "binary_hash", is_string, "a string");
+  if (meta.contains("config")) {
+    check(meta["config"], "config.", "time", is_bool, "true or false");
+    check(meta["config"], "config.", "processes", [](const nlohmann::json& v) { return v.is_number_unsigned(); }, "a count");
+  }
+  if (!meta.contains("processes")) return;
+  if (!meta["processes"].is_array()) bad("processes", "an array", meta["processes"]);
+  for (size_t i = 0; i < meta["processes"].size(); ++i) {
+    const nlohmann::json& p = meta["processes"][i];
+    const std::string prefix = "processes[" + std::to_string(i) + "].";
+    if (!p.is_object()) bad("processes[" + std::to_string(i) + "]", "an object", p);
+    if (!p.contains("index") || !p["index"].is_number_unsigned() || p["index"].get<uint64_t>() < 1 || p["index"].get<uint64_t>() > 1000000)
+      bad(prefix + "index", "a process number (1 or more)", p.value("index", nlohmann::json()));
+    for (const char* key : {"start", "end", "cpus"}) check(p, prefix, key, is_string, "a string");
+    check(p, prefix, "pid", is_integer, "an integer");
+  }
 }
 
 CsvTable read_table(const std::string& path, const std::vector<std::string>& expected) {
   CsvTable t;
   try {
-    t = parse_csv(slurp(path), path);
+    const std::string text = slurp(path, kMaxTableBytes);
+    // Every table this writer makes ends with a newline: without one, the file was cut short mid-row.
+    if (!text.empty() && text.back() != '\n') throw InputError(path + ": ends mid-line (the file was cut short)");
+    t = parse_csv(text, path);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -216,9 +261,13 @@ FrameRecord read_frame(const std::vector<std::string>& row, size_t offset, const
   f.process = static_cast<uint32_t>(cell(0).count());
   f.round = static_cast<uint32_t>(cell(1).count());
   f.frame = static_cast<uint32_t>(cell(2).count());
+  // ms is "nan" where a GPU timer query was lost; otherwise every time is finite and not negative.
   f.ms = cell(3).number();
+  if (!(f.ms >= 0 && std::isfinite(f.ms)) && !std::isnan(f.ms)) cell(3).bad("is not a frame time (a finite number of ms, 0 or more)");
   f.cpu_ms = cell(4).opt_number().value_or(NAN);
+  if (!cell(4).text.empty() && !(f.cpu_ms >= 0 && std::isfinite(f.cpu_ms))) cell(4).bad("is not a CPU time (a finite number of ms, 0 or more)");
   f.t_s = cell(5).opt_number().value_or(NAN);
+  if (!cell(5).text.empty() && !std::isfinite(f.t_s)) cell(5).bad("is not a finite time");
   return f;
 }
 
@@ -298,11 +347,7 @@ RunFolder read_run_folder(const std::string& dir) {
   RunFolder run;
   run.dir = dir;
   const std::string meta_path = path_in(dir, kMetaFile);
-  try {
-    run.meta = nlohmann::json::parse(slurp(meta_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(meta_path + ": malformed JSON (" + std::string(e.what()) + ")");
-  }
+  run.meta = parse_json_text(slurp(meta_path, kMaxMetaBytes), meta_path);
   if (!run.meta.is_object() || !run.meta.contains("schema") || !run.meta["schema"].is_number_integer())
     throw InputError(dir + ": a run folder of an older shadebench (meta.json has no schema; this version reads schema " +
                      std::to_string(kRunSchema) + "): run it again with this version");
@@ -310,6 +355,7 @@ RunFolder read_run_folder(const std::string& dir) {
   if (schema != kRunSchema)
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
                      std::to_string(kRunSchema) + ": use the version that wrote it, or run it again");
+  validate_meta(run.meta, meta_path);
 
   const std::string results_path = path_in(dir, kResultsFile);
   const CsvTable results = read_table(results_path, results_columns());

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
 #include "scenes/generators.h"
 
@@ -76,6 +77,18 @@ SweepPlan plan_sweep(const SweepConfig& c) {
             plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, case_id(spec.name, t ? t : exact, l, v, size)});
     }
   }
+  if (plan.cases.size() > kMaxCases)
+    throw InputError("the options make " + std::to_string(plan.cases.size()) + " cases, more than the " + std::to_string(kMaxCases) +
+                     " a run may hold (shorten --triangles, --lights, --size or --variants)");
+  // The records every process keeps of every case: --frames at least, and the run holds them all.
+  const double records = static_cast<double>(plan.cases.size()) * static_cast<double>(c.processes) * static_cast<double>(c.frames);
+  if (c.time && records > kMaxFrameRecords)
+    throw InputError("--frames: " + std::to_string(c.frames) + " frames x " + std::to_string(c.processes) + " processes x " +
+                     std::to_string(plan.cases.size()) + " cases would record more than " + std::to_string(static_cast<long>(kMaxFrameRecords)) +
+                     " frames (frames.csv is held in memory)");
+  for (const auto& pc : plan.cases)
+    if (!is_plain_name(pc.id))  // names are checked where they are read; this is the last guard
+      throw InputError("case id '" + pc.id + "' " + plain_name_problem(pc.id) + " (it names the case's image files)");
   if (c.shard_count > 1) {  // a deterministic slice by case index, the same on every machine
     std::vector<PlannedCase> kept;
     for (size_t i = 0; i < plan.cases.size(); ++i)

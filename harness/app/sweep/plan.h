@@ -9,6 +9,9 @@
 
 namespace shadebench {
 
+constexpr size_t kMaxCases = 10000;
+constexpr double kMaxFrameRecords = 2e7;  // cases x processes x --frames: about 1 GiB as records and CSV text
+
 struct PlannedCase {
   size_t scene = 0;                // index into SweepPlan::scenes
   size_t requested_triangles = 0;  // what was asked for (0: a mesh's own count)

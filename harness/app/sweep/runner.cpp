@@ -9,12 +9,14 @@
 
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
+#include "harness/app/run_folder/run_lock.h"
 #include "harness/app/sweep/case_setup.h"
 #include "harness/app/sweep/plan.h"
 #include "harness/app/sweep/processes.h"
 #include "harness/app/sweep/progress.h"
 #include "harness/app/sweep/rounds.h"
 #include "harness/app/sweep/scoring.h"
+#include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/calibration.h"
@@ -137,6 +139,7 @@ int run_process(const SweepConfig& config, uint32_t process) {
   const ClockKind clock = resolve_clock(config.clock, info.software_rasteriser);
 
   RunFolder run;
+  if (fs::is_directory(config.out_dir)) lock_run_folder(config.out_dir);  // held already when this run started the process
   if (holds_run(config.out_dir)) {
     run = read_run_folder(config.out_dir);
     check_same_run(run, config, environment_json(info));
@@ -149,6 +152,9 @@ int run_process(const SweepConfig& config, uint32_t process) {
     std::error_code ec;
     fs::create_directories(fs::path(config.out_dir) / kImagesDir, ec);
     if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
+    lock_run_folder(config.out_dir);
+    if (!holds_only_run_leftovers(config.out_dir))
+      throw InputError("--out: '" + config.out_dir + "' is not empty and holds no run (choose an empty or new folder)");
     run.dir = config.out_dir;
     run.meta = new_meta(config, info, clock);
     write_tables(run);  // empty, before meta.json: a folder with a meta.json can always be read
@@ -200,6 +206,8 @@ int run_process(const SweepConfig& config, uint32_t process) {
         prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
         score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
       }
+    } catch (const WriteError&) {
+      throw;  // the run folder cannot take more: exit 2, and --resume continues once there is room
     } catch (const std::bad_alloc&) {
       r.status = CaseStatus::Failed, r.note = "out of memory";
       prepared[i].reset();
@@ -247,9 +255,30 @@ int run_sweep(const SweepConfig& input) {
     return status;
   }
   (void)plan_sweep(config);  // bad input is reported once, before any process starts
+  const bool fresh_folder = !fs::exists(config.out_dir);
   std::vector<uint32_t> missing;
-  if (config.resume) {
-    if (!holds_run(config.out_dir)) throw InputError("--resume: '" + config.out_dir + "' holds no run to continue");
+  if (config.resume && !holds_run(config.out_dir) && !(fs::is_directory(config.out_dir) && holds_only_run_leftovers(config.out_dir)))
+    throw InputError("--resume: '" + config.out_dir + "' holds no run to continue");
+  if (!config.resume && fs::exists(config.out_dir) && !holds_run(config.out_dir) &&
+      !(fs::is_directory(config.out_dir) && holds_only_run_leftovers(config.out_dir)))
+    throw InputError("--out: '" + config.out_dir + "' is not empty and holds no run (choose an empty or new folder)");
+  std::error_code ec;
+  fs::create_directories(config.out_dir, ec);
+  if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
+  lock_run_folder(config.out_dir);  // every process of this run works under it
+  // A start refused before meta.json (no GL context, a size the driver refuses) leaves no folder behind.
+  struct RemoveIfUnstarted {
+    const std::string& dir;
+    bool armed;
+    ~RemoveIfUnstarted() {
+      std::error_code e;
+      if (armed && !holds_run(dir) && holds_only_run_leftovers(dir)) fs::remove_all(dir, e);
+    }
+  } cleanup{config.out_dir, fresh_folder};
+  if (config.resume && !holds_run(config.out_dir)) {
+    std::cerr << "shadebench: " << config.out_dir << " was interrupted before its first record: starting it\n";
+    for (uint32_t k = 1; k <= config.processes; ++k) missing.push_back(k);
+  } else if (config.resume) {
     const RunFolder run = read_run_folder(config.out_dir);
     check_same_run(run, config, run.meta);  // each process checks its machine and binary itself
     const std::set<uint32_t> done = run.finished_processes();

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "harness/core/file_names.h"
 #include "harness/core/heatmap.h"
 #include "harness/core/image_io.h"
 #include "harness/gl/gl_info.h"
@@ -48,7 +49,7 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   result.nan_pixels = nf.nan_pixels;
   result.inf_pixels = nf.inf_pixels;
   result.coverage = coverage_of(ids);
-  const std::string base = (fs::path(images_dir) / c.id).string();
+  const std::string base = path_inside(images_dir, c.id);  // the plan made ids plain; checked again where they become paths
   save_png_srgb(color, base + ".png");
   save_exr(color, base + ".exr");
   save_ids_exr(ids, base + ".ids.exr");

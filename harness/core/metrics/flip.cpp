@@ -77,10 +77,10 @@ void convolve_row(const double* in, double* out, int w, const std::vector<double
   for (int x = 0; x < w; ++x) out[x] = 0.0;
   for (int t = -r; t <= r; ++t) {
     const double wt = k[t + r];
-    const int lo = std::max(0, -t), hi = std::min(w, w - t);  // x + t stays inside for x in [lo, hi)
+    const int lo = std::clamp(-t, 0, w), hi = std::clamp(w - t, lo, w);  // x + t stays inside for x in [lo, hi), even when r > w
     for (int x = 0; x < lo; ++x) out[x] += wt * in[0];
     for (int x = lo; x < hi; ++x) out[x] += wt * in[x + t];
-    for (int x = std::max(hi, lo); x < w; ++x) out[x] += wt * in[w - 1];
+    for (int x = hi; x < w; ++x) out[x] += wt * in[w - 1];
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -84,6 +85,11 @@ MeshHit MeshCaster::cast(const glm::dvec3& o, const glm::dvec3& d, double t_max)
   rh.ray.tfar = std::isinf(t_max) ? std::numeric_limits<float>::infinity() : static_cast<float>(t_max);
   rh.ray.mask = 0xffffffffu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  // Embree aborts on a ray with a non-finite origin or direction (its ray.valid() assertion): fail the case instead.
+  const bool finite = std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) && std::isfinite(rh.ray.org_z) &&
+                      std::isfinite(rh.ray.dir_x) && std::isfinite(rh.ray.dir_y) && std::isfinite(rh.ray.dir_z) && !std::isnan(rh.ray.tfar);
+  if (!finite || !(rh.ray.tfar >= rh.ray.tnear))
+    throw std::runtime_error("reference: a ray with a non-finite origin or direction (a degenerate camera or scene)");
   rtcIntersect1(impl_->rtc_scene, &context, &rh);
   MeshHit hit;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;

@@ -36,6 +36,10 @@ std::string ReferenceCache::path_for(uint64_t key) const {
 
 std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int height) const {
   if (dir_.empty()) return std::nullopt;
+  // A regular file only: a FIFO in the cache would block the run for ever, so anything else is a miss
+  // (and the entry written after the reference is rendered replaces it).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path_for(key), ec)) return std::nullopt;
   std::ifstream in(path_for(key), std::ios::binary);
   if (!in) return std::nullopt;
   Header h{};

@@ -1,0 +1,17 @@
+#pragma once
+// Inputs are read only from regular files of a bounded size: a FIFO would block for ever and a device
+// such as /dev/zero never ends. Every failure is an InputError naming the path and what it was for.
+#include <cstdint>
+#include <string>
+
+namespace shadebench {
+
+constexpr uintmax_t kMiB = uintmax_t{1} << 20;
+
+// Throws unless `path` is (or links to) a regular file of at most `max_bytes`; `what` names its role
+// ("scene file", "OBJ file", ...). Checks without opening, so that a FIFO is never opened.
+void require_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what);
+// Reads the whole file after the same checks, opened without blocking and checked again once open.
+std::string read_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what);
+
+}  // namespace shadebench
