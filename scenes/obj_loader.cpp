@@ -118,9 +118,10 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
     throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " + std::to_string(kMaxObjTriangles));
   check_extent(mesh, path);
   if (any_missing_normal) compute_smooth_normals(mesh);
-  for (auto& n : mesh.normals) {
-    float len = glm::length(n);
-    n = len > 0.0f ? n / len : glm::vec3(0.0f, 1.0f, 0.0f);
+  for (auto& n : mesh.normals) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
+    const glm::dvec3 d(n);
+    const double len = glm::length(d);
+    n = len > 0.0 && std::isfinite(len) ? glm::vec3(d / len) : glm::vec3(0.0f, 1.0f, 0.0f);
   }
   return mesh;
 }

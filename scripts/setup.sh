@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # build
   build-essential cmake pkg-config python3-glad
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer, ASan and UBSan
+  clang-14 libfuzzer-14-dev
   # GL: EGL surfaceless, OSMesa and GLFW on Mesa's llvmpipe
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev libglfw3-dev
   # libraries

@@ -78,6 +78,16 @@ TEST(Hostile, ADegenerateMeshIsRefusedNamingTheRuleItBreaks) {
   EXPECT_FALSE(fs::exists(d + "/run"));
 }
 
+TEST(Hostile, NormalsOfAnyFiniteLengthBecomeUnitNormals) {
+  // Found by fuzz_obj: `vn 0 0 5.5e24` squared overflows a float, and the normal became (0, 0, 0).
+  const std::string d = test::temp_dir("normals");
+  write(d + "/n.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 5.5e24\nvn 1e-30 0 0\nf 1//1 2//1 3//2\n");
+  const Mesh m = load_obj(d + "/n.obj");
+  ASSERT_EQ(m.normals.size(), 3u);
+  EXPECT_EQ(m.normals[0], glm::vec3(0, 0, 1));
+  EXPECT_EQ(m.normals[2], glm::vec3(1, 0, 0));
+}
+
 TEST(Hostile, FlipAtAnyPixelsPerDegreeStaysInsideItsRows) {
   ImageRgbaF a, b;
   a.width = b.width = 24, a.height = b.height = 16;

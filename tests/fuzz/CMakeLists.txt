@@ -1,0 +1,41 @@
+# libFuzzer targets for the readers of untrusted files: scene files, OBJ meshes, run folders. A project of
+# its own, built with clang under AddressSanitizer and UBSan (scripts/fuzz.sh): the harness's readers are
+# compiled from the same sources, without GL.
+cmake_minimum_required(VERSION 3.20)
+project(shadebench_fuzz LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(ROOT ${CMAKE_SOURCE_DIR}/../.. ABSOLUTE)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+find_package(embree 3 REQUIRED)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+
+file(GLOB_RECURSE EMBEDDED_SOURCES CONFIGURE_DEPENDS ${ROOT}/scenes/*.json)
+set(EMBEDDED_CPP ${CMAKE_BINARY_DIR}/embedded_files.cpp)
+string(REPLACE ";" "|" EMBEDDED_SOURCES_ARG "${EMBEDDED_SOURCES}")
+add_custom_command(
+  OUTPUT ${EMBEDDED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${ROOT} -DOUTPUT=${EMBEDDED_CPP} "-DFILES=${EMBEDDED_SOURCES_ARG}" -P ${ROOT}/cmake/embed_files.cmake
+  DEPENDS ${EMBEDDED_SOURCES} ${ROOT}/cmake/embed_files.cmake
+  VERBATIM)
+
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/core/*.cpp ${ROOT}/scenes/*.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${ROOT}/harness/core/image_io_oiio.cpp)
+add_library(readers STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${ROOT}/harness/app/run_folder/run_folder.cpp
+            ${ROOT}/harness/app/compare/comparison.cpp ${ROOT}/harness/app/compare/samples.cpp)
+target_include_directories(readers PUBLIC ${ROOT})
+target_link_libraries(readers PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(readers PUBLIC GLM_FORCE_CXX17 SHADEBENCH_SOURCE_DIR="${ROOT}" PRIVATE SHADEBENCH_MODULE_DIR="${CMAKE_BINARY_DIR}")
+target_compile_options(readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_link_options(readers PUBLIC ${SANITIZE})
+
+foreach(target scene_file obj run_folder)
+  add_executable(fuzz_${target} ${CMAKE_SOURCE_DIR}/${target}_fuzz.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE readers)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
