@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
 #include <stdexcept>
 
 namespace shadebench {
@@ -48,6 +49,10 @@ void write_via_temporary(const std::string& path, const std::function<void(const
     write(tmp);
     fs::rename(tmp, path);
   } catch (const WriteError&) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  } catch (const std::bad_alloc&) {
     std::error_code ec;
     fs::remove(tmp, ec);
     throw;

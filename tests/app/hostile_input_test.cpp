@@ -72,6 +72,12 @@ TEST(Hostile, ADegenerateMeshIsRefusedNamingTheRuleItBreaks) {
   for (const char* name : {"same", "origin", "tiny"})
     EXPECT_CONTAINS(input_error([&] { load_obj(d + "/" + name + ".obj"); }), "bounding box diagonal is");
   EXPECT_CONTAINS(input_error([&] { load_obj(d + "/flat.obj"); }), "every face has zero area");
+  // A folder holding someone's own results.csv is not a run's leftovers: refused, untouched.
+  fs::create_directories(d + "/theirs");
+  write(d + "/theirs/results.csv", "name,score\nalice,3\n");
+  auto mine = test::run_shadebench("run " + kSmall + "--variants simple --out " + d + "/theirs");
+  expect_one_line_refusal(mine, "is not empty and holds no run");
+  EXPECT_EQ(test::read_file(d + "/theirs/results.csv"), "name,score\nalice,3\n");
   // Through the binary: Embree aborted here once; now exit 2 before anything is written.
   auto r = test::run_shadebench("run " + kSmall + "--scene " + d + "/same.obj --out " + d + "/run");
   expect_one_line_refusal(r, "same.obj: the mesh's bounding box diagonal is 0");
@@ -332,7 +338,7 @@ TEST_F(BadRun, FramesCutMidLineOrTimesThatAreNoTimesAreRefused) {
 }
 
 TEST_F(BadRun, AMalformedMetaJsonNamesTheFieldNotTheLibrary) {
-  expect_refused(damaged("truncated", "meta.json", [](std::string t) { return t.substr(0, t.size() / 2); }), "meta.json:");
+  expect_refused(damaged("truncated", "meta.json", [](std::string t) { return t.substr(0, t.size() / 2); }), ": malformed JSON: parse error");
   expect_refused(damaged("processes", "meta.json",
                          [](std::string t) {
                            auto j = nlohmann::json::parse(t);

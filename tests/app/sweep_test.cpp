@@ -156,7 +156,7 @@ TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
   const RunFolder all = read_run_folder(d + "/all"), s1 = read_run_folder(d + "/s1"), s2 = read_run_folder(d + "/s2");
   EXPECT_EQ(s1.cases.size() + s2.cases.size(), all.cases.size());
   for (const auto& c : s1.cases) EXPECT_FALSE(s2.find(c.id)) << c.id;
-  auto merged = test::run_shadebench("merge " + d + "/merged " + d + "/s1 " + d + "/s2");
+  auto merged = test::run_shadebench("merge " + d + "/merged/ " + d + "/s1 " + d + "/s2");  // a trailing slash names the folder too
   ASSERT_EQ(merged.exit_status, 0) << merged.err;
   const RunFolder m = read_run_folder(d + "/merged");
   EXPECT_EQ(m.cases.size(), all.cases.size());

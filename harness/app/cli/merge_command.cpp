@@ -74,20 +74,24 @@ int run_merge(const std::vector<std::string>& args) {
       for (FrameRecord f : it->second) f.process += offset, merged.frames[c.id].push_back(f);
     }
     for (FrameRecord f : r.calibration) f.process += offset, merged.calibration.push_back(f);
-    for (nlohmann::json p : r.meta["processes"]) {
+    for (nlohmann::json p : r.meta.value("processes", nlohmann::json::array())) {
       p["index"] = p.value("index", 0u) + offset;
       p["shard_run"] = r.dir;
       merged.meta["processes"].push_back(p);
     }
-    merged.meta["merged_from"].push_back({{"dir", r.dir}, {"shard", r.meta["config"].value("shard", "?")}, {"date", r.meta.value("date", "?")}});
+    const nlohmann::json shard = r.meta.value("config", nlohmann::json::object()).value("shard", nlohmann::json("?"));
+    merged.meta["merged_from"].push_back({{"dir", r.dir}, {"shard", shard}, {"date", r.meta.value("date", "?")}});
   }
   merged.meta["config"]["processes"] = per_run * runs.size();
 
-  const fs::path target = fs::absolute(out).lexically_normal();
+  fs::path target = fs::absolute(out).lexically_normal();
+  if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   std::string stage = (target.parent_path() / ("." + target.filename().string() + ".merge-XXXXXX")).string();
   if (!mkdtemp(stage.data())) throw InputError("merge: cannot create a folder beside '" + out + "': " + std::strerror(errno));
+  fs::permissions(stage, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                             fs::perms::others_exec, ec);  // mkdtemp makes 0700; a run folder reads like any other
   try {
     merged.dir = stage;
     fs::create_directory(fs::path(stage) / kImagesDir);

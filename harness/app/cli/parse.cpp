@@ -64,6 +64,7 @@ std::vector<size_t> parse_count_list(const std::string& option, const std::strin
                             std::to_string(kMaxListValues));
     double v = static_cast<double>(from);
     for (int k = 0; k < static_cast<int>(steps); ++k, v *= factor) out.push_back(static_cast<size_t>(std::llround(v)));
+    if (out.size() > kMaxListValues) bad(option, text.substr(0, 40) + "...", "more than " + std::to_string(kMaxListValues) + " values");
   }
   return out;
 }

@@ -4,9 +4,12 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 
@@ -61,7 +64,17 @@ bool holds_only_run_leftovers(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name == kLockFile || name == kResultsFile || name == kFramesFile || name == kCalibrationFile || is_temporary_name(name)) continue;
+    if (is_temporary_name(name)) continue;
+    // The tables a start writes hold their header at most; a lock holds a pid. Anything more is someone's data.
+    const bool table = name == kResultsFile || name == kFramesFile || name == kCalibrationFile;
+    if (table || name == kLockFile) {
+      if (!e.is_regular_file() || e.is_symlink() || e.file_size(ec) > 4096) return false;
+      std::ifstream in(e.path());
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const size_t newlines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+      if (table ? newlines > 1 : text.find_first_not_of("0123456789\n") != std::string::npos) return false;
+      continue;
+    }
     if (name == kImagesDir && e.is_directory() && !e.is_symlink()) {
       for (const auto& f : fs::directory_iterator(e.path(), ec))
         if (!is_temporary_name(f.path().filename().string())) return false;
