@@ -292,7 +292,7 @@ class BadRun : public ::testing::Test {
   }
   // compare GOOD DAMAGED (and the other way round) is one line and exit 2, within seconds.
   void expect_refused(const std::string& d, const std::string& needle) {
-    for (const std::string order : {*dir_ + "/good " + d, d + " " + *dir_ + "/good"}) {
+    for (const std::string& order : {*dir_ + "/good " + d, d + " " + *dir_ + "/good"}) {
       auto r = test::run_shadebench("compare " + order, "timeout 20");
       expect_one_line_refusal(r, needle);
     }

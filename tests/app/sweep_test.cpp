@@ -192,7 +192,11 @@ TEST(Ab, AlternatesTheBuildsAndComparesThemAsPairs) {
   // Three pairs can never reach Holm's level: inconclusive, never a pass.
   EXPECT_EQ(r.exit_status, 3) << r.err << r.out;
   EXPECT_NE(r.out.find("design: paired"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("over 3 tests (Holm), which needs 10 pairs"), std::string::npos) << r.out;  // 2 / 2^10 < 0.01 / 3
+  // 2 / 2^10 < 0.01 / 3; unless this loaded machine changed speed within every tiny pair, which leaves none to test.
+  if (r.out.find("pairs: 0 of 3 kept") == std::string::npos)
+    EXPECT_NE(r.out.find("over 3 tests (Holm), which needs 10 pairs"), std::string::npos) << r.out;
+  else
+    EXPECT_NE(r.out.find("every pair was left out"), std::string::npos) << r.out;
   const auto ab = nlohmann::json::parse(test::read_file(d + "/ab.json"));
   const auto config = read_run_folder(d + "/a").meta["config"];
   EXPECT_EQ(config["preset"], "ci");  // under any run options, unless another preset is given
