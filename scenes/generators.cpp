@@ -1,5 +1,6 @@
 #include "scenes/generators.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "harness/core/input_error.h"
@@ -41,14 +42,46 @@ size_t Scene::vertex_count() const {
 
 Bounds scene_bounds(const Scene& scene) {
   Bounds b;
-  b.lo = glm::vec3(std::numeric_limits<float>::max());
+  b.lo = glm::dvec3(std::numeric_limits<double>::max());
   b.hi = -b.lo;
   for (const auto& o : scene.objects)
     for (const auto& p : o.mesh.positions) {
-      b.lo = glm::min(b.lo, p);
-      b.hi = glm::max(b.hi, p);
+      b.lo = glm::min(b.lo, o.origin + glm::dvec3(p));
+      b.hi = glm::max(b.hi, o.origin + glm::dvec3(p));
     }
   return b;
+}
+
+namespace {
+// Moves and scales what the generator built (docs/scenes.md, placement).
+void place(const Placement& pl, bool own_camera, Scene& scene) {
+  const float s = static_cast<float>(pl.scale);
+  for (auto& o : scene.objects) {
+    o.origin = pl.offset + pl.scale * o.origin;
+    if (pl.scale != 1.0)
+      for (auto& p : o.mesh.positions) p *= s;
+    if (auto* sphere = std::get_if<AnalyticSphere>(&o.surface)) {
+      sphere->center = pl.offset + pl.scale * sphere->center;
+      sphere->radius *= pl.scale;
+    } else if (auto* rect = std::get_if<AnalyticRectangle>(&o.surface)) {
+      rect->center = pl.offset + pl.scale * rect->center;
+      rect->half_u *= pl.scale;
+      rect->half_v *= pl.scale;
+    }
+  }
+  if (own_camera) {
+    Camera& c = scene.camera;
+    c.position = pl.offset + pl.scale * c.position;
+    c.target = pl.offset + pl.scale * c.target;
+    c.near_plane = static_cast<float>(c.near_plane * pl.scale);
+    c.far_plane = static_cast<float>(c.far_plane * pl.scale);
+  }
+}
+}  // namespace
+
+std::vector<Light> scene_lights(const SceneSpec& spec, int count, const Scene& scene) {
+  if (spec.light_list) return *spec.light_list;
+  return layout_lights(spec.light_rig, count, scene);
 }
 
 Scene build_scene(const SceneSpec& spec, size_t triangles) {
@@ -58,7 +91,9 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
   scene.name = spec.name;
   scene.generator = spec.generator;
   gen->build(spec, triangles, scene);
+  if (!spec.placement.identity()) place(spec.placement, !spec.camera, scene);
   if (spec.camera) scene.camera = *spec.camera;
+  scene.min_light_distance = kMinLightDistanceFraction * std::max(scene_bounds(scene).radius(), 1e-30);
   scene.global_ambient = spec.global_ambient;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
     if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);

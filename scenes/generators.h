@@ -35,12 +35,15 @@ Scene build_scene(const SceneSpec& spec, size_t triangles);
 
 // Seeded, deterministic light layout (light i is the same whatever the count), colours scaled by 1/N.
 std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene);
+// A case's lights: the scene file's explicit list when it has one (count is then its length), else the
+// seeded layout of `count` lights.
+std::vector<Light> scene_lights(const SceneSpec& spec, int count, const Scene& scene);
 
-// Unit-length sphere-around-the-scene helpers shared by generators and layouts.
+// The scene's world-space bounding box (origins included), in double.
 struct Bounds {
-  glm::vec3 lo{0.0f}, hi{0.0f};
-  glm::vec3 center() const { return 0.5f * (lo + hi); }
-  float radius() const { return 0.5f * glm::length(hi - lo); }
+  glm::dvec3 lo{0.0}, hi{0.0};
+  glm::dvec3 center() const { return 0.5 * (lo + hi); }
+  double radius() const { return 0.5 * glm::length(hi - lo); }
 };
 Bounds scene_bounds(const Scene& scene);
 

@@ -1,5 +1,6 @@
 #include "scenes/json_fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,12 +8,22 @@
 
 namespace shadebench::json_fields {
 namespace {
+constexpr double kMaxCoordinate = 1e12;     // beyond it, double keeps under 1e-4 of a unit
+constexpr float kMaxAttenuation = 1e30f, kMinAttenuation = 1e-30f;
+constexpr float kMaxLightColor = 1e8f;
 std::string show(const nlohmann::json& v) { return v.dump(); }
 
 [[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& what) {
   throw InputError(source + ": field '" + field + "': " + what);
 }
 }  // namespace
+
+void rethrow_under(const InputError& e, const std::string& prefix) {
+  std::string msg = e.what();
+  const auto at = msg.find("field '");
+  if (at != std::string::npos && msg.compare(at + 7, prefix.size(), prefix) != 0) msg.insert(at + 7, prefix);
+  throw InputError(msg);
+}
 
 void require_finite(const nlohmann::json& j, const std::string& source, const std::string& path) {
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
@@ -52,13 +63,16 @@ double number(const nlohmann::json& j, const char* field, const std::string& sou
 }
 
 glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& source, float lo, float hi) {
+  return glm::vec3(dvec3(j, field, source, lo, hi));
+}
+
+glm::dvec3 dvec3(const nlohmann::json& j, const char* field, const std::string& source, double lo, double hi) {
   const auto& v = j.at(field);
   if (v.is_number()) {  // a single number means a grey colour / uniform vector
-    float x = static_cast<float>(number(j, field, source, lo, hi));
-    return glm::vec3(x);
+    return glm::dvec3(number(j, field, source, lo, hi));
   }
   if (!v.is_array() || v.size() != 3) fail(source, field, "expected 3 numbers, got " + show(v));
-  glm::vec3 out;
+  glm::dvec3 out;
   for (int i = 0; i < 3; ++i) {
     if (!v[i].is_number()) fail(source, field, "expected 3 numbers, got " + show(v));
     double x = v[i].get<double>();
@@ -68,7 +82,7 @@ glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& so
       msg << "component " << i << " = " << show(v[i]) << " is out of range [" << lo << ", " << hi << "]";
       fail(source, field, msg.str());
     }
-    out[i] = static_cast<float>(x);
+    out[i] = x;
   }
   return out;
 }
@@ -87,15 +101,12 @@ Material material(const nlohmann::json& j, const std::string& source, const std:
     if (j.contains("ambient")) m.ambient = vec3(j, "ambient", source, 0.0f, 1e3f);
     if (j.contains("diffuse")) m.diffuse = vec3(j, "diffuse", source, 0.0f, 1e3f);
     if (j.contains("specular")) m.specular = vec3(j, "specular", source, 0.0f, 1e3f);
-    // Fixed-function OpenGL accepts shininess in [0, 128] (docs/shading-models.md, section 2).
-    if (j.contains("shininess")) m.shininess = static_cast<float>(number(j, "shininess", source, 0.0, 128.0));
+    // Fixed-function OpenGL stopped at 128 (docs/shading-models.md, section 2); GLSL has no such limit,
+    // and the stress suite goes to 1e4.
+    if (j.contains("shininess")) m.shininess = static_cast<float>(number(j, "shininess", source, 0.0, 1e4));
     if (j.contains("albedo_texture")) m.albedo_path = string(j, "albedo_texture", source);
   } catch (const InputError& e) {
-    // Re-say the field with its full path (material fields are nested).
-    std::string msg = e.what();
-    auto at = msg.find("field '");
-    if (at != std::string::npos) msg.insert(at + 7, where + ".");
-    throw InputError(msg);
+    rethrow_under(e, where + ".");
   }
   return m;
 }
@@ -104,21 +115,75 @@ Camera camera(const nlohmann::json& j, const std::string& source) {
   require_known_fields(j, source, "camera", {"position", "target", "up", "fov_y", "near", "far"});
   Camera c;
   try {
-    c.position = vec3(j, "position", source, -1e6f, 1e6f);
-    c.target = vec3(j, "target", source, -1e6f, 1e6f);
-    if (j.contains("up")) c.up = vec3(j, "up", source, -1.0f, 1.0f);
+    c.position = dvec3(j, "position", source, -kMaxCoordinate, kMaxCoordinate);
+    c.target = dvec3(j, "target", source, -kMaxCoordinate, kMaxCoordinate);
+    if (j.contains("up")) c.up = dvec3(j, "up", source, -1.0, 1.0);
     if (j.contains("fov_y")) c.fov_y_degrees = static_cast<float>(number(j, "fov_y", source, 1.0, 170.0));
-    if (j.contains("near")) c.near_plane = static_cast<float>(number(j, "near", source, 1e-6, 1e6));
-    if (j.contains("far")) c.far_plane = static_cast<float>(number(j, "far", source, 1e-5, 1e7));
+    if (j.contains("near")) c.near_plane = static_cast<float>(number(j, "near", source, 1e-6, 1e9));
+    if (j.contains("far")) c.far_plane = static_cast<float>(number(j, "far", source, 1e-5, 1e10));
   } catch (const nlohmann::json::out_of_range&) {
     throw InputError(source + ": field 'camera': needs 'position' and 'target'");
+  } catch (const InputError& e) {
+    rethrow_under(e, "camera.");
   }
-  if (glm::length(c.target - c.position) <= 0.0f)
-    throw InputError(source + ": field 'camera.target': equals camera.position");
+  const glm::dvec3 view = c.target - c.position;
+  if (glm::length(view) <= 1e-9 * std::max(1.0, glm::length(c.position)))
+    throw InputError(source + ": field 'camera.target': (nearly) equals camera.position");
   if (c.far_plane <= c.near_plane) throw InputError(source + ": field 'camera.far': must exceed camera.near");
-  if (glm::length(glm::cross(c.target - c.position, c.up)) <= 1e-6f)
-    throw InputError(source + ": field 'camera.up': parallel to the view direction");
+  if (glm::length(glm::cross(glm::normalize(view), c.up)) <= 1e-6)
+    throw InputError(source + ": field 'camera.up': parallel to the view direction (or zero)");
   return c;
+}
+
+Light light(const nlohmann::json& j, const std::string& source, const std::string& where) {
+  require_known_fields(j, source, where, {"type", "position", "direction", "attenuation", "ambient", "diffuse", "specular"});
+  Light l;
+  try {
+    const std::string type = j.contains("type") ? string(j, "type", source) : "point";
+    if (type == "point") {
+      if (!j.contains("position")) fail(source, "position", "missing (a point light needs one)");
+      if (j.contains("direction")) fail(source, "direction", "a point light has a position, not a direction");
+      l.type = Light::Type::Point;
+      l.position = dvec3(j, "position", source, -kMaxCoordinate, kMaxCoordinate);
+      if (j.contains("attenuation")) {
+        l.attenuation = vec3(j, "attenuation", source, 0.0f, kMaxAttenuation);
+        if (l.attenuation == glm::vec3(0.0f)) fail(source, "attenuation", "k0 = k1 = k2 = 0 (the light would be infinitely bright)");
+        // A constant below float's normal range would reach the GPU as 0 or a subnormal.
+        for (int i = 0; i < 3; ++i)
+          if (l.attenuation[i] != 0.0f && std::abs(l.attenuation[i]) < kMinAttenuation)
+            fail(source, "attenuation", "component " + std::to_string(i) + " is below 1e-30 (use 0)");
+      }
+    } else if (type == "directional") {
+      if (!j.contains("direction")) fail(source, "direction", "missing (a directional light needs one, towards the light)");
+      if (j.contains("position") || j.contains("attenuation"))
+        fail(source, j.contains("position") ? "position" : "attenuation", "a directional light has only a direction");
+      l.type = Light::Type::Directional;
+      const glm::dvec3 d = dvec3(j, "direction", source, -1e6, 1e6);
+      if (glm::length(d) < 1e-6) fail(source, "direction", "has (nearly) zero length");
+      l.position = glm::normalize(d);
+    } else {
+      fail(source, "type", "unknown light type " + show(j.at("type")) + " (known: point, directional)");
+    }
+    if (j.contains("ambient")) l.ambient = vec3(j, "ambient", source, 0.0f, kMaxLightColor);
+    else l.ambient = glm::vec3(0.0f);
+    if (j.contains("diffuse")) l.diffuse = vec3(j, "diffuse", source, 0.0f, kMaxLightColor);
+    if (j.contains("specular")) l.specular = vec3(j, "specular", source, 0.0f, kMaxLightColor);
+  } catch (const InputError& e) {
+    rethrow_under(e, where + ".");
+  }
+  return l;
+}
+
+Placement placement(const nlohmann::json& j, const std::string& source) {
+  require_known_fields(j, source, "placement", {"offset", "scale"});
+  Placement p;
+  try {
+    if (j.contains("offset")) p.offset = dvec3(j, "offset", source, -kMaxCoordinate / 2, kMaxCoordinate / 2);
+    if (j.contains("scale")) p.scale = number(j, "scale", source, 1e-6, 1e6);
+  } catch (const InputError& e) {
+    rethrow_under(e, "placement.");
+  }
+  return p;
 }
 
 }  // namespace shadebench::json_fields

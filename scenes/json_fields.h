@@ -5,7 +5,9 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "harness/core/input_error.h"
 #include "scenes/scene.h"
+#include "scenes/scene_spec.h"
 
 namespace shadebench::json_fields {
 
@@ -16,12 +18,19 @@ void require_finite(const nlohmann::json& j, const std::string& source, const st
 void require_known_fields(const nlohmann::json& j, const std::string& source, const std::string& where,
                           std::initializer_list<const char*> allowed);
 
+// Re-throws `e` with its field said under `prefix` ("lights." + "count"), unless it already is.
+[[noreturn]] void rethrow_under(const InputError& e, const std::string& prefix);
+
 double number(const nlohmann::json& j, const char* field, const std::string& source, double lo, double hi);
 glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& source, float lo, float hi);
+glm::dvec3 dvec3(const nlohmann::json& j, const char* field, const std::string& source, double lo, double hi);
 std::string string(const nlohmann::json& j, const char* field, const std::string& source);
 
 Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
                   const Material& defaults);
 Camera camera(const nlohmann::json& j, const std::string& source);
+// One entry of `lights.list`; `where` is its field path ("lights.list[3]").
+Light light(const nlohmann::json& j, const std::string& source, const std::string& where);
+Placement placement(const nlohmann::json& j, const std::string& source);
 
 }  // namespace shadebench::json_fields

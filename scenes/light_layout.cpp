@@ -18,11 +18,11 @@ double uniform01(uint64_t& state) { return static_cast<double>(splitmix64(state)
 
 std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene) {
   const Bounds b = scene_bounds(scene);
-  const glm::vec3 center = b.center();
-  const float radius = std::max(b.radius(), 1e-3f);
+  const glm::dvec3 center = b.center();
+  const double radius = std::max(b.radius(), 1e-30);
   // Lights sit on a shell above the scene, on the camera's side (azimuth within +-75 degrees of the
   // camera's), so that their highlights and lit sides face the viewer.
-  glm::vec3 to_camera = scene.camera.position - center;
+  glm::dvec3 to_camera = scene.camera.position - center;
   const double camera_azimuth = std::atan2(static_cast<double>(to_camera.z), static_cast<double>(to_camera.x));
   const double pi = 3.14159265358979323846;
   std::vector<Light> lights;
@@ -38,10 +38,10 @@ std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& sc
                    0.85f + 0.3f * static_cast<float>(uniform01(state)));
     Light l;
     l.type = Light::Type::Point;
-    l.position = center + glm::vec3(dir * distance);
+    l.position = center + dir * distance;
     // Attenuation constants are given for a scene of radius ~10; scale k1, k2 with the scene's size so
     // that a mesh of any scale is lit alike.
-    const float scale = 10.0f / radius;
+    const float scale = static_cast<float>(10.0 / radius);
     l.attenuation = glm::vec3(rig.attenuation.x, rig.attenuation.y * scale, rig.attenuation.z * scale * scale);
     const float inv_n = 1.0f / static_cast<float>(count);
     l.ambient = rig.ambient * inv_n;

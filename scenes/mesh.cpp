@@ -67,17 +67,17 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
 
   // Frame the bounding sphere: at distance d = k * r / sin(fov/2) it spans k^-1 of the view height.
   Bounds b = scene_bounds(scene);
-  float r = b.radius();
-  float fov = 45.0f;
-  float k = p.contains("view_distance") ? p.at("view_distance").get<float>() : 1.0f;
-  float d = k * r / std::sin(glm::radians(fov) / 2.0f);
-  glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
+  double r = b.radius();
+  double fov = 45.0;
+  double k = p.contains("view_distance") ? p.at("view_distance").get<double>() : 1.0;
+  double d = k * r / std::sin(glm::radians(fov) / 2.0);
+  glm::dvec3 dir = glm::normalize(glm::dvec3(0.0, 0.25, 1.0));
   scene.camera.position = b.center() + dir * d;
   scene.camera.target = b.center();
-  scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
-  scene.camera.fov_y_degrees = fov;
-  scene.camera.near_plane = std::max(1e-4f, d - 1.5f * r);
-  scene.camera.far_plane = d + 1.5f * r;
+  scene.camera.up = glm::dvec3(0.0, 1.0, 0.0);
+  scene.camera.fov_y_degrees = static_cast<float>(fov);
+  scene.camera.near_plane = static_cast<float>(std::max(1e-4 * r, d - 1.5 * r));
+  scene.camera.far_plane = static_cast<float>(d + 1.5 * r);
   scene.cull_back_faces = true;
 }
 

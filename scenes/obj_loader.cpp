@@ -118,10 +118,19 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
     throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " + std::to_string(kMaxObjTriangles));
   check_extent(mesh, path);
   if (any_missing_normal) compute_smooth_normals(mesh);
-  for (auto& n : mesh.normals) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
-    const glm::dvec3 d(n);
+  // Trap rule (docs/design.md, Conventions): a given normal of zero length is no direction; the
+  // area-weighted normal of the faces around the vertex stands in (its own face's, on a lone triangle).
+  std::vector<size_t> repair;
+  for (size_t i = 0; i < mesh.normals.size(); ++i) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
+    const glm::dvec3 d(mesh.normals[i]);
     const double len = glm::length(d);
-    n = len > 0.0 && std::isfinite(len) ? glm::vec3(d / len) : glm::vec3(0.0f, 1.0f, 0.0f);
+    if (len > 0.0 && std::isfinite(len)) mesh.normals[i] = glm::vec3(d / len);
+    else repair.push_back(i);
+  }
+  if (!repair.empty()) {
+    Mesh smooth = mesh;
+    compute_smooth_normals(smooth);
+    for (size_t i : repair) mesh.normals[i] = smooth.normals[i];
   }
   return mesh;
 }

@@ -15,7 +15,7 @@ struct Material {
   glm::vec3 ambient{0.2f};   // Ma
   glm::vec3 diffuse{0.8f};   // Md
   glm::vec3 specular{0.0f};  // Ms
-  float shininess = 0.0f;    // s in [0, 128]; 0 means pow(x, 0) = 1 for x >= 0
+  float shininess = 0.0f;    // s in [0, 1e4]; 0 means pow(x, 0) = 1 for x >= 0
   std::string albedo_path;   // optional albedo texture: multiplies Ma and Md (docs/design.md, Scenes)
 };
 
@@ -35,17 +35,18 @@ std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path
 struct Light {
   enum class Type { Point, Directional };
   Type type = Type::Point;
-  glm::vec3 position{0.0f};   // point: world position; directional: direction towards the light
+  glm::dvec3 position{0.0};   // point: world position (double: scenes may sit far from the origin);
+                              // directional: direction towards the light
   glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2 (point lights only)
   glm::vec3 ambient{0.0f};    // La
   glm::vec3 diffuse{1.0f};    // Ld
   glm::vec3 specular{1.0f};   // Ls
 };
 
-struct Camera {
-  glm::vec3 position{0.0f, 0.0f, 5.0f};
-  glm::vec3 target{0.0f};
-  glm::vec3 up{0.0f, 1.0f, 0.0f};
+struct Camera {  // positions in double: the eye is subtracted in double before the GPU sees a position
+  glm::dvec3 position{0.0, 0.0, 5.0};
+  glm::dvec3 target{0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
   float fov_y_degrees = 45.0f;
   float near_plane = 0.1f;
   float far_plane = 100.0f;
@@ -78,6 +79,7 @@ enum class ChartKind { None, LatitudeLongitude, Planar };
 
 struct SceneObject {
   std::string name;
+  glm::dvec3 origin{0.0};  // the mesh's positions are float offsets from this point (world = origin + p)
   Mesh mesh;
   Material material;
   AnalyticSurface surface;
@@ -95,6 +97,9 @@ struct Scene {
   std::shared_ptr<const AlbedoTexture> albedo;  // the scene's one albedo texture, if a material uses it
   Camera camera;
   bool cull_back_faces = true;
+  // d_min of docs/design.md, Conventions: attenuation and L use max(d, d_min), a fixed fraction of the
+  // scene's bounding radius (set by build_scene), so that a light on a surface stays finite.
+  double min_light_distance = 0.0;
   size_t triangle_count() const;
   size_t vertex_count() const;
 };

@@ -56,7 +56,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   using namespace json_fields;
   require_finite(j, source);
   require_known_fields(j, source, "",
-                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "params"});
+                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "placement", "params"});
   SceneSpec spec;
   spec.source = source;
   // The name makes case ids and so file names: a plain name, never a path.
@@ -76,15 +76,26 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
   if (j.contains("lights")) {
     const json& l = j.at("lights");
-    require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular"});
+    require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular", "list"});
+    if (l.contains("list")) {
+      // Explicit lights are used as given: the seeded layout's fields would say nothing.
+      for (const char* f : {"count", "seed", "attenuation", "ambient", "diffuse", "specular"})
+        if (l.contains(f))
+          throw InputError(source + ": field 'lights." + f + "': not allowed beside lights.list (explicit lights are used as given)");
+      const json& list = l.at("list");
+      if (!list.is_array() || list.empty() || list.size() > static_cast<size_t>(kMaxLights))
+        throw InputError(source + ": field 'lights.list': expected an array of 1 to " + std::to_string(kMaxLights) + " lights");
+      std::vector<Light> lights;
+      for (size_t i = 0; i < list.size(); ++i)
+        lights.push_back(light(list[i], source, "lights.list[" + std::to_string(i) + "]"));
+      spec.light_list = std::move(lights);
+      spec.lights = spec.light_list->size();
+    }
     auto prefixed = [&](auto read) {
       try {
         return read();
       } catch (const InputError& e) {
-        std::string msg = e.what();
-        auto at = msg.find("field '");
-        if (at != std::string::npos) msg.insert(at + 7, "lights.");
-        throw InputError(msg);
+        rethrow_under(e, "lights.");
       }
     };
     if (l.contains("count"))
@@ -102,6 +113,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
   }
   if (j.contains("camera")) spec.camera = camera(j.at("camera"), source);
+  if (j.contains("placement")) spec.placement = placement(j.at("placement"), source);
   if (j.contains("params")) {
     spec.generator_params = j.at("params");
     if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");

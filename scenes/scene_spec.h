@@ -2,9 +2,10 @@
 // A parsed, validated scene file: which generator, its parameters and the lighting set-up. The sweep
 // turns a spec plus a triangle count into a Scene (build_scene) and lays out each case's lights
 // (layout_lights).
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,14 @@ struct LightRig {        // what the seeded layout places, before scaling by 1/N
   glm::vec3 specular{1.6f};
 };
 
+// Where the generator's scene is put: world = offset + scale * p for its geometry and its own camera
+// (near and far scale too); an explicit camera and explicit lights are taken as given.
+struct Placement {
+  glm::dvec3 offset{0.0};
+  double scale = 1.0;
+  bool identity() const { return offset == glm::dvec3(0.0) && scale == 1.0; }
+};
+
 struct SceneSpec {
   std::string name;         // built-in name or the file's stem
   std::string source;       // where it came from (file path or "built-in NAME"), for error messages
@@ -29,6 +38,9 @@ struct SceneSpec {
   std::optional<size_t> triangles;
   std::optional<size_t> lights;
   LightRig light_rig;
+  // `lights.list`: explicit lights, used as given (no 1/N, no size scaling); absent: the seeded layout.
+  std::optional<std::vector<Light>> light_list;
+  Placement placement;
   glm::vec3 global_ambient{0.05f};
   std::optional<Camera> camera;                 // overrides the generator's framing
   nlohmann::json generator_params = nlohmann::json::object();  // the generator's own fields
@@ -42,6 +54,8 @@ std::vector<std::string> builtin_scene_names();
 
 // Largest supported light count (the light buffer is sized for it).
 constexpr int kMaxLights = 1024;
+// d_min = this fraction of the scene's bounding radius (docs/design.md, Conventions).
+constexpr double kMinLightDistanceFraction = 1e-5;
 constexpr uintmax_t kMaxSceneFileBytes = uintmax_t{16} << 20;
 constexpr uintmax_t kMaxObjFileBytes = uintmax_t{1} << 30;
 

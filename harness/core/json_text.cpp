@@ -1,6 +1,8 @@
 #include "harness/core/json_text.h"
 
 #include <algorithm>
+#include <cstring>
+#include <vector>
 
 #include "harness/core/input_error.h"
 
@@ -30,6 +32,60 @@ void check_depth(const std::string& text, const std::string& source) {
     }
   }
 }
+// Where in the document a parse stopped: the path of the field being read ("lights.list[2].position"),
+// found by reading the text up to there with a SAX handler that keeps the path.
+class PathTracker : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) p += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+    }
+    return p;
+  }
+  bool null() override { return done(); }
+  bool boolean(bool) override { return done(); }
+  bool number_integer(number_integer_t) override { return done(); }
+  bool number_unsigned(number_unsigned_t) override { return done(); }
+  bool number_float(number_float_t, const string_t&) override { return done(); }
+  bool string(string_t&) override { return done(); }
+  bool binary(binary_t&) override { return done(); }
+  bool start_object(std::size_t) override { frames_.push_back({false, "", 0}); return true; }
+  bool key(string_t& k) override { frames_.back().key = k; return true; }
+  bool end_object() override { frames_.pop_back(); return done(); }
+  bool start_array(std::size_t) override { frames_.push_back({true, "", 0}); return true; }
+  bool end_array() override { frames_.pop_back(); return done(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Frame {
+    bool array;
+    std::string key;
+    size_t index;
+  };
+  bool done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  std::vector<Frame> frames_;
+};
+
+std::string field_at(const std::string& text, size_t byte) {
+  PathTracker tracker;
+  nlohmann::json::sax_parse(text.substr(0, std::min(text.size(), byte > 0 ? byte - 1 : 0)), &tracker);
+  const std::string path = tracker.path();
+  return path.empty() ? "" : "field '" + path + "': ";
+}
+
+// JSON has no NaN or infinity literals; say so rather than "syntax error".
+std::string non_number_token(const std::string& text, size_t byte) {
+  const size_t at = byte > 0 ? byte - 1 : 0;
+  for (const char* t : {"NaN", "nan", "-NaN", "Infinity", "-Infinity", "inf", "-inf"})
+    if (text.compare(at, std::strlen(t), t) == 0 || (at > 0 && text.compare(at - 1, std::strlen(t), t) == 0))
+      return std::string("'") + t + "' is not a number (JSON has no NaN or infinity)";
+  return "";
+}
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
@@ -39,8 +95,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   } catch (const nlohmann::json::parse_error& e) {
     const std::string what = e.what();
     const auto at = what.find("parse error");
-    throw InputError(source + ":" + std::to_string(line_at(text, e.byte)) + ": malformed JSON: " +
-                     (at == std::string::npos ? what : what.substr(at)));
+    const std::string token = non_number_token(text, e.byte);
+    throw InputError(source + ":" + std::to_string(line_at(text, e.byte)) + ": " + field_at(text, e.byte) + "malformed JSON: " +
+                     (!token.empty() ? token : at == std::string::npos ? what : what.substr(at)));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number beyond double range (1e999): nlohmann names the token, not the position; find it.
     const std::string what = e.what();

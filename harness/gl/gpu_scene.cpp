@@ -18,9 +18,10 @@ struct AttributeBlocks {
   void reserve(size_t n) {
     positions.reserve(n), normals.reserve(n), uvs.reserve(n), chart_uvs.reserve(n), objects.reserve(n);
   }
+  glm::dvec3 frame_origin{0.0};
   void add(const SceneObject& o, uint32_t i, uint32_t object) {
     const Mesh& m = o.mesh;
-    positions.push_back(m.positions[i]);
+    positions.push_back(glm::vec3(o.origin - frame_origin + glm::dvec3(m.positions[i])));
     normals.push_back(m.normals[i]);
     uvs.push_back(m.uvs.empty() ? glm::vec2(0.0f) : m.uvs[i]);
     chart_uvs.push_back(m.chart_uvs.empty() ? glm::vec2(0.0f) : m.chart_uvs[i]);
@@ -56,8 +57,9 @@ DrawPath parse_draw_path(const std::string& name) {
   throw InputError("--draw: unknown draw path '" + name + "' (known: auto, arrays, elements)");
 }
 
-GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path) : path_(path) {
+GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin) : path_(path) {
   AttributeBlocks v;
+  v.frame_origin = frame_origin;
   std::vector<uint32_t> indices;
   object_count_ = static_cast<int>(scene.objects.size());
   triangles_ = scene.triangle_count();
@@ -174,12 +176,22 @@ void GpuGeometry::draw() const {
     glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
-GpuLights::GpuLights(const std::vector<Light>& lights) : count_(static_cast<int>(lights.size())) {
+glm::vec4 gpu_light_position(const Light& l, const glm::dvec3& frame_origin) {
+  if (l.type == Light::Type::Directional) return glm::vec4(glm::vec3(l.position), 0.0f);
+  return glm::vec4(glm::vec3(l.position - frame_origin), 1.0f);
+}
+
+glm::dvec3 frame_origin(const Scene& scene, bool camera_relative) {
+  return camera_relative ? scene.camera.position : glm::dvec3(0.0);
+}
+
+GpuLights::GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_origin)
+    : count_(static_cast<int>(lights.size())) {
   std::vector<GpuLight> data;
   for (const auto& l : lights) {
-    bool point = l.type == Light::Type::Point;
-    any_directional_ = any_directional_ || !point;
-    data.push_back(GpuLight{{l.position.x, l.position.y, l.position.z, point ? 1.0f : 0.0f},
+    any_directional_ = any_directional_ || l.type == Light::Type::Directional;
+    const glm::vec4 p = gpu_light_position(l, frame_origin);
+    data.push_back(GpuLight{{p.x, p.y, p.z, p.w},
                             {l.ambient.x, l.ambient.y, l.ambient.z, l.attenuation.x},
                             {l.diffuse.x, l.diffuse.y, l.diffuse.z, l.attenuation.y},
                             {l.specular.x, l.specular.y, l.specular.z, l.attenuation.z}});
@@ -197,10 +209,12 @@ GpuLights::~GpuLights() { glDeleteBuffers(1, &buffer_); }
 
 void GpuLights::bind() const { glBindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, buffer_); }
 
-glm::mat4 view_projection(const Camera& c, int width, int height) {
-  glm::mat4 view = glm::lookAt(c.position, c.target, c.up);
-  glm::mat4 proj = glm::perspective(glm::radians(c.fov_y_degrees), static_cast<float>(width) / static_cast<float>(height), c.near_plane, c.far_plane);
-  return proj * view;
+glm::mat4 view_projection(const Camera& c, int width, int height, const glm::dvec3& frame_origin) {
+  // Built in double from the frame's coordinates, then rounded once.
+  glm::dmat4 view = glm::lookAt(c.position - frame_origin, c.target - frame_origin, c.up);
+  glm::dmat4 proj = glm::perspective(glm::radians(static_cast<double>(c.fov_y_degrees)), static_cast<double>(width) / height,
+                                     static_cast<double>(c.near_plane), static_cast<double>(c.far_plane));
+  return glm::mat4(proj * view);
 }
 
 }  // namespace shadebench

@@ -28,7 +28,8 @@ constexpr GLuint kAlbedoUnit = 1;  // texture unit of the albedo (unit 0 is the 
 
 class GpuGeometry {
  public:
-  GpuGeometry(const Scene& scene, DrawPath path);
+  // Positions reach the GPU as float(origin + p - frame_origin), subtracted in double.
+  GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin);
   ~GpuGeometry();
   GpuGeometry(const GpuGeometry&) = delete;
   GpuGeometry& operator=(const GpuGeometry&) = delete;
@@ -59,7 +60,7 @@ class GpuGeometry {
 
 class GpuLights {
  public:
-  explicit GpuLights(const std::vector<Light>& lights);
+  GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_origin);
   ~GpuLights();
   GpuLights(const GpuLights&) = delete;
   GpuLights& operator=(const GpuLights&) = delete;
@@ -78,12 +79,18 @@ class GpuLights {
 // Everything a variant reads of the scene on the GPU, plus the camera.
 struct SceneGpu {
   const Scene& scene;                     // geometry, materials, camera, G (its `lights` unused)
-  const std::vector<Light>& light_list;   // this case's lights
+  const std::vector<Light>& light_list;   // this case's lights (world coordinates)
   const GpuGeometry& geometry;
   const GpuLights& lights;
-  glm::mat4 view_projection;
+  glm::mat4 view_projection;              // from the frame's coordinates
+  glm::dvec3 frame_origin;                // what was subtracted from every position on the GPU
 };
 
-glm::mat4 view_projection(const Camera& camera, int width, int height);
+// The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a
+// scene far from the origin renders like one at it; the world origin with --no-camera-relative.
+glm::dvec3 frame_origin(const Scene& scene, bool camera_relative);
+// A light's position as the GPU sees it: w = 1 point (xyz in the frame), w = 0 directional.
+glm::vec4 gpu_light_position(const Light& l, const glm::dvec3& frame_origin);
+glm::mat4 view_projection(const Camera& camera, int width, int height, const glm::dvec3& frame_origin);
 
 }  // namespace shadebench

@@ -31,9 +31,9 @@ TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
     EXPECT_EQ(s.triangle_count(), spec.generator == "spheres" ? choose_spheres_tessellation(target).total_triangles : 0);
     EXPECT_LE(std::abs(static_cast<double>(s.triangle_count()) - target) / target, 0.10);
     // Ground: 12 x 12 at y = 0; spheres: unit, centres 3 apart at y = 1.
-    Bounds g;
-    g.lo = g.hi = s.objects[0].mesh.positions[0];
-    for (auto p : s.objects[0].mesh.positions) g.lo = glm::min(g.lo, p), g.hi = glm::max(g.hi, p);
+    glm::vec3 lo = s.objects[0].mesh.positions[0], hi = lo;
+    for (auto p : s.objects[0].mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    Bounds g{glm::dvec3(lo), glm::dvec3(hi)};
     EXPECT_FLOAT_EQ(g.lo.x, -6.0f);
     EXPECT_FLOAT_EQ(g.hi.z, 6.0f);
     const auto& c = std::get<AnalyticSphere>(s.objects[1].surface);
@@ -98,7 +98,7 @@ TEST(LightLayout, LightsSitAboveTheGroundOnTheCamerasSide) {
   Scene s = build_scene(spec, 1000);
   for (const auto& l : layout_lights(spec.light_rig, 1024, s)) {
     EXPECT_GT(l.position.y, 1.0f);                                // above the spheres' centres
-    EXPECT_GT(glm::dot(l.position - glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)), -6.0f);
+    EXPECT_GT(glm::dot(l.position - glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)), -6.0);
     EXPECT_GT(l.attenuation.x + l.attenuation.y + l.attenuation.z, 0.0f);
   }
 }

@@ -18,9 +18,10 @@ ImageRgbaF render_variant(const std::string& name, const Scene& scene, const std
   egl();
   const VariantInfo* info = find_variant(name);
   if (!info) throw std::runtime_error("no variant " + name);
-  GpuGeometry geometry(scene, DrawPath::Arrays);
-  GpuLights gpu_lights(lights);
-  SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, size, size)};
+  const glm::dvec3 origin = frame_origin(scene, true);
+  GpuGeometry geometry(scene, DrawPath::Arrays, origin);
+  GpuLights gpu_lights(lights, origin);
+  SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, size, size, origin), origin};
   auto variant = info->make();
   PrepareStats stats;
   variant->prepare(gpu, stats);

@@ -1,26 +1,48 @@
 // The lecture's lighting terms (docs/shading-models.md), shared by the variants so that they differ only in
-// where (vertex or fragment) and what they evaluate.
+// where (vertex or fragment) and what they evaluate. Each guard names its trap; docs/design.md,
+// Conventions, states the rules, and the reference applies them too.
 
-// Unit vector towards light `light` from `p`, and the attenuation att = 1 / (k0 + k1 d + k2 d^2)
-// (1 for directional lights, as fixed-function OpenGL does). d^2 comes straight from the dot product
-// and d from one inverse square root: the same model with one sqrt and one division fewer.
-vec3 light_vector(Light light, vec3 p, out float att) {
+// Unit vector towards light `light` from `p` (surface normal `n`), and the attenuation
+// att = 1 / (k0 + k1 d + k2 d^2) (1 for directional lights, as fixed-function OpenGL does). d^2 comes
+// straight from the dot product and d from one inverse square root.
+vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 #ifdef HAS_DIRECTIONAL_LIGHTS
   if (light.position.w == 0.0) {
     att = 1.0;
-    return normalize(light.position.xyz);
+    return normalize(light.position.xyz);  // never zero: the loader refuses a zero direction
   }
 #endif
   vec3 to_light = light.position.xyz - p;
   float d2 = dot(to_light, to_light);
-  float inv_d = inversesqrt(d2);
-  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (d2 * inv_d) + light.specular_k2.w * d2);
-  return to_light * inv_d;
+  // Trap: a light on the surface (d = 0) with k0 = 0 makes att infinite and L = 0/0; d is at least
+  // d_min, and within d_min the light shines along the normal.
+  float min_d2 = u_min_light_distance * u_min_light_distance;
+  float clamped_d2 = max(d2, min_d2);
+  float inv_d = inversesqrt(clamped_d2);
+  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (clamped_d2 * inv_d) + light.specular_k2.w * clamped_d2);
+  return d2 < min_d2 ? n : to_light * inv_d;
 }
 
-// max(N.H, 0)^s with s = 0 meaning 1 (docs/design.md, Conventions: GLSL leaves pow(0, 0) undefined).
+// Unit vector towards the eye; trap: a vertex at the eye (only behind the near plane) would give 0/0.
+vec3 eye_vector(vec3 p, vec3 n) {
+  vec3 v = u_camera_position - p;
+  float len2 = dot(v, v);
+  return len2 > 0.0 ? v * inversesqrt(len2) : n;
+}
+
+// max(N.H, 0)^s. Traps: GLSL leaves pow(x, y) undefined for x < 0 and for x = 0 with y <= 0, and N.H
+// can round past 1: the base is clamped to [0, 1], s = 0 gives 1 (pow(0, 0) = 1), x = 0 with s > 0 gives 0.
 float specular_power(float n_dot_h, float shininess) {
-  return shininess == 0.0 ? 1.0 : pow(max(n_dot_h, 0.0), shininess);
+  float x = clamp(n_dot_h, 0.0, 1.0);
+  return shininess == 0.0 ? 1.0 : (x == 0.0 ? 0.0 : pow(x, shininess));
+}
+
+// Blinn-Phong's specular factor. Trap: L = -E makes H = normalize(0); there is no half vector, so no
+// specular where |L + E|^2 < 1e-10.
+float blinn_phong_factor(vec3 n, vec3 l, vec3 e, float shininess) {
+  vec3 sum = l + e;
+  float len2 = dot(sum, sum);
+  return len2 < 1e-10 ? 0.0 : specular_power(dot(n, sum * inversesqrt(len2)), shininess);
 }
 
 // G Ma + sum att (La Ma + Ld Md max(N.L, 0)): ambient plus Lambert, no specular.
@@ -28,7 +50,7 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(LIGHT(i), p, att);
+    vec3 l = light_vector(LIGHT(i), p, n, att);
     c += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb + LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
   }
   return c;
@@ -42,13 +64,12 @@ void shade_blinn_phong_terms(vec3 p, vec3 n, vec3 e, Material m, out vec3 ambien
   specular = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(LIGHT(i), p, att);
+    vec3 l = light_vector(LIGHT(i), p, n, att);
     float n_dot_l = dot(n, l);
     ambient_diffuse += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb);
     if (n_dot_l > 0.0) {
-      vec3 h = normalize(l + e);
       ambient_diffuse += att * (LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l);
-      specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * specular_power(dot(n, h), m.specular_shininess.w));
+      specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * blinn_phong_factor(n, l, e, m.specular_shininess.w));
     }
   }
 }

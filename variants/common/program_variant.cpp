@@ -29,8 +29,8 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
       return std::string(buf);
     };
     for (const Light& l : scene.light_list) {
-      bool point = l.type == Light::Type::Point;
-      list += std::string(list.empty() ? "" : ", ") + "Light(" + v4(l.position, point ? 1.0f : 0.0f) + ", " +
+      const glm::vec4 p = gpu_light_position(l, scene.frame_origin);
+      list += std::string(list.empty() ? "" : ", ") + "Light(" + v4(glm::vec3(p), p.w) + ", " +
               v4(l.ambient, l.attenuation.x) + ", " + v4(l.diffuse, l.attenuation.y) + ", " + v4(l.specular, l.attenuation.z) + ")";
     }
     defines.push_back({"LIGHTS_CONSTANT", list});
@@ -63,7 +63,9 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   for (const ShaderProgram* p : {&timed_, &scored_}) {
     glUseProgram(p->id());
     glUniformMatrix4fv(p->uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(scene.view_projection));
-    glUniform3fv(p->uniform("u_camera_position"), 1, glm::value_ptr(scene.scene.camera.position));
+    const glm::vec3 eye(scene.scene.camera.position - scene.frame_origin);
+    glUniform3fv(p->uniform("u_camera_position"), 1, glm::value_ptr(eye));
+    glUniform1f(p->uniform("u_min_light_distance"), static_cast<float>(scene.scene.min_light_distance));
     glUniform3fv(p->uniform("u_global_ambient"), 1, glm::value_ptr(scene.scene.global_ambient));
     set_uniforms(*p);
   }

@@ -43,3 +43,4 @@ vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albed
 uniform mat4 u_view_projection;
 uniform vec3 u_camera_position;
 uniform vec3 u_global_ambient;  // G
+uniform float u_min_light_distance;  // d_min (docs/design.md, Conventions)

@@ -1,5 +1,6 @@
 #include <cmath>
 #include "harness/core/parallel.h"
+#include "harness/core/reference/shading_model.h"
 
 #include "variants/lightmap/lightmap_baker.h"
 
@@ -37,7 +38,8 @@ class ChartBaker : public LightmapBaker {
       double ou = o.chart == ChartKind::LatitudeLongitude ? 0.0 : 0.5 / w;
       out.chart_transform.push_back(glm::vec4(su, (w - 1.0) / w, ou, 0.5 / w));
     }
-    parallel_rows(out.layers * texels_, [&](int row) { bake_row(scene, lights, static_cast<size_t>(row), out); });
+    const auto frame = frame_lights<double>(lights, scene.camera.position);
+    parallel_rows(out.layers * texels_, [&](int row) { bake_row(scene, frame, static_cast<size_t>(row), out); });
     return out;
   }
 
@@ -55,26 +57,16 @@ class ChartBaker : public LightmapBaker {
     return {r.center + (2.0 * u - 1.0) * r.half_u * r.axis_u + (2.0 * v - 1.0) * r.half_v * r.axis_v, r.normal};
   }
 
-  void bake_row(const Scene& scene, const std::vector<Light>& lights, size_t row, BakedLightmap& out) const {
+  void bake_row(const Scene& scene, const std::vector<FrameLight<double>>& lights, size_t row, BakedLightmap& out) const {
     const int layer = static_cast<int>(row / texels_), j = static_cast<int>(row % texels_);
     const SceneObject& o = scene.objects[layer];
-    const glm::dvec3 ma(o.material.ambient), md(o.material.diffuse);
+    const glm::dvec3 g(scene.global_ambient), eye = scene.camera.position;
     for (int i = 0; i < texels_; ++i) {
       SurfacePoint sp = point_on(o, i, j);
-      glm::dvec3 c = glm::dvec3(scene.global_ambient) * ma;
-      for (const Light& l : lights) {
-        glm::dvec3 to_light;
-        double att = 1.0;
-        if (l.type == Light::Type::Point) {
-          to_light = glm::dvec3(l.position) - sp.p;
-          double d = glm::length(to_light);
-          to_light /= d;
-          att = 1.0 / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);
-        } else {
-          to_light = glm::normalize(glm::dvec3(l.position));
-        }
-        c += att * (glm::dvec3(l.ambient) * ma + glm::dvec3(l.diffuse) * md * std::max(glm::dot(sp.n, to_light), 0.0));
-      }
+      // The reference's model and trap rules, without specular; the eye only sets the frame.
+      const glm::dvec3 p = sp.p - eye;
+      const glm::dvec3 c = shade_model<double>(p, sp.n, glm::normalize(-p), o.material, g, lights, scene.min_light_distance,
+                                               LightingTerms::Lambert);
       float* texel = &out.rgba[((static_cast<size_t>(layer) * texels_ + j) * texels_ + i) * 4];
       texel[0] = static_cast<float>(c.x);
       texel[1] = static_cast<float>(c.y);

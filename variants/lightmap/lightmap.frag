@@ -6,11 +6,12 @@
 #include "../common/object_frag.glsl"
 layout(binding = 0) uniform sampler2DArray u_lightmap;
 in vec2 v_lightmap_uv;
+flat in float v_lightmap_scale;  // each layer is stored divided by its peak (half floats' range)
 #ifdef HAS_ALBEDO
 in vec2 v_uv;
 #endif
 void main() {
-  vec3 light = texture(u_lightmap, vec3(v_lightmap_uv, float(OBJECT_INDEX))).rgb;
+  vec3 light = texture(u_lightmap, vec3(v_lightmap_uv, float(OBJECT_INDEX))).rgb * v_lightmap_scale;
 #ifdef HAS_ALBEDO
   light *= albedo_of(MATERIAL_OF(OBJECT_INDEX), v_uv);
 #endif

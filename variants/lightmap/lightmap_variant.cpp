@@ -1,6 +1,8 @@
 // The lightmap variant: bakes once per case (bake_ms), uploads an RGBA16F texture array with one layer
 // per object (texture_bytes), and draws with a single lookup per fragment.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "variants/common/program_variant.h"
 #include "variants/lightmap/lightmap_baker.h"
@@ -29,6 +31,21 @@ class LightmapVariant : public ProgramVariant {
     auto t1 = std::chrono::steady_clock::now();
     stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
 
+    // Trap: RGBA16F overflows past 65504 and flushes below 6e-8, so a scene lit at 1e6 or 1e-6 would
+    // bake to Inf or 0. Each layer is stored divided by its largest value and multiplied back when read.
+    const size_t layer_floats = static_cast<size_t>(map.texels_u) * map.texels_v * 4;
+    std::vector<glm::vec4> charts;
+    for (int layer = 0; layer < map.layers; ++layer) {
+      float* texels = map.rgba.data() + layer * layer_floats;
+      float peak = 0.0f;
+      for (size_t i = 0; i < layer_floats; ++i)
+        if (i % 4 != 3) peak = std::max(peak, texels[i]);
+      const float scale = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
+      for (size_t i = 0; i < layer_floats; ++i)
+        if (i % 4 != 3) texels[i] /= scale;
+      charts.push_back(map.chart_transform[static_cast<size_t>(layer)]);
+      charts.push_back(glm::vec4(scale, 0.0f, 0.0f, 0.0f));
+    }
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
     glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA16F, map.texels_u, map.texels_v, map.layers);
@@ -39,8 +56,8 @@ class LightmapVariant : public ProgramVariant {
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glGenBuffers(1, &charts_);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, charts_);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(map.chart_transform.size() * sizeof(glm::vec4)),
-                 map.chart_transform.data(), GL_STATIC_DRAW);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(charts.size() * sizeof(glm::vec4)), charts.data(),
+                 GL_STATIC_DRAW);
     glFinish();
     stats.upload_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     stats.texture_bytes = static_cast<size_t>(map.texels_u) * map.texels_v * map.layers * 8;  // RGBA16F

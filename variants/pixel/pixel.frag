@@ -10,9 +10,20 @@ in vec3 v_normal;
 #ifdef HAS_ALBEDO
 in vec2 v_uv;
 #endif
+// Trap: normals that oppose across a triangle interpolate to (near) zero length, and normalize(0) is
+// NaN: where |n| < 1e-3 the face normal, turned towards the eye, stands in. The derivatives are taken
+// outside the branch, where they are defined.
+vec3 surface_normal(vec3 interpolated, vec3 e) {
+  vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
+  float len2 = dot(interpolated, interpolated);
+  if (len2 >= 1e-6) return interpolated * inversesqrt(len2);
+  vec3 f = normalize(cross(dpdx, dpdy));
+  return dot(f, e) < 0.0 ? -f : f;
+}
+
 void main() {
-  vec3 n = normalize(v_normal);
-  vec3 e = normalize(u_camera_position - v_position);
+  vec3 e = eye_vector(v_position, vec3(0.0, 0.0, 1.0));  // the fallback only behind the near plane
+  vec3 n = surface_normal(v_normal, e);
   Material m = MATERIAL_OF(OBJECT_INDEX);
 #ifdef HAS_ALBEDO
   vec3 albedo = albedo_of(m, v_uv);  // multiplies Ma and Md, not Ms

@@ -14,9 +14,10 @@ out vec3 v_color;
 out vec3 v_specular;
 #endif
 void main() {
-  vec3 e = normalize(u_camera_position - a_position);
+  vec3 n = normalize(a_normal);  // unit and never zero: the loader repairs zero normals
+  vec3 e = eye_vector(a_position, n);
   vec3 ambient_diffuse, specular;
-  shade_blinn_phong_terms(a_position, normalize(a_normal), e, MATERIAL_OF(OBJECT_INDEX), ambient_diffuse, specular);
+  shade_blinn_phong_terms(a_position, n, e, MATERIAL_OF(OBJECT_INDEX), ambient_diffuse, specular);
 #ifdef HAS_ALBEDO
   v_color = ambient_diffuse;
   v_specular = specular;

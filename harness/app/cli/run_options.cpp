@@ -75,6 +75,7 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --ref-cache DIR      where references are cached (default results/.cache/reference; none: off)
   --no-error           no reference and no image metrics (the scored frame is still saved)
   --no-timing          no timed frames
+  --no-camera-relative world positions on the GPU (the old path; a scene far from the origin breaks)
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
 )";
@@ -137,6 +138,7 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--out") c.out_dir = value();
     else if (a == "--no-error") c.score = false;
     else if (a == "--no-timing") c.time = false;
+    else if (a == "--no-camera-relative") c.camera_relative = false;
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--ref-spp") c.ref_spp = parse_count(a, value());
     else if (a == "--resume") c.resume = true;

@@ -25,11 +25,12 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   const Scene& scene = geometry_.scene(c);
   auto owned = std::make_unique<PreparedCase>();
   PreparedCase& p = *owned;
-  p.lights = layout_lights(plan_.scenes[c.scene].light_rig, static_cast<int>(c.lights), scene);
-  p.gpu_lights = std::make_unique<GpuLights>(p.lights);
+  p.lights = scene_lights(plan_.scenes[c.scene], static_cast<int>(c.lights), scene);
+  const glm::dvec3 origin = frame_origin(scene, plan_.camera_relative);
+  p.gpu_lights = std::make_unique<GpuLights>(p.lights, origin);
   p.geometry = &geometry_.upload(c, path);
   p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, p.lights, *p.geometry, *p.gpu_lights,
-                                                    view_projection(scene.camera, c.size.width, c.size.height)});
+                                                    view_projection(scene.camera, c.size.width, c.size.height, origin), origin});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();

@@ -30,7 +30,8 @@ nlohmann::json SweepConfig::to_json() const {
           {"time", time},
           {"shard", std::to_string(shard_index) + "/" + std::to_string(shard_count)},
           {"cpus", cpus},
-          {"ref_spp", ref_spp}};
+          {"ref_spp", ref_spp},
+          {"camera_relative", camera_relative}};
 }
 
 }  // namespace shadebench

@@ -36,6 +36,7 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
 
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
+  plan.camera_relative = c.camera_relative;
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)
@@ -52,6 +53,9 @@ SweepPlan plan_sweep(const SweepConfig& c) {
     if (!c.triangles_given && spec.triangles) requests = {*spec.triangles};
     else if (!c.triangles_given && gen->own_triangle_count) requests = {0};
     std::vector<size_t> lights = c.lights;
+    if (spec.light_list && c.lights_given)
+      throw InputError("--lights: scene '" + spec.name + "' (" + spec.source +
+                       ") lists its lights explicitly (lights.list); drop --lights, or use a scene without a list");
     if (!c.lights_given && spec.lights) lights = {*spec.lights};
     // Geometry stays resident for all rounds: the sum over triangle counts must fit.
     double total = 0.0;

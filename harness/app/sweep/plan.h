@@ -25,6 +25,7 @@ struct PlannedCase {
 struct SweepPlan {
   std::vector<SceneSpec> scenes;
   std::vector<PlannedCase> cases;
+  bool camera_relative = true;
 };
 
 // Throws InputError naming the option or the scene file's field.

@@ -18,6 +18,7 @@ struct MeshCaster::Impl {
     bool cull;
   };
   std::vector<Geometry> geometries;  // by Embree geometry id
+  glm::dvec3 frame_origin{0.0};
 };
 
 namespace {
@@ -27,7 +28,7 @@ void cull_back_faces(const RTCFilterFunctionNArguments* args) {
   if (!g->cull) return;
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] == 0) continue;
-    const Mesh& m = g->object->mesh;
+    const Mesh& m = g->object->mesh;  // the frame's shift does not change a face's orientation
     unsigned prim = RTCHitN_primID(args->hit, args->N, i);
     glm::dvec3 a = m.positions[m.indices[3 * prim]], b = m.positions[m.indices[3 * prim + 1]], c = m.positions[m.indices[3 * prim + 2]];
     glm::dvec3 face = glm::cross(b - a, c - a);
@@ -37,7 +38,8 @@ void cull_back_faces(const RTCFilterFunctionNArguments* args) {
 }
 }  // namespace
 
-MeshCaster::MeshCaster(const Scene& scene) : impl_(new Impl) {
+MeshCaster::MeshCaster(const Scene& scene, const glm::dvec3& frame_origin, bool all_objects) : impl_(new Impl) {
+  impl_->frame_origin = frame_origin;
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) {
     delete impl_;
@@ -48,13 +50,16 @@ MeshCaster::MeshCaster(const Scene& scene) : impl_(new Impl) {
   impl_->geometries.reserve(scene.objects.size());
   for (size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& obj = scene.objects[o];
-    if (!std::holds_alternative<NoAnalyticSurface>(obj.surface)) continue;
+    if (!all_objects && !std::holds_alternative<NoAnalyticSurface>(obj.surface)) continue;
     const Mesh& m = obj.mesh;
+    const glm::dvec3 shift = obj.origin - frame_origin;
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                           3 * sizeof(float), m.positions.size()));
-    for (size_t i = 0; i < m.positions.size(); ++i)
-      v[3 * i] = m.positions[i].x, v[3 * i + 1] = m.positions[i].y, v[3 * i + 2] = m.positions[i].z;
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      const glm::vec3 p(shift + glm::dvec3(m.positions[i]));
+      v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
+    }
     auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                3 * sizeof(unsigned), m.triangle_count()));
     std::copy(m.indices.begin(), m.indices.end(), idx);
@@ -75,7 +80,8 @@ MeshCaster::~MeshCaster() {
   delete impl_;
 }
 
-MeshHit MeshCaster::cast(const glm::dvec3& o, const glm::dvec3& d, double t_max) const {
+MeshHit MeshCaster::cast(const glm::dvec3& world_origin, const glm::dvec3& d, double t_max) const {
+  const glm::dvec3 o = world_origin - impl_->frame_origin;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh{};
@@ -98,11 +104,22 @@ MeshHit MeshCaster::cast(const glm::dvec3& o, const glm::dvec3& d, double t_max)
   const unsigned* tri = &m.indices[3 * rh.hit.primID];
   // Embree's barycentrics: p = (1 - u - v) v0 + u v1 + v v2.
   double u = rh.hit.u, v = rh.hit.v, w = 1.0 - u - v;
-  glm::dvec3 p0 = m.positions[tri[0]], p1 = m.positions[tri[1]], p2 = m.positions[tri[2]];
+  const glm::dvec3 shift = g.object->origin - impl_->frame_origin;
+  glm::dvec3 p0 = glm::dvec3(m.positions[tri[0]]) + shift, p1 = glm::dvec3(m.positions[tri[1]]) + shift,
+             p2 = glm::dvec3(m.positions[tri[2]]) + shift;
   hit.object = g.object_index;
-  hit.p = w * p0 + u * p1 + v * p2;
-  hit.t = glm::dot(hit.p - o, d);
-  hit.n = glm::normalize(w * glm::dvec3(m.normals[tri[0]]) + u * glm::dvec3(m.normals[tri[1]]) + v * glm::dvec3(m.normals[tri[2]]));
+  hit.triangle = static_cast<int>(rh.hit.primID);
+  hit.barycentric = glm::dvec3(w, u, v);
+  const glm::dvec3 p_frame = w * p0 + u * p1 + v * p2;
+  hit.p = p_frame + impl_->frame_origin;
+  hit.t = glm::dot(p_frame - o, d);
+  const glm::dvec3 n = w * glm::dvec3(m.normals[tri[0]]) + u * glm::dvec3(m.normals[tri[1]]) + v * glm::dvec3(m.normals[tri[2]]);
+  if (glm::length(n) >= kMinInterpolatedNormalLength) {
+    hit.n = glm::normalize(n);
+  } else {  // trap: opposing normals interpolate to nothing; the face normal, towards the viewer
+    glm::dvec3 f = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+    hit.n = glm::dot(f, d) > 0.0 ? -f : f;
+  }
   if (!m.uvs.empty())
     hit.uv = w * glm::dvec2(m.uvs[tri[0]]) + u * glm::dvec2(m.uvs[tri[1]]) + v * glm::dvec2(m.uvs[tri[2]]);
   return hit;
