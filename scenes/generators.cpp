@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "harness/core/input_error.h"
+#include "scenes/json_fields.h"
 
 namespace shadebench {
 namespace {
@@ -93,6 +94,15 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
   gen->build(spec, triangles, scene);
   if (!spec.placement.identity()) place(spec.placement, !spec.camera, scene);
   if (spec.camera) scene.camera = *spec.camera;
+  for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it) {
+    auto o = std::find_if(scene.objects.begin(), scene.objects.end(), [&](const SceneObject& x) { return x.name == it.key(); });
+    if (o == scene.objects.end()) {
+      std::string names;
+      for (const auto& x : scene.objects) names += " " + x.name;
+      throw InputError(spec.source + ": field 'materials." + it.key() + "': the scene has no object of that name (objects:" + names + ")");
+    }
+    o->material = json_fields::material(it.value(), spec.source, "materials." + it.key(), o->material);
+  }
   scene.min_light_distance = kMinLightDistanceFraction * std::max(scene_bounds(scene).radius(), 1e-30);
   scene.global_ambient = spec.global_ambient;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read

@@ -8,6 +8,7 @@
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/obj_loader.h"
+#include "scenes/resolved_scene.h"
 #include "scenes/scene_spec.h"
 
 namespace shadebench {
@@ -25,7 +26,7 @@ Material default_material() {
 
 void validate(SceneSpec& spec, const std::string& base_dir) {
   auto& p = spec.generator_params;
-  json_fields::require_known_fields(p, spec.source, "params", {"file", "material", "view_distance"});
+  json_fields::require_known_fields(p, spec.source, "params", {"file", "file_hash", "material", "view_distance"});
   if (!p.contains("file")) throw InputError(spec.source + ": field 'params.file': missing (the OBJ file to load)");
   if (!p.at("file").is_string()) throw InputError(spec.source + ": field 'params.file': expected a string, got " + p.at("file").dump());
   fs::path file = p.at("file").get<std::string>();
@@ -37,6 +38,11 @@ void validate(SceneSpec& spec, const std::string& base_dir) {
     throw InputError(spec.source + ": field 'params.file': " + e.what());
   }
   p["file"] = file.string();
+  if (p.contains("file_hash")) {  // a resolved scene names its mesh by content: a changed file is refused
+    const std::string want = json_fields::string(p, "file_hash", spec.source), have = file_content_hash(file.string(), kMaxObjFileBytes);
+    if (want != have)
+      throw InputError(spec.source + ": field 'params.file_hash': '" + want + "', but '" + file.string() + "' hashes to '" + have + "'");
+  }
   if (p.contains("material")) json_fields::material(p.at("material"), spec.source, "params.material", default_material());
   if (p.contains("view_distance")) json_fields::number(p, "view_distance", spec.source, 0.5, 100.0);
 }

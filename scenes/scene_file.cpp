@@ -56,7 +56,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   using namespace json_fields;
   require_finite(j, source);
   require_known_fields(j, source, "",
-                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "placement", "params"});
+                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "placement", "materials", "params"});
   SceneSpec spec;
   spec.source = source;
   // The name makes case ids and so file names: a plain name, never a path.
@@ -118,8 +118,17 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     spec.generator_params = j.at("params");
     if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");
   }
+  if (j.contains("materials")) {
+    spec.material_overrides = j.at("materials");
+    if (!spec.material_overrides.is_object())
+      throw InputError(source + ": field 'materials': expected an object of object names, got " + spec.material_overrides.dump());
+    for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it)
+      (void)material(it.value(), source, "materials." + it.key(), Material{});
+  }
   gen->validate(spec, base_dir);
-  check_albedo_textures(spec.generator_params, spec.source, base_dir, "params");
+  std::string albedo;
+  check_albedo_textures(spec.generator_params, spec.source, base_dir, "params", &albedo);
+  check_albedo_textures(spec.material_overrides, spec.source, base_dir, "materials", &albedo);
   return spec;
 }
 

@@ -44,6 +44,8 @@ struct SceneSpec {
   glm::vec3 global_ambient{0.05f};
   std::optional<Camera> camera;                 // overrides the generator's framing
   nlohmann::json generator_params = nlohmann::json::object();  // the generator's own fields
+  // `materials`: per object name, fields that replace the generator's material (applied by build_scene).
+  nlohmann::json material_overrides = nlohmann::json::object();
 };
 
 // Loads `name_or_path`: a built-in scene name, a scene file (.json) or an OBJ file (.obj).

@@ -94,14 +94,16 @@ int run_merge(const std::vector<std::string>& args) {
                              fs::perms::others_exec, ec);  // mkdtemp makes 0700; a run folder reads like any other
   try {
     merged.dir = stage;
-    fs::create_directory(fs::path(stage) / kImagesDir);
-    for (const auto& r : runs) {
-      if (!fs::is_directory(fs::path(r.dir) / kImagesDir)) continue;
-      for (const auto& e : fs::directory_iterator(fs::path(r.dir) / kImagesDir)) {
-        const std::string name = e.path().filename().string();
-        // Regular files only (a planted link is not followed), and no writer's leftovers.
-        if (!e.is_regular_file() || e.is_symlink() || is_temporary_name(name)) continue;
-        fs::copy_file(e.path(), fs::path(stage) / kImagesDir / name, fs::copy_options::overwrite_existing);
+    for (const char* sub : {kImagesDir, kScenesDir}) {
+      fs::create_directory(fs::path(stage) / sub);
+      for (const auto& r : runs) {
+        if (!fs::is_directory(fs::path(r.dir) / sub)) continue;
+        for (const auto& e : fs::directory_iterator(fs::path(r.dir) / sub)) {
+          const std::string name = e.path().filename().string();
+          // Regular files only (a planted link is not followed), and no writer's leftovers.
+          if (!e.is_regular_file() || e.is_symlink() || is_temporary_name(name)) continue;
+          fs::copy_file(e.path(), fs::path(stage) / sub / name, fs::copy_options::overwrite_existing);
+        }
       }
     }
     write_tables(merged);

@@ -28,6 +28,7 @@ struct FrameRecord {
 struct CaseResult {
   // The configuration.
   std::string id, scene, variant, backend, renderer, clock, color_format, draw_path;
+  std::string scene_file;  // the resolved scene, relative to the run folder (scenes/NAME-tT-lL.json)
   size_t triangles = 0, requested_triangles = 0, lights = 0;
   int width = 0, height = 0;
   // What the case cost before its first frame.

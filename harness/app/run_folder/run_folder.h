@@ -7,6 +7,7 @@
 //   frames.csv       every measured frame of every case
 //   calibration.csv  every frame of the calibration workload (harness/gl/calibration.h)
 //   images/          each case's scored frame, its reference and heatmap
+//   scenes/          each scene configuration as the scene file that reproduces it (results.csv scene_file)
 #include <map>
 #include <set>
 #include <string>
@@ -18,12 +19,13 @@
 
 namespace shadebench {
 
-constexpr int kRunSchema = 2;  // bumped whenever a file's columns or meaning change
+constexpr int kRunSchema = 3;  // bumped whenever a file's columns or meaning change
 constexpr const char* kMetaFile = "meta.json";
 constexpr const char* kResultsFile = "results.csv";
 constexpr const char* kFramesFile = "frames.csv";
 constexpr const char* kCalibrationFile = "calibration.csv";
 constexpr const char* kImagesDir = "images";
+constexpr const char* kScenesDir = "scenes";
 
 struct RunFolder {
   std::string dir;

@@ -57,7 +57,8 @@ void lock_run_folder(const std::string& dir) {
   }
   held[key] = fd;  // kept open (and locked) until the process ends
   remove_temporaries(dir);
-  if (fs::is_directory(fs::path(dir) / kImagesDir)) remove_temporaries((fs::path(dir) / kImagesDir).string());
+  for (const char* sub : {kImagesDir, kScenesDir})
+    if (fs::is_directory(fs::path(dir) / sub)) remove_temporaries((fs::path(dir) / sub).string());
 }
 
 bool holds_only_run_leftovers(const std::string& dir) {
@@ -75,7 +76,7 @@ bool holds_only_run_leftovers(const std::string& dir) {
       if (table ? newlines > 1 : text.find_first_not_of("0123456789\n") != std::string::npos) return false;
       continue;
     }
-    if (name == kImagesDir && e.is_directory() && !e.is_symlink()) {
+    if ((name == kImagesDir || name == kScenesDir) && e.is_directory() && !e.is_symlink()) {
       for (const auto& f : fs::directory_iterator(e.path(), ec))
         if (!is_temporary_name(f.path().filename().string())) return false;
       continue;

@@ -22,7 +22,9 @@
 #include "harness/gl/calibration.h"
 #include "harness/gl/context.h"
 #include "harness/gl/gl_info.h"
+#include "harness/core/file_names.h"
 #include "scenes/generators.h"
+#include "scenes/resolved_scene.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -44,6 +46,22 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   r.width = c.size.width;
   r.height = c.size.height;
   return r;
+}
+
+// The case's scene configuration as the scene file that reproduces it, written once per configuration
+// (scenes/NAME-tT-lL.json); returns its path relative to the run folder.
+std::string write_resolved_scene(const PlannedCase& c, const SweepPlan& plan, const Scene& scene, const std::string& run_dir) {
+  const SceneSpec& spec = plan.scenes[c.scene];
+  const std::string name = resolved_scene_file_name(spec.name, c.triangles, c.lights);
+  const fs::path path = fs::path(run_dir) / kScenesDir / name;
+  if (!fs::exists(path)) {
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    const auto lights = scene_lights(spec, static_cast<int>(c.lights), scene);
+    write_file_atomic(path_inside(path.parent_path().string(), name),
+                      resolved_scene_json(spec, scene, c.requested_triangles, lights).dump(2) + "\n");
+  }
+  return std::string(kScenesDir) + "/" + name;
 }
 
 size_t cpu_count(const nlohmann::json& affinity) {
@@ -198,9 +216,9 @@ int run_process(const SweepConfig& config, uint32_t process) {
     try {
       if (kept) {
         if (r.status == CaseStatus::Ok && config.time) prepared[i] = setup.restore(c, r);
-      } else if (std::string why = setup.unsupported_reason(c); !why.empty()) {
+      } else if (r.scene_file = write_resolved_scene(c, plan, geometry.scene(c), run.dir), !setup.unsupported_reason(c).empty()) {
         r.status = CaseStatus::Skipped;
-        r.note = why;
+        r.note = setup.unsupported_reason(c);
       } else {
         // Without timed frames there is nothing for the draw-path probe to choose for.
         prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
