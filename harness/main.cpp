@@ -12,6 +12,7 @@
 #include "harness/app/cli/info_command.h"
 #include "harness/app/cli/merge_command.h"
 #include "harness/app/cli/run_options.h"
+#include "harness/app/stress/stress_command.h"
 #include "harness/gl/context.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/input_error.h"
@@ -25,6 +26,7 @@ const char* kUsage = R"(usage: shadebench COMMAND [options]
   compare BASELINE_DIR NEW_DIR       the regression gate: timing and quality between two run folders
   merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
+  stress [--variants L] [--out DIR]  numerical stability: every stress setting against its bound
   --version                          the version
 Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on
 stderr), 3 (compare, ab) inconclusive.
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
         {"compare", compare_usage, run_compare},
         {"merge", merge_usage, run_merge},
         {"diff", diff_usage, run_diff},
+        {"stress", stress_usage, run_stress},
     };
     for (const auto& c : commands)
       if (command == c.name) {
@@ -80,7 +83,7 @@ int main(int argc, char** argv) {
         }
         return c.run(args);
       }
-    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff, stress; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

@@ -127,7 +127,7 @@ Camera camera(const nlohmann::json& j, const std::string& source) {
     rethrow_under(e, "camera.");
   }
   const glm::dvec3 view = c.target - c.position;
-  if (glm::length(view) <= 1e-9 * std::max(1.0, glm::length(c.position)))
+  if (glm::length(view) <= 1e-12 * std::max(1.0, glm::length(c.position)))  // double keeps 2e-16 of |position|
     throw InputError(source + ": field 'camera.target': (nearly) equals camera.position");
   if (c.far_plane <= c.near_plane) throw InputError(source + ": field 'camera.far': must exceed camera.near");
   if (glm::length(glm::cross(glm::normalize(view), c.up)) <= 1e-6)

@@ -10,10 +10,14 @@ std::unique_ptr<Variant> make_lightmap_variant();
 
 const std::vector<VariantInfo>& variant_registry() {
   static const std::vector<VariantInfo> registry = {
-      {"simple", "ambient + attenuated Lambert diffuse per vertex, no specular", make_simple_variant},
-      {"vertex", "Blinn-Phong per vertex (Gouraud), exact local viewer and distance at each vertex", make_vertex_variant},
-      {"pixel", "Blinn-Phong per fragment, exact H and distance at each fragment", make_pixel_variant},
-      {"lightmap", "baked ambient + attenuated diffuse, bilinear lookup times the albedo", make_lightmap_variant},
+      {"simple", "ambient + attenuated Lambert diffuse per vertex, no specular", make_simple_variant,
+       VariantModel::PerVertexLambert},
+      {"vertex", "Blinn-Phong per vertex (Gouraud), exact local viewer and distance at each vertex", make_vertex_variant,
+       VariantModel::PerVertexBlinnPhong},
+      {"pixel", "Blinn-Phong per fragment, exact H and distance at each fragment", make_pixel_variant,
+       VariantModel::PerPixelBlinnPhong},
+      {"lightmap", "baked ambient + attenuated diffuse, bilinear lookup times the albedo", make_lightmap_variant,
+       VariantModel::Baked},
   };
   return registry;
 }

@@ -35,10 +35,15 @@ class Variant {
   virtual void draw(Pass pass, int frame_index) = 0;
 };
 
+// Which model a variant evaluates on the GPU, so that the stress suite can score it against the same
+// model in double precision (docs/robustness.md). Baked: the GPU only filters what the CPU computed.
+enum class VariantModel { PerVertexLambert, PerVertexBlinnPhong, PerPixelBlinnPhong, Baked };
+
 struct VariantInfo {
   std::string name;
   std::string summary;
   std::function<std::unique_ptr<Variant>()> make;
+  VariantModel model;
 };
 const std::vector<VariantInfo>& variant_registry();
 const VariantInfo* find_variant(const std::string& name);
