@@ -50,11 +50,13 @@ json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t reque
   json j;
   j["name"] = spec.name;
   j["generator"] = spec.generator;
-  // The exact count where the generator maps it onto itself, else the request that built this mesh.
+  // A mesh at its own count says none (its file sets it); otherwise the exact count where the generator
+  // maps it onto itself, else the request that built this mesh.
   const Generator* gen = find_generator(spec.generator);
   const size_t exact = scene.triangle_count();
-  if (gen && gen->exact_triangles(spec, exact) == exact) j["triangles"] = exact;
-  else if (requested_triangles > 0) j["triangles"] = requested_triangles;
+  const bool own_count = gen && gen->own_triangle_count && requested_triangles == 0;
+  if (!own_count && gen && gen->exact_triangles(spec, exact) == exact) j["triangles"] = exact;
+  else if (!own_count && requested_triangles > 0) j["triangles"] = requested_triangles;
   json params = spec.generator_params;
   if (spec.generator == "mesh" && params.contains("file") && !params.contains("file_hash"))
     params["file_hash"] = file_content_hash(params["file"].get<std::string>(), kMaxObjFileBytes);

@@ -1,0 +1,125 @@
+// Scenes anyone can reproduce, and the stress suite, through the shadebench binary on llvmpipe.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "harness/app/run_folder/run_folder.h"
+#include "harness/core/csv.h"
+#include "tests/support/process.h"
+
+namespace shadebench {
+namespace {
+namespace fs = std::filesystem;
+
+// A run's resolved scene file, given back to `run --scene`, renders its case again to the same
+// interior PSNR: the seeded spheres (lights laid out and scaled by 1/N) and an OBJ mesh (by path and hash).
+TEST(ResolvedScene, ReRendersItsCaseToTheSameInteriorPsnr) {
+  const std::string dir = test::temp_dir("resolved");
+  for (const std::string scene : {"spheres --triangles 3000 --lights 3", "bunny --lights 2"}) {
+    const std::string first = dir + "/first-" + scene.substr(0, 5), again = dir + "/again-" + scene.substr(0, 5);
+    auto r = test::run_shadebench("run --scene " + scene + " --variants pixel --size 96x64 --no-timing --quiet --ref-cache none --out " + first);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    const RunFolder a = read_run_folder(first);
+    ASSERT_EQ(a.cases.size(), 1u);
+    ASSERT_FALSE(a.cases[0].scene_file.empty());
+    const std::string file = first + "/" + a.cases[0].scene_file;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const std::string text = test::read_file(file);
+    EXPECT_NE(text.find("\"list\""), std::string::npos);       // every light, explicitly
+    EXPECT_NE(text.find("\"materials\""), std::string::npos);  // every object's material
+    if (scene.rfind("bunny", 0) == 0) {
+      EXPECT_NE(text.find("\"file_hash\": \"fnv1a64:"), std::string::npos);
+    }
+    r = test::run_shadebench("run --scene " + file + " --variants pixel --size 96x64 --no-timing --quiet --ref-cache none --out " + again);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    const RunFolder b = read_run_folder(again);
+    ASSERT_EQ(b.cases.size(), 1u);
+    EXPECT_EQ(b.cases[0].triangles, a.cases[0].triangles);
+    EXPECT_EQ(b.cases[0].lights, a.cases[0].lights);
+    ASSERT_TRUE(a.cases[0].error && b.cases[0].error);
+    EXPECT_DOUBLE_EQ(b.cases[0].error->interior_psnr_db, a.cases[0].error->interior_psnr_db) << scene;
+  }
+}
+
+TEST(ResolvedScene, AChangedMeshIsRefused) {
+  const std::string dir = test::temp_dir("resolved-hash");
+  std::ofstream(dir + "/m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  auto r = test::run_shadebench("run --scene " + dir + "/m.obj --variants pixel --size 32x32 --no-timing --quiet --ref-cache none --out " + dir + "/run");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(dir + "/run");
+  std::ofstream(dir + "/m.obj", std::ios::app) << "v 0 0 1\n";
+  r = test::run_shadebench("run --scene " + dir + "/run/" + run.cases[0].scene_file + " --no-timing --out " + dir + "/again");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("field 'params.file_hash'"), std::string::npos) << r.err;
+}
+
+std::map<std::string, std::map<std::string, std::string>> rows_by_case(const CsvTable& t) {
+  std::map<std::string, std::map<std::string, std::string>> out;
+  for (const auto& row : t.rows) {
+    std::map<std::string, std::string> cells;
+    for (size_t i = 0; i < t.header.size(); ++i) cells[t.header[i]] = row[i];
+    out[cells["setting"] + "/" + cells["variant"]] = cells;
+  }
+  return out;
+}
+
+// The trap settings render no NaN or Inf in any variant and stay within their bounds; the world-space
+// path's error at 1e7 is far beyond both its bound and the camera-relative error.
+TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
+  const std::string out = test::temp_dir("stress") + "/run";
+  auto r = test::run_shadebench(
+      "stress --raster float --triangles 4000 --out " + out +
+      " --only light-on-ground-k1,l-opposite-e-directional,zero-normals,opposing-normals,shininess-1e4,k2-1e30,offset-1e7,offset-1e7-world");
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const CsvTable t = parse_csv(test::read_file(out + "/stress.csv"), "stress.csv");
+  const auto rows = rows_by_case(t);
+  ASSERT_EQ(rows.size(), 8u * 4u);  // every setting through every registered variant
+  for (const auto& [id, c] : rows) {
+    if (c.at("status") == "skipped") {  // the chart baker needs analytic surfaces: not the mesh settings
+      EXPECT_EQ(c.at("variant"), "lightmap") << id;
+      EXPECT_NE(c.at("note").find("no lightmap chart"), std::string::npos) << id;
+      continue;
+    }
+    EXPECT_EQ(c.at("nan_pixels"), "0") << id;
+    EXPECT_EQ(c.at("inf_pixels"), "0") << id;
+    EXPECT_EQ(c.at("reference_non_finite"), "0") << id;
+    EXPECT_GT(std::stoul(c.at("scored_pixels")), 1000u) << id;
+    if (c.at("variant") == "lightmap") {
+      EXPECT_EQ(c.at("status"), "census") << id;
+    } else if (c.at("camera_relative") == "1") {
+      EXPECT_EQ(c.at("status"), "pass") << id;
+      EXPECT_LE(std::stod(c.at("ratio")), 1.0) << id;
+    }
+    EXPECT_TRUE(fs::exists(out + "/" + c.at("scene_file"))) << id;
+  }
+  for (const char* v : {"simple", "vertex", "pixel"}) {
+    const double with = std::stod(rows.at(std::string("offset-1e7/") + v).at("rel_error"));
+    const double without = std::stod(rows.at(std::string("offset-1e7-world/") + v).at("rel_error"));
+    EXPECT_GE(without, 10.0 * with) << v;
+    EXPECT_GT(std::stod(rows.at(std::string("offset-1e7-world/") + v).at("ratio")), 1.0) << v;  // the bound sees it
+  }
+  // Every setting is a scene file that run accepts.
+  r = test::run_shadebench("run --scene " + out + "/scenes/zero-normals.json --variants pixel --size 64x64 --no-timing --quiet "
+                           "--ref-cache none --out " + out + "-rerun");
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+}
+
+TEST(Stress, BadOptionsAreOneLineAndExit2) {
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"--only nosuch", "--only: unknown setting 'nosuch'"},
+           {"--raster fuzzy", "--raster: unknown rasteriser allowance 'fuzzy'"},
+           {"--size 8", "--size: 8 is out of range [16, 4096]"},
+           {"--variants phong", "--variants: unknown variant 'phong'"}}) {
+    auto r = test::run_shadebench("stress " + args + " --out " + test::temp_dir("stress-bad") + "/x");
+    EXPECT_EQ(r.exit_status, 2) << args;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace shadebench
