@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Turns a shadebench run folder into report.html and plots/ (PNG and SVG).
 
-Usage: /usr/bin/python3 scripts/report.py RUN_DIR
-(/usr/bin/python3: the pyenv python3 on PATH cannot see Debian's matplotlib.)
+Usage: /usr/bin/python3 scripts/report.py RUN_DIR [--stress STRESS_DIR]
+(/usr/bin/python3: the pyenv python3 on PATH cannot see Debian's matplotlib.) With --stress, the report
+gets a numerical-stability section from a `shadebench stress` folder (scripts/stress_report.py).
 
 The report opens from disk with no network: plots and images are files beside it.
 """
@@ -20,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from run_folder import RunFolder, num  # noqa: E402
+import stress_report  # noqa: E402
 
 # Colours and markers by the variant's place in the registry (meta.json), so that plots of runs of one
 # version read alike and a new variant needs no edit here.
@@ -228,9 +230,13 @@ def image_grid(run, rows):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: report.py RUN_DIR")
-    run = sys.argv[1]
+    args = sys.argv[1:]
+    stress_dir = None
+    if len(args) == 3 and args[1] == "--stress":
+        stress_dir = args[2]
+    elif len(args) != 1:
+        sys.exit("usage: report.py RUN_DIR [--stress STRESS_DIR]")
+    run = args[0]
     folder = RunFolder(run)
     rows, meta, frames = folder.cases, folder.meta, folder.frames
     ORDER.extend(folder.variants())
@@ -289,6 +295,7 @@ double-precision reference; interior metrics exclude silhouettes.</p>
 <p>Reference, each variant's scored frame (interior PSNR), and beneath it the error heatmap: max |render - reference|
 over R, G, B, viridis from 0 to 0.1.</p>
 {image_grid(run, rows)}
+{stress_report.section(stress_dir, run) if stress_dir else ""}
 <h2>Results</h2>
 {table([r for r in rows if r["status"] == "ok"], cols)}
 <h2>Skipped and failed cases</h2>

@@ -134,12 +134,12 @@ GpuFrame render_on_gpu(const VariantInfo& info, const Scene& scene, const std::v
 }
 
 struct Score {
-  size_t nan = 0, inf = 0, mismatch = 0, scored = 0;
+  size_t mismatch = 0, scored = 0;
   double error = 0, f32 = 0, allowance = 0, sampling = 0;  // relative to the reference's RMS over the scored pixels
 };
 
 // Over the pixels where both show the same object (a differing object is a coverage mismatch) and
-// the GPU's value is finite (a non-finite one is counted, and fails the case).
+// the GPU's value is finite (non_finite_pixels counts the others, and they fail the case).
 Score score(const GpuFrame& gpu, const StressReference& ref) {
   Score s;
   double sum_ref = 0, sum_err = 0, sum_f32 = 0, sum_allow = 0, sum_sampling = 0;
@@ -147,10 +147,7 @@ Score score(const GpuFrame& gpu, const StressReference& ref) {
   for (size_t i = 0; i < n; ++i) {
     const float* px = &gpu.color.pixels[4 * i];
     bool finite = true;
-    for (int c = 0; c < 3; ++c) {
-      if (std::isnan(px[c])) ++s.nan, finite = false;
-      else if (std::isinf(px[c])) ++s.inf, finite = false;
-    }
+    for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(px[c]);
     if (gpu.ids.ids[i] != ref.ids.ids[i]) ++s.mismatch;
     if (!finite || gpu.ids.ids[i] != ref.ids.ids[i] || ref.ids.ids[i] == 0) continue;
     ++s.scored;
@@ -168,8 +165,9 @@ Score score(const GpuFrame& gpu, const StressReference& ref) {
     s.f32 = std::sqrt(sum_f32 / sum_ref);
     s.allowance = std::sqrt(sum_allow / sum_ref);
     s.sampling = std::sqrt(sum_sampling / sum_ref);
+  } else if (sum_err > 0) {  // a black truth: any light at all is infinitely wrong
+    s.error = INFINITY;
   }
-  // NaN and Inf were counted per channel; say pixels.
   return s;
 }
 
