@@ -16,6 +16,7 @@ struct PrepareStats {
   double bake_ms = -1.0;       // < 0: not applicable
   size_t texture_bytes = 0;
   size_t geometry_bytes = 0;   // the variant's own extra vertex data
+  std::string guards;          // the trap guards compiled in (docs/design.md, Conventions), ';'-separated
 };
 
 enum class Pass {

@@ -6,6 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "harness/core/input_error.h"
+#include "harness/core/reference/mesh_caster.h"
+#include "scenes/trap_checks.h"
 
 namespace shadebench {
 namespace {
@@ -63,6 +65,8 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
   std::vector<uint32_t> indices;
   object_count_ = static_cast<int>(scene.objects.size());
   triangles_ = scene.triangle_count();
+  // Twice the rule's length: the GPU's interpolation must not reach the trap the check ruled out.
+  normals_can_vanish_ = shadebench::normals_can_vanish(scene, 2.0 * kMinInterpolatedNormalLength);
   if (path == DrawPath::Arrays) {
     v.reserve(triangles_ * 3);
     for (size_t o = 0; o < scene.objects.size(); ++o)

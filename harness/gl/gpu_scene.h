@@ -45,6 +45,8 @@ class GpuGeometry {
   size_t bytes() const { return bytes_; }
   size_t triangles() const { return triangles_; }
   int object_count() const { return object_count_; }
+  // Some triangle's interpolated normal can come near zero length (its guard is then compiled in).
+  bool normals_can_vanish() const { return normals_can_vanish_; }
   DrawPath path() const { return path_; }
 
  private:
@@ -55,6 +57,7 @@ class GpuGeometry {
   size_t offsets_[5] = {0, 0, 0, 0, 0};  // byte offset of each attribute's block
   size_t bytes_ = 0, triangles_ = 0;
   int object_count_ = 0;
+  bool normals_can_vanish_ = false;
   double upload_ms_ = 0.0;
 };
 
@@ -84,6 +87,7 @@ struct SceneGpu {
   const GpuLights& lights;
   glm::mat4 view_projection;              // from the frame's coordinates
   glm::dvec3 frame_origin;                // what was subtracted from every position on the GPU
+  bool all_guards = false;                // --guards all: every trap guard, whether the scene can reach its trap or not
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

@@ -108,6 +108,31 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
   EXPECT_EQ(r.exit_status, 0) << r.err;
 }
 
+// The sweep's switches of this suite: --guards all compiles every guard and renders the ordinary scene
+// to the same error (the guards change nothing where their traps are not reached); --no-camera-relative
+// renders a scene at the origin alike (within float rounding); both are recorded.
+TEST(Stress, GuardsAndCameraRelativeSwitchesThroughTheSweep) {
+  const std::string dir = test::temp_dir("switches");
+  const std::string base = "run --scene spheres --triangles 3000 --lights 2 --variants pixel,vertex --size 96x54 --no-timing --quiet --ref-cache none";
+  std::map<std::string, RunFolder> runs;
+  for (const std::string mode : {"auto", "all", "world"}) {
+    const std::string extra = mode == "all" ? " --guards all" : mode == "world" ? " --no-camera-relative" : "";
+    auto r = test::run_shadebench(base + extra + " --out " + dir + "/" + mode);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    runs.emplace(mode, read_run_folder(dir + "/" + mode));
+  }
+  EXPECT_EQ(runs.at("all").meta["config"]["guards"], "all");
+  EXPECT_EQ(runs.at("world").meta["config"]["camera_relative"], false);
+  for (size_t i = 0; i < 2; ++i) {
+    const CaseResult &a = runs.at("auto").cases[i], &g = runs.at("all").cases[i], &w = runs.at("world").cases[i];
+    EXPECT_EQ(a.guards, "") << a.id;  // the seeded lights sit far from every surface, the normals are unit
+    EXPECT_EQ(g.guards, "min-light-distance;vanishing-normals") << g.id;
+    ASSERT_TRUE(a.error && g.error && w.error);
+    EXPECT_NEAR(g.error->interior_psnr_db, a.error->interior_psnr_db, 1e-9) << g.id;
+    EXPECT_NEAR(w.error->interior_psnr_db, a.error->interior_psnr_db, 0.5) << w.id;
+  }
+}
+
 TEST(Stress, BadOptionsAreOneLineAndExit2) {
   for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
            {"--only nosuch", "--only: unknown setting 'nosuch'"},

@@ -10,6 +10,7 @@
 #include "scenes/generators.h"
 #include "scenes/obj_loader.h"
 #include "scenes/scene_spec.h"
+#include "scenes/trap_checks.h"
 #include "tests/support/scenes.h"
 
 namespace shadebench {
@@ -114,6 +115,30 @@ TEST(StressReference, AllowanceOfADirectionalDiffusePoint) {
   const glm::dvec3 a = arithmetic_allowance(glm::dvec3(0, 0, -5), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), m, {l}, 0.0,
                                             LightingTerms::Lambert, 0.0, 0.0);
   for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(a[c], 0.5 * 8.0 * std::ldexp(1.0, -24));
+}
+
+}  // namespace
+}  // namespace shadebench
+
+namespace shadebench {
+namespace {
+
+// The checks behind --guards auto, on the hand-built quad: they find the traps the conventions tests
+// render, and nothing in the ordinary quad.
+TEST(TrapChecks, FindVanishingNormalsAndLightsOnSurfaces) {
+  Scene s = test::quad_scene(16);
+  EXPECT_FALSE(normals_can_vanish(s, 2e-3));  // all four normals (0, 0, 1)
+  s.objects[0].mesh.normals = {{-1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
+  EXPECT_TRUE(normals_can_vanish(s, 2e-3));  // the segment from (-1, 0, 0) to (1, 0, 0) passes through 0
+  s.objects[0].mesh.normals = {{-0.6f, 0, 0.8f}, {0.6f, 0, 0.8f}, {0.6f, 0, 0.8f}, {-0.6f, 0, 0.8f}};
+  EXPECT_FALSE(normals_can_vanish(s, 2e-3));  // nearest the origin: (0, 0, 0.8)
+  EXPECT_TRUE(normals_can_vanish(s, 0.81));
+  const auto near = test::quad_lights({0.5f, 0.5f, 1e-4f});  // above the quad, inside its flat box's reach
+  EXPECT_TRUE(lights_can_reach_surfaces(s, near, 2e-4));
+  EXPECT_FALSE(lights_can_reach_surfaces(s, near, 0.5e-4));
+  const auto beside = test::quad_lights({3.0f, 0.0f, 0.0f});  // 2 beyond the box's edge at x = 1
+  EXPECT_FALSE(lights_can_reach_surfaces(s, beside, 1.99));
+  EXPECT_TRUE(lights_can_reach_surfaces(s, beside, 2.01));
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 #include <cmath>
 
 #include "harness/core/reference/reference_renderer.h"
+#include "harness/gl/gpu_scene.h"
 #include "tests/support/gl.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace {
@@ -116,6 +118,32 @@ TEST(Conventions, AFarSceneRendersLikeOneAtTheOrigin) {
   lights[0].position += far;
   const ImageRgbaF gpu = test::render_variant("pixel", s, lights, kSize);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre(gpu, c), 0.32, 2e-6);
+}
+
+// --guards auto compiles a guard only where the scene can reach its trap; the ordinary quad needs
+// none, and a light on the surface or opposing normals bring theirs in (through the sweep, results.csv
+// records them: tests/app/stress_test.cpp).
+TEST(Conventions, GuardsAreCompiledWhereTheSceneCanReachTheirTrap) {
+  test::egl();
+  auto guards = [](const Scene& s, const std::vector<Light>& lights, bool all) {
+    const glm::dvec3 origin = frame_origin(s, true);
+    GpuGeometry geometry(s, DrawPath::Arrays, origin);
+    GpuLights gpu_lights(lights, origin);
+    SceneGpu gpu{s, lights, geometry, gpu_lights, view_projection(s.camera, kSize, kSize, origin), origin, all};
+    PrepareStats stats;
+    find_variant("pixel")->make()->prepare(gpu, stats);
+    return stats.guards;
+  };
+  Scene s = bare_quad(16.0f, 0.5f);
+  s.min_light_distance = 1e-5 * std::sqrt(2.0);
+  const std::vector<Light> ordinary = test::quad_lights({0, 0, 2});
+  EXPECT_EQ(guards(s, ordinary, false), "");
+  EXPECT_EQ(guards(s, ordinary, true), "min-light-distance;vanishing-normals");
+  Light on_surface = ordinary[0];
+  on_surface.position = glm::dvec3(0.5, 0.5, 0.0);
+  EXPECT_EQ(guards(s, {on_surface}, false), "min-light-distance");
+  s.objects[0].mesh.normals = {{-1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
+  EXPECT_EQ(guards(s, ordinary, false), "vanishing-normals");
 }
 
 }  // namespace

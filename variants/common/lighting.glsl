@@ -14,6 +14,7 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 #endif
   vec3 to_light = light.position.xyz - p;
   float d2 = dot(to_light, to_light);
+#ifdef GUARD_MIN_LIGHT_DISTANCE
   // Trap: a light on the surface (d = 0) with k0 = 0 makes att infinite and L = 0/0; d is at least
   // d_min, and within d_min the light shines along the normal.
   float min_d2 = u_min_light_distance * u_min_light_distance;
@@ -21,6 +22,12 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
   float inv_d = inversesqrt(clamped_d2);
   att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (clamped_d2 * inv_d) + light.specular_k2.w * clamped_d2);
   return d2 < min_d2 ? n : to_light * inv_d;
+#else
+  // Compiled where no light comes within d_min of a surface (scenes/trap_checks.h): the same values.
+  float inv_d = inversesqrt(d2);
+  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (d2 * inv_d) + light.specular_k2.w * d2);
+  return to_light * inv_d;
+#endif
 }
 
 // Unit vector towards the eye; trap: a vertex at the eye (only behind the near plane) would give 0/0.
@@ -31,10 +38,10 @@ vec3 eye_vector(vec3 p, vec3 n) {
 }
 
 // max(N.H, 0)^s. Traps: GLSL leaves pow(x, y) undefined for x < 0 and for x = 0 with y <= 0, and N.H
-// can round past 1: the base is clamped to [0, 1], s = 0 gives 1 (pow(0, 0) = 1), x = 0 with s > 0 gives 0.
+// can round past 1: the base is clamped to [0, 1] and s = 0 gives 1 (pow(0, 0) = 1); pow(0, s > 0) = 0
+// is defined.
 float specular_power(float n_dot_h, float shininess) {
-  float x = clamp(n_dot_h, 0.0, 1.0);
-  return shininess == 0.0 ? 1.0 : (x == 0.0 ? 0.0 : pow(x, shininess));
+  return shininess == 0.0 ? 1.0 : pow(clamp(n_dot_h, 0.0, 1.0), shininess);
 }
 
 // Blinn-Phong's specular factor. Trap: L = -E makes H = normalize(0); there is no half vector, so no

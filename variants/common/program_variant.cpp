@@ -5,6 +5,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "scenes/generators.h"
+#include "scenes/trap_checks.h"
+
 namespace shadebench {
 namespace {
 constexpr size_t kMaxConstantLights = 8;  // beyond this the constant array costs compile time for little
@@ -21,6 +24,19 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
                            {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
   if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
   if (scene.geometry.has_albedo()) defines.push_back({"HAS_ALBEDO", "1"});
+  // The guards of traps the scene can reach (--guards auto), or all of them: each is work a scene
+  // without its trap does not need (docs/benchmarks.md measures them).
+  const Scene& s = scene.scene;
+  const double margin = 2.0 * s.min_light_distance + 1e-5 * (glm::length(s.camera.position - scene_bounds(s).center()) + scene_bounds(s).radius());
+  if (scene.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin)) {
+    defines.push_back({"GUARD_MIN_LIGHT_DISTANCE", "1"});
+    stats.guards += "min-light-distance;";
+  }
+  if (scene.all_guards || scene.geometry.normals_can_vanish()) {
+    defines.push_back({"GUARD_VANISHING_NORMALS", "1"});
+    stats.guards += "vanishing-normals;";
+  }
+  if (!stats.guards.empty()) stats.guards.pop_back();
   if (scene.light_list.size() <= kMaxConstantLights) {
     std::string list;
     auto v4 = [](const glm::vec3& v, float w) {

@@ -14,11 +14,15 @@ in vec2 v_uv;
 // NaN: where |n| < 1e-3 the face normal, turned towards the eye, stands in. The derivatives are taken
 // outside the branch, where they are defined.
 vec3 surface_normal(vec3 interpolated, vec3 e) {
+#ifdef GUARD_VANISHING_NORMALS
   vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
   float len2 = dot(interpolated, interpolated);
   if (len2 >= 1e-6) return interpolated * inversesqrt(len2);
   vec3 f = normalize(cross(dpdx, dpdy));
   return dot(f, e) < 0.0 ? -f : f;
+#else
+  return normalize(interpolated);  // no triangle's normals can vanish (scenes/trap_checks.h)
+#endif
 }
 
 void main() {

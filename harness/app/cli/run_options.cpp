@@ -76,6 +76,7 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --no-error           no reference and no image metrics (the scored frame is still saved)
   --no-timing          no timed frames
   --no-camera-relative world positions on the GPU (the old path; a scene far from the origin breaks)
+  --guards auto|all    trap guards: those the scene can reach (default), or all (results.csv guards)
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
 )";
@@ -139,6 +140,11 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--no-error") c.score = false;
     else if (a == "--no-timing") c.time = false;
     else if (a == "--no-camera-relative") c.camera_relative = false;
+    else if (a == "--guards") {
+      const std::string& g = value();
+      if (g != "auto" && g != "all") throw InputError("--guards: unknown mode '" + g + "' (known: auto, all)");
+      c.all_guards = g == "all";
+    }
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--ref-spp") c.ref_spp = parse_count(a, value());
     else if (a == "--resume") c.resume = true;

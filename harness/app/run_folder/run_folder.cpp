@@ -111,6 +111,7 @@ const std::vector<Column>& columns() {
       {"case", [](const R& r, const S&) { return r.id; }, [](R& r, const C& c) { r.id = c.text; }},
       {"scene", [](const R& r, const S&) { return r.scene; }, [](R& r, const C& c) { r.scene = c.text; }},
       {"scene_file", [](const R& r, const S&) { return r.scene_file; }, [](R& r, const C& c) { r.scene_file = c.text; }},
+      {"guards", [](const R& r, const S&) { return r.guards; }, [](R& r, const C& c) { r.guards = c.text; }},
       {"triangles", [](const R& r, const S&) { return std::to_string(r.triangles); }, [](R& r, const C& c) { r.triangles = c.count(); }},
       {"lights", [](const R& r, const S&) { return std::to_string(r.lights); }, [](R& r, const C& c) { r.lights = c.count(); }},
       {"variant", [](const R& r, const S&) { return r.variant; }, [](R& r, const C& c) { r.variant = c.text; }},

@@ -30,7 +30,8 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   p.gpu_lights = std::make_unique<GpuLights>(p.lights, origin);
   p.geometry = &geometry_.upload(c, path);
   p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, p.lights, *p.geometry, *p.gpu_lights,
-                                                    view_projection(scene.camera, c.size.width, c.size.height, origin), origin});
+                                                    view_projection(scene.camera, c.size.width, c.size.height, origin), origin,
+                                                    plan_.all_guards});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -82,6 +83,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo
   result.geometry_bytes = p.geometry->bytes() + p.stats.geometry_bytes;
   result.lights_shaded_avg = static_cast<double>(c.lights);  // every light, until lights are culled
+  result.guards = p.stats.guards;
   return owned;
 }
 

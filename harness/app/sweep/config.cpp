@@ -31,7 +31,8 @@ nlohmann::json SweepConfig::to_json() const {
           {"shard", std::to_string(shard_index) + "/" + std::to_string(shard_count)},
           {"cpus", cpus},
           {"ref_spp", ref_spp},
-          {"camera_relative", camera_relative}};
+          {"camera_relative", camera_relative},
+          {"guards", all_guards ? "all" : "auto"}};
 }
 
 }  // namespace shadebench

@@ -42,6 +42,7 @@ struct SweepConfig {
   std::vector<int> pinned_cpus;            // what `cpus` resolved to here (empty: the mask is left alone)
   size_t ref_spp = 1;                      // N x N stratified samples per reference pixel
   bool camera_relative = true;             // positions reach the GPU relative to the eye (--no-camera-relative)
+  bool all_guards = false;                 // --guards all: every trap guard compiled in (default auto: those the scene can reach)
   std::string ref_cache_dir = "results/.cache/reference";  // empty: no disk cache
 
   // Where and how this invocation works on the run folder.

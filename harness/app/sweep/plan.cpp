@@ -37,6 +37,7 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
   plan.camera_relative = c.camera_relative;
+  plan.all_guards = c.all_guards;
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)

@@ -26,6 +26,7 @@ struct SweepPlan {
   std::vector<SceneSpec> scenes;
   std::vector<PlannedCase> cases;
   bool camera_relative = true;
+  bool all_guards = false;
 };
 
 // Throws InputError naming the option or the scene file's field.
