@@ -1,6 +1,7 @@
 #include "scenes/generators.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "harness/core/input_error.h"
@@ -74,8 +75,8 @@ void place(const Placement& pl, bool own_camera, Scene& scene) {
     Camera& c = scene.camera;
     c.position = pl.offset + pl.scale * c.position;
     c.target = pl.offset + pl.scale * c.target;
-    c.near_plane = static_cast<float>(c.near_plane * pl.scale);
-    c.far_plane = static_cast<float>(c.far_plane * pl.scale);
+    c.near_plane *= pl.scale;
+    c.far_plane *= pl.scale;
   }
 }
 }  // namespace
@@ -104,6 +105,11 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
     o->material = json_fields::material(it.value(), spec.source, "materials." + it.key(), o->material);
   }
   scene.min_light_distance = kMinLightDistanceFraction * std::max(scene_bounds(scene).radius(), 1e-30);
+  // The built scene stays within what a scene file may say, so that its resolved file reads back.
+  if (const std::string why = json_fields::camera_problem(scene.camera); !why.empty())
+    throw InputError(spec.source + ": field '" + (spec.placement.identity() ? "params" : "placement") +
+                     "': the generator's camera, placed, breaks camera." + why.substr(0, why.find('\'')) + "'s rule (" +
+                     why.substr(why.find(':') + 2) + ")");
   scene.global_ambient = spec.global_ambient;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
     if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "harness/core/input_error.h"
 
 namespace shadebench::json_fields {
 namespace {
-constexpr double kMaxCoordinate = 1e12;     // beyond it, double keeps under 1e-4 of a unit
-constexpr float kMaxAttenuation = 1e30f, kMinAttenuation = 1e-30f;
+constexpr double kMaxCoordinate = kMaxSceneCoordinate;
+// A nonzero constant below float's smallest normal would reach the GPU as a subnormal or 0.
+constexpr float kMaxAttenuation = 1e30f, kMinAttenuation = std::numeric_limits<float>::min();
 constexpr float kMaxLightColor = 1e8f;
 std::string show(const nlohmann::json& v) { return v.dump(); }
 
@@ -119,20 +121,28 @@ Camera camera(const nlohmann::json& j, const std::string& source) {
     c.target = dvec3(j, "target", source, -kMaxCoordinate, kMaxCoordinate);
     if (j.contains("up")) c.up = dvec3(j, "up", source, -1.0, 1.0);
     if (j.contains("fov_y")) c.fov_y_degrees = static_cast<float>(number(j, "fov_y", source, 1.0, 170.0));
-    if (j.contains("near")) c.near_plane = static_cast<float>(number(j, "near", source, 1e-6, 1e9));
-    if (j.contains("far")) c.far_plane = static_cast<float>(number(j, "far", source, 1e-5, 1e10));
+    if (j.contains("near")) c.near_plane = number(j, "near", source, kMinNear, kMaxFar);
+    if (j.contains("far")) c.far_plane = number(j, "far", source, 1e-5, kMaxFar);
   } catch (const nlohmann::json::out_of_range&) {
     throw InputError(source + ": field 'camera': needs 'position' and 'target'");
   } catch (const InputError& e) {
     rethrow_under(e, "camera.");
   }
-  const glm::dvec3 view = c.target - c.position;
-  if (glm::length(view) <= 1e-12 * std::max(1.0, glm::length(c.position)))  // double keeps 2e-16 of |position|
-    throw InputError(source + ": field 'camera.target': (nearly) equals camera.position");
-  if (c.far_plane <= c.near_plane) throw InputError(source + ": field 'camera.far': must exceed camera.near");
-  if (glm::length(glm::cross(glm::normalize(view), c.up)) <= 1e-6)
-    throw InputError(source + ": field 'camera.up': parallel to the view direction (or zero)");
+  if (const std::string why = camera_problem(c); !why.empty()) throw InputError(source + ": field 'camera." + why);
   return c;
+}
+
+std::string camera_problem(const Camera& c) {
+  const glm::dvec3 view = c.target - c.position;
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(c.position[i]) <= kMaxSceneCoordinate && std::abs(c.target[i]) <= kMaxSceneCoordinate))
+      return "position': beyond 1e12 of the origin (it or the target)";
+  if (glm::length(view) <= 1e-14 * std::max(1.0, glm::length(c.position)))  // double keeps 2.2e-16 of |position|
+    return "target': (nearly) equals camera.position";
+  if (!(c.near_plane >= kMinNear && c.far_plane <= kMaxFar)) return "near': near and far must lie in [1e-6, 1e10]";
+  if (c.far_plane <= c.near_plane) return "far': must exceed camera.near";
+  if (glm::length(glm::cross(glm::normalize(view), c.up)) <= 1e-6) return "up': parallel to the view direction (or zero)";
+  return "";
 }
 
 Light light(const nlohmann::json& j, const std::string& source, const std::string& where) {
@@ -148,10 +158,9 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
       if (j.contains("attenuation")) {
         l.attenuation = vec3(j, "attenuation", source, 0.0f, kMaxAttenuation);
         if (l.attenuation == glm::vec3(0.0f)) fail(source, "attenuation", "k0 = k1 = k2 = 0 (the light would be infinitely bright)");
-        // A constant below float's normal range would reach the GPU as 0 or a subnormal.
         for (int i = 0; i < 3; ++i)
           if (l.attenuation[i] != 0.0f && std::abs(l.attenuation[i]) < kMinAttenuation)
-            fail(source, "attenuation", "component " + std::to_string(i) + " is below 1e-30 (use 0)");
+            fail(source, "attenuation", "component " + std::to_string(i) + " is below float's smallest normal, 1.2e-38 (use 0)");
       }
     } else if (type == "directional") {
       if (!j.contains("direction")) fail(source, "direction", "missing (a directional light needs one, towards the light)");

@@ -29,6 +29,9 @@ std::string string(const nlohmann::json& j, const char* field, const std::string
 Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
                   const Material& defaults);
 Camera camera(const nlohmann::json& j, const std::string& source);
+// What is wrong with a camera, as "FIELD': reason" under camera. ("" when nothing is): shared by the
+// loader and build_scene's check of a placed or framed camera.
+std::string camera_problem(const Camera& c);
 // One entry of `lights.list`; `where` is its field path ("lights.list[3]").
 Light light(const nlohmann::json& j, const std::string& source, const std::string& where);
 Placement placement(const nlohmann::json& j, const std::string& source);

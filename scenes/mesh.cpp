@@ -1,5 +1,6 @@
 // The `mesh` generator: any OBJ file, framed by the camera on its bounding sphere. `triangles` picks the
 // midpoint-subdivision level nearest the target in log scale (never below the file's own mesh).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -82,8 +83,8 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   scene.camera.target = b.center();
   scene.camera.up = glm::dvec3(0.0, 1.0, 0.0);
   scene.camera.fov_y_degrees = static_cast<float>(fov);
-  scene.camera.near_plane = static_cast<float>(std::max(1e-4 * r, d - 1.5 * r));
-  scene.camera.far_plane = static_cast<float>(d + 1.5 * r);
+  scene.camera.near_plane = std::max({kMinNear, 1e-4 * r, d - 1.5 * r});
+  scene.camera.far_plane = d + 1.5 * r;
   scene.cull_back_faces = true;
 }
 

@@ -1,6 +1,7 @@
 #include "scenes/resolved_scene.h"
 
 #include <cstdio>
+#include <limits>
 
 #include "harness/core/input_error.h"
 #include "harness/core/input_file.h"
@@ -22,7 +23,10 @@ json material_json(const Material& m) {
 json light_json(const Light& l) {
   json j;
   if (l.type == Light::Type::Point) {
-    j = {{"type", "point"}, {"position", vec(l.position)}, {"attenuation", vec(l.attenuation)}};
+    glm::vec3 k = l.attenuation;  // a seeded constant scaled below float's normals is 0 on the GPU: say so
+    for (int i = 0; i < 3; ++i)
+      if (k[i] < std::numeric_limits<float>::min()) k[i] = 0.0f;
+    j = {{"type", "point"}, {"position", vec(l.position)}, {"attenuation", vec(k)}};
   } else {
     j = {{"type", "directional"}, {"direction", vec(l.position)}};
   }

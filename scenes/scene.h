@@ -48,8 +48,8 @@ struct Camera {  // positions in double: the eye is subtracted in double before 
   glm::dvec3 target{0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
   float fov_y_degrees = 45.0f;
-  float near_plane = 0.1f;
-  float far_plane = 100.0f;
+  double near_plane = 0.1;  // double: a resolved scene file writes back exactly what it read
+  double far_plane = 100.0;
 };
 
 // Exact surfaces handed to the reference renderer alongside the tessellation.

@@ -58,6 +58,10 @@ std::vector<std::string> builtin_scene_names();
 constexpr int kMaxLights = 1024;
 // d_min = this fraction of the scene's bounding radius (docs/design.md, Conventions).
 constexpr double kMinLightDistanceFraction = 1e-5;
+// What a scene file may say, and what a built scene (placed, framed) must stay within, so that its
+// resolved scene file is read back: coordinates per component (beyond 1e12, double keeps under 1e-4
+// of a unit), the camera's near and far planes.
+constexpr double kMaxSceneCoordinate = 1e12, kMinNear = 1e-6, kMaxFar = 1e10;
 constexpr uintmax_t kMaxSceneFileBytes = uintmax_t{16} << 20;
 constexpr uintmax_t kMaxObjFileBytes = uintmax_t{1} << 30;
 

@@ -81,6 +81,7 @@ std::string field_at(const std::string& text, size_t byte) {
 // JSON has no NaN or infinity literals; say so rather than "syntax error".
 std::string non_number_token(const std::string& text, size_t byte) {
   const size_t at = byte > 0 ? byte - 1 : 0;
+  if (at >= text.size()) return "";
   for (const char* t : {"NaN", "nan", "-NaN", "Infinity", "-Infinity", "inf", "-inf"})
     if (text.compare(at, std::strlen(t), t) == 0 || (at > 0 && text.compare(at - 1, std::strlen(t), t) == 0))
       return std::string("'") + t + "' is not a number (JSON has no NaN or infinity)";

@@ -73,7 +73,7 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
   const std::string out = test::temp_dir("stress") + "/run";
   auto r = test::run_shadebench(
       "stress --raster float --triangles 4000 --out " + out +
-      " --only light-on-ground-k1,l-opposite-e-directional,zero-normals,opposing-normals,shininess-1e4,k2-1e30,offset-1e7,offset-1e7-world");
+      " --only light-on-ground-k1,l-opposite-e-tilted,zero-normals,opposing-normals,shininess-1e4,k2-1e30,offset-1e7,offset-1e7-world");
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const CsvTable t = parse_csv(test::read_file(out + "/stress.csv"), "stress.csv");
   const auto rows = rows_by_case(t);

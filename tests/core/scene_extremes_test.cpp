@@ -9,6 +9,7 @@
 #include "harness/core/reference/stress_reference.h"
 #include "scenes/generators.h"
 #include "scenes/obj_loader.h"
+#include "scenes/resolved_scene.h"
 #include "scenes/scene_spec.h"
 #include "scenes/trap_checks.h"
 #include "tests/support/scenes.h"
@@ -139,6 +140,62 @@ TEST(TrapChecks, FindVanishingNormalsAndLightsOnSurfaces) {
   const auto beside = test::quad_lights({3.0f, 0.0f, 0.0f});  // 2 beyond the box's edge at x = 1
   EXPECT_FALSE(lights_can_reach_surfaces(s, beside, 1.99));
   EXPECT_TRUE(lights_can_reach_surfaces(s, beside, 2.01));
+}
+
+}  // namespace
+}  // namespace shadebench
+
+namespace shadebench {
+namespace {
+
+// A resolved scene reads back to the same scene at the edges: a placed spheres scene with seeded lights
+// (their k1, k2 scaled by the size), and one whose framed camera would leave the ranges is refused when
+// first built, naming the field, instead of writing a file that cannot be read.
+TEST(ResolvedSceneFile, ReadsBackAtTheEdges) {
+  const SceneSpec spec = parse_scene_spec(
+      R"({"name": "tiny", "generator": "spheres", "triangles": 2000, "placement": {"offset": [1e9, -1e9, 3e8], "scale": 1e-5},
+          "lights": {"count": 3, "seed": 7}, "materials": {"sphere2": {"shininess": 1e4}}})", "tiny.json", ".");
+  const Scene a = build_scene(spec, 2000);
+  const auto la = scene_lights(spec, 3, a);
+  const std::string text = resolved_scene_json(spec, a, 2000, la).dump(2);
+  const SceneSpec again = parse_scene_spec(text, "resolved.json", ".");
+  const Scene b = build_scene(again, again.triangles.value_or(0));
+  const auto lb = scene_lights(again, 3, b);
+  EXPECT_EQ(b.triangle_count(), a.triangle_count());
+  EXPECT_EQ(b.camera.position, a.camera.position);
+  EXPECT_EQ(b.camera.target, a.camera.target);
+  EXPECT_EQ(b.camera.near_plane, a.camera.near_plane);  // double: written and read back exactly
+  EXPECT_EQ(b.camera.far_plane, a.camera.far_plane);
+  ASSERT_EQ(lb.size(), la.size());
+  for (size_t i = 0; i < la.size(); ++i) {
+    EXPECT_EQ(lb[i].position, la[i].position);
+    EXPECT_EQ(lb[i].attenuation, la[i].attenuation);
+    EXPECT_EQ(lb[i].diffuse, la[i].diffuse);
+  }
+  ASSERT_EQ(b.objects.size(), a.objects.size());
+  for (size_t i = 0; i < a.objects.size(); ++i) {
+    EXPECT_EQ(b.objects[i].origin, a.objects[i].origin);
+    EXPECT_EQ(b.objects[i].mesh.positions, a.objects[i].mesh.positions);
+    EXPECT_EQ(b.objects[i].material.shininess, a.objects[i].material.shininess);
+  }
+  EXPECT_EQ(b.min_light_distance, a.min_light_distance);
+
+  // Scaled by 1e-6, the spheres' own near plane (1) lands at 1e-6 and stays; their far plane too.
+  const SceneSpec small = parse_scene_spec(R"({"generator": "spheres", "placement": {"scale": 1e-6}})", "small.json", ".");
+  EXPECT_NO_THROW((void)build_scene(small, 2000));
+  // Scaled by 1e6 from 5e11 away, the spheres' camera stays within 1e12, but a smaller scale of a mesh
+  // framed by its own camera can push the near plane under 1e-6: refused, naming the placement.
+  const std::string dir = test::temp_dir("resolved-edges");
+  std::ofstream(dir + "/t.obj") << "v 0 0 0\nv 0.0001 0 0\nv 0 0.0001 0\nf 1 2 3\n";
+  const SceneSpec mesh = parse_scene_spec(R"({"generator": "mesh", "params": {"file": "t.obj"}, "placement": {"scale": 1e-3}})",
+                                          dir + "/m.json", dir);
+  try {
+    (void)build_scene(mesh, 0);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'placement': the generator's camera, placed, breaks camera.near's rule"),
+              std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -82,28 +82,28 @@ TEST(Conventions, TheFaceNormalStandsInForAVanishedNormal) {
   EXPECT_NEAR(reference_centre(s, lights), 0.5, 2e-7);  // stored as float
 }
 
-// N = H = (0, 0, 1) with shininess 1e4: the pow base is clamped to 1, so the specular factor is exactly 1
-// (a base rounded to 1 + 1e-7 would give 1.001): Md N.L + Ms = 0.5 + 1 = 1.5.
-TEST(Conventions, ThePowBaseIsClampedToOne) {
-  Scene s = bare_quad(1e4f, 1.0f);
-  const std::vector<Light> lights = {directional({0, 0, 1})};
-  EXPECT_NEAR(centre(test::render_variant("pixel", s, lights, kSize)), 1.5, 1e-6);
-  EXPECT_NEAR(reference_centre(s, lights), 1.5, 2e-7);  // stored as float
-}
-
-// Shininess 0 means pow(x, 0) = 1, even for a zero or negative base (GLSL leaves pow(0, 0) undefined);
-// s > 0 with a base <= 0 gives 0. In the scene: light along (0, 1, 1) / sqrt 2, N = E = (0, 0, 1),
-// shininess 0, Ms = 1: Md N.L + Ms * 1 = 0.5 / sqrt 2 + 1 = 1.3535534.
-TEST(Conventions, ShininessZeroGivesOneEvenAtAZeroBase) {
+// The pow base below zero. Normals tilted to N = (0, 0.8, -0.6) (an interpolated normal may face away
+// from the eye), light along L = (0, 0.8, 0.6), E = (0, 0, 1): N.L = 0.28 > 0, H = (0, 0.8, 1.6) / |..| and
+// N.H = -0.1788854. GLSL leaves pow of a negative base undefined, and pow(0, 0) too:
+//   shininess 0:   the factor is 1 (pow(0, 0) = 1 after the clamp): Md N.L + Ms = 0.14 + 1 = 1.14
+//   shininess 0.5: the base is clamped to 0, pow(0, 0.5) = 0: Md N.L = 0.14
+TEST(Conventions, ThePowBaseIsClampedAndShininessZeroGivesOne) {
+  const std::vector<Light> lights = {directional({0, 0.8, 0.6})};
+  for (const auto& [shininess, expected] : {std::pair{0.0f, 1.14}, std::pair{0.5f, 0.14}}) {
+    Scene s = bare_quad(shininess, 1.0f);
+    s.objects[0].mesh.normals.assign(4, glm::vec3(0.0f, 0.8f, -0.6f));
+    EXPECT_NEAR(centre(test::render_variant("pixel", s, lights, kSize)), expected, 1e-6) << "shininess " << shininess;
+    EXPECT_NEAR(reference_centre(s, lights), expected, 2e-7) << "shininess " << shininess;  // stored as float
+  }
+  // The reference's rule itself, including a base rounded past 1, which llvmpipe never gives the
+  // shaders here (N.H = 1 comes out exact at N = H = (0, 0, 1)), so the GLSL's upper clamp has no pixel test.
   EXPECT_EQ(specular_power(0.0, 0.0), 1.0);
   EXPECT_EQ(specular_power(-0.5, 0.0), 1.0);
   EXPECT_EQ(specular_power(0.0, 1e-3), 0.0);
   EXPECT_EQ(specular_power(-0.5, 2.0), 0.0);
   EXPECT_EQ(specular_power(1.0 + 1e-9, 1e4), 1.0);
-  Scene s = bare_quad(0.0f, 1.0f);
-  const std::vector<Light> lights = {directional({0, 1, 1})};
-  EXPECT_NEAR(centre(test::render_variant("pixel", s, lights, kSize)), 1.3535534, 1e-6);
-  EXPECT_NEAR(reference_centre(s, lights), 1.3535534, 2e-7);  // stored as float
+  Scene s = bare_quad(1e4f, 1.0f);  // N = H = (0, 0, 1), shininess 1e4: Md N.L + Ms = 1.5
+  EXPECT_NEAR(centre(test::render_variant("pixel", s, {directional({0, 0, 1})}, kSize)), 1.5, 1e-6);
 }
 
 // A scene 1e7 units from the origin renders like one at it: positions reach the GPU relative to the eye.

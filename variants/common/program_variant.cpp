@@ -27,7 +27,10 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   // The guards of traps the scene can reach (--guards auto), or all of them: each is work a scene
   // without its trap does not need (docs/benchmarks.md measures them).
   const Scene& s = scene.scene;
-  const double margin = 2.0 * s.min_light_distance + 1e-5 * (glm::length(s.camera.position - scene_bounds(s).center()) + scene_bounds(s).radius());
+  // The margin covers float's error in the GPU's frame (1e-5 of its distance from the scene, and more).
+  const Bounds b = scene_bounds(s);
+  const double margin = 2.0 * s.min_light_distance + 1e-5 * (glm::length(scene.frame_origin - b.center()) +
+                                                             glm::length(s.camera.position - b.center()) + b.radius());
   if (scene.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin)) {
     defines.push_back({"GUARD_MIN_LIGHT_DISTANCE", "1"});
     stats.guards += "min-light-distance;";

@@ -97,6 +97,15 @@ std::string opposing_normals_obj() {
          "f 1//1 2//2 3//2\nf 1//1 3//2 4//1\n";
 }
 
+// A 2 x 2 quad facing +z with normals tilted to (0, 0.8, -0.6): a light from behind, along the view, has
+// N.L = 0.6 > 0 where L = -E, so the half-vector guard decides the specular.
+std::string tilted_quad_obj() {
+  return "# shadebench stress: L = -E with N.L > 0\n"
+         "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+         "vn 0 0.8 -0.6\n"
+         "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+}
+
 // A quad facing +x, with normals (-1, 1, 0) / sqrt 2: lit by a directional light along +y and seen along
 // +x, N.H = 0 there while N.L > 0.
 std::string n_dot_h_zero_obj() {
@@ -194,6 +203,15 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
     x = base;
     first_light(x) = {{"type", "directional"}, {"direction", {0.3, 1.0, 0.4}}, {"diffuse", 1.0}, {"specular", 1.0}};
     add("directional", "ordinary", "directional light", x);
+    // The ray through pixel (128, 128)'s centre at 256 x 256 from (0, 0, 4), fov 40: the light points
+    // along it, so L = -E exactly there, and shininess 0 makes any half vector count in full.
+    const double t = std::tan(20.0 * 3.14159265358979323846 / 180.0), ndc = 2.0 * 128.5 / 256.0 - 1.0;
+    StressSetting* st = add("l-opposite-e-tilted", "L = -E", "N.L > 0 (tilted normals), shininess 0",
+                            mesh_scene("tilted-quad.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
+                                       json::array({{{"type", "directional"}, {"direction", {ndc * t, -ndc * t, -1.0}},
+                                                     {"diffuse", 1}, {"specular", 1}}}),
+                                       {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
+    st->obj_name = "tilted-quad.obj", st->obj_text = tilted_quad_obj();
   }
 
   // Normals: zero-length ones from the file, degenerate and zero-area triangles, opposing ones.

@@ -13,7 +13,7 @@ struct StressSetting {
   std::string name;       // a plain name: the scene's name and its file's stem
   std::string parameter;  // what it pushes (a row of the report's grid)
   std::string value;      // to what, as text
-  nlohmann::json scene;   // the scene file; a mesh setting's params.file names `obj_file`
+  nlohmann::json scene;   // the scene file; a mesh setting names its OBJ (obj_name) in params.file
   std::string obj_name;   // non-empty: the OBJ file this setting writes beside its scene (`obj_text`)
   std::string obj_text;
   bool camera_relative = true;  // false: the --no-camera-relative twin of a far-away setting (not gated)

@@ -134,7 +134,8 @@ GpuFrame render_on_gpu(const VariantInfo& info, const Scene& scene, const std::v
 }
 
 struct Score {
-  size_t mismatch = 0, scored = 0;
+  size_t mismatch = 0, scored = 0, over = 0;  // over: pixels beyond their own per-pixel bound
+  bool black = false;                          // the model is 0 on every scored pixel, and so is the GPU
   double error = 0, f32 = 0, allowance = 0, sampling = 0;  // relative to the reference's RMS over the scored pixels
 };
 
@@ -151,14 +152,17 @@ Score score(const GpuFrame& gpu, const StressReference& ref) {
     if (gpu.ids.ids[i] != ref.ids.ids[i]) ++s.mismatch;
     if (!finite || gpu.ids.ids[i] != ref.ids.ids[i] || ref.ids.ids[i] == 0) continue;
     ++s.scored;
+    bool over = false;
     for (int c = 0; c < 3; ++c) {
-      const double r = ref.exact[3 * i + c];
+      const double r = ref.exact[3 * i + c], e = std::abs(px[c] - r), f = std::abs(ref.float32[3 * i + c] - r);
       sum_ref += r * r;
-      sum_err += (px[c] - r) * (px[c] - r);
-      sum_f32 += (ref.float32[3 * i + c] - r) * (ref.float32[3 * i + c] - r);
+      sum_err += e * e;
+      sum_f32 += f * f;
       sum_allow += ref.allowance[3 * i + c] * ref.allowance[3 * i + c];
       sum_sampling += ref.sampling[3 * i + c] * ref.sampling[3 * i + c];
+      over = over || e > 2.0 * f + ref.allowance[3 * i + c] + ref.sampling[3 * i + c];
     }
+    s.over += over;
   }
   if (sum_ref > 0) {
     s.error = std::sqrt(sum_err / sum_ref);
@@ -167,6 +171,8 @@ Score score(const GpuFrame& gpu, const StressReference& ref) {
     s.sampling = std::sqrt(sum_sampling / sum_ref);
   } else if (sum_err > 0) {  // a black truth: any light at all is infinitely wrong
     s.error = INFINITY;
+  } else {
+    s.black = true;  // nothing to weigh an error against: the case says so rather than pass
   }
   return s;
 }
@@ -228,7 +234,7 @@ int run_stress(const std::vector<std::string>& args) {
   CsvTable table;
   table.header = {"setting", "parameter", "value", "variant", "model", "camera_relative", "gated", "width", "height",
                   "triangles", "lights", "nan_pixels", "inf_pixels", "reference_non_finite", "coverage_mismatch_pixels",
-                  "scored_pixels", "rel_error", "rel_float32", "rel_allowance", "rel_sampling", "bound", "ratio", "status", "scene_file", "note"};
+                  "scored_pixels", "pixels_over_bound", "rel_error", "rel_float32", "rel_allowance", "rel_sampling", "bound", "ratio", "status", "scene_file", "note"};
   const auto t0 = std::chrono::steady_clock::now();
   size_t failures = 0;
   std::map<std::string, double> pixel_error;  // setting -> the pixel variant's error, for the camera-relative summary
@@ -238,7 +244,7 @@ int run_stress(const std::vector<std::string>& args) {
     if (!st.obj_name.empty()) {
       const std::string obj = path_inside((fs::path(out) / "meshes").string(), st.obj_name);
       write_file_atomic(obj, st.obj_text);
-      st.scene["params"]["file"] = fs::absolute(obj).lexically_normal().string();
+      st.scene["params"]["file"] = "../meshes/" + st.obj_name;  // relative to the scene file: the folder can move
     }
     write_file_atomic(path_inside((fs::path(out) / "scenes").string(), st.name + ".json"), st.scene.dump(2) + "\n");
     const SceneSpec spec = load_scene_spec(scene_file);  // through the loader, as a user's file would go
@@ -252,7 +258,7 @@ int run_stress(const std::vector<std::string>& args) {
       const std::string why = v->make()->unsupported_reason(scene);
       if (!why.empty()) {
         row.resize(table.header.size());
-        row[22] = "skipped", row[23] = "scenes/" + st.name + ".json", row[24] = why;
+        row[23] = "skipped", row[24] = "scenes/" + st.name + ".json", row[25] = why;
         table.rows.push_back(row);
         continue;
       }
@@ -272,12 +278,17 @@ int run_stress(const std::vector<std::string>& args) {
       if (s.scored == 0) status = "fail", note = "no pixel where both show the same object: nothing to judge";
       else if (!finite) status = "fail", note = "non-finite pixels";
       else if (!bounded) status = "census", note = "baked in double on the CPU: NaN/Inf census only (error against per-pixel Lambert, unbounded)";
+      else if (s.black) status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
       else status = ratio <= 1.0 ? "pass" : "fail";
-      if (!st.camera_relative) note = "not gated: the world-space path, for comparison", status = status == "fail" ? "info" : status;
-      if (st.camera_relative && status == "fail") ++failures;
+      // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
+      if (!st.camera_relative && finite) {
+        if (status == "fail") status = "info";
+        note = "not gated: the world-space path, for comparison";
+      }
+      if (status == "fail") ++failures;
       if (v->model == VariantModel::PerPixelBlinnPhong) pixel_error[st.name] = s.error;
       row.insert(row.end(), {std::to_string(nan), std::to_string(inf), std::to_string(ref->second.non_finite), std::to_string(s.mismatch),
-                             std::to_string(s.scored), format_number(s.error), format_number(s.f32), format_number(s.allowance), format_number(s.sampling),
+                             std::to_string(s.scored), std::to_string(s.over), format_number(s.error), format_number(s.f32), format_number(s.allowance), format_number(s.sampling),
                              bounded ? format_number(bound) : "", bounded ? format_number(ratio) : "", status,
                              "scenes/" + st.name + ".json", note});
       table.rows.push_back(row);

@@ -127,7 +127,9 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
       for (const auto& v : {r->center, r->normal, r->axis_u, r->axis_v}) hash_value(h, v);
       hash_value(h, r->half_u);
       hash_value(h, r->half_v);
-    } else {  // the mesh itself is the surface
+    }
+    if (std::holds_alternative<NoAnalyticSurface>(o.surface) || options.mesh_surfaces || options.per_vertex) {
+      // the mesh itself is the surface
       hash_bytes(h, o.mesh.positions.data(), o.mesh.positions.size() * sizeof(glm::vec3));
       hash_bytes(h, o.mesh.normals.data(), o.mesh.normals.size() * sizeof(glm::vec3));
       hash_bytes(h, o.mesh.indices.data(), o.mesh.indices.size() * sizeof(uint32_t));

@@ -38,6 +38,9 @@ std::vector<FrameLight<T>> frame_lights(const std::vector<Light>& lights, const 
 
 enum class LightingTerms { BlinnPhong, Lambert };  // Lambert: ambient + diffuse only (simple, lightmap)
 
+// Trap rule: no specular where |L + E|^2 is below this (L = -E has no half vector); as lighting.glsl.
+constexpr double kMinHalfVectorLength2 = 1e-10;
+
 // Traps: s = 0 gives 1 (GLSL leaves pow(0, 0) undefined); the base is clamped to [0, 1] (N.H can
 // round past 1, and pow of a negative base is undefined); a zero base with s > 0 gives 0.
 template <class T>
@@ -75,7 +78,7 @@ glm::tvec3<T> shade_model(const glm::tvec3<T>& p, const glm::tvec3<T>& n, const 
       if (terms == LightingTerms::BlinnPhong) {
         const glm::tvec3<T> sum = l + e;
         const T len2 = glm::dot(sum, sum);
-        const T spec = len2 < T(1e-10) ? T(0) : specular_power(glm::dot(n, sum / std::sqrt(len2)), s);
+        const T spec = len2 < T(kMinHalfVectorLength2) ? T(0) : specular_power(glm::dot(n, sum / std::sqrt(len2)), s);
         lit += light.specular * ms * spec;
       }
     }

@@ -56,10 +56,13 @@ glm::dvec3 arithmetic_allowance(const glm::dvec3& p, const glm::dvec3& n, const 
     total += att * light.diffuse * md * (std::max(n_dot_l, 0.0) * att_rel + err_ndl);
     if (terms != LightingTerms::BlinnPhong) continue;
     const glm::dvec3 sum = l + e;
-    const double len = glm::length(sum);
+    const double len = glm::length(sum), err_sum = err_l + err_e;
+    const double lo = std::max(len - err_sum, 0.0), hi = len + err_sum;
     double spec_allow;
-    if (len * len < 1e-10 * 2.0) {
-      spec_allow = 1.0;  // at the L = -E guard: the factor may be 0 or anything
+    if (hi * hi < kMinHalfVectorLength2) {
+      spec_allow = 0.0;  // inside the L = -E guard beyond doubt: 0 on both sides
+    } else if (lo * lo < kMinHalfVectorLength2) {
+      spec_allow = 1.0;  // at the guard's edge: the GPU's factor may be 0 or anything
     } else {
       const double x = std::clamp(glm::dot(n, sum / len), 0.0, 1.0);
       const double err_h = inv_sqrt + (err_l + err_e) / len;
