@@ -1,11 +1,13 @@
 // Scenes anyone can reproduce, and the stress suite, through the shadebench binary on llvmpipe.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/csv.h"
@@ -131,6 +133,28 @@ TEST(Stress, GuardsAndCameraRelativeSwitchesThroughTheSweep) {
     EXPECT_NEAR(g.error->interior_psnr_db, a.error->interior_psnr_db, 1e-9) << g.id;
     EXPECT_NEAR(w.error->interior_psnr_db, a.error->interior_psnr_db, 0.5) << w.id;
   }
+}
+
+// The rasteriser allowance is a recorded switch: snapped allows half a sub-pixel step (GL_SUBPIXEL_BITS),
+// float 4 ULP of the window coordinates, so snapped's sample-position term is the larger; --list names
+// every setting.
+TEST(Stress, RasterAllowanceIsARecordedSwitch) {
+  const std::string dir = test::temp_dir("stress-raster");
+  std::map<std::string, double> sampling;
+  for (const std::string raster : {"float", "snapped"}) {
+    auto r = test::run_shadebench("stress --only ordinary --variants pixel --triangles 4000 --raster " + raster + " --out " + dir + "/" + raster);
+    ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+    const auto rows = rows_by_case(parse_csv(test::read_file(dir + "/" + raster + "/stress.csv"), "stress.csv"));
+    EXPECT_EQ(rows.at("ordinary/pixel").at("status"), "pass");
+    sampling[raster] = std::stod(rows.at("ordinary/pixel").at("rel_sampling"));
+    const nlohmann::json meta = nlohmann::json::parse(test::read_file(dir + "/" + raster + "/meta.json"));
+    EXPECT_EQ(meta["precision"]["raster"], raster);
+  }
+  EXPECT_GT(sampling["snapped"], 4.0 * sampling["float"]);
+  auto r = test::run_shadebench("stress --list");
+  ASSERT_EQ(r.exit_status, 0);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 45);  // 42 settings and 3 world-space twins
+  EXPECT_NE(r.out.find("l-opposite-e-tilted\tL = -E"), std::string::npos);
 }
 
 TEST(Stress, BadOptionsAreOneLineAndExit2) {
