@@ -60,6 +60,28 @@ TEST(VariantLightmap, BakedAmbientAndDiffuse) {
   expect_grey(test::render_variant("lightmap", s, lights, kSize), 0.22, 1.5e-4);
 }
 
+// Lights add up: N copies of the light above, each with a 1/N share of La, Ld and Ls, give the one
+// light's values (the formula is linear in the colours). With 12 copies the light values reach the
+// shaders through the uniform block, with 8 as folded constants (ProgramVariant folds up to 8): both
+// paths render the hand-worked pixels above, to float rounding over the sum.
+TEST(VariantLightPaths, CopiesOfALightGiveItsValueThroughBothPaths) {
+  Scene s = test::quad_scene(16);
+  const struct {
+    const char* variant;
+    double expected, tolerance;
+  } cases[] = {{"pixel", 0.32, 4e-6}, {"vertex", 0.170046976458311, 4e-6}, {"simple", 0.15448119830924947, 4e-6},
+               {"lightmap", 0.22, 1.5e-4}};
+  for (int n : {8, 12}) {
+    Light one = test::quad_lights({0, 0, 2})[0];
+    one.ambient /= static_cast<float>(n), one.diffuse /= static_cast<float>(n), one.specular /= static_cast<float>(n);
+    const std::vector<Light> lights(static_cast<size_t>(n), one);
+    for (const auto& c : cases) {
+      SCOPED_TRACE(std::string(c.variant) + ", " + std::to_string(n) + " lights");
+      expect_grey(test::render_variant(c.variant, s, lights, kSize), c.expected, c.tolerance);
+    }
+  }
+}
+
 TEST(VariantPixel, NoSpecularWhereTheLightIsBehind) {
   Scene s = test::quad_scene(1);
   const auto lights = test::quad_lights({0, 1.5f, -2});
