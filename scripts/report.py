@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_folder import RunFolder, num  # noqa: E402
+from run_folder import RunFolder, num, write_text_atomic  # noqa: E402
 import stress_report  # noqa: E402
 
 # Colours and markers by the variant's place in the registry (meta.json), so that plots of runs of one
@@ -305,9 +305,7 @@ over R, G, B, viridis from 0 to 0.1.</p>
 </body></html>
 """
     out = os.path.join(run, "report.html")
-    with open(out + ".tmp", "w") as f:
-        f.write(body)
-    os.replace(out + ".tmp", out)
+    write_text_atomic(out, body)
     print(out)
 
 

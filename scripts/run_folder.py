@@ -33,6 +33,13 @@ class RunFolder:
         return names + [c["variant"] for c in self.cases if c["variant"] not in names]
 
 
+def write_text_atomic(path, text):
+    """Writes text under a temporary name beside path, then renames it into place."""
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
 def num(row, col):
     try:
         v = float(row.get(col, ""))

@@ -10,6 +10,9 @@ from collections import OrderedDict
 
 import matplotlib
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_folder import write_text_atomic  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
@@ -119,9 +122,7 @@ td, th {{ border: 1px solid #ccc; padding: 2px 6px; text-align: right; }} figure
 </body></html>
 """
     out = os.path.join(d, "report.html")
-    with open(out + ".tmp", "w") as f:
-        f.write(body)
-    os.replace(out + ".tmp", out)
+    write_text_atomic(out, body)
     print(out)
 
 

@@ -10,9 +10,8 @@
 #include <cmath>
 
 #include "harness/core/reference/reference_renderer.h"
-#include "harness/gl/gpu_scene.h"
 #include "tests/support/gl.h"
-#include "variants/variant.h"
+#include "variants/scored_frame.h"
 
 namespace shadebench {
 namespace {
@@ -126,13 +125,7 @@ TEST(Conventions, AFarSceneRendersLikeOneAtTheOrigin) {
 TEST(Conventions, GuardsAreCompiledWhereTheSceneCanReachTheirTrap) {
   test::egl();
   auto guards = [](const Scene& s, const std::vector<Light>& lights, bool all) {
-    const glm::dvec3 origin = frame_origin(s, true);
-    GpuGeometry geometry(s, DrawPath::Arrays, origin);
-    GpuLights gpu_lights(lights, origin);
-    SceneGpu gpu{s, lights, geometry, gpu_lights, view_projection(s.camera, kSize, kSize, origin), origin, all};
-    PrepareStats stats;
-    find_variant("pixel")->make()->prepare(gpu, stats);
-    return stats.guards;
+    return render_scored_frame(*find_variant("pixel"), s, lights, kSize, kSize, true, all).stats.guards;
   };
   Scene s = bare_quad(16.0f, 0.5f);
   s.min_light_distance = 1e-5 * std::sqrt(2.0);

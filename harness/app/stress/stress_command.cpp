@@ -19,9 +19,8 @@
 #include "harness/core/reference/stress_reference.h"
 #include "harness/gl/context.h"
 #include "harness/gl/gl_info.h"
-#include "harness/gl/render_target.h"
 #include "scenes/generators.h"
-#include "variants/variant.h"
+#include "variants/scored_frame.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -109,30 +108,6 @@ const char* model_name(VariantModel m) {
   return "baked lambert";
 }
 
-struct GpuFrame {
-  ImageRgbaF color;
-  ImageIds ids;
-};
-
-GpuFrame render_on_gpu(const VariantInfo& info, const Scene& scene, const std::vector<Light>& lights, int size, bool camera_relative) {
-  const glm::dvec3 origin = frame_origin(scene, camera_relative);
-  GpuGeometry geometry(scene, DrawPath::Arrays, origin);
-  GpuLights gpu_lights(lights, origin);
-  SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, size, size, origin), origin};
-  auto variant = info.make();
-  PrepareStats stats;
-  variant->prepare(gpu, stats);
-  RenderTarget target(size, size, ColorFormat::Rgba32f, true);
-  const float black[4] = {0, 0, 0, 1};
-  target.bind();
-  target.clear(black);
-  variant->draw(Pass::Scored, 0);
-  glFinish();
-  const std::string err = gl_errors();
-  if (!err.empty()) throw std::runtime_error("GL error: " + err);
-  return {target.read_color(), target.read_ids()};
-}
-
 struct Score {
   size_t mismatch = 0, scored = 0, over = 0;  // over: pixels beyond their own per-pixel bound
   bool black = false;                          // the model is 0 on every scored pixel, and so is the GPU
@@ -140,8 +115,8 @@ struct Score {
 };
 
 // Over the pixels where both show the same object (a differing object is a coverage mismatch) and
-// the GPU's value is finite (non_finite_pixels counts the others, and they fail the case).
-Score score(const GpuFrame& gpu, const StressReference& ref) {
+// the GPU's value is finite (count_non_finite counts the others, and they fail the case).
+Score score(const ScoredFrame& gpu, const StressReference& ref) {
   Score s;
   double sum_ref = 0, sum_err = 0, sum_f32 = 0, sum_allow = 0, sum_sampling = 0;
   const size_t n = ref.ids.ids.size();
@@ -175,16 +150,6 @@ Score score(const GpuFrame& gpu, const StressReference& ref) {
     s.black = true;  // nothing to weigh an error against: the case says so rather than pass
   }
   return s;
-}
-
-size_t non_finite_pixels(const ImageRgbaF& img, bool want_nan) {
-  size_t k = 0;
-  for (size_t i = 0; i + 3 < img.pixels.size(); i += 4) {
-    bool hit = false;
-    for (int c = 0; c < 3; ++c) hit = hit || (want_nan ? std::isnan(img.pixels[i + c]) : std::isinf(img.pixels[i + c]));
-    k += hit;
-  }
-  return k;
 }
 
 void prepare_out_dir(const std::string& dir) {
@@ -266,10 +231,11 @@ int run_stress(const std::vector<std::string>& args) {
       if (ref == references.end())
         ref = references.emplace(static_cast<int>(v->model),
                                  render_stress_reference(scene, lights, opt.size, opt.size, model_options(v->model), precision)).first;
-      const GpuFrame gpu = render_on_gpu(*v, scene, lights, opt.size, st.camera_relative);
+      const ScoredFrame gpu = render_scored_frame(*v, scene, lights, opt.size, opt.size, st.camera_relative, false);
       save_png_srgb(gpu.color, path_inside((fs::path(out) / "images").string(), st.name + "-" + v->name + ".png"));
       const Score s = score(gpu, ref->second);
-      const size_t nan = non_finite_pixels(gpu.color, true), inf = non_finite_pixels(gpu.color, false);
+      const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
+      const size_t nan = census.nan_pixels, inf = census.inf_pixels;
       const bool bounded = v->model != VariantModel::Baked;
       const double bound = 2.0 * s.f32 + s.allowance + s.sampling;
       const double ratio = bound > 0 ? s.error / bound : (s.error == 0 ? 0.0 : INFINITY);

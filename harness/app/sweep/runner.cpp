@@ -216,13 +216,16 @@ int run_process(const SweepConfig& config, uint32_t process) {
     try {
       if (kept) {
         if (r.status == CaseStatus::Ok && config.time) prepared[i] = setup.restore(c, r);
-      } else if (r.scene_file = write_resolved_scene(c, plan, geometry.scene(c), run.dir), !setup.unsupported_reason(c).empty()) {
-        r.status = CaseStatus::Skipped;
-        r.note = setup.unsupported_reason(c);
       } else {
-        // Without timed frames there is nothing for the draw-path probe to choose for.
-        prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
-        score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
+        r.scene_file = write_resolved_scene(c, plan, geometry.scene(c), run.dir);
+        if (std::string why = setup.unsupported_reason(c); !why.empty()) {
+          r.status = CaseStatus::Skipped;
+          r.note = why;
+        } else {
+          // Without timed frames there is nothing for the draw-path probe to choose for.
+          prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
+          score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
+        }
       }
     } catch (const WriteError&) {
       throw;  // the run folder cannot take more: exit 2, and --resume continues once there is room

@@ -1,0 +1,32 @@
+#include "variants/scored_frame.h"
+
+#include <stdexcept>
+
+#include "harness/gl/gl_info.h"
+#include "harness/gl/render_target.h"
+
+namespace shadebench {
+
+ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, const std::vector<Light>& lights, int width,
+                                int height, bool camera_relative, bool all_guards) {
+  const glm::dvec3 origin = frame_origin(scene, camera_relative);
+  GpuGeometry geometry(scene, DrawPath::Arrays, origin);
+  GpuLights gpu_lights(lights, origin);
+  SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, width, height, origin), origin, all_guards};
+  auto variant = info.make();
+  ScoredFrame out;
+  variant->prepare(gpu, out.stats);
+  RenderTarget target(width, height, ColorFormat::Rgba32f, true);
+  const float black[4] = {0, 0, 0, 1};
+  target.bind();
+  target.clear(black);
+  variant->draw(Pass::Scored, 0);
+  glFinish();
+  const std::string err = gl_errors();
+  if (!err.empty()) throw std::runtime_error("GL error rendering " + info.name + ": " + err);
+  out.color = target.read_color();
+  out.ids = target.read_ids();
+  return out;
+}
+
+}  // namespace shadebench
