@@ -30,9 +30,24 @@ MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*", "h", "<"]
 ORDER = []
 
 
+PATHS = set()  # the specialisations of the run's rows that read lights (docs/design.md, Specialisation)
+
+
 def style(variant):
     i = ORDER.index(variant) if variant in ORDER else len(ORDER)
     return PALETTE[i % len(PALETTE)], MARKERS[i % len(MARKERS)]
+
+
+def series(r):
+    """What a line or legend entry stands for: the variant, and its path when the run has both."""
+    path = r.get("specialization", "")
+    return r["variant"] + (f" ({path})" if len(PATHS) > 1 and path not in ("", "n/a") else "")
+
+
+def series_style(r):
+    """The variant's colour and marker; the folded (constant) path dashed."""
+    colour, marker = style(r["variant"])
+    return colour, marker, "--" if r.get("specialization") == "constant" and len(PATHS) > 1 else "-"
 
 
 class Plots:
@@ -84,8 +99,9 @@ def plot_time_vs_error(plots, rows, scene):
                 if e is None or e <= 0:
                     continue
                 lo, hi = num(r, "frame_ms_ci_lo") or t, num(r, "frame_ms_ci_hi") or t
-                colour, marker = style(r["variant"])
-                ax.errorbar([t], [e], xerr=[[t - lo], [hi - t]], fmt=marker, color=colour, capsize=2, ms=6)
+                colour, marker, _ = series_style(r)
+                ax.errorbar([t], [e], xerr=[[t - lo], [hi - t]], fmt=marker, color=colour, capsize=2, ms=6,
+                            mfc="none" if r.get("specialization") == "constant" else None)
                 ax.annotate(f'{int(r["triangles"]):,}', (t, e), textcoords="offset points", xytext=(4, 3),
                             fontsize=7, color="#333333")
                 pts.append((t, e))
@@ -93,9 +109,9 @@ def plot_time_vs_error(plots, rows, scene):
             if front:
                 ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", lw=1, ls="--",
                         label="Pareto front")
-            for v in dict.fromkeys(r["variant"] for r in group):
-                colour, marker = style(v)
-                ax.plot([], [], marker, color=colour, label=v)
+            for s_name, r in {series(r): r for r in group}.items():
+                colour, marker, _ = series_style(r)
+                ax.plot([], [], marker, color=colour, label=s_name, mfc="none" if r.get("specialization") == "constant" else None)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_title(f"{n} light{'s' if n > 1 else ''}")
@@ -116,11 +132,11 @@ def panels(plots, rows, name, title, x_col, panel_col, y_fn, ylabel, xlabel, tex
     keys = sorted({int(r[panel_col]) for r in cases})
     fig, axes = plt.subplots(1, len(keys), figsize=(4.6 * len(keys), 4.2), squeeze=False, sharey=True)
     for ax, k in zip(axes[0], keys):
-        for v in dict.fromkeys(r["variant"] for r in cases):
-            pts = sorted((num(r, x_col), y_fn(r)) for r in cases if r["variant"] == v and int(r[panel_col]) == k)
+        for v, first in {series(r): r for r in cases}.items():
+            pts = sorted((num(r, x_col), y_fn(r)) for r in cases if series(r) == v and int(r[panel_col]) == k)
             if pts:
-                colour, marker = style(v)
-                ax.plot(*zip(*pts), marker=marker, color=colour, label=v)
+                colour, marker, line = series_style(first)
+                ax.plot(*zip(*pts), marker=marker, color=colour, ls=line, label=v)
         ax.set_xscale("log")
         xs = sorted({num(r, x_col) for r in cases})
         ax.set_xticks(xs)
@@ -240,6 +256,7 @@ def main():
     folder = RunFolder(run)
     rows, meta, frames = folder.cases, folder.meta, folder.frames
     ORDER.extend(folder.variants())
+    PATHS.update(r.get("specialization", "") for r in rows if r.get("specialization") not in (None, "", "n/a"))
     plots = Plots(run, meta)
     ok = [r for r in rows if r["status"] == "ok"]
     for scene in dict.fromkeys(r["scene"] for r in ok):
@@ -265,7 +282,7 @@ def main():
         "git": meta.get("git"), "build": meta.get("build"), "command line": " ".join(meta.get("command_line", [])),
         "configuration": meta.get("config"),
     }
-    cols = ["case", "triangles", "lights", "frames", "processes_measured", "frame_ms_median", "frame_ms_ci_lo",
+    cols = ["case", "triangles", "lights", "specialization", "frames", "processes_measured", "frame_ms_median", "frame_ms_ci_lo",
             "frame_ms_ci_hi", "frame_ms_p99", "frame_ms_cv", "frame_ms_process_spread", "outliers", "draw_path",
             "compile_ms", "upload_ms", "bake_ms",
             "interior_psnr_db", "psnr_db", "ssim", "flip_mean", "coverage_mismatch_pixels", "nan_pixels"]

@@ -17,6 +17,7 @@ struct ScoredFrame {
 
 // Throws std::runtime_error (a GL error, a program that does not build).
 ScoredFrame render_scored_frame(const VariantInfo& variant, const Scene& scene, const std::vector<Light>& lights, int width,
-                                int height, bool camera_relative, bool all_guards);
+                                int height, bool camera_relative, bool all_guards,
+                                Specialization specialization = Specialization::Uniform);
 
 }  // namespace shadebench

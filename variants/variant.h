@@ -17,6 +17,7 @@ struct PrepareStats {
   size_t texture_bytes = 0;
   size_t geometry_bytes = 0;   // the variant's own extra vertex data
   std::string guards;          // the trap guards compiled in (docs/design.md, Conventions), ';'-separated
+  bool programs_cached = false;  // every program came from the run's program cache (compile_ms 0)
 };
 
 enum class Pass {
@@ -45,6 +46,8 @@ struct VariantInfo {
   std::string summary;
   std::function<std::unique_ptr<Variant>()> make;
   VariantModel model;
+  // Whether the program reads lights, so that --specialize means something for it (else `n/a`).
+  bool reads_lights() const { return model != VariantModel::Baked; }
 };
 const std::vector<VariantInfo>& variant_registry();
 const VariantInfo* find_variant(const std::string& name);

@@ -59,6 +59,14 @@ DrawPath parse_draw_path(const std::string& name) {
   throw InputError("--draw: unknown draw path '" + name + "' (known: auto, arrays, elements)");
 }
 
+std::string to_string(Specialization s) { return s == Specialization::Uniform ? "uniform" : "constant"; }
+
+Specialization parse_specialization(const std::string& name) {
+  if (name == "uniform") return Specialization::Uniform;
+  if (name == "constant") return Specialization::Constant;
+  throw InputError("--specialize: unknown specialisation '" + name + "' (known: uniform, constant)");
+}
+
 GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin) : path_(path) {
   AttributeBlocks v;
   v.frame_origin = frame_origin;

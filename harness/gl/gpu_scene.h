@@ -16,14 +16,23 @@ enum class DrawPath { Arrays, Elements };
 std::string to_string(DrawPath p);
 DrawPath parse_draw_path(const std::string& name);  // throws InputError
 
+// How a program gets the scene's static values (docs/design.md, Specialisation): `uniform` reads lights
+// and materials from buffers, its defines carrying counts and feature flags only; `constant` folds
+// their values into the program as constants (glmark2's way), one program per light set.
+enum class Specialization { Uniform, Constant };
+std::string to_string(Specialization s);
+Specialization parse_specialization(const std::string& name);  // throws InputError
+
+class ProgramCache;
+
 // Vertex attribute locations, as the vertex shaders declare them.
 enum Attribute : unsigned { kPosition = 0, kNormal = 1, kUv = 2, kChartUv = 3, kObject = 4 };
 enum AttributeMask : unsigned {
   kUsePosition = 1u << kPosition, kUseNormal = 1u << kNormal, kUseUv = 1u << kUv,
   kUseChartUv = 1u << kChartUv, kUseObject = 1u << kObject,
 };
-// Uniform block binding points.
-constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1;
+// Uniform block binding points: the lights, the materials, the case's camera and constants.
+constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1, kFrameBinding = 2;
 constexpr GLuint kAlbedoUnit = 1;  // texture unit of the albedo (unit 0 is the lightmap's)
 
 class GpuGeometry {
@@ -88,6 +97,8 @@ struct SceneGpu {
   glm::mat4 view_projection;              // from the frame's coordinates
   glm::dvec3 frame_origin;                // what was subtracted from every position on the GPU
   bool all_guards = false;                // --guards all: every trap guard, whether the scene can reach its trap or not
+  Specialization specialization = Specialization::Uniform;
+  ProgramCache* programs = nullptr;       // programs shared across cases (null: each case compiles its own)
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

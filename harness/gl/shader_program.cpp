@@ -1,5 +1,6 @@
 #include "harness/gl/shader_program.h"
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -29,7 +30,7 @@ std::string expand_includes(const std::string& path, int depth) {
   return out.str();
 }
 
-GLuint compile(GLenum stage, const std::string& path, const ShaderDefines& defines) {
+std::string stage_source(const std::string& path, const ShaderDefines& defines) {
   std::string body = expand_includes(path, 0);
   // #version must come first: take it from the file, then the defines, then the rest.
   std::string version = "#version 450 core\n";
@@ -40,7 +41,10 @@ GLuint compile(GLenum stage, const std::string& path, const ShaderDefines& defin
   }
   std::string prelude;
   for (const auto& [name, value] : defines) prelude += "#define " + name + " " + value + "\n";
-  std::string source = version + prelude + "#line 2\n" + body;
+  return version + prelude + "#line 2\n" + body;
+}
+
+GLuint compile(GLenum stage, const std::string& path, const std::string& source) {
   GLuint shader = glCreateShader(stage);
   const char* src = source.c_str();
   glShaderSource(shader, 1, &src, nullptr);
@@ -61,11 +65,17 @@ GLuint compile(GLenum stage, const std::string& path, const ShaderDefines& defin
 
 std::string load_shader_source(const std::string& path) { return expand_includes(path, 0); }
 
-ShaderProgram::ShaderProgram(const std::string& vert_path, const std::string& frag_path, const ShaderDefines& defines) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vert_path, defines);
+ProgramSource program_source(const std::string& vert_path, const std::string& frag_path, const ShaderDefines& defines) {
+  return ProgramSource{vert_path, frag_path, stage_source(vert_path, defines), stage_source(frag_path, defines)};
+}
+
+ShaderProgram::ShaderProgram(const ProgramSource& source) {
+  const std::string& vert_path = source.vert_path;
+  const std::string& frag_path = source.frag_path;
+  GLuint vs = compile(GL_VERTEX_SHADER, vert_path, source.vert);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, frag_path, defines);
+    fs = compile(GL_FRAGMENT_SHADER, frag_path, source.frag);
   } catch (...) {
     glDeleteShader(vs);
     throw;
@@ -91,6 +101,39 @@ ShaderProgram::ShaderProgram(const std::string& vert_path, const std::string& fr
 
 ShaderProgram::~ShaderProgram() {
   if (id_) glDeleteProgram(id_);
+}
+
+namespace {
+std::shared_ptr<const ShaderProgram> timed_build(const ProgramSource& source, double& ms) {
+  glFinish();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto program = std::make_shared<const ShaderProgram>(source);
+  glFinish();  // llvmpipe may compile lazily: the first use would pay what this misses
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return program;
+}
+}  // namespace
+
+ProgramCache::Lookup ProgramCache::get(const std::string& vert_path, const std::string& frag_path, const ShaderDefines& defines) {
+  ProgramSource source = program_source(vert_path, frag_path, defines);
+  std::string key = source.vert + '\0' + source.frag;
+  Lookup out;
+  auto it = programs_.find(key);
+  if (it != programs_.end()) {
+    out.program = it->second, out.hit = true;
+    return out;
+  }
+  out.program = timed_build(source, out.compile_ms);
+  programs_.emplace(std::move(key), out.program);
+  return out;
+}
+
+ProgramCache::Lookup build_program(ProgramCache* cache, const std::string& vert_path, const std::string& frag_path,
+                                   const ShaderDefines& defines) {
+  if (cache) return cache->get(vert_path, frag_path, defines);
+  ProgramCache::Lookup out;
+  out.program = timed_build(program_source(vert_path, frag_path, defines), out.compile_ms);
+  return out;
 }
 
 }  // namespace shadebench

@@ -235,6 +235,19 @@ TEST(Compare, CasesOnOneSideOnlyAreListed) {
   EXPECT_EQ(compare(b, a).exit_status(), 3);
 }
 
+// A case's specialisation is part of what it is: the folded program's times are not the buffered one's.
+TEST(Compare, CasesMatchOnTheirSpecialisation) {
+  const std::string d = test::temp_dir("specialisation");
+  const RunFolder a = make_run(d + "/a", 15, same);
+  RunFolder b = make_run(d + "/b", 15, same, {}, 2);
+  b.cases[0].specialization = "constant";
+  write_tables(b);
+  const Comparison c = compare(a, b);
+  EXPECT_EQ(c.only_in_baseline, (std::vector<std::string>{id_of(0)}));
+  EXPECT_EQ(c.only_in_new, (std::vector<std::string>{id_of(0)}));
+  EXPECT_EQ(c.cases.size(), 23u);
+}
+
 TEST(CompareCli, ExitStatusesZeroOneTwoThree) {
   const std::string d = test::temp_dir("cli");
   make_run(d + "/a", 15, same);

@@ -68,6 +68,21 @@ TEST(RunOptions, PresetsHaveTheDesignedCaseCounts) {
   EXPECT_EQ(o.variants, (std::vector<std::string>{"simple", "vertex", "pixel", "lightmap"}));
 }
 
+// --specialize is an axis: each variant that reads lights gets a case per path, the constant one named
+// in its id; the lightmap, whose program reads no lights, gets one n/a case. The default is uniform.
+TEST(RunOptions, SpecialisationIsAnAxisNamedInTheIdWhenNotTheDefault) {
+  const SweepPlan both = plan_sweep(parse_run_options({"--triangles", "1e3", "--lights", "9", "--size", "64x36", "--variants",
+                                                       "pixel,lightmap", "--specialize", "uniform,constant"}));
+  std::vector<std::string> ids, paths;
+  for (const auto& c : both.cases) ids.push_back(c.id), paths.push_back(c.specialization);
+  EXPECT_EQ(ids, (std::vector<std::string>{"spheres-t1000-l9-pixel-64x36", "spheres-t1000-l9-pixel-constant-64x36",
+                                           "spheres-t1000-l9-lightmap-64x36"}));
+  EXPECT_EQ(paths, (std::vector<std::string>{"uniform", "constant", "n/a"}));
+  for (const char* preset : {"quick", "default", "ci", "full"})
+    for (const auto& c : plan_sweep(parse_run_options({"--preset", preset})).cases)
+      EXPECT_NE(c.specialization, "constant") << preset << " " << c.id;
+}
+
 TEST(RunOptions, ASceneFilesTrianglesAndLightsAreItsDefaults) {
   const std::string dir = test::temp_dir("defaults");
   std::ofstream(dir + "/s.json") << R"({"name": "small", "generator": "spheres", "triangles": 4000, "lights": {"count": 3}})";
@@ -116,6 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
     Run, BadInputTest,
     ::testing::Values(
         BadInput{"missing_scene", {"--scene", "/nonexistent/scene.json"}, "", "/nonexistent/scene.json: cannot open"},
+        BadInput{"specialize", {"--specialize", "uniform,folded"}, "", "--specialize: unknown specialisation 'folded' (known: uniform, constant)"},
         BadInput{"malformed_json", {}, "{\n  \"generator\": \"spheres\",\n  \"lights\": {,\n}", "scene.json:3: field 'lights': malformed JSON"},
         BadInput{"unknown_generator", {}, R"({"generator": "teapot"})", "field 'generator': unknown generator 'teapot'"},
         BadInput{"unknown_field", {}, R"({"generator": "spheres", "shinyness": 3})", "field 'shinyness': unknown field"},

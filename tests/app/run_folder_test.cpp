@@ -101,6 +101,14 @@ TEST(RunFolder, AnOlderFolderIsOneLineSayingSo) {
   }
   std::ofstream(dir + "/meta.json") << R"({"schema": 1})";
   EXPECT_THROW(read_run_folder(dir), InputError);
+  // A folder from before the specialization column cannot be matched case by case: it says why.
+  std::ofstream(dir + "/meta.json") << R"({"schema": 3})";
+  try {
+    read_run_folder(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("schema 4 added the specialization column"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RunFolder, ABadCellNamesTheFileRowAndColumn) {

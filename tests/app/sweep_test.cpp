@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -68,6 +69,39 @@ TEST(Sweep, WritesACompleteRunFolder) {
   EXPECT_LE(run.calibration[0].t_s, run.frames.at(run.cases[0].id)[0].t_s);
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
+// The program cache: cases whose programs have the same source share one, compiled once (the second
+// case pays nothing and says so); --no-program-cache compiles every case's own. Both paths of a
+// specialised sweep score alike.
+TEST(ProgramCache, CasesWithTheSameSourceCompileOnce) {
+  const std::string dir = test::temp_dir("program-cache");
+  const std::string sweep = "run --triangles 1e3,4e3 --lights 3 --size 64x36 --variants pixel --frames 2 --min-time 0 --rounds 1 "
+                            "--quiet --ref-cache none --draw arrays --specialize uniform,constant ";
+  auto r = test::run_shadebench(sweep + "--out " + dir + "/cached");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder cached = read_run_folder(dir + "/cached");
+  ASSERT_EQ(cached.cases.size(), 4u);
+  std::map<std::string, const CaseResult*> by_id;
+  for (const auto& c : cached.cases) by_id[c.id] = &c;
+  for (const char* path : {"", "-constant"}) {
+    const CaseResult& first = *by_id.at(std::string("spheres-t1000-l3-pixel") + path + "-64x36");
+    const CaseResult& second = *by_id.at(std::string("spheres-t4000-l3-pixel") + path + "-64x36");
+    EXPECT_GT(*first.compile_ms, 0.0) << first.id;
+    EXPECT_EQ(first.note.find("program cache"), std::string::npos) << first.note;
+    EXPECT_EQ(*second.compile_ms, 0.0) << second.id;
+    EXPECT_NE(second.note.find("programs from the program cache"), std::string::npos) << second.note;
+    EXPECT_EQ(second.specialization, *path ? "constant" : "uniform");
+  }
+  // The folded program renders what the buffered one does.
+  EXPECT_NEAR(by_id.at("spheres-t1000-l3-pixel-constant-64x36")->error->interior_psnr_db,
+              by_id.at("spheres-t1000-l3-pixel-64x36")->error->interior_psnr_db, 1e-3);
+  r = test::run_shadebench(sweep + "--no-program-cache --out " + dir + "/uncached");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const auto& c : read_run_folder(dir + "/uncached").cases) {
+    EXPECT_GT(*c.compile_ms, 0.0) << c.id;
+    EXPECT_EQ(c.note.find("program cache"), std::string::npos) << c.note;
+  }
 }
 
 TEST(Processes, EachProcessMeasuresEveryCaseAndTheFirstScoresThem) {

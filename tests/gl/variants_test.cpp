@@ -61,9 +61,9 @@ TEST(VariantLightmap, BakedAmbientAndDiffuse) {
 }
 
 // Lights add up: N copies of the light above, each with a 1/N share of La, Ld and Ls, give the one
-// light's values (the formula is linear in the colours). With 12 copies the light values reach the
-// shaders through the uniform block, with 8 as folded constants (ProgramVariant folds up to 8): both
-// paths render the hand-worked pixels above, to float rounding over the sum.
+// light's values (the formula is linear in the colours). 8 and 12 copies, each through the uniform
+// block (the default) and folded as constants (--specialize constant): every path renders the
+// hand-worked pixels above, to float rounding over the sum.
 TEST(VariantLightPaths, CopiesOfALightGiveItsValueThroughBothPaths) {
   Scene s = test::quad_scene(16);
   const struct {
@@ -75,10 +75,11 @@ TEST(VariantLightPaths, CopiesOfALightGiveItsValueThroughBothPaths) {
     Light one = test::quad_lights({0, 0, 2})[0];
     one.ambient /= static_cast<float>(n), one.diffuse /= static_cast<float>(n), one.specular /= static_cast<float>(n);
     const std::vector<Light> lights(static_cast<size_t>(n), one);
-    for (const auto& c : cases) {
-      SCOPED_TRACE(std::string(c.variant) + ", " + std::to_string(n) + " lights");
-      expect_grey(test::render_variant(c.variant, s, lights, kSize), c.expected, c.tolerance);
-    }
+    for (const auto& c : cases)
+      for (Specialization path : {Specialization::Uniform, Specialization::Constant}) {
+        SCOPED_TRACE(std::string(c.variant) + ", " + std::to_string(n) + " lights, " + to_string(path));
+        expect_grey(test::render_variant(c.variant, s, lights, kSize, path), c.expected, c.tolerance);
+      }
   }
 }
 

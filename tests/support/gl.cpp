@@ -13,11 +13,12 @@ GlContext& egl() {
   return *context;
 }
 
-ImageRgbaF render_variant(const std::string& name, const Scene& scene, const std::vector<Light>& lights, int size) {
+ImageRgbaF render_variant(const std::string& name, const Scene& scene, const std::vector<Light>& lights, int size,
+                          Specialization specialization) {
   egl();
   const VariantInfo* info = find_variant(name);
   if (!info) throw std::runtime_error("no variant " + name);
-  return render_scored_frame(*info, scene, lights, size, size, true, false).color;
+  return render_scored_frame(*info, scene, lights, size, size, true, false, specialization).color;
 }
 
 }  // namespace shadebench::test

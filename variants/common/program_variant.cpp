@@ -1,7 +1,7 @@
 #include "variants/common/program_variant.h"
 
-#include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -10,11 +10,47 @@
 
 namespace shadebench {
 namespace {
-constexpr size_t kMaxConstantLights = 8;  // beyond this the constant array costs compile time for little
+// %.9g round-trips a float exactly, so a folded value is the value the buffer would hold.
+std::string vec4_literal(const glm::vec3& v, float w) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "vec4(%.9g, %.9g, %.9g, %.9g)", v.x, v.y, v.z, w);
+  return buf;
+}
+
+std::string lights_literal(const std::vector<Light>& lights, const glm::dvec3& frame_origin) {
+  std::string list;
+  for (const Light& l : lights) {
+    const glm::vec4 p = gpu_light_position(l, frame_origin);
+    list += std::string(list.empty() ? "" : ", ") + "Light(" + vec4_literal(glm::vec3(p), p.w) + ", " +
+            vec4_literal(l.ambient, l.attenuation.x) + ", " + vec4_literal(l.diffuse, l.attenuation.y) + ", " +
+            vec4_literal(l.specular, l.attenuation.z) + ")";
+  }
+  return list;
+}
+
+std::string materials_literal(const Scene& scene) {
+  std::string list;
+  for (const SceneObject& o : scene.objects) {
+    const Material& m = o.material;
+    list += std::string(list.empty() ? "" : ", ") + "Material(" + vec4_literal(m.ambient, m.albedo_path.empty() ? 0.0f : 1.0f) +
+            ", " + vec4_literal(m.diffuse, 0.0f) + ", " + vec4_literal(m.specular, m.shininess) + ")";
+  }
+  return list;
+}
+
+struct GpuFrame {  // std140 FrameBlock of variants/common/scene.glsl
+  float view_projection[16];
+  float camera_position[3];
+  float min_light_distance;
+  float global_ambient[3];
+  float pad;
+};
+static_assert(sizeof(GpuFrame) == 96, "FrameBlock layout");
 }  // namespace
 
 ProgramVariant::~ProgramVariant() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (frame_block_) glDeleteBuffers(1, &frame_block_);
 }
 
 void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
@@ -40,55 +76,31 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
     stats.guards += "vanishing-normals;";
   }
   if (!stats.guards.empty()) stats.guards.pop_back();
-  if (scene.light_list.size() <= kMaxConstantLights) {
-    std::string list;
-    auto v4 = [](const glm::vec3& v, float w) {
-      char buf[160];  // %.9g round-trips a float exactly
-      std::snprintf(buf, sizeof buf, "vec4(%.9g, %.9g, %.9g, %.9g)", v.x, v.y, v.z, w);
-      return std::string(buf);
-    };
-    for (const Light& l : scene.light_list) {
-      const glm::vec4 p = gpu_light_position(l, scene.frame_origin);
-      list += std::string(list.empty() ? "" : ", ") + "Light(" + v4(glm::vec3(p), p.w) + ", " +
-              v4(l.ambient, l.attenuation.x) + ", " + v4(l.diffuse, l.attenuation.y) + ", " + v4(l.specular, l.attenuation.z) + ")";
-    }
-    defines.push_back({"LIGHTS_CONSTANT", list});
-  }
-  if (scene.scene.objects.size() == 1) {
-    const Material& m = scene.scene.objects[0].material;
-    auto vec3_literal = [](const glm::vec3& v) {
-      char buf[128];  // %.9g round-trips a float exactly
-      std::snprintf(buf, sizeof buf, "vec3(%.9g, %.9g, %.9g)", v.x, v.y, v.z);
-      return std::string(buf);
-    };
-    char shininess[32];
-    std::snprintf(shininess, sizeof shininess, "%.9g", m.shininess);
-    defines.insert(defines.end(), {{"MATERIAL_CONSTANT", "1"}, {"MATERIAL_AMBIENT", vec3_literal(m.ambient)},
-                                   {"MATERIAL_TEXTURED", m.albedo_path.empty() ? "0.0" : "1.0"},
-                                   {"MATERIAL_DIFFUSE", vec3_literal(m.diffuse)}, {"MATERIAL_SPECULAR", vec3_literal(m.specular)},
-                                   {"MATERIAL_SHININESS", shininess}});
+  // --specialize constant folds every light's and material's value into the program; `uniform` (the
+  // default) reads them from the blocks, so that its defines carry counts and feature flags only.
+  if (reads_lights() && scene.specialization == Specialization::Constant) {
+    if (!scene.light_list.empty()) defines.push_back({"LIGHTS_CONSTANT", lights_literal(scene.light_list, scene.frame_origin)});
+    defines.push_back({"MATERIALS_CONSTANT", materials_literal(s)});
   }
   add_defines(scene, defines);
 
-  glFinish();
-  auto t0 = std::chrono::steady_clock::now();
-  timed_ = ShaderProgram(vert_, frag_, defines);
-  glFinish();
-  stats.compile_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ProgramCache::Lookup timed = build_program(scene.programs, vert_, frag_, defines);
   ShaderDefines scored_defines = defines;
   scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
-  scored_ = ShaderProgram(vert_, frag_, scored_defines);
+  ProgramCache::Lookup scored = build_program(scene.programs, vert_, frag_, scored_defines);
+  timed_ = timed.program, scored_ = scored.program;
+  stats.compile_ms = timed.compile_ms;  // the timed program's; 0 when the cache had it
+  stats.programs_cached = timed.hit && scored.hit;
 
-  for (const ShaderProgram* p : {&timed_, &scored_}) {
-    glUseProgram(p->id());
-    glUniformMatrix4fv(p->uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(scene.view_projection));
-    const glm::vec3 eye(scene.scene.camera.position - scene.frame_origin);
-    glUniform3fv(p->uniform("u_camera_position"), 1, glm::value_ptr(eye));
-    glUniform1f(p->uniform("u_min_light_distance"), static_cast<float>(scene.scene.min_light_distance));
-    glUniform3fv(p->uniform("u_global_ambient"), 1, glm::value_ptr(scene.scene.global_ambient));
-    set_uniforms(*p);
-  }
-  glUseProgram(0);
+  const glm::vec3 eye(scene.scene.camera.position - scene.frame_origin);
+  GpuFrame frame{};
+  std::memcpy(frame.view_projection, glm::value_ptr(scene.view_projection), sizeof frame.view_projection);
+  std::memcpy(frame.camera_position, glm::value_ptr(eye), sizeof frame.camera_position);
+  frame.min_light_distance = static_cast<float>(s.min_light_distance);
+  std::memcpy(frame.global_ambient, glm::value_ptr(s.global_ambient), sizeof frame.global_ambient);
+  glGenBuffers(1, &frame_block_);
+  glBindBuffer(GL_UNIFORM_BUFFER, frame_block_);
+  glBufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STATIC_DRAW);
   if (scene.geometry.has_albedo()) attributes_ |= kUseUv;
   glGenVertexArrays(1, &vao_);
   // A single-object scene compiles the object index away (variants/common/object_vert.glsl).
@@ -97,8 +109,9 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
 }
 
 void ProgramVariant::draw(Pass pass, int /*frame_index*/) {
-  glUseProgram(pass == Pass::Timed ? timed_.id() : scored_.id());
+  glUseProgram(pass == Pass::Timed ? timed_->id() : scored_->id());
   glBindVertexArray(vao_);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBinding, frame_block_);
   scene_->lights.bind();
   scene_->geometry.bind_materials();
   bind_extra();

@@ -1,7 +1,9 @@
 #pragma once
-// Shared machinery for variants that are one program drawing the scene's geometry: compiles the timed
-// and scored programs from the variant's files, sets the camera and ambient uniforms once, and draws.
-// A variant that needs more (textures, a bake) overrides prepare_extra and bind_extra.
+// Shared machinery for variants that are one program drawing the scene's geometry: builds the timed and
+// scored programs from the variant's files (through the run's program cache), fills the case's frame
+// block (camera, G, d_min) and draws. A variant that needs more (textures, a bake) overrides
+// prepare_extra and bind_extra.
+#include <memory>
 #include <string>
 
 #include "harness/gl/shader_program.h"
@@ -18,17 +20,19 @@ class ProgramVariant : public Variant {
   void draw(Pass pass, int frame_index) override;
 
  protected:
-  // Extra defines (the common ones: NUM_LIGHTS, NUM_OBJECTS, HAS_DIRECTIONAL_LIGHTS).
+  // Extra defines (the common ones: NUM_LIGHTS, NUM_OBJECTS, HAS_DIRECTIONAL_LIGHTS, HAS_ALBEDO, the
+  // guards, and under `constant` the folded values).
   virtual void add_defines(const SceneGpu&, ShaderDefines&) const {}
   virtual void prepare_extra(const SceneGpu&, PrepareStats&) {}
   virtual void bind_extra() const {}
-  virtual void set_uniforms(const ShaderProgram&) const {}
+  // False for a variant whose program reads no lights (its specialisation is n/a: nothing is folded).
+  virtual bool reads_lights() const { return true; }
 
  private:
   std::string vert_, frag_;
   unsigned attributes_;
-  ShaderProgram timed_, scored_;
-  GLuint vao_ = 0;
+  std::shared_ptr<const ShaderProgram> timed_, scored_;
+  GLuint vao_ = 0, frame_block_ = 0;
   const SceneGpu* scene_ = nullptr;
   bool cull_ = true;
 };

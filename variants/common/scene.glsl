@@ -1,5 +1,5 @@
-// The scene as every variant sees it: lights and per-object materials in uniform blocks (std140
-// layouts mirrored by harness/gl/gpu_scene.cpp), the camera and the global ambient as uniforms.
+// The scene as every variant sees it: lights, per-object materials and the case's camera in uniform
+// blocks (std140 layouts mirrored by harness/gl/gpu_scene.cpp and variants/common/program_variant.cpp).
 // A light is 64 bytes, so that 1024 of them fit the 64 KiB that GL guarantees a uniform block.
 struct Light {
   vec4 position;     // w = 1: point light at xyz; w = 0: directional, xyz towards the light
@@ -8,27 +8,26 @@ struct Light {
   vec4 specular_k2;  // Ls, k2
 };
 #ifdef LIGHTS_CONSTANT
-// Few static lights are compiled in as constants (LIGHTS_CONSTANT holds their initialiser list, added
-// by ProgramVariant), so that the compiler folds light and material products; more lights, or lights
-// that move, come from the uniform block.
+// --specialize constant: the lights' values are compiled in (LIGHTS_CONSTANT holds their initialiser
+// list, added by ProgramVariant), so that the compiler folds them; `uniform` reads the block below.
 const Light c_lights[NUM_LIGHTS] = Light[NUM_LIGHTS](LIGHTS_CONSTANT);
 #define LIGHT(i) c_lights[i]
-#else
+#elif NUM_LIGHTS > 0
 layout(std140, binding = 0) uniform LightBlock { Light u_lights[NUM_LIGHTS]; };
 #define LIGHT(i) u_lights[i]
+#else
+#define LIGHT(i) Light(vec4(0.0), vec4(0.0, 0.0, 0.0, 1.0), vec4(0.0), vec4(0.0))  // no light reaches: never read
 #endif
 
 struct Material {
-  vec4 ambient;             // Ma
+  vec4 ambient;             // Ma, and whether the albedo multiplies it (w)
   vec4 diffuse;             // Md
   vec4 specular_shininess;  // Ms, s
 };
-#ifdef MATERIAL_CONSTANT
-// A single-object scene gets its material as compile-time constants (ProgramVariant adds the defines),
-// which the compiler folds into the lighting: one feature the case does not need, a buffer read.
-const Material c_material = Material(vec4(MATERIAL_AMBIENT, MATERIAL_TEXTURED), vec4(MATERIAL_DIFFUSE, 0.0),
-                                     vec4(MATERIAL_SPECULAR, MATERIAL_SHININESS));
-#define MATERIAL_OF(object) c_material
+#ifdef MATERIALS_CONSTANT
+// --specialize constant: every object's material compiled in, like the lights.
+const Material c_materials[NUM_OBJECTS] = Material[NUM_OBJECTS](MATERIALS_CONSTANT);
+#define MATERIAL_OF(object) c_materials[object]
 #else
 layout(std140, binding = 1) uniform MaterialBlock { Material u_materials[NUM_OBJECTS]; };
 #define MATERIAL_OF(object) u_materials[object]
@@ -40,7 +39,10 @@ layout(binding = 1) uniform sampler2D u_albedo;
 vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albedo, uv).rgb : vec3(1.0); }
 #endif
 
-uniform mat4 u_view_projection;
-uniform vec3 u_camera_position;
-uniform vec3 u_global_ambient;  // G
-uniform float u_min_light_distance;  // d_min (docs/design.md, Conventions)
+// The case's camera and constants, in a block of its own so that cases can share one program.
+layout(std140, binding = 2) uniform FrameBlock {
+  mat4 u_view_projection;
+  vec3 u_camera_position;
+  float u_min_light_distance;  // d_min (docs/design.md, Conventions)
+  vec3 u_global_ambient;       // G
+};

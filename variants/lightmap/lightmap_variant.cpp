@@ -25,6 +25,7 @@ class LightmapVariant : public ProgramVariant {
   std::string unsupported_reason(const Scene& scene) const override { return baker_->unsupported_reason(scene); }
 
  protected:
+  bool reads_lights() const override { return false; }  // the bake read them
   void prepare_extra(const SceneGpu& scene, PrepareStats& stats) override {
     auto t0 = std::chrono::steady_clock::now();
     BakedLightmap map = baker_->bake(scene.scene, scene.light_list);

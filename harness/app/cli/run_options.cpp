@@ -77,6 +77,9 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --no-timing          no timed frames
   --no-camera-relative world positions on the GPU (the old path; a scene far from the origin breaks)
   --guards auto|all    trap guards: those the scene can reach (default), or all (results.csv guards)
+  --specialize LIST    uniform (default: lights and materials read from buffers) and/or constant
+                       (their values folded into the program); a sweep axis (specialization column)
+  --no-program-cache   every case compiles its own programs (default: one per distinct source)
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
 )";
@@ -145,6 +148,10 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
       if (g != "auto" && g != "all") throw InputError("--guards: unknown mode '" + g + "' (known: auto, all)");
       c.all_guards = g == "all";
     }
+    else if (a == "--specialize") {
+      c.specializations.clear();
+      for (const auto& name : parse_name_list(a, value())) c.specializations.push_back(parse_specialization(name));
+    } else if (a == "--no-program-cache") c.program_cache = false;
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--ref-spp") c.ref_spp = parse_count(a, value());
     else if (a == "--resume") c.resume = true;
@@ -204,7 +211,7 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
       if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
     v = out;
   };
-  dedupe(c.scenes), dedupe(c.variants), dedupe(c.triangles), dedupe(c.lights), dedupe(c.sizes);
+  dedupe(c.scenes), dedupe(c.variants), dedupe(c.triangles), dedupe(c.lights), dedupe(c.sizes), dedupe(c.specializations);
   return c;
 }
 

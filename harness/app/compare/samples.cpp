@@ -50,7 +50,7 @@ std::map<uint32_t, double> process_medians(const std::vector<FrameRecord>& frame
 }
 
 std::string case_key(const CaseResult& c) {
-  return c.scene + "|" + std::to_string(c.triangles) + "|" + std::to_string(c.lights) + "|" + c.variant + "|" +
+  return c.scene + "|" + std::to_string(c.triangles) + "|" + std::to_string(c.lights) + "|" + c.variant + "|" + c.specialization + "|" +
          std::to_string(c.width) + "x" + std::to_string(c.height) + "|" + c.backend + "|" + c.color_format;
 }
 

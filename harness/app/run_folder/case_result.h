@@ -36,6 +36,7 @@ struct CaseResult {
   std::optional<size_t> texture_bytes, geometry_bytes;
   std::optional<double> lights_shaded_avg;
   std::string guards;  // the trap guards compiled in, ';'-separated (docs/design.md, Conventions)
+  std::string specialization;  // uniform, constant or n/a (docs/design.md, Specialisation)
   // The scored frame: its census (before any clamp) and its error against the reference.
   std::optional<double> coverage;
   std::optional<size_t> nan_pixels, inf_pixels;

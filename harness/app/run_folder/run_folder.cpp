@@ -112,6 +112,7 @@ const std::vector<Column>& columns() {
       {"scene", [](const R& r, const S&) { return r.scene; }, [](R& r, const C& c) { r.scene = c.text; }},
       {"scene_file", [](const R& r, const S&) { return r.scene_file; }, [](R& r, const C& c) { r.scene_file = c.text; }},
       {"guards", [](const R& r, const S&) { return r.guards; }, [](R& r, const C& c) { r.guards = c.text; }},
+      {"specialization", [](const R& r, const S&) { return r.specialization; }, [](R& r, const C& c) { r.specialization = c.text; }},
       {"triangles", [](const R& r, const S&) { return std::to_string(r.triangles); }, [](R& r, const C& c) { r.triangles = c.count(); }},
       {"lights", [](const R& r, const S&) { return std::to_string(r.lights); }, [](R& r, const C& c) { r.lights = c.count(); }},
       {"variant", [](const R& r, const S&) { return r.variant; }, [](R& r, const C& c) { r.variant = c.text; }},
@@ -356,7 +357,8 @@ RunFolder read_run_folder(const std::string& dir) {
   const int schema = run.meta["schema"].get<int>();
   if (schema != kRunSchema)
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
-                     std::to_string(kRunSchema) + ": use the version that wrote it, or run it again");
+                     std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)" : "") +
+                     ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 
   const std::string results_path = path_in(dir, kResultsFile);

@@ -31,7 +31,9 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   p.geometry = &geometry_.upload(c, path);
   p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, p.lights, *p.geometry, *p.gpu_lights,
                                                     view_projection(scene.camera, c.size.width, c.size.height, origin), origin,
-                                                    plan_.all_guards});
+                                                    plan_.all_guards,
+                                                    c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform,
+                                                    plan_.program_cache ? &programs_ : nullptr});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -69,15 +71,22 @@ DrawPath CaseSetup::probe(const PlannedCase& c, const PreparedCase& a, const Pre
 
 std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoice draw, CaseResult& result) {
   std::unique_ptr<PreparedCase> owned;
+  double compile_ms = 0.0;  // what the case paid, on both paths when it probed them
+  bool cached = true;
   if (draw == DrawChoice::Auto) {
     auto a = prepare_on(c, DrawPath::Arrays), e = prepare_on(c, DrawPath::Elements);
+    compile_ms = a->stats.compile_ms + e->stats.compile_ms;
+    cached = a->stats.programs_cached && e->stats.programs_cached;
     owned = probe(c, *a, *e, result) == DrawPath::Arrays ? std::move(a) : std::move(e);
   } else {
     owned = prepare_on(c, draw == DrawChoice::Elements ? DrawPath::Elements : DrawPath::Arrays);
+    compile_ms = owned->stats.compile_ms;
+    cached = owned->stats.programs_cached;
   }
+  if (cached) result.note += std::string(result.note.empty() ? "" : "; ") + "programs from the program cache";
   const PreparedCase& p = *owned;
   result.draw_path = to_string(p.geometry->path());
-  result.compile_ms = p.stats.compile_ms;
+  result.compile_ms = compile_ms;
   result.upload_ms = p.geometry->upload_ms() + p.gpu_lights->upload_ms() + p.stats.upload_ms;
   if (p.stats.bake_ms >= 0) result.bake_ms = p.stats.bake_ms;
   result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo

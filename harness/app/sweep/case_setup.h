@@ -7,6 +7,7 @@
 
 #include "harness/app/run_folder/case_result.h"
 #include "harness/app/sweep/geometry_cache.h"
+#include "harness/gl/shader_program.h"
 #include "variants/variant.h"
 
 namespace shadebench {
@@ -55,6 +56,7 @@ class CaseSetup {
   const SweepPlan& plan_;
   GeometryCache& geometry_;
   const RenderTargets& targets_;
+  ProgramCache programs_;  // used unless --no-program-cache; outlives no context (the runner's is older)
 };
 
 }  // namespace shadebench

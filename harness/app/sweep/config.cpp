@@ -7,6 +7,8 @@ std::string to_string(DrawChoice c) { return c == DrawChoice::Arrays ? "arrays" 
 nlohmann::json SweepConfig::to_json() const {
   nlohmann::json size_list = nlohmann::json::array();
   for (const auto& s : sizes) size_list.push_back(std::to_string(s.width) + "x" + std::to_string(s.height));
+  nlohmann::json spec_list = nlohmann::json::array();
+  for (Specialization s : specializations) spec_list.push_back(to_string(s));
   return {{"preset", preset},
           {"scenes", scenes},
           {"variants", variants},
@@ -32,7 +34,9 @@ nlohmann::json SweepConfig::to_json() const {
           {"cpus", cpus},
           {"ref_spp", ref_spp},
           {"camera_relative", camera_relative},
-          {"guards", all_guards ? "all" : "auto"}};
+          {"guards", all_guards ? "all" : "auto"},
+          {"specializations", spec_list},
+          {"program_cache", program_cache}};
 }
 
 }  // namespace shadebench

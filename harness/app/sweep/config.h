@@ -9,6 +9,7 @@
 #include "harness/core/image.h"
 #include "harness/gl/context.h"
 #include "harness/gl/frame_clock.h"
+#include "harness/gl/gpu_scene.h"
 #include "harness/gl/render_target.h"
 
 namespace shadebench {
@@ -43,6 +44,9 @@ struct SweepConfig {
   size_t ref_spp = 1;                      // N x N stratified samples per reference pixel
   bool camera_relative = true;             // positions reach the GPU relative to the eye (--no-camera-relative)
   bool all_guards = false;                 // --guards all: every trap guard compiled in (default auto: those the scene can reach)
+  // --specialize: a sweep axis (docs/design.md, Specialisation); uniform alone by default.
+  std::vector<Specialization> specializations = {Specialization::Uniform};
+  bool program_cache = true;               // --no-program-cache: every case compiles its own programs
   std::string ref_cache_dir = "results/.cache/reference";  // empty: no disk cache
 
   // Where and how this invocation works on the run folder.

@@ -7,6 +7,7 @@
 #include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
 #include "scenes/generators.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace {
@@ -29,15 +30,18 @@ std::string list_text(const std::vector<size_t>& v) {
 }
 }  // namespace
 
-std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size) {
-  return scene + "-t" + std::to_string(triangles) + "-l" + std::to_string(lights) + "-" + variant + "-" +
-         std::to_string(size.width) + "x" + std::to_string(size.height);
+std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size,
+                    const std::string& specialization) {
+  const bool shown = specialization != "uniform" && specialization != "n/a";
+  return scene + "-t" + std::to_string(triangles) + "-l" + std::to_string(lights) + "-" + variant + (shown ? "-" + specialization : "") +
+         "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
   plan.camera_relative = c.camera_relative;
   plan.all_guards = c.all_guards;
+  plan.program_cache = c.program_cache;
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)
@@ -79,7 +83,13 @@ SweepPlan plan_sweep(const SweepConfig& c) {
       for (size_t l : lights)
         for (const Size& size : c.sizes)
           for (const auto& v : c.variants)
-            plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, case_id(spec.name, t ? t : exact, l, v, size)});
+            for (Specialization sp : c.specializations) {
+              // A program that reads no lights has nothing to fold: one n/a case, not one per path.
+              const bool applies = find_variant(v)->reads_lights();
+              if (!applies && sp != c.specializations.front()) continue;
+              const std::string name = applies ? to_string(sp) : "n/a";
+              plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, name, case_id(spec.name, t ? t : exact, l, v, size, name)});
+            }
     }
   }
   if (plan.cases.size() > kMaxCases)

@@ -19,6 +19,7 @@ struct PlannedCase {
   size_t lights = 0;
   Size size;
   std::string variant;
+  std::string specialization;  // uniform, constant, or n/a (a variant whose program reads no lights)
   std::string id;  // stable, from the configuration
 };
 
@@ -27,10 +28,13 @@ struct SweepPlan {
   std::vector<PlannedCase> cases;
   bool camera_relative = true;
   bool all_guards = false;
+  bool program_cache = true;
 };
 
 // Throws InputError naming the option or the scene file's field.
 SweepPlan plan_sweep(const SweepConfig& config);
-std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size);
+// The specialisation appears in the id only when it is not the default (uniform, or n/a).
+std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size,
+                    const std::string& specialization = "uniform");
 
 }  // namespace shadebench

@@ -35,6 +35,7 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   r.id = c.id;
   r.scene = plan.scenes[c.scene].name;
   r.variant = c.variant;
+  r.specialization = c.specialization;
   r.backend = to_string(config.backend);
   r.renderer = info.renderer;
   r.clock = config.time ? to_string(clock) : "";
