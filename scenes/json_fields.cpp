@@ -146,7 +146,7 @@ std::string camera_problem(const Camera& c) {
 }
 
 Light light(const nlohmann::json& j, const std::string& source, const std::string& where) {
-  require_known_fields(j, source, where, {"type", "position", "direction", "attenuation", "ambient", "diffuse", "specular"});
+  require_known_fields(j, source, where, {"type", "position", "direction", "attenuation", "range", "ambient", "diffuse", "specular"});
   Light l;
   try {
     const std::string type = j.contains("type") ? string(j, "type", source) : "point";
@@ -162,10 +162,14 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
           if (l.attenuation[i] != 0.0f && std::abs(l.attenuation[i]) < kMinAttenuation)
             fail(source, "attenuation", "component " + std::to_string(i) + " is below float's smallest normal, 1.2e-38 (use 0)");
       }
+      if (j.contains("range")) {
+        l.range = number(j, "range", source, 0.0, kMaxCoordinate);
+        if (!(l.range > 0.0)) fail(source, "range", "must be positive (leave it out for a light without a range)");
+      }
     } else if (type == "directional") {
       if (!j.contains("direction")) fail(source, "direction", "missing (a directional light needs one, towards the light)");
-      if (j.contains("position") || j.contains("attenuation"))
-        fail(source, j.contains("position") ? "position" : "attenuation", "a directional light has only a direction");
+      for (const char* f : {"position", "attenuation", "range"})
+        if (j.contains(f)) fail(source, f, "a directional light has only a direction");
       l.type = Light::Type::Directional;
       const glm::dvec3 d = dvec3(j, "direction", source, -1e6, 1e6);
       if (glm::length(d) < 1e-6) fail(source, "direction", "has (nearly) zero length");

@@ -27,6 +27,7 @@ json light_json(const Light& l) {
     for (int i = 0; i < 3; ++i)
       if (k[i] < std::numeric_limits<float>::min()) k[i] = 0.0f;
     j = {{"type", "point"}, {"position", vec(l.position)}, {"attenuation", vec(k)}};
+    if (l.range > 0.0) j["range"] = l.range;
   } else {
     j = {{"type", "directional"}, {"direction", vec(l.position)}};
   }

@@ -38,6 +38,9 @@ struct Light {
   glm::dvec3 position{0.0};   // point: world position (double: scenes may sit far from the origin);
                               // directional: direction towards the light
   glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2 (point lights only)
+  // Point lights: the range R beyond which the light is dropped, smoothly, as engines bound a light
+  // (att times the window (1 - (d/R)^4)^2 within R, 0 beyond; docs/design.md, Light culling); 0: none.
+  double range = 0.0;
   glm::vec3 ambient{0.0f};    // La
   glm::vec3 diffuse{1.0f};    // Ld
   glm::vec3 specular{1.0f};   // Ls

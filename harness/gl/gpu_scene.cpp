@@ -38,7 +38,7 @@ struct GpuMaterial {  // std140: three vec4
   float specular_shininess[4];
 };
 struct GpuLight {  // std140: four vec4 = 64 bytes (1024 lights fill the guaranteed 64 KiB block)
-  float position[4];     // w = 1 point, 0 directional (xyz = direction towards the light)
+  float position[4];     // w >= 0 point (1 / R^2, 0 without a range), -1 directional (xyz towards the light)
   float ambient_k0[4];   // La, k0
   float diffuse_k1[4];   // Ld, k1
   float specular_k2[4];  // Ls, k2
@@ -189,8 +189,9 @@ void GpuGeometry::draw() const {
 }
 
 glm::vec4 gpu_light_position(const Light& l, const glm::dvec3& frame_origin) {
-  if (l.type == Light::Type::Directional) return glm::vec4(glm::vec3(l.position), 0.0f);
-  return glm::vec4(glm::vec3(l.position - frame_origin), 1.0f);
+  if (l.type == Light::Type::Directional) return glm::vec4(glm::vec3(l.position), -1.0f);
+  const float inv_range2 = l.range > 0.0 ? static_cast<float>(1.0 / (l.range * l.range)) : 0.0f;
+  return glm::vec4(glm::vec3(l.position - frame_origin), inv_range2);
 }
 
 glm::dvec3 frame_origin(const Scene& scene, bool camera_relative) {
@@ -202,6 +203,7 @@ GpuLights::GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_o
   std::vector<GpuLight> data;
   for (const auto& l : lights) {
     any_directional_ = any_directional_ || l.type == Light::Type::Directional;
+    any_ranged_ = any_ranged_ || (l.type == Light::Type::Point && l.range > 0.0);
     const glm::vec4 p = gpu_light_position(l, frame_origin);
     data.push_back(GpuLight{{p.x, p.y, p.z, p.w},
                             {l.ambient.x, l.ambient.y, l.ambient.z, l.attenuation.x},

@@ -79,12 +79,13 @@ class GpuLights {
   void bind() const;
   int count() const { return count_; }
   bool any_directional() const { return any_directional_; }
+  bool any_ranged() const { return any_ranged_; }  // some point light has a range (its window is compiled in)
   double upload_ms() const { return upload_ms_; }
 
  private:
   GLuint buffer_ = 0;
   int count_ = 0;
-  bool any_directional_ = false;
+  bool any_directional_ = false, any_ranged_ = false;
   double upload_ms_ = 0.0;
 };
 
@@ -104,7 +105,8 @@ struct SceneGpu {
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a
 // scene far from the origin renders like one at it; the world origin with --no-camera-relative.
 glm::dvec3 frame_origin(const Scene& scene, bool camera_relative);
-// A light's position as the GPU sees it: w = 1 point (xyz in the frame), w = 0 directional.
+// A light's position as the GPU sees it: w >= 0 point (xyz in the frame, w = 1 / R^2 or 0 without a
+// range), w = -1 directional (xyz towards the light).
 glm::vec4 gpu_light_position(const Light& l, const glm::dvec3& frame_origin);
 glm::mat4 view_projection(const Camera& camera, int width, int height, const glm::dvec3& frame_origin);
 

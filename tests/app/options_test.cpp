@@ -131,6 +131,10 @@ INSTANTIATE_TEST_SUITE_P(
     Run, BadInputTest,
     ::testing::Values(
         BadInput{"missing_scene", {"--scene", "/nonexistent/scene.json"}, "", "/nonexistent/scene.json: cannot open"},
+        BadInput{"list_range_zero", {}, R"({"generator": "spheres", "lights": {"list": [{"position": [0, 2, 0], "range": 0}]}})",
+                 "field 'lights.list[0].range': must be positive"},
+        BadInput{"list_range_directional", {}, R"({"generator": "spheres", "lights": {"list": [{"type": "directional", "direction": [0, 1, 0], "range": 3}]}})",
+                 "field 'lights.list[0].range': a directional light has only a direction"},
         BadInput{"specialize", {"--specialize", "uniform,folded"}, "", "--specialize: unknown specialisation 'folded' (known: uniform, constant)"},
         BadInput{"malformed_json", {}, "{\n  \"generator\": \"spheres\",\n  \"lights\": {,\n}", "scene.json:3: field 'lights': malformed JSON"},
         BadInput{"unknown_generator", {}, R"({"generator": "teapot"})", "field 'generator': unknown generator 'teapot'"},

@@ -50,6 +50,25 @@ TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
   EXPECT_EQ(img.color.pixels[0], 0.0f);
 }
 
+// A ranged light: att times (1 - (d/R)^4)^2 within R, 0 beyond. The sphere's nearest point above, with
+// R = 4: x = d/R = 1/2, window (1 - 1/16)^2 = 225/256, so C = 0.03125 + (0.6875 / 3) (225/256)
+// = 0.2326660156...; with R = 2 (d = R) and R = 1.5 the light gives nothing: C = G Ma = 0.03125.
+TEST(Reference, ARangedLightFadesToNothingAtItsRange) {
+  Material m;
+  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
+  Light l;
+  l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
+  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  const struct {
+    double range, expected;
+  } cases[] = {{4.0, 0.03125 + 0.6875 / 3.0 * 225.0 / 256.0}, {2.0, 0.03125}, {1.5, 0.03125}, {0.0, 0.26041666666666667}};
+  for (const auto& c : cases) {
+    l.range = c.range;
+    const glm::dvec3 v = shade_exact({0, 0, 1}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(0.125), {l});
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(v[k], c.expected, 1e-12) << "range " << c.range;
+  }
+}
+
 TEST(Reference, SpecularOnlyWhereTheLightReachesTheFront) {
   Material m;
   m.ambient = glm::vec3(0.2f), m.diffuse = glm::vec3(0.6f), m.specular = glm::vec3(0.5f), m.shininess = 1;
@@ -140,6 +159,9 @@ TEST(ReferenceCache, KeyChangesWithEveryInputAndNotWithTessellation) {
   Scene c = a;
   c.objects[3].material.shininess = 33;
   EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(c, lights, 64, 36, 1));
+  auto ranged = lights;
+  ranged[2].range = 5.0;
+  EXPECT_NE(reference_key(a, lights, 64, 36, 1), reference_key(a, ranged, 64, 36, 1));
 }
 
 }  // namespace

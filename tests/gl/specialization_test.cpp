@@ -60,6 +60,23 @@ TEST(TwelveLights, TheUniformBlockGivesTheHandWorkedPixel) {
     }
 }
 
+// A ranged light (tests/core/reference_test.cpp derives the window): the quad's centre at d = 2 from
+// the light of tests/gl/variants_test.cpp (0.32 unranged) with R = 4 gets 0.02 + 0.9 / 3 * 225/256 =
+// 0.28367188; with R = 1.5 the light is beyond reach and only G Ma = 0.02 is left.
+TEST(LightRange, TheWindowReachesTheGpuThroughBothPaths) {
+  const Scene s = test::quad_scene(16);
+  for (double range : {4.0, 1.5}) {
+    std::vector<Light> lights = test::quad_lights({0, 0, 2});
+    lights[0].range = range;
+    const double expected = range == 4.0 ? 0.02 + 0.3 * 225.0 / 256.0 : 0.02;
+    for (Specialization path : {Specialization::Uniform, Specialization::Constant}) {
+      const ImageRgbaF img = test::render_variant("pixel", s, lights, kSize, path);
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(img.pixels[(32 * kSize + 32) * 4 + ch], expected, 2e-6) << "range " << range << ", " << to_string(path);
+    }
+  }
+}
+
 float max_abs_difference(const ImageRgbaF& a, const ImageRgbaF& b) {
   float m = 0.0f;
   for (size_t i = 0; i < a.pixels.size(); ++i) m = std::max(m, std::abs(a.pixels[i] - b.pixels[i]));

@@ -2,12 +2,25 @@
 // where (vertex or fragment) and what they evaluate. Each guard names its trap; docs/design.md,
 // Conventions, states the rules, and the reference applies them too.
 
+#ifdef HAS_LIGHT_RANGES
+// A ranged light's window (1 - (d/R)^4)^2 within R, 0 beyond (docs/design.md, Light culling); an
+// unranged one has 1 / R^2 = 0, so 1.
+float range_window(float d2, float inv_range2) {
+  float x2 = d2 * inv_range2;
+  float w = clamp(1.0 - x2 * x2, 0.0, 1.0);
+  return w * w;
+}
+#define RANGE_WINDOW(d2, inv_range2) range_window(d2, inv_range2)
+#else
+#define RANGE_WINDOW(d2, inv_range2) 1.0  // no light has a range: nothing to compile
+#endif
+
 // Unit vector towards light `light` from `p` (surface normal `n`), and the attenuation
 // att = 1 / (k0 + k1 d + k2 d^2) (1 for directional lights, as fixed-function OpenGL does). d^2 comes
 // straight from the dot product and d from one inverse square root.
 vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 #ifdef HAS_DIRECTIONAL_LIGHTS
-  if (light.position.w == 0.0) {
+  if (light.position.w < 0.0) {
     att = 1.0;
     return normalize(light.position.xyz);  // never zero: the loader refuses a zero direction
   }
@@ -21,11 +34,13 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
   float clamped_d2 = max(d2, min_d2);
   float inv_d = inversesqrt(clamped_d2);
   att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (clamped_d2 * inv_d) + light.specular_k2.w * clamped_d2);
+  att *= RANGE_WINDOW(clamped_d2, light.position.w);
   return d2 < min_d2 ? n : to_light * inv_d;
 #else
   // Compiled where no light comes within d_min of a surface (scenes/trap_checks.h): the same values.
   float inv_d = inversesqrt(d2);
   att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (d2 * inv_d) + light.specular_k2.w * d2);
+  att *= RANGE_WINDOW(d2, light.position.w);
   return to_light * inv_d;
 #endif
 }

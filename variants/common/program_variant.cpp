@@ -59,6 +59,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(scene.lights.count())},
                            {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
   if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
+  if (scene.lights.any_ranged()) defines.push_back({"HAS_LIGHT_RANGES", "1"});
   if (scene.geometry.has_albedo()) defines.push_back({"HAS_ALBEDO", "1"});
   // The guards of traps the scene can reach (--guards auto), or all of them: each is work a scene
   // without its trap does not need (docs/benchmarks.md measures them).

@@ -2,7 +2,7 @@
 // blocks (std140 layouts mirrored by harness/gl/gpu_scene.cpp and variants/common/program_variant.cpp).
 // A light is 64 bytes, so that 1024 of them fit the 64 KiB that GL guarantees a uniform block.
 struct Light {
-  vec4 position;     // w = 1: point light at xyz; w = 0: directional, xyz towards the light
+  vec4 position;     // w >= 0: point light at xyz, w = 1 / R^2 (0: no range); w = -1: directional, xyz towards it
   vec4 ambient_k0;   // La, k0
   vec4 diffuse_k1;   // Ld, k1
   vec4 specular_k2;  // Ls, k2

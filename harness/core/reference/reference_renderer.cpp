@@ -12,7 +12,7 @@
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kReferenceVersion = 2;  // bump when the reference's output changes: invalidates caches
+constexpr uint32_t kReferenceVersion = 3;  // bump when the reference's output changes: invalidates caches
 
 void hash_bytes(uint64_t& h, const void* data, size_t n) {  // FNV-1a, 64 bit
   const unsigned char* p = static_cast<const unsigned char*>(data);
@@ -112,6 +112,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
     hash_value(h, l.type);
     hash_value(h, l.position);
     for (const auto& v : {l.attenuation, l.ambient, l.diffuse, l.specular}) hash_value(h, v);
+    hash_value(h, l.range);
   }
   for (const auto& o : scene.objects) {
     hash_value(h, o.origin);

@@ -18,8 +18,16 @@ struct FrameLight {
   bool point = true;
   glm::tvec3<T> position;  // point: position in the frame; directional: unit direction towards the light
   T k0 = 1, k1 = 0, k2 = 0;
+  T inv_range2 = 0;  // 1 / R^2 of a ranged point light, 0 without a range
   glm::tvec3<T> ambient, diffuse, specular;
 };
+
+// The range window (1 - (d/R)^4)^2 within R, 0 beyond: 1 at d = 0, with zero slope at R.
+template <class T>
+T range_window(T d2, T inv_range2) {
+  const T x2 = d2 * inv_range2, w = std::clamp(T(1) - x2 * x2, T(0), T(1));
+  return w * w;
+}
 
 template <class T>
 std::vector<FrameLight<T>> frame_lights(const std::vector<Light>& lights, const glm::dvec3& frame_origin) {
@@ -30,6 +38,7 @@ std::vector<FrameLight<T>> frame_lights(const std::vector<Light>& lights, const 
     f.point = l.type == Light::Type::Point;
     f.position = f.point ? glm::tvec3<T>(l.position - frame_origin) : glm::tvec3<T>(glm::normalize(l.position));
     f.k0 = l.attenuation.x, f.k1 = l.attenuation.y, f.k2 = l.attenuation.z;
+    f.inv_range2 = f.point && l.range > 0.0 ? static_cast<T>(1.0 / (l.range * l.range)) : T(0);
     f.ambient = glm::tvec3<T>(l.ambient), f.diffuse = glm::tvec3<T>(l.diffuse), f.specular = glm::tvec3<T>(l.specular);
     out.push_back(f);
   }
@@ -68,6 +77,7 @@ glm::tvec3<T> shade_model(const glm::tvec3<T>& p, const glm::tvec3<T>& n, const 
       const T d = std::sqrt(clamped_d2);
       l = d2 < d_min * d_min ? n : v / d;
       att = T(1) / (light.k0 + light.k1 * d + light.k2 * clamped_d2);
+      if (light.inv_range2 > T(0)) att *= range_window(clamped_d2, light.inv_range2);
     } else {
       l = light.position;
     }
