@@ -12,6 +12,7 @@ namespace {
 const std::vector<Generator>& registry() {
   static const std::vector<Generator> generators = {
       make_spheres_generator(),
+      make_field_generator(),
       make_mesh_generator(),
   };
   return generators;
@@ -83,7 +84,8 @@ void place(const Placement& pl, bool own_camera, Scene& scene) {
 
 std::vector<Light> scene_lights(const SceneSpec& spec, int count, const Scene& scene) {
   if (spec.light_list) return *spec.light_list;
-  return layout_lights(spec.light_rig, count, scene);
+  const Generator* gen = find_generator(spec.generator);
+  return gen && gen->layout_lights ? gen->layout_lights(spec.light_rig, count, scene) : layout_lights(spec.light_rig, count, scene);
 }
 
 Scene build_scene(const SceneSpec& spec, size_t triangles) {

@@ -22,17 +22,24 @@ struct Generator {
   // True when the scene's own geometry sets the count (a mesh file): the sweep's triangle list then
   // applies only when given explicitly.
   bool own_triangle_count;
+  // The generator's own seeded light layout (null: layout_lights, the shell over the scene, 1/N).
+  std::vector<Light> (*layout_lights)(const LightRig& rig, int count, const Scene& scene) = nullptr;
 };
 
 const Generator* find_generator(const std::string& name);
 std::vector<std::string> generator_names();
 
 Generator make_spheres_generator();
+Generator make_field_generator();
 Generator make_mesh_generator();
 
 // A scene's geometry, materials and camera at `triangles` (0: the generator's own count).
 Scene build_scene(const SceneSpec& spec, size_t triangles);
 
+// Light i's own seeded stream (splitmix64), so that a light stays put when the count changes, and its
+// next uniform number in [0, 1) (independent of the C++ library's distributions).
+uint64_t light_stream(unsigned seed, int index);
+double uniform01(uint64_t& state);
 // Seeded, deterministic light layout (light i is the same whatever the count), colours scaled by 1/N.
 std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene);
 // A case's lights: the scene file's explicit list when it has one (count is then its length), else the

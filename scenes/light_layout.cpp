@@ -13,8 +13,12 @@ uint64_t splitmix64(uint64_t& state) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
-double uniform01(uint64_t& state) { return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53; }
 }  // namespace
+
+uint64_t light_stream(unsigned seed, int index) {
+  return (static_cast<uint64_t>(seed) << 32) ^ static_cast<uint64_t>(index) * 0x632BE59BD9B4E019ull;
+}
+double uniform01(uint64_t& state) { return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53; }
 
 std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& scene) {
   const Bounds b = scene_bounds(scene);
@@ -28,7 +32,7 @@ std::vector<Light> layout_lights(const LightRig& rig, int count, const Scene& sc
   std::vector<Light> lights;
   lights.reserve(count);
   for (int i = 0; i < count; ++i) {
-    uint64_t state = (static_cast<uint64_t>(rig.seed) << 32) ^ static_cast<uint64_t>(i) * 0x632BE59BD9B4E019ull;
+    uint64_t state = light_stream(rig.seed, i);
     double azimuth = camera_azimuth + (uniform01(state) * 2.0 - 1.0) * (75.0 * pi / 180.0);
     double elevation = (25.0 + 40.0 * uniform01(state)) * pi / 180.0;
     double distance = radius * (0.55 + 0.45 * uniform01(state));

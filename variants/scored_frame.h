@@ -15,9 +15,16 @@ struct ScoredFrame {
   PrepareStats stats;  // what preparing cost, and the guards it compiled
 };
 
+// The switches a sweep sets per run (docs/design.md): each default is the sweep's.
+struct RenderSwitches {
+  bool camera_relative = true;
+  bool all_guards = false;
+  Specialization specialization = Specialization::Uniform;
+  bool cull_lights = true, frustum_cull = true;
+};
+
 // Throws std::runtime_error (a GL error, a program that does not build).
 ScoredFrame render_scored_frame(const VariantInfo& variant, const Scene& scene, const std::vector<Light>& lights, int width,
-                                int height, bool camera_relative, bool all_guards,
-                                Specialization specialization = Specialization::Uniform);
+                                int height, const RenderSwitches& switches = {});
 
 }  // namespace shadebench

@@ -37,13 +37,7 @@ struct GpuMaterial {  // std140: three vec4
   float diffuse[4];
   float specular_shininess[4];
 };
-struct GpuLight {  // std140: four vec4 = 64 bytes (1024 lights fill the guaranteed 64 KiB block)
-  float position[4];     // w >= 0 point (1 / R^2, 0 without a range), -1 directional (xyz towards the light)
-  float ambient_k0[4];   // La, k0
-  float diffuse_k1[4];   // Ld, k1
-  float specular_k2[4];  // Ls, k2
-};
-static_assert(sizeof(GpuLight) == 64, "GpuLight layout");
+static_assert(sizeof(GpuLight) == 64, "GpuLight layout");  // 1024 lights fill the guaranteed 64 KiB block
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -77,8 +71,11 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
   normals_can_vanish_ = shadebench::normals_can_vanish(scene, 2.0 * kMinInterpolatedNormalLength);
   if (path == DrawPath::Arrays) {
     v.reserve(triangles_ * 3);
-    for (size_t o = 0; o < scene.objects.size(); ++o)
+    for (size_t o = 0; o < scene.objects.size(); ++o) {
+      object_first_.push_back(static_cast<GLint>(v.positions.size()));
       for (uint32_t i : scene.objects[o].mesh.indices) v.add(scene.objects[o], i, static_cast<uint32_t>(o));
+      object_size_.push_back(static_cast<GLsizei>(v.positions.size()) - object_first_.back());
+    }
   } else {
     v.reserve(scene.vertex_count());
     indices.reserve(triangles_ * 3);
@@ -86,7 +83,9 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
       const Mesh& m = scene.objects[o].mesh;
       uint32_t base = static_cast<uint32_t>(v.positions.size());
       for (uint32_t i = 0; i < m.positions.size(); ++i) v.add(scene.objects[o], i, static_cast<uint32_t>(o));
+      object_first_.push_back(static_cast<GLint>(indices.size()));
       for (uint32_t i : m.indices) indices.push_back(base + i);
+      object_size_.push_back(static_cast<GLsizei>(m.indices.size()));
     }
   }
   std::vector<GpuMaterial> materials;
@@ -198,17 +197,21 @@ glm::dvec3 frame_origin(const Scene& scene, bool camera_relative) {
   return camera_relative ? scene.camera.position : glm::dvec3(0.0);
 }
 
+GpuLight gpu_light(const Light& l, const glm::dvec3& frame_origin) {
+  const glm::vec4 p = gpu_light_position(l, frame_origin);
+  return GpuLight{{p.x, p.y, p.z, p.w},
+                  {l.ambient.x, l.ambient.y, l.ambient.z, l.attenuation.x},
+                  {l.diffuse.x, l.diffuse.y, l.diffuse.z, l.attenuation.y},
+                  {l.specular.x, l.specular.y, l.specular.z, l.attenuation.z}};
+}
+
 GpuLights::GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_origin)
     : count_(static_cast<int>(lights.size())) {
   std::vector<GpuLight> data;
   for (const auto& l : lights) {
     any_directional_ = any_directional_ || l.type == Light::Type::Directional;
     any_ranged_ = any_ranged_ || (l.type == Light::Type::Point && l.range > 0.0);
-    const glm::vec4 p = gpu_light_position(l, frame_origin);
-    data.push_back(GpuLight{{p.x, p.y, p.z, p.w},
-                            {l.ambient.x, l.ambient.y, l.ambient.z, l.attenuation.x},
-                            {l.diffuse.x, l.diffuse.y, l.diffuse.z, l.attenuation.y},
-                            {l.specular.x, l.specular.y, l.specular.z, l.attenuation.z}});
+    data.push_back(gpu_light(l, frame_origin));
   }
   auto t0 = std::chrono::steady_clock::now();
   glGenBuffers(1, &buffer_);

@@ -4,6 +4,7 @@
 // variants/common/scene.glsl mirrors.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glad/gl.h>
 #include <glm/glm.hpp>
@@ -49,6 +50,9 @@ class GpuGeometry {
   bool has_albedo() const { return albedo_ != 0; }
   size_t texture_bytes() const { return texture_bytes_; }
   void draw() const;  // with a VAO from bind_attributes bound
+  // Object o's part of the draw: its first vertex (arrays) or index (elements) and how many.
+  GLint object_first(int o) const { return object_first_[static_cast<size_t>(o)]; }
+  GLsizei object_size(int o) const { return object_size_[static_cast<size_t>(o)]; }
 
   double upload_ms() const { return upload_ms_; }
   size_t bytes() const { return bytes_; }
@@ -64,11 +68,22 @@ class GpuGeometry {
   size_t texture_bytes_ = 0;
   GLsizei vertex_count_ = 0, index_count_ = 0;
   size_t offsets_[5] = {0, 0, 0, 0, 0};  // byte offset of each attribute's block
+  std::vector<GLint> object_first_;
+  std::vector<GLsizei> object_size_;
   size_t bytes_ = 0, triangles_ = 0;
   int object_count_ = 0;
   bool normals_can_vanish_ = false;
   double upload_ms_ = 0.0;
 };
+
+// A light as the blocks hold it (std140, four vec4: variants/common/scene.glsl's Light).
+struct GpuLight {
+  float position[4];     // w >= 0 point (1 / R^2, 0 without a range), -1 directional (xyz towards the light)
+  float ambient_k0[4];   // La, k0
+  float diffuse_k1[4];   // Ld, k1
+  float specular_k2[4];  // Ls, k2
+};
+GpuLight gpu_light(const Light& l, const glm::dvec3& frame_origin);
 
 class GpuLights {
  public:
@@ -100,6 +115,8 @@ struct SceneGpu {
   bool all_guards = false;                // --guards all: every trap guard, whether the scene can reach its trap or not
   Specialization specialization = Specialization::Uniform;
   ProgramCache* programs = nullptr;       // programs shared across cases (null: each case compiles its own)
+  bool cull_lights = true;                // each object shaded by the lights that reach it (--no-cull: all)
+  bool frustum_cull = true;               // objects outside the view not drawn (--no-frustum-cull: all)
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

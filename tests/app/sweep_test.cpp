@@ -104,6 +104,31 @@ TEST(ProgramCache, CasesWithTheSameSourceCompileOnce) {
   }
 }
 
+// On `field` the lights are culled per object: lights_shaded_avg, from the scored frame's object ids,
+// is far below the light count, and --no-cull evaluates every light (the scored images are the same).
+TEST(LightCulling, TheFieldShadesFewLightsPerPixelAndNoCullShadesAll) {
+  const std::string dir = test::temp_dir("field");
+  std::ofstream(dir + "/small-field.json") << R"({"generator": "field", "params": {"grid": [6, 6]},
+    "lights": {"attenuation": [1, 0, 0.5], "ambient": [0, 0, 0], "diffuse": [0.45, 0.42, 0.35], "specular": [0.4, 0.4, 0.4]}})";
+  const std::string sweep = "run --scene " + dir + "/small-field.json --triangles 2e4 --lights 256 --size 96x54 --variants pixel,lightmap "
+                            "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays ";
+  auto r = test::run_shadebench(sweep + "--out " + dir + "/culled");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  r = test::run_shadebench(sweep + "--no-cull --out " + dir + "/all");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder culled = read_run_folder(dir + "/culled"), all = read_run_folder(dir + "/all");
+  ASSERT_EQ(culled.cases.size(), 2u);
+  const CaseResult& pixel = culled.cases[0];
+  EXPECT_EQ(pixel.variant, "pixel");
+  EXPECT_GT(*pixel.lights_shaded_avg, 0.5);
+  EXPECT_LT(*pixel.lights_shaded_avg, 128.0) << pixel.note;  // 256 lights over 6 x 6 cells: about 40 reach each object
+  EXPECT_NE(pixel.note.find("(culled)"), std::string::npos) << pixel.note;
+  EXPECT_EQ(*culled.cases[1].lights_shaded_avg, 0.0);  // the lightmap evaluates no light per pixel
+  EXPECT_EQ(*all.cases[0].lights_shaded_avg, 256.0);
+  EXPECT_NEAR(all.cases[0].error->interior_psnr_db, pixel.error->interior_psnr_db, 1e-3);
+  EXPECT_EQ(all.meta["config"]["light_culling"], false);
+}
+
 TEST(Processes, EachProcessMeasuresEveryCaseAndTheFirstScoresThem) {
   const std::string d = test::temp_dir("processes");
   auto r = test::run_shadebench(kSweep + "--processes 3 --out " + d + "/run");

@@ -125,7 +125,9 @@ TEST(Conventions, AFarSceneRendersLikeOneAtTheOrigin) {
 TEST(Conventions, GuardsAreCompiledWhereTheSceneCanReachTheirTrap) {
   test::egl();
   auto guards = [](const Scene& s, const std::vector<Light>& lights, bool all) {
-    return render_scored_frame(*find_variant("pixel"), s, lights, kSize, kSize, true, all).stats.guards;
+    RenderSwitches sw;
+    sw.all_guards = all;
+    return render_scored_frame(*find_variant("pixel"), s, lights, kSize, kSize, sw).stats.guards;
   };
   Scene s = bare_quad(16.0f, 0.5f);
   s.min_light_distance = 1e-5 * std::sqrt(2.0);

@@ -18,7 +18,9 @@ ImageRgbaF render_variant(const std::string& name, const Scene& scene, const std
   egl();
   const VariantInfo* info = find_variant(name);
   if (!info) throw std::runtime_error("no variant " + name);
-  return render_scored_frame(*info, scene, lights, size, size, true, false, specialization).color;
+  RenderSwitches sw;
+  sw.specialization = specialization;
+  return render_scored_frame(*info, scene, lights, size, size, sw).color;
 }
 
 }  // namespace shadebench::test

@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include "scenes/generators.h"
+#include "scenes/light_culling.h"
 #include "scenes/trap_checks.h"
 
 namespace shadebench {
@@ -51,6 +53,95 @@ static_assert(sizeof(GpuFrame) == 96, "FrameBlock layout");
 ProgramVariant::~ProgramVariant() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (frame_block_) glDeleteBuffers(1, &frame_block_);
+  if (culled_lights_buffer_) glDeleteBuffers(1, &culled_lights_buffer_);
+}
+
+// Which objects are drawn (frustum culling), by which lights (light culling), with which programs:
+// one program per distinct light count, each compiled once through the cache.
+void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats) {
+  const Scene& s = scene.scene;
+  const GpuGeometry& g = scene.geometry;
+  const int objects = g.object_count();
+  const size_t all = scene.light_list.size();
+  std::vector<int> visible;
+  const std::vector<BoundingSphere> bounds = object_bounds(s);
+  for (int o = 0; o < objects; ++o)
+    if (!scene.frustum_cull ||
+        sphere_in_view(glm::dmat4(scene.view_projection), bounds[static_cast<size_t>(o)].center - scene.frame_origin,
+                       bounds[static_cast<size_t>(o)].radius))
+      visible.push_back(o);
+  // Light culling needs the lights in a buffer (uniform) and a program that reads them.
+  const bool can_cull = scene.cull_lights && reads_lights() && scene.specialization == Specialization::Uniform;
+  const auto lists = light_lists(s, scene.light_list, can_cull);
+  culled_lights_ = false;
+  for (int o : visible) culled_lights_ = culled_lights_ || lists[static_cast<size_t>(o)].size() < all;
+  whole_scene_ = !culled_lights_ && visible.size() == static_cast<size_t>(objects);
+  stats.lights_per_object.assign(static_cast<size_t>(objects), reads_lights() ? static_cast<uint32_t>(all) : 0u);
+
+  auto build = [&](const ShaderDefines& d) {
+    Batch b;
+    ProgramCache::Lookup timed = build_program(scene.programs, vert_, frag_, d);
+    ShaderDefines scored_defines = d;
+    scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
+    ProgramCache::Lookup scored = build_program(scene.programs, vert_, frag_, scored_defines);
+    b.timed = timed.program, b.scored = scored.program;
+    stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
+    stats.programs_cached = stats.programs_cached && timed.hit && scored.hit;
+    return b;
+  };
+  stats.programs_cached = true;
+  batches_.clear();
+  if (!culled_lights_) {
+    batches_.push_back(build(defines));
+    visible_first_.clear(), visible_count_.clear(), visible_offsets_.clear();
+    for (int o : visible) {
+      visible_first_.push_back(g.object_first(o)), visible_count_.push_back(g.object_size(o));
+      visible_offsets_.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(g.object_first(o)) * 4u));
+    }
+  } else {
+    GLint align = 256;
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
+    const size_t step = static_cast<size_t>(std::max(align, 1));
+    std::map<size_t, std::vector<int>> by_count;  // light count -> objects
+    for (int o : visible) by_count[lists[static_cast<size_t>(o)].size()].push_back(o);
+    std::vector<GpuLight> packed;
+    for (const auto& [n, members] : by_count) {
+      ShaderDefines d = defines;
+      d[0].second = std::to_string(n);  // NUM_LIGHTS: what this batch's objects are reached by
+      Batch b = build(d);
+      for (int o : members) {
+        ObjectDraw od;
+        od.first = g.object_first(o), od.count = g.object_size(o);
+        const size_t offset = (packed.size() * sizeof(GpuLight) + step - 1) / step * step;
+        packed.resize(offset / sizeof(GpuLight) + (offset % sizeof(GpuLight) ? 1 : 0));
+        od.light_offset = static_cast<GLintptr>(packed.size() * sizeof(GpuLight));
+        for (uint32_t i : lists[static_cast<size_t>(o)]) packed.push_back(gpu_light(scene.light_list[i], scene.frame_origin));
+        od.light_bytes = static_cast<GLsizeiptr>(n * sizeof(GpuLight));
+        stats.lights_per_object[static_cast<size_t>(o)] = static_cast<uint32_t>(n);
+        b.objects.push_back(od);
+      }
+      batches_.push_back(std::move(b));
+    }
+    glGenBuffers(1, &culled_lights_buffer_);
+    glBindBuffer(GL_UNIFORM_BUFFER, culled_lights_buffer_);
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, packed.size()) * sizeof(GpuLight)),
+                 packed.empty() ? nullptr : packed.data(), GL_STATIC_DRAW);
+  }
+  char note[200];
+  size_t shaded = 0;
+  for (int o : visible) shaded += stats.lights_per_object[static_cast<size_t>(o)];
+  std::snprintf(note, sizeof note, "%zu of %d objects drawn, %.3g lights per object (%s), %zu program%s", visible.size(), objects,
+                visible.empty() ? 0.0 : static_cast<double>(shaded) / static_cast<double>(visible.size()),
+                culled_lights_ ? "culled" : !reads_lights() ? "none read" : can_cull ? "none culled" : "culling off", batches_.size(),
+                batches_.size() == 1 ? "" : "s");
+  stats.draw_note = note;
+}
+
+void ProgramVariant::draw_range(GLint first, GLsizei count) const {
+  if (scene_->geometry.path() == DrawPath::Arrays)
+    glDrawArrays(GL_TRIANGLES, first, count);
+  else
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<uintptr_t>(first) * 4u));
 }
 
 void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
@@ -85,13 +176,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   }
   add_defines(scene, defines);
 
-  ProgramCache::Lookup timed = build_program(scene.programs, vert_, frag_, defines);
-  ShaderDefines scored_defines = defines;
-  scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
-  ProgramCache::Lookup scored = build_program(scene.programs, vert_, frag_, scored_defines);
-  timed_ = timed.program, scored_ = scored.program;
-  stats.compile_ms = timed.compile_ms;  // the timed program's; 0 when the cache had it
-  stats.programs_cached = timed.hit && scored.hit;
+  plan_draws(scene, defines, stats);
 
   const glm::vec3 eye(scene.scene.camera.position - scene.frame_origin);
   GpuFrame frame{};
@@ -110,15 +195,30 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
 }
 
 void ProgramVariant::draw(Pass pass, int /*frame_index*/) {
-  glUseProgram(pass == Pass::Timed ? timed_->id() : scored_->id());
   glBindVertexArray(vao_);
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBinding, frame_block_);
-  scene_->lights.bind();
+  if (!culled_lights_) scene_->lights.bind();
   scene_->geometry.bind_materials();
   bind_extra();
   glEnable(GL_DEPTH_TEST);
   if (cull_) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-  scene_->geometry.draw();
+  for (const Batch& b : batches_) {
+    glUseProgram(pass == Pass::Timed ? b.timed->id() : b.scored->id());
+    if (whole_scene_) {
+      scene_->geometry.draw();
+    } else if (!culled_lights_) {
+      const GLsizei n = static_cast<GLsizei>(visible_first_.size());
+      if (scene_->geometry.path() == DrawPath::Arrays)
+        glMultiDrawArrays(GL_TRIANGLES, visible_first_.data(), visible_count_.data(), n);
+      else
+        glMultiDrawElements(GL_TRIANGLES, visible_count_.data(), GL_UNSIGNED_INT, visible_offsets_.data(), n);
+    } else {
+      for (const ObjectDraw& d : b.objects) {
+        if (d.light_bytes) glBindBufferRange(GL_UNIFORM_BUFFER, kLightsBinding, culled_lights_buffer_, d.light_offset, d.light_bytes);
+        draw_range(d.first, d.count);
+      }
+    }
+  }
 }
 
 }  // namespace shadebench

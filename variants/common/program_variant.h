@@ -5,6 +5,7 @@
 // prepare_extra and bind_extra.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "harness/gl/shader_program.h"
 #include "variants/variant.h"
@@ -29,10 +30,31 @@ class ProgramVariant : public Variant {
   virtual bool reads_lights() const { return true; }
 
  private:
+  // The objects one program draws: under light culling, those reached by the same number of lights,
+  // each with its own range of the culled light buffer.
+  struct ObjectDraw {
+    GLintptr light_offset = 0;
+    GLsizeiptr light_bytes = 0;
+    GLint first = 0;
+    GLsizei count = 0;
+  };
+  struct Batch {
+    std::shared_ptr<const ShaderProgram> timed, scored;
+    std::vector<ObjectDraw> objects;
+  };
+  void plan_draws(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats);
+  void draw_range(GLint first, GLsizei count) const;
+
   std::string vert_, frag_;
   unsigned attributes_;
-  std::shared_ptr<const ShaderProgram> timed_, scored_;
-  GLuint vao_ = 0, frame_block_ = 0;
+  std::vector<Batch> batches_;
+  bool whole_scene_ = true;    // one draw of everything (nothing culled)
+  bool culled_lights_ = false;  // per-object light ranges from culled_lights_buffer_
+  // Frustum culling without light culling: one multi-draw of the visible objects.
+  std::vector<GLint> visible_first_;
+  std::vector<GLsizei> visible_count_;
+  std::vector<const void*> visible_offsets_;
+  GLuint vao_ = 0, frame_block_ = 0, culled_lights_buffer_ = 0;
   const SceneGpu* scene_ = nullptr;
   bool cull_ = true;
 };

@@ -1,4 +1,3 @@
-#include <cmath>
 #include "harness/core/parallel.h"
 #include "harness/core/reference/shading_model.h"
 
@@ -38,8 +37,22 @@ class ChartBaker : public LightmapBaker {
       double ou = o.chart == ChartKind::LatitudeLongitude ? 0.0 : 0.5 / w;
       out.chart_transform.push_back(glm::vec4(su, (w - 1.0) / w, ou, 0.5 / w));
     }
-    const auto frame = frame_lights<double>(lights, scene.camera.position);
-    parallel_rows(out.layers * texels_, [&](int row) { bake_row(scene, frame, static_cast<size_t>(row), out); });
+    // Per object, the lights that reach its surface: a ranged light gives exactly 0 beyond its range,
+    // so leaving it out changes nothing (a field of many ranged lights bakes in its lights' time, not N's).
+    std::vector<std::vector<FrameLight<double>>> frames;
+    for (const auto& o : scene.objects) {
+      glm::dvec3 centre(0.0);
+      double radius = 0.0;
+      if (const auto* sphere = std::get_if<AnalyticSphere>(&o.surface)) centre = sphere->center, radius = sphere->radius;
+      else if (const auto* r = std::get_if<AnalyticRectangle>(&o.surface)) centre = r->center, radius = std::hypot(r->half_u, r->half_v);
+      std::vector<Light> reach;
+      for (const Light& l : lights)
+        if (!(l.type == Light::Type::Point && l.range > 0.0 && glm::length(l.position - centre) - radius >= l.range)) reach.push_back(l);
+      frames.push_back(frame_lights<double>(reach, scene.camera.position));
+    }
+    parallel_rows(out.layers * texels_, [&](int row) {
+      bake_row(scene, frames[static_cast<size_t>(row) / static_cast<size_t>(texels_)], static_cast<size_t>(row), out);
+    });
     return out;
   }
 

@@ -80,6 +80,9 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --specialize LIST    uniform (default: lights and materials read from buffers) and/or constant
                        (their values folded into the program); a sweep axis (specialization column)
   --no-program-cache   every case compiles its own programs (default: one per distinct source)
+  --no-cull            every light evaluated for every object (default: only the lights that reach
+                       it, under uniform; lights_shaded_avg says how many)
+  --no-frustum-cull    every object drawn (default: those whose bounds meet the view)
   --quiet              no progress line
 Lists are comma-separated; explicit options override the preset's values.
 )";
@@ -152,6 +155,8 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
       c.specializations.clear();
       for (const auto& name : parse_name_list(a, value())) c.specializations.push_back(parse_specialization(name));
     } else if (a == "--no-program-cache") c.program_cache = false;
+    else if (a == "--no-cull") c.cull_lights = false;
+    else if (a == "--no-frustum-cull") c.frustum_cull = false;
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--ref-spp") c.ref_spp = parse_count(a, value());
     else if (a == "--resume") c.resume = true;

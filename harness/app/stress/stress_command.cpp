@@ -231,7 +231,11 @@ int run_stress(const std::vector<std::string>& args) {
       if (ref == references.end())
         ref = references.emplace(static_cast<int>(v->model),
                                  render_stress_reference(scene, lights, opt.size, opt.size, model_options(v->model), precision)).first;
-      const ScoredFrame gpu = render_scored_frame(*v, scene, lights, opt.size, opt.size, st.camera_relative, false);
+      RenderSwitches sw;
+      sw.camera_relative = st.camera_relative;
+      // Culling drops what is below 1/255 in absolute terms; the suite measures relative error.
+      sw.cull_lights = false;
+      const ScoredFrame gpu = render_scored_frame(*v, scene, lights, opt.size, opt.size, sw);
       save_png_srgb(gpu.color, path_inside((fs::path(out) / "images").string(), st.name + "-" + v->name + ".png"));
       const Score s = score(gpu, ref->second);
       const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them

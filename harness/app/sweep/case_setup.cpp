@@ -33,7 +33,8 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
                                                     view_projection(scene.camera, c.size.width, c.size.height, origin), origin,
                                                     plan_.all_guards,
                                                     c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform,
-                                                    plan_.program_cache ? &programs_ : nullptr});
+                                                    plan_.program_cache ? &programs_ : nullptr, plan_.cull_lights,
+                                                    plan_.frustum_cull});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -83,6 +84,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
     compile_ms = owned->stats.compile_ms;
     cached = owned->stats.programs_cached;
   }
+  if (!owned->stats.draw_note.empty()) result.note += std::string(result.note.empty() ? "" : "; ") + owned->stats.draw_note;
   if (cached) result.note += std::string(result.note.empty() ? "" : "; ") + "programs from the program cache";
   const PreparedCase& p = *owned;
   result.draw_path = to_string(p.geometry->path());
@@ -91,7 +93,6 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   if (p.stats.bake_ms >= 0) result.bake_ms = p.stats.bake_ms;
   result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo
   result.geometry_bytes = p.geometry->bytes() + p.stats.geometry_bytes;
-  result.lights_shaded_avg = static_cast<double>(c.lights);  // every light, until lights are culled
   result.guards = p.stats.guards;
   return owned;
 }

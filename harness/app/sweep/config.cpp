@@ -36,7 +36,9 @@ nlohmann::json SweepConfig::to_json() const {
           {"camera_relative", camera_relative},
           {"guards", all_guards ? "all" : "auto"},
           {"specializations", spec_list},
-          {"program_cache", program_cache}};
+          {"program_cache", program_cache},
+          {"light_culling", cull_lights},
+          {"frustum_culling", frustum_cull}};
 }
 
 }  // namespace shadebench

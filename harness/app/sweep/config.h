@@ -47,6 +47,8 @@ struct SweepConfig {
   // --specialize: a sweep axis (docs/design.md, Specialisation); uniform alone by default.
   std::vector<Specialization> specializations = {Specialization::Uniform};
   bool program_cache = true;               // --no-program-cache: every case compiles its own programs
+  bool cull_lights = true;                 // --no-cull: every light evaluated everywhere
+  bool frustum_cull = true;                // --no-frustum-cull: every object drawn
   std::string ref_cache_dir = "results/.cache/reference";  // empty: no disk cache
 
   // Where and how this invocation works on the run folder.

@@ -42,6 +42,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   plan.camera_relative = c.camera_relative;
   plan.all_guards = c.all_guards;
   plan.program_cache = c.program_cache;
+  plan.cull_lights = c.cull_lights;
+  plan.frustum_cull = c.frustum_cull;
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)

@@ -29,6 +29,7 @@ struct SweepPlan {
   bool camera_relative = true;
   bool all_guards = false;
   bool program_cache = true;
+  bool cull_lights = true, frustum_cull = true;
 };
 
 // Throws InputError naming the option or the scene file's field.

@@ -49,6 +49,13 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   result.nan_pixels = nf.nan_pixels;
   result.inf_pixels = nf.inf_pixels;
   result.coverage = coverage_of(ids);
+  // The lights evaluated per covered pixel: each pixel's object and the lights its program reads.
+  const auto& per_object = prepared.stats.lights_per_object;
+  double shaded = 0.0;
+  size_t covered = 0;
+  for (int32_t id : ids.ids)
+    if (id > 0 && static_cast<size_t>(id) <= per_object.size()) shaded += per_object[static_cast<size_t>(id - 1)], ++covered;
+  if (covered) result.lights_shaded_avg = shaded / static_cast<double>(covered);
   const std::string base = path_inside(images_dir, c.id);  // the plan made ids plain; checked again where they become paths
   save_png_srgb(color, base + ".png");
   save_exr(color, base + ".exr");
