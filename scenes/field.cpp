@@ -119,10 +119,11 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   const double half_x = 0.5 * g.nx * kSpacing, half_z = 0.5 * g.nz * kSpacing, extent = std::max(half_x, half_z);
   Camera& c = scene.camera;
   if (p.contains("camera") && p.at("camera") == "street") {
-    // Low over one corner, looking along the diagonal: most of the grid is behind or beside the view.
-    c.position = glm::dvec3(-half_x + 1.5, 2.5, half_z - 1.5);
-    c.target = glm::dvec3(-half_x + 10.5, 1.0, half_z - 10.5);
-    c.fov_y_degrees = 50.0f;
+    // At street height in the middle of the grid (between four spheres), looking along a row: the
+    // half behind the eye and most of the half in front lie outside the view.
+    c.position = glm::dvec3(0.0, 2.5, 0.0);
+    c.target = glm::dvec3(10.0, 1.2, 0.0);
+    c.fov_y_degrees = 40.0f;
   } else {
     // From above and in front: the whole grid in view at 16:9.
     c.position = glm::dvec3(0.0, 1.05 * extent, 1.45 * extent);

@@ -83,7 +83,7 @@ def f(r, col):
     except (KeyError, ValueError):
         return None
 
-def ratio_line(label, on, off, case_on=None, case_off=None):
+def ratio_line(label, on, off, case_on=None, case_off=None, psnr=True):
     """on/off of the median frame time, paired process by process; PSNR from the first pair."""
     r = []
     for i in range(1, k + 1):
@@ -92,7 +92,7 @@ def ratio_line(label, on, off, case_on=None, case_off=None):
         r.append(f(a[ca], "frame_ms_median") / f(b[cb], "frame_ms_median"))
     a, b = rows(on, 1)[case_on or case], rows(off, 1)[case_off or case]
     pa, pb = f(a, "interior_psnr_db"), f(b, "interior_psnr_db")
-    dpsnr = f"{pa - pb:+.4f} dB" if pa is not None and pb is not None else "n/a"
+    dpsnr = f"{pa - pb:+.4f} dB" if psnr and pa is not None and pb is not None else "n/a (other lights)" if not psnr else "n/a"
     ms_on = statistics.median(f(rows(on, i)[case_on or case], "frame_ms_median") for i in range(1, k + 1))
     ms_off = statistics.median(f(rows(off, i)[case_off or case], "frame_ms_median") for i in range(1, k + 1))
     g = math.exp(sum(map(math.log, r)) / len(r))
@@ -108,7 +108,7 @@ if "culling" in only:
     case = next(iter(rows("culled", 1)))
     ratio_line(f"light culling vs --no-cull: {case}", "culled", "unculled")
     sixteen = next(iter(rows("sixteen", 1)))
-    ratio_line(f"1024 culled vs 16 --no-cull: {sixteen}", "culled", "sixteen", case, sixteen)
+    ratio_line(f"1024 culled vs 16 --no-cull: {sixteen}", "culled", "sixteen", case, sixteen, psnr=False)
     a, b = rows("culled", 1)[case], rows("unculled", 1)[case]
     print(f"\nlights_shaded_avg culled {a['lights_shaded_avg']}, unculled {b['lights_shaded_avg']}; culled note: {a['note']}")
     print(f"scored frames: {out}/culled-1/images/{case}.exr against {out}/unculled-1/images/{case}.exr (shadebench diff)\n")
