@@ -77,12 +77,21 @@ for attempt in 1 2 3 4 5; do
 done
 awk -v c="$cov" -v g="$glmark_cov" 'BEGIN {if (c < g) {print "bench_glmark2: could not frame the bunny as large as glmark2 does" > "/dev/stderr"; exit 1}}'
 
-# 3. Each path's draw path, fixed once.
+# 3. Each path's draw path, fixed once: arrays and elements alternated in 3 pairs of fresh processes,
+# the lower median wins (one short probe picked differently from run to run where they are close).
 declare -A draw
 for path in constant uniform; do
-  "$sb" run --scene "$tmp/bunny.json" --variants pixel --lights "$lights" --size "$size" --frames 20 --min-time 0.5 --rounds 2 \
-    --specialize "$path" --no-error --quiet --out "$tmp/probe-$path" >/dev/null
-  draw[$path]=$(csv_field "$tmp/probe-$path/results.csv" draw_path)
+  for p in 1 2 3; do
+    for d in arrays elements; do
+      "$sb" run --scene "$tmp/bunny.json" --variants pixel --lights "$lights" --size "$size" --frames 30 --min-time 1 --rounds 1 \
+        --specialize "$path" --draw "$d" --no-error --quiet --out "$tmp/probe-$path-$d-$p" >/dev/null
+      csv_field "$tmp/probe-$path-$d-$p/results.csv" frame_ms_median >>"$tmp/probe-$path-$d"
+    done
+  done
+  pa=$(median <"$tmp/probe-$path-arrays")
+  pe=$(median <"$tmp/probe-$path-elements")
+  draw[$path]=$(awk -v a="$pa" -v e="$pe" 'BEGIN {print (a <= e) ? "arrays" : "elements"}')
+  echo "draw path probe, $path: arrays $pa ms, elements $pe ms: ${draw[$path]}"
 done
 
 # 4. The rounds.
