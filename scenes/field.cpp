@@ -57,15 +57,24 @@ struct FieldTessellation {
   size_t total = 0;
 };
 
-// 90% of the budget to the spheres (4R(R-1) triangles each), the rest to the tiles (2n^2 each).
+// 90% of the budget to the spheres (4R(R-1) triangles each), the rest to the tiles (2n^2 each): of the
+// ring counts around that share, the one whose total comes nearest the target (a coarse budget has few
+// choices per sphere, so the tiles take up the difference).
 FieldTessellation choose(const Grid& g, size_t target) {
   const double t = static_cast<double>(std::max<size_t>(target, 2)), cells = static_cast<double>(g.nx) * g.nz;
-  FieldTessellation f;
-  f.sphere_rings = std::max(2, static_cast<int>(std::lround(0.5 + std::sqrt(0.25 + 0.9 * t / cells / 4.0))));
-  const double spheres = cells * 4.0 * f.sphere_rings * (f.sphere_rings - 1);
-  f.tile_quads = std::max(1, static_cast<int>(std::lround(std::sqrt(std::max(2.0, t - spheres) / cells / 2.0))));
-  f.total = static_cast<size_t>(spheres + cells * 2.0 * f.tile_quads * f.tile_quads);
-  return f;
+  const int r0 = std::max(2, static_cast<int>(std::lround(0.5 + std::sqrt(0.25 + 0.9 * t / cells / 4.0))));
+  FieldTessellation best;
+  double best_err = 1e300;
+  for (int r = std::max(2, r0 - 1); r <= r0 + 1; ++r) {
+    FieldTessellation f;
+    f.sphere_rings = r;
+    const double spheres = cells * 4.0 * r * (r - 1);
+    f.tile_quads = std::max(1, static_cast<int>(std::lround(std::sqrt(std::max(2.0, t - spheres) / cells / 2.0))));
+    f.total = static_cast<size_t>(spheres + cells * 2.0 * f.tile_quads * f.tile_quads);
+    const double err = std::abs(static_cast<double>(f.total) - t);
+    if (err < best_err) best = f, best_err = err;
+  }
+  return best;
 }
 
 void validate(SceneSpec& spec, const std::string&) {

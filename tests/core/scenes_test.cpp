@@ -23,6 +23,37 @@ TEST(SpheresScene, LandsWithinTenPercentOfEveryTargetFrom100To5Million) {
   EXPECT_LE(std::abs(static_cast<double>(choose_spheres_tessellation(5000000).total_triangles) - 5e6) / 5e6, 0.10);
 }
 
+// The field: 16 x 16 spheres and as many tiles (512 objects), within 10% of every target from 1e4 to
+// 5e6 (what docs/scenes.md promises), each tile under its sphere.
+TEST(FieldScene, LandsWithinTenPercentFrom1e4To5e6WithOneTilePerSphere) {
+  const SceneSpec spec = load_scene_spec("field");
+  const Generator* gen = find_generator("field");
+  for (double t = 1e4; t <= 5e6 * 1.0001; t *= 1.5) {
+    const size_t got = gen->exact_triangles(spec, static_cast<size_t>(t));
+    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << t << " got " << got;
+  }
+  const Scene s = build_scene(spec, 20000);
+  ASSERT_EQ(s.objects.size(), 512u);
+  EXPECT_EQ(s.triangle_count(), gen->exact_triangles(spec, 20000));
+  const auto* tile = std::get_if<AnalyticRectangle>(&s.objects[0].surface);
+  const auto* sphere = std::get_if<AnalyticSphere>(&s.objects[1].surface);
+  ASSERT_TRUE(tile && sphere);
+  EXPECT_EQ(tile->center.x, sphere->center.x);
+  EXPECT_EQ(sphere->center.y, 1.0);
+  EXPECT_EQ(sphere->center.x, -22.5);  // 16 cells 3 apart, centred
+  // Its lights: over the ground at street height, ranged, colours as given (no 1/N).
+  const auto lights = scene_lights(spec, 1024, s);
+  ASSERT_EQ(lights.size(), 1024u);
+  for (const Light& l : lights) {
+    EXPECT_GE(l.position.y, 2.3);
+    EXPECT_LE(l.position.y, 3.0);
+    EXPECT_GE(l.range, 2.5);
+    EXPECT_LE(l.range, 3.5);
+    EXPECT_GE(l.diffuse.x, 0.45f * 0.8f - 1e-6f);
+  }
+  EXPECT_EQ(scene_lights(spec, 16, s)[7].position, lights[7].position);  // light i stays put
+}
+
 TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
   SceneSpec spec = load_scene_spec("spheres");
   for (size_t target : {100ul, 1000ul, 40000ul, 160000ul}) {
