@@ -12,7 +12,9 @@ namespace shadebench {
 namespace {
 constexpr double kSpacing = 3.0;  // centre to centre, and a tile's side
 constexpr double kRadius = 1.0;
-constexpr int kDefaultGrid = 16, kMaxGrid = 64;
+// 24 a side is 1152 objects: their materials (48 bytes each, one uniform block) stay within the 64 KiB
+// that llvmpipe and the common GPUs give a block.
+constexpr int kDefaultGrid = 16, kMaxGrid = 24;
 // The lights: heights above the ground and ranges, in the field's units (they scale with placement).
 constexpr double kLightLow = 2.3, kLightHigh = 3.0, kRangeMin = 2.5, kRangeMax = 3.5;
 

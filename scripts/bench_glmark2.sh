@@ -3,7 +3,8 @@
 # which compiles its lights and material into the shader as constants, against shadebench's `pixel`
 # under --specialize constant (the same folding), with the `uniform` path's ratio beside it.
 #  1. glmark2's coverage at the size is measured, never assumed: it runs in a window under an Xvfb whose
-#     framebuffer is a file (-fbdir, XWD format), captured mid-run; covered = not the black clear colour.
+#     framebuffer is a file (-fbdir, XWD format), captured four times mid-run (the bunny turns); covered =
+#     not the black clear colour; the mean of the captures.
 #  2. shadebench frames the bunny at least as large (params.view_distance, refined until its scored
 #     frame covers at least glmark2's share).
 #  3. Each shadebench path's draw path is fixed once by a probe before the timed rounds (--draw then
@@ -40,25 +41,33 @@ display=:$((90 + RANDOM % 100))
 Xvfb "$display" -screen 0 "${width}x${height}x24" -fbdir "$tmp/fb" -nolisten tcp >/dev/null 2>&1 &
 xvfb_pid=$!
 sleep 1
-DISPLAY=$display timeout 60 glmark2 --size "$size" -b "$bench:duration=4" >"$tmp/capture.txt" 2>&1 &
+DISPLAY=$display timeout 60 glmark2 --size "$size" -b "$bench:duration=5" >"$tmp/capture.txt" 2>&1 &
 glmark_pid=$!
-sleep 3
-cp "$tmp/fb/Xvfb_screen0" "$tmp/capture.xwd"
+sleep 2
+for c in 1 2 3 4; do
+  cp "$tmp/fb/Xvfb_screen0" "$tmp/capture-$c.xwd"
+  sleep 0.6
+done
 wait "$glmark_pid" || true
 kill "$xvfb_pid" 2>/dev/null || true
 xvfb_pid=
-glmark_cov=$(/usr/bin/python3 - "$tmp/capture.xwd" "$width" "$height" <<'PY'
+glmark_cov=$(/usr/bin/python3 - "$width" "$height" "$tmp"/capture-*.xwd <<'PY'
 import struct, sys
-data, w, h = open(sys.argv[1], "rb").read(), int(sys.argv[2]), int(sys.argv[3])
-f = struct.unpack(">25I", data[:100])  # XWD header: header_size, ..., bits_per_pixel (11), bytes_per_line (12), ncolors (19)
-if f[4] != w or f[5] != h or f[11] != 32:
-    sys.exit(f"capture is {f[4]}x{f[5]} at {f[11]} bits per pixel, expected {w}x{h} at 32")
-start, line = f[0] + 12 * f[19], f[12]
-covered = 0
-for y in range(h):
-    row = data[start + y * line:start + y * line + 4 * w]
-    covered += sum(1 for x in range(0, 4 * w, 4) if row[x] | row[x + 1] | row[x + 2])
-print(covered / (w * h))
+w, h = int(sys.argv[1]), int(sys.argv[2])
+shares = []
+for path in sys.argv[3:]:
+    data = open(path, "rb").read()
+    f = struct.unpack(">25I", data[:100])  # XWD header: header_size, ..., bits_per_pixel (11), bytes_per_line (12), ncolors (19)
+    if f[4] != w or f[5] != h or f[11] != 32:
+        sys.exit(f"capture is {f[4]}x{f[5]} at {f[11]} bits per pixel, expected {w}x{h} at 32")
+    start, line = f[0] + 12 * f[19], f[12]
+    covered = 0
+    for y in range(h):
+        row = data[start + y * line:start + y * line + 4 * w]
+        covered += sum(1 for x in range(0, 4 * w, 4) if row[x] | row[x + 1] | row[x + 2])
+    shares.append(covered / (w * h))
+print(f"glmark2 coverage per capture: {' '.join(f'{100 * s:.2f}%' for s in shares)}", file=sys.stderr)
+print(sum(shares) / len(shares))
 PY
 )
 awk -v c="$glmark_cov" 'BEGIN {if (c <= 0.01) {print "bench_glmark2: the capture shows no model (coverage " c ")" > "/dev/stderr"; exit 1}}'

@@ -111,7 +111,12 @@ if "culling" in only:
     ratio_line(f"1024 culled vs 16 --no-cull: {sixteen}", "culled", "sixteen", case, sixteen, psnr=False)
     a, b = rows("culled", 1)[case], rows("unculled", 1)[case]
     print(f"\nlights_shaded_avg culled {a['lights_shaded_avg']}, unculled {b['lights_shaded_avg']}; culled note: {a['note']}")
-    print(f"scored frames: {out}/culled-1/images/{case}.exr against {out}/unculled-1/images/{case}.exr (shadebench diff)\n")
+    import subprocess
+    diff = subprocess.run(["build/shadebench", "diff", f"{out}/unculled-1/images/{case}.exr", f"{out}/culled-1/images/{case}.exr"],
+                          capture_output=True, text=True).stdout
+    worst = next((l for l in diff.splitlines() if l.startswith("max_abs_err")), "max_abs_err: (shadebench diff failed)")
+    print(f"scored frames, culled against unculled (shadebench diff, clamped to [0, 1]): {worst.split(':', 1)[1].strip()} "
+          f"(budget 1/255 = {1 / 255:.5f})\n")
 if "frustum" in only:
     for case in sorted(rows("frustum", 1)):
         ratio_line(f"frustum culling vs --no-frustum-cull: {case}", "frustum", "nofrustum")

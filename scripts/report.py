@@ -237,7 +237,7 @@ def image_grid(run, rows):
         for r in cases:
             img, heat = f'images/{r["case"]}.png', f'images/{r["case"]}.heat.png'
             psnr = num(r, "interior_psnr_db")
-            label = f'{html.escape(r["variant"])}' + (f", {psnr:.1f} dB" if psnr is not None else "")
+            label = f"{html.escape(series(r))}" + (f", {psnr:.1f} dB" if psnr is not None else "")
             cells_top.append(f'<td><img src="{img}" alt="{html.escape(r["case"])}"><br>{label}</td>')
             cells_bottom.append(f'<td><img src="{heat}" alt="heatmap"></td>' if os.path.exists(os.path.join(run, heat)) else "<td></td>")
         parts.append(f"<h3>{html.escape(scene)}, {int(tri):,} triangles, {lights} lights, {w}x{h}</h3>"

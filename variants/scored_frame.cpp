@@ -10,7 +10,7 @@ namespace shadebench {
 ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, const std::vector<Light>& lights, int width,
                                 int height, const RenderSwitches& sw) {
   const glm::dvec3 origin = frame_origin(scene, sw.camera_relative);
-  GpuGeometry geometry(scene, DrawPath::Arrays, origin);
+  GpuGeometry geometry(scene, sw.draw_path, origin);
   GpuLights gpu_lights(lights, origin);
   SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, width, height, origin), origin,
                sw.all_guards, sw.specialization, nullptr, sw.cull_lights, sw.frustum_cull};

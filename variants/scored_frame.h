@@ -1,5 +1,5 @@
 #pragma once
-// One variant's scored frame of a scene, outside any sweep: the scene uploaded on the arrays path, the
+// One variant's scored frame of a scene, outside any sweep: the scene uploaded on one draw path, the
 // variant prepared, frame 0 drawn into an RGBA32F target with object ids. The stress suite and the
 // tests render through it.
 #include <vector>
@@ -21,6 +21,7 @@ struct RenderSwitches {
   bool all_guards = false;
   Specialization specialization = Specialization::Uniform;
   bool cull_lights = true, frustum_cull = true;
+  DrawPath draw_path = DrawPath::Arrays;
 };
 
 // Throws std::runtime_error (a GL error, a program that does not build).

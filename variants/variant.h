@@ -17,7 +17,7 @@ struct PrepareStats {
   size_t texture_bytes = 0;
   size_t geometry_bytes = 0;   // the variant's own extra vertex data
   std::string guards;          // the trap guards compiled in (docs/design.md, Conventions), ';'-separated
-  bool programs_cached = false;  // every program came from the run's program cache (compile_ms 0)
+  size_t programs = 0, programs_from_cache = 0;  // the programs the case uses, and how many the cache had
   std::vector<uint32_t> lights_per_object;  // lights each object's program evaluates (0: reads none)
   std::string draw_note;         // what culling left: objects drawn, lights per object, programs
 };

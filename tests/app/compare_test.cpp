@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "harness/app/compare/comparison.h"
+#include "harness/core/input_error.h"
 #include "tests/support/process.h"
 
 namespace shadebench {
@@ -246,6 +247,20 @@ TEST(Compare, CasesMatchOnTheirSpecialisation) {
   EXPECT_EQ(c.only_in_baseline, (std::vector<std::string>{id_of(0)}));
   EXPECT_EQ(c.only_in_new, (std::vector<std::string>{id_of(0)}));
   EXPECT_EQ(c.cases.size(), 23u);
+}
+
+// Runs whose switches change every case's work (culling, guards) do not compare, in one line.
+TEST(Compare, RunsThatDifferInASwitchAreRefused) {
+  const std::string d = test::temp_dir("switches");
+  RunFolder a = make_run(d + "/a", 5, same), b = make_run(d + "/b", 5, same, {}, 2);
+  a.meta["config"]["light_culling"] = true;
+  b.meta["config"]["light_culling"] = false;
+  try {
+    compare(a, b);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("differ in config.light_culling (true in"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CompareCli, ExitStatusesZeroOneTwoThree) {

@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"list_range_directional", {}, R"({"generator": "spheres", "lights": {"list": [{"type": "directional", "direction": [0, 1, 0], "range": 3}]}})",
                  "field 'lights.list[0].range': a directional light has only a direction"},
         BadInput{"field_grid", {}, R"({"generator": "field", "params": {"grid": [16, 0]}})",
-                 "field 'params.grid': 0 is out of range [1, 64]"},
+                 "field 'params.grid': 0 is out of range [1, 24]"},
         BadInput{"field_camera", {}, R"({"generator": "field", "params": {"camera": "drone"}})",
                  "field 'params.camera': unknown view \"drone\" (known: overview, street)"},
         BadInput{"specialize", {"--specialize", "uniform,folded"}, "", "--specialize: unknown specialisation 'folded' (known: uniform, constant)"},

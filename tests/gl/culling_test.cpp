@@ -20,15 +20,17 @@ float max_abs_difference(const ImageRgbaF& a, const ImageRgbaF& b) {
   return m;
 }
 
-ScoredFrame render(const char* variant, const Scene& s, const std::vector<Light>& lights, int w, int h, bool cull, bool frustum) {
+ScoredFrame render(const char* variant, const Scene& s, const std::vector<Light>& lights, int w, int h, bool cull, bool frustum,
+                   DrawPath path = DrawPath::Arrays) {
   test::egl();
   RenderSwitches sw;
-  sw.cull_lights = cull, sw.frustum_cull = frustum;
+  sw.cull_lights = cull, sw.frustum_cull = frustum, sw.draw_path = path;
   return render_scored_frame(*find_variant(variant), s, lights, w, h, sw);
 }
 
 // A 6 x 6 field under 96 ranged lights: each object evaluates a few of them, and the culled frame is
-// the unculled one (a range's window is 0 beyond it: only float rounding could differ).
+// the unculled one (a range's window is 0 beyond it: only float rounding could differ), on both draw
+// paths (per-object draws of vertices and of indices).
 TEST(LightCulling, RangedLightsCulledRenderTheUnculledImage) {
   SceneSpec spec = load_scene_spec("field");
   spec.generator_params["grid"] = {6, 6};
@@ -36,41 +38,48 @@ TEST(LightCulling, RangedLightsCulledRenderTheUnculledImage) {
   const std::vector<Light> lights = scene_lights(spec, 96, s);
   for (const char* variant : {"simple", "vertex", "pixel"}) {
     SCOPED_TRACE(variant);
-    const ScoredFrame culled = render(variant, s, lights, 160, 90, true, true), all = render(variant, s, lights, 160, 90, false, true);
-    EXPECT_LE(max_abs_difference(culled.color, all.color), 1e-6f);
-    const auto& per = culled.stats.lights_per_object;
-    ASSERT_EQ(per.size(), s.objects.size());
-    EXPECT_LT(*std::max_element(per.begin(), per.end()), 40u);  // each object sees a few of the 96
-    for (uint32_t n : all.stats.lights_per_object) EXPECT_EQ(n, 96u);
-    EXPECT_NE(culled.stats.draw_note.find("(culled)"), std::string::npos) << culled.stats.draw_note;
+    const ScoredFrame all = render(variant, s, lights, 160, 90, false, true);
+    for (DrawPath path : {DrawPath::Arrays, DrawPath::Elements}) {
+      const ScoredFrame culled = render(variant, s, lights, 160, 90, true, true, path);
+      EXPECT_LE(max_abs_difference(culled.color, all.color), 1e-6f) << to_string(path);
+      const auto& per = culled.stats.lights_per_object;
+      ASSERT_EQ(per.size(), s.objects.size());
+      EXPECT_LT(*std::max_element(per.begin(), per.end()), 40u);  // each object sees a few of the 96
+      EXPECT_GT(*std::max_element(per.begin(), per.end()), 0u);
+      EXPECT_NE(culled.stats.draw_note.find("(culled)"), std::string::npos) << culled.stats.draw_note;
+    }
   }
 }
 
-// Unranged lights, k = (1, 0, 1), two of them: R = sqrt(1.3 * 2 * 255 - 1) = 25.7. One sits just over
-// the first quad, the other 150 behind it, over a large quad 200 back (radius 113): each quad is
-// shaded by its own light only. What that drops (the other light's tail, about 1.3 / 22500 on the
-// first quad) stays within the 1/255 budget, and is not nothing.
-TEST(LightCulling, UnrangedTailsDroppedStayWithinTheBudget) {
+// Unranged lights: four lights of colour 1 with k = (1, 0, 1) on the quad's axis, each just beyond its
+// influence radius R of the quad (R + its bounding radius sqrt 2 from the centre), where
+// L = E = H = N. The centre pixel loses all four: 4 att(D) C with C = Ma + Md + Ms = 1.3, which the
+// radius makes at most 1/255 (4 shares of 1/(255 * 4)), and, the lights being only sqrt 2 past it,
+// close to that: att(D) / att(R) = (1 + R^2) / (1 + D^2), about 0.89 here. A radius too small would
+// drop more than 1/255; one too large would drop nothing.
+TEST(LightCulling, UnrangedTailsDroppedStayWithinTheBudgetAndNearIt) {
   Scene s = test::quad_scene(16);
-  s.objects.push_back(s.objects[0]);
-  s.objects[1].origin = glm::dvec3(0, 0, -200);
-  for (auto& p : s.objects[1].mesh.positions) p *= 80.0f;  // large enough to cover pixels from 205 away
-  s.objects[1].surface = NoAnalyticSurface{};
-  s.camera.far_plane = 400.0;
-  Light near;
-  near.position = glm::dvec3(0, 0, 0.5), near.attenuation = glm::vec3(1, 0, 1);
-  near.ambient = glm::vec3(0.2f), near.diffuse = glm::vec3(1.0f), near.specular = glm::vec3(1.0f);
-  Light far = near;
-  far.position = glm::dvec3(0, 0, -150);
-  const std::vector<Light> lights = {near, far};
+  s.camera.far_plane = 100.0;
+  Light l;
+  l.attenuation = glm::vec3(1, 0, 1), l.ambient = glm::vec3(1.0f), l.diffuse = glm::vec3(1.0f), l.specular = glm::vec3(1.0f);
+  const double r = influence_radius(l, s, 4);
+  EXPECT_NEAR(r, std::sqrt(1.3 * 4 * 255 - 1), 1e-3);  // by hand: 1 + R^2 = 255 N C
+  l.position = glm::dvec3(0, 0, r + std::sqrt(2.0) + 1e-3);
+  const std::vector<Light> lights(4, l);
   const ScoredFrame culled = render("pixel", s, lights, 65, 65, true, true), all = render("pixel", s, lights, 65, 65, false, true);
-  EXPECT_EQ(culled.stats.lights_per_object, (std::vector<uint32_t>{1, 1}));
-  const float d = max_abs_difference(culled.color, all.color);
-  EXPECT_GT(d, 0.0f);
-  EXPECT_LE(d, 1.0f / 255.0f);
+  EXPECT_EQ(culled.stats.lights_per_object, (std::vector<uint32_t>{0}));
+  const size_t centre = (32 * 65 + 32) * 4;
+  for (int ch = 0; ch < 3; ++ch) {
+    const double dropped = all.color.pixels[centre + ch] - culled.color.pixels[centre + ch];
+    EXPECT_LE(dropped, 1.0 / 255.0) << ch;
+    EXPECT_GT(dropped, 0.85 / 255.0) << ch;
+    EXPECT_NEAR(culled.color.pixels[centre + ch], 0.02, 1e-6);  // G Ma alone
+  }
+  EXPECT_LE(max_abs_difference(culled.color, all.color), 1.0f / 255.0f);
 }
 
-// An object behind the camera is not drawn under frustum culling, and the image is the same.
+// An object behind the camera is not drawn under frustum culling (the note counts it; GL would clip it
+// anyway, so the image is the same, which is the point: culling changes no pixel).
 TEST(FrustumCulling, AnObjectOutOfViewIsNotDrawnAndTheImageIsTheSame) {
   Scene s = test::quad_scene(16);
   s.objects.push_back(s.objects[0]);

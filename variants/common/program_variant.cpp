@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <stdexcept>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -86,10 +87,9 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
     ProgramCache::Lookup scored = build_program(scene.programs, vert_, frag_, scored_defines);
     b.timed = timed.program, b.scored = scored.program;
     stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
-    stats.programs_cached = stats.programs_cached && timed.hit && scored.hit;
+    stats.programs += 2, stats.programs_from_cache += size_t(timed.hit) + size_t(scored.hit);
     return b;
   };
-  stats.programs_cached = true;
   batches_.clear();
   if (!culled_lights_) {
     batches_.push_back(build(defines));
@@ -104,7 +104,7 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
     const size_t step = static_cast<size_t>(std::max(align, 1));
     std::map<size_t, std::vector<int>> by_count;  // light count -> objects
     for (int o : visible) by_count[lists[static_cast<size_t>(o)].size()].push_back(o);
-    std::vector<GpuLight> packed;
+    std::vector<unsigned char> packed;  // each object's lights from an offset the driver accepts
     for (const auto& [n, members] : by_count) {
       ShaderDefines d = defines;
       d[0].second = std::to_string(n);  // NUM_LIGHTS: what this batch's objects are reached by
@@ -112,10 +112,13 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
       for (int o : members) {
         ObjectDraw od;
         od.first = g.object_first(o), od.count = g.object_size(o);
-        const size_t offset = (packed.size() * sizeof(GpuLight) + step - 1) / step * step;
-        packed.resize(offset / sizeof(GpuLight) + (offset % sizeof(GpuLight) ? 1 : 0));
-        od.light_offset = static_cast<GLintptr>(packed.size() * sizeof(GpuLight));
-        for (uint32_t i : lists[static_cast<size_t>(o)]) packed.push_back(gpu_light(scene.light_list[i], scene.frame_origin));
+        const size_t offset = (packed.size() + step - 1) / step * step;
+        packed.resize(offset + n * sizeof(GpuLight));
+        for (size_t k = 0; k < n; ++k) {
+          const GpuLight l = gpu_light(scene.light_list[lists[static_cast<size_t>(o)][k]], scene.frame_origin);
+          std::memcpy(packed.data() + offset + k * sizeof(GpuLight), &l, sizeof l);
+        }
+        od.light_offset = static_cast<GLintptr>(offset);
         od.light_bytes = static_cast<GLsizeiptr>(n * sizeof(GpuLight));
         stats.lights_per_object[static_cast<size_t>(o)] = static_cast<uint32_t>(n);
         b.objects.push_back(od);
@@ -124,7 +127,7 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
     }
     glGenBuffers(1, &culled_lights_buffer_);
     glBindBuffer(GL_UNIFORM_BUFFER, culled_lights_buffer_);
-    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(1, packed.size()) * sizeof(GpuLight)),
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(sizeof(GpuLight), packed.size())),
                  packed.empty() ? nullptr : packed.data(), GL_STATIC_DRAW);
   }
   char note[200];
@@ -146,11 +149,21 @@ void ProgramVariant::draw_range(GLint first, GLsizei count) const {
 
 void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   scene_ = &scene;
+  GLint block_bytes = 16384;  // GL 4.5's guaranteed minimum
+  glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &block_bytes);
+  const size_t material_bytes = static_cast<size_t>(scene.geometry.object_count()) * 48;  // MaterialBlock, std140
+  if (material_bytes > static_cast<size_t>(block_bytes))
+    throw std::runtime_error(std::to_string(scene.geometry.object_count()) + " objects' materials need " +
+                             std::to_string(material_bytes) + " bytes of uniform block, more than this GL's " +
+                             std::to_string(block_bytes) + " (GL_MAX_UNIFORM_BLOCK_SIZE)");
   cull_ = scene.scene.cull_back_faces;
-  ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(scene.lights.count())},
+  // A program that reads no lights gets no light defines: its source, and so its cache key, is the same
+  // whatever the lights.
+  const bool lights = reads_lights();
+  ShaderDefines defines = {{"NUM_LIGHTS", std::to_string(lights ? scene.lights.count() : 0)},
                            {"NUM_OBJECTS", std::to_string(scene.geometry.object_count())}};
-  if (scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
-  if (scene.lights.any_ranged()) defines.push_back({"HAS_LIGHT_RANGES", "1"});
+  if (lights && scene.lights.any_directional()) defines.push_back({"HAS_DIRECTIONAL_LIGHTS", "1"});
+  if (lights && scene.lights.any_ranged()) defines.push_back({"HAS_LIGHT_RANGES", "1"});
   if (scene.geometry.has_albedo()) defines.push_back({"HAS_ALBEDO", "1"});
   // The guards of traps the scene can reach (--guards auto), or all of them: each is work a scene
   // without its trap does not need (docs/benchmarks.md measures them).
@@ -159,7 +172,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   const Bounds b = scene_bounds(s);
   const double margin = 2.0 * s.min_light_distance + 1e-5 * (glm::length(scene.frame_origin - b.center()) +
                                                              glm::length(s.camera.position - b.center()) + b.radius());
-  if (scene.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin)) {
+  if (lights && (scene.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin))) {
     defines.push_back({"GUARD_MIN_LIGHT_DISTANCE", "1"});
     stats.guards += "min-light-distance;";
   }

@@ -42,7 +42,7 @@ Renders every case (scene x triangles x lights x size x variant) headless, times
 rounds, renders its scored frame against the reference, and writes a run folder (docs/results.md).
   --preset NAME        quick (24 cases), default (48), ci (the quick cases as the regression gate's
                        workload: 20 processes of 3 rounds, 9 frames a case each, one CPU, indexed
-                       draws), full (default over every built-in scene)
+                       draws), full (default over spheres and bunny)
   --scene LIST         built-in scenes (spheres, bunny), scene files (.json) or OBJ files
   --variants LIST      the lecture's simple,vertex,pixel,lightmap (default), or any of: VARIANTS
   --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10 (default: a scene file's own

@@ -113,6 +113,17 @@ void check_quality(const CaseResult& b, const CaseResult& n, const CompareOption
 }  // namespace
 
 Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
+  // Switches that change what every case does, though not its id: runs that differ in one are not
+  // the same work, case for case.
+  const nlohmann::json none;
+  const auto& cb = base.meta.contains("config") ? base.meta["config"] : none;
+  const auto& cn = fresh.meta.contains("config") ? fresh.meta["config"] : none;
+  for (const char* key : {"guards", "light_culling", "frustum_culling", "camera_relative"}) {
+    const nlohmann::json a = cb.is_object() && cb.contains(key) ? cb[key] : none, b = cn.is_object() && cn.contains(key) ? cn[key] : none;
+    if (a != b)
+      throw InputError("compare: the runs differ in config." + std::string(key) + " (" + a.dump() + " in " + base.dir + ", " + b.dump() +
+                       " in " + fresh.dir + "): their cases are not the same work");
+  }
   Comparison cmp;
   cmp.paired = interleaved_pair(base, fresh);
   cmp.clock = choose_clock(base, fresh, o.samples);

@@ -73,19 +73,22 @@ DrawPath CaseSetup::probe(const PlannedCase& c, const PreparedCase& a, const Pre
 std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoice draw, CaseResult& result) {
   std::unique_ptr<PreparedCase> owned;
   double compile_ms = 0.0;  // what the case paid, on both paths when it probed them
-  bool cached = true;
+  size_t programs = 0, from_cache = 0;
+  auto count = [&](const PreparedCase& p) {
+    compile_ms += p.stats.compile_ms, programs += p.stats.programs, from_cache += p.stats.programs_from_cache;
+  };
   if (draw == DrawChoice::Auto) {
     auto a = prepare_on(c, DrawPath::Arrays), e = prepare_on(c, DrawPath::Elements);
-    compile_ms = a->stats.compile_ms + e->stats.compile_ms;
-    cached = a->stats.programs_cached && e->stats.programs_cached;
+    count(*a), count(*e);
     owned = probe(c, *a, *e, result) == DrawPath::Arrays ? std::move(a) : std::move(e);
   } else {
     owned = prepare_on(c, draw == DrawChoice::Elements ? DrawPath::Elements : DrawPath::Arrays);
-    compile_ms = owned->stats.compile_ms;
-    cached = owned->stats.programs_cached;
+    count(*owned);
   }
-  if (!owned->stats.draw_note.empty()) result.note += std::string(result.note.empty() ? "" : "; ") + owned->stats.draw_note;
-  if (cached) result.note += std::string(result.note.empty() ? "" : "; ") + "programs from the program cache";
+  auto add_note = [&](const std::string& n) { result.note += (result.note.empty() ? "" : "; ") + n; };
+  if (!owned->stats.draw_note.empty()) add_note(owned->stats.draw_note);
+  if (programs > 0 && from_cache == programs) add_note("programs from the program cache");
+  else if (from_cache > 0) add_note(std::to_string(from_cache) + " of " + std::to_string(programs) + " programs from the program cache");
   const PreparedCase& p = *owned;
   result.draw_path = to_string(p.geometry->path());
   result.compile_ms = compile_ms;
