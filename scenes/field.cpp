@@ -37,22 +37,8 @@ Grid grid_of(const SceneSpec& spec) {
   return g;
 }
 
-Material sphere_material() {
-  Material m;
-  m.ambient = glm::vec3(0.7f, 0.7f, 0.75f);
-  m.diffuse = glm::vec3(0.7f, 0.7f, 0.75f);
-  m.specular = glm::vec3(0.4f);
-  m.shininess = 24.0f;
-  return m;
-}
-Material tile_material() {
-  Material m;
-  m.ambient = glm::vec3(0.5f);
-  m.diffuse = glm::vec3(0.5f);
-  m.specular = glm::vec3(0.0f);
-  m.shininess = 0.0f;
-  return m;
-}
+Material sphere_material() { return plain_material({0.7f, 0.7f, 0.75f}, 0.4f, 24.0f); }
+Material tile_material() { return plain_material(glm::vec3(0.5f), 0.0f, 0.0f); }
 
 struct FieldTessellation {
   int sphere_rings = 2, tile_quads = 1;
@@ -85,9 +71,8 @@ void validate(SceneSpec& spec, const std::string&) {
   const auto& p = spec.generator_params;
   if (p.contains("camera") && !(p.at("camera") == "overview" || p.at("camera") == "street"))
     throw InputError(spec.source + ": field 'params.camera': unknown view " + p.at("camera").dump() + " (known: overview, street)");
-  if (p.contains("sphere_material"))
-    json_fields::material(p.at("sphere_material"), spec.source, "params.sphere_material", sphere_material());
-  if (p.contains("tile_material")) json_fields::material(p.at("tile_material"), spec.source, "params.tile_material", tile_material());
+  (void)param_material(spec, "sphere_material", sphere_material());
+  (void)param_material(spec, "tile_material", tile_material());
 }
 
 size_t estimate_bytes(const SceneSpec&, size_t triangles) {
@@ -98,12 +83,8 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   const Grid g = grid_of(spec);
   const FieldTessellation t = choose(g, triangles);
   const auto& p = spec.generator_params;
-  const Material sm = p.contains("sphere_material")
-                          ? json_fields::material(p.at("sphere_material"), spec.source, "params.sphere_material", sphere_material())
-                          : sphere_material();
-  const Material tm = p.contains("tile_material")
-                          ? json_fields::material(p.at("tile_material"), spec.source, "params.tile_material", tile_material())
-                          : tile_material();
+  const Material sm = param_material(spec, "sphere_material", sphere_material());
+  const Material tm = param_material(spec, "tile_material", tile_material());
   const Mesh tile = tessellate_ground(static_cast<float>(kSpacing), t.tile_quads);
   const Mesh sphere = tessellate_sphere(glm::vec3(0.0f), static_cast<float>(kRadius), t.sphere_rings);
   for (int iz = 0; iz < g.nz; ++iz)

@@ -13,6 +13,7 @@ const std::vector<Generator>& registry() {
   static const std::vector<Generator> generators = {
       make_spheres_generator(),
       make_field_generator(),
+      make_room_generator(),
       make_mesh_generator(),
   };
   return generators;
@@ -86,6 +87,20 @@ std::vector<Light> scene_lights(const SceneSpec& spec, int count, const Scene& s
   if (spec.light_list) return *spec.light_list;
   const Generator* gen = find_generator(spec.generator);
   return gen && gen->layout_lights ? gen->layout_lights(spec.light_rig, count, scene) : layout_lights(spec.light_rig, count, scene);
+}
+
+Material plain_material(glm::vec3 colour, float specular, float shininess) {
+  Material m;
+  m.ambient = m.diffuse = colour;
+  m.specular = glm::vec3(specular);
+  m.shininess = shininess;
+  return m;
+}
+
+Material param_material(const SceneSpec& spec, const char* name, const Material& fallback) {
+  const auto& p = spec.generator_params;
+  if (!p.contains(name)) return fallback;
+  return json_fields::material(p.at(name), spec.source, std::string("params.") + name, fallback);
 }
 
 Scene build_scene(const SceneSpec& spec, size_t triangles) {

@@ -31,7 +31,13 @@ std::vector<std::string> generator_names();
 
 Generator make_spheres_generator();
 Generator make_field_generator();
+Generator make_room_generator();
 Generator make_mesh_generator();
+
+// A plain material: Ma = Md = `colour`, Ms = `specular` grey, shininess `s` (no albedo).
+Material plain_material(glm::vec3 colour, float specular, float shininess);
+// params.NAME of a generator's scene file read over `fallback` when present (throws InputError naming it).
+Material param_material(const SceneSpec& spec, const char* name, const Material& fallback);
 
 // A scene's geometry, materials and camera at `triangles` (0: the generator's own count).
 Scene build_scene(const SceneSpec& spec, size_t triangles);

@@ -46,20 +46,27 @@ Mesh tessellate_sphere(glm::vec3 center, float radius, int rings) {
 }
 
 Mesh tessellate_ground(float side, int n) {
+  // x along u, z along v: facing +y; its albedo coordinates span [0, 1] like its chart's.
+  Mesh m = tessellate_rectangle(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), side / 2.0f, side / 2.0f, n, n);
+  m.uvs = m.chart_uvs;
+  return m;
+}
+
+Mesh tessellate_rectangle(glm::vec3 axis_u, glm::vec3 axis_v, float half_u, float half_v, int nu, int nv) {
   Mesh m;
-  const float half = side / 2.0f;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      float u = static_cast<float>(i) / n, v = static_cast<float>(j) / n;
-      m.positions.push_back(glm::vec3(-half + side * u, 0.0f, -half + side * v));
-      m.normals.push_back(glm::vec3(0.0f, 1.0f, 0.0f));
-      m.uvs.push_back(glm::vec2(u, v));
+  const glm::vec3 n = glm::normalize(glm::cross(axis_v, axis_u));
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      const float u = static_cast<float>(i) / nu, v = static_cast<float>(j) / nv;
+      m.positions.push_back((2.0f * u - 1.0f) * half_u * axis_u + (2.0f * v - 1.0f) * half_v * axis_v);
+      m.normals.push_back(n);
+      m.uvs.push_back(glm::vec2(2.0f * half_u * u, 2.0f * half_v * v));
       m.chart_uvs.push_back(glm::vec2(u, v));
     }
-  auto at = [&](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      // (x, z) grid: a=(i,j), b=(i,j+1), c=(i+1,j+1), d=(i+1,j); counter-clockwise seen from +y.
+  auto at = [&](int i, int j) { return static_cast<uint32_t>(j * (nu + 1) + i); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      // Counter-clockwise seen from the normal: (i, j), (i, j + 1), (i + 1, j + 1) as tessellate_ground.
       m.indices.insert(m.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1)});
       m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j)});
     }

@@ -18,5 +18,8 @@ SpheresTessellation choose_spheres_tessellation(size_t target_triangles);
 Mesh tessellate_sphere(glm::vec3 center, float radius, int rings);
 // A side x side square at y = 0 centred on the origin, normal +y, n x n quads.
 Mesh tessellate_ground(float side, int quads_per_side);
+// A rectangle centred on the origin, s * axis_u + t * axis_v for |s| <= half_u, |t| <= half_v, facing
+// cross(axis_v, axis_u), nu x nv quads; chart uv (s, t) mapped to [0, 1]^2, albedo uv in world units.
+Mesh tessellate_rectangle(glm::vec3 axis_u, glm::vec3 axis_v, float half_u, float half_v, int nu, int nv);
 
 }  // namespace shadebench

@@ -299,6 +299,23 @@ TEST(Backends, TheGpuClockRunsTimerQueriesEvenOnLlvmpipe) {
   EXPECT_NE(test::read_file(out + "/results.csv").find(",gpu,rgba8,"), std::string::npos);
 }
 
+// The room renders through every variant (its faces' planar charts and its spheres' feed the lightmap),
+// closed: nearly every pixel covered, finite, close to the reference.
+TEST(Scenes, TheRoomRendersThroughEveryVariant) {
+  const std::string out = test::temp_dir("room") + "/run";
+  auto r = test::run_shadebench("run --scene room --triangles 3e3 --lights 2 --size 64x36 --variants simple,vertex,pixel,lightmap "
+                                "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(out);
+  ASSERT_EQ(run.cases.size(), 4u);
+  for (const auto& c : run.cases) {
+    EXPECT_EQ(c.status, CaseStatus::Ok) << c.id << ": " << c.note;
+    EXPECT_GT(*c.coverage, 0.99) << c.id;
+    EXPECT_EQ(*c.nan_pixels, 0u) << c.id;
+    EXPECT_GT(c.error->interior_psnr_db, 25.0) << c.id;
+  }
+}
+
 TEST(Scenes, AMeshWithoutChartsSkipsTheLightmap) {
   const std::string dir = test::temp_dir("meshskip");
   std::ofstream(dir + "/tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";

@@ -54,6 +54,44 @@ TEST(FieldScene, LandsWithinTenPercentFrom1e4To5e6WithOneTilePerSphere) {
   EXPECT_EQ(scene_lights(spec, 16, s)[7].position, lights[7].position);  // light i stays put
 }
 
+// The room: 6 inward faces, 2 boxes of 5 faces (outward) and 2 spheres, one object each; every planar
+// face's triangles face the way its exact rectangle does; within 10% of targets from 1e3 to 1e6.
+TEST(RoomScene, FacesPointTheirWayAndTheCountLandsWithinTenPercent) {
+  const SceneSpec spec = load_scene_spec("room");
+  const Generator* gen = find_generator("room");
+  for (double t = 1e3; t <= 1e6 * 1.0001; t *= 1.6) {
+    const size_t got = gen->exact_triangles(spec, static_cast<size_t>(t));
+    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << t << " got " << got;
+  }
+  const Scene s = build_scene(spec, 50000);
+  ASSERT_EQ(s.objects.size(), 18u);
+  EXPECT_EQ(s.triangle_count(), gen->exact_triangles(spec, 50000));
+  const glm::dvec3 inside(0.0, 1.5, 0.0);
+  for (const SceneObject& o : s.objects) {
+    const auto* r = std::get_if<AnalyticRectangle>(&o.surface);
+    if (!r) continue;
+    const bool room = o.name == "floor" || o.name == "ceiling" || o.name.rfind("wall", 0) == 0;
+    // The room's faces look at its middle; a box's faces look away from the box.
+    if (room) {
+      EXPECT_GT(glm::dot(r->normal, inside - r->center), 0.0) << o.name;
+    }
+    const Mesh& m = o.mesh;
+    for (size_t k = 0; k < m.indices.size(); k += 3) {
+      const glm::dvec3 a(m.positions[m.indices[k]]), b(m.positions[m.indices[k + 1]]), c(m.positions[m.indices[k + 2]]);
+      ASSERT_GT(glm::dot(glm::cross(b - a, c - a), r->normal), 0.0) << o.name << " triangle " << k / 3;
+      // Every vertex lies on the exact rectangle, inside its extent.
+      const glm::dvec3 p = o.origin + a - r->center;
+      EXPECT_NEAR(glm::dot(p, r->normal), 0.0, 1e-6) << o.name;
+      EXPECT_LE(std::abs(glm::dot(p, r->axis_u)), r->half_u + 1e-6) << o.name;
+    }
+  }
+  const auto lights = scene_lights(spec, 64, s);
+  for (const Light& l : lights) {
+    EXPECT_EQ(l.position.y, 2.5);
+    EXPECT_LE(std::max(std::abs(l.position.x), std::abs(l.position.z)), 3.2 + 1e-12);
+  }
+}
+
 TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {
   SceneSpec spec = load_scene_spec("spheres");
   for (size_t target : {100ul, 1000ul, 40000ul, 160000ul}) {
