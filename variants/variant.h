@@ -13,7 +13,8 @@ namespace shadebench {
 struct PrepareStats {
   double compile_ms = 0.0;     // compile + link of the timed program
   double upload_ms = 0.0;      // the variant's own uploads (textures); the harness adds the scene's
-  double bake_ms = -1.0;       // < 0: not applicable
+  double bake_ms = -1.0;       // < 0: not applicable; on a bake-cache hit, what loading it took
+  std::string bake_cache;      // hit or miss ("" where nothing is baked, or no cache)
   size_t texture_bytes = 0;
   size_t geometry_bytes = 0;   // the variant's own extra vertex data
   std::string guards;          // the trap guards compiled in (docs/design.md, Conventions), ';'-separated

@@ -25,6 +25,7 @@ std::string to_string(Specialization s);
 Specialization parse_specialization(const std::string& name);  // throws InputError
 
 class ProgramCache;
+class BlobCache;
 
 // Vertex attribute locations, as the vertex shaders declare them.
 enum Attribute : unsigned { kPosition = 0, kNormal = 1, kUv = 2, kChartUv = 3, kObject = 4 };
@@ -117,6 +118,7 @@ struct SceneGpu {
   ProgramCache* programs = nullptr;       // programs shared across cases (null: each case compiles its own)
   bool cull_lights = true;                // each object shaded by the lights that reach it (--no-cull: all)
   bool frustum_cull = true;               // objects outside the view not drawn (--no-frustum-cull: all)
+  BlobCache* bakes = nullptr;             // the run's cache of baked lightmaps (null: every case bakes)
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

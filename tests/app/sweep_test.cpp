@@ -316,6 +316,36 @@ TEST(Scenes, TheRoomRendersThroughEveryVariant) {
   }
 }
 
+// The bake cache (beside the reference cache): a second run loads the bake (bake_cache hit, the same
+// image); other lights, or a corrupted file, bake again.
+TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
+  const std::string dir = test::temp_dir("bake-cache");
+  auto run = [&](const std::string& name, const std::string& lights) {
+    auto r = test::run_shadebench("run --scene spheres --triangles 2e3 --lights " + lights + " --size 64x36 --variants lightmap "
+                                  "--frames 1 --min-time 0 --rounds 1 --quiet --draw arrays --ref-cache " + dir + "/cache/reference " +
+                                  "--out " + dir + "/" + name);
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return read_run_folder(dir + "/" + name).cases.at(0);
+  };
+  const CaseResult first = run("a", "1"), second = run("b", "1"), other = run("c", "2");
+  EXPECT_EQ(first.bake_cache, "miss");
+  EXPECT_EQ(second.bake_cache, "hit");
+  EXPECT_EQ(other.bake_cache, "miss");  // another light set: another bake
+  EXPECT_EQ(second.error->interior_psnr_db, first.error->interior_psnr_db);
+  EXPECT_TRUE(second.bake_ms.has_value());
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir + "/cache/lightmap")) files.push_back(e.path());
+  ASSERT_EQ(files.size(), 2u);
+  for (const auto& f : files) {  // flip a byte in the payload of each: never trusted
+    std::fstream io(f, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekg(100);
+    const char c = static_cast<char>(io.get());
+    io.seekp(100);
+    io.put(static_cast<char>(~c));
+  }
+  EXPECT_EQ(run("d", "1").bake_cache, "miss");
+}
+
 TEST(Scenes, AMeshWithoutChartsSkipsTheLightmap) {
   const std::string dir = test::temp_dir("meshskip");
   std::ofstream(dir + "/tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";

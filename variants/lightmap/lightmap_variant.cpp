@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
+#include "harness/core/blob_cache.h"
 #include "variants/common/program_variant.h"
+#include "variants/lightmap/bake_cache.h"
 #include "variants/lightmap/lightmap_baker.h"
 
 namespace shadebench {
@@ -28,7 +31,7 @@ class LightmapVariant : public ProgramVariant {
   bool reads_lights() const override { return false; }  // the bake read them
   void prepare_extra(const SceneGpu& scene, PrepareStats& stats) override {
     auto t0 = std::chrono::steady_clock::now();
-    BakedLightmap map = baker_->bake(scene.scene, scene.light_list);
+    BakedLightmap map = bake_or_load(scene, stats);
     auto t1 = std::chrono::steady_clock::now();
     stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
 
@@ -70,6 +73,25 @@ class LightmapVariant : public ProgramVariant {
   }
 
  private:
+  // From the run's bake cache when it holds this bake, else baked and stored there.
+  BakedLightmap bake_or_load(const SceneGpu& scene, PrepareStats& stats) const {
+    if (!scene.bakes) return baker_->bake(scene.scene, scene.light_list);
+    const uint64_t key = bake_key(scene.scene, scene.light_list, kTexelsPerSide);
+    if (auto bytes = scene.bakes->load(key, "sblm"))
+      if (auto map = deserialize_lightmap(*bytes)) {
+        stats.bake_cache = "hit";
+        return std::move(*map);
+      }
+    stats.bake_cache = "miss";
+    BakedLightmap map = baker_->bake(scene.scene, scene.light_list);
+    try {
+      scene.bakes->store(key, "sblm", serialize_lightmap(map));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "shadebench: warning: %s (the bake is not cached on disk)\n", e.what());
+    }
+    return map;
+  }
+
   std::unique_ptr<LightmapBaker> baker_;
   GLuint texture_ = 0, charts_ = 0;
 };

@@ -33,6 +33,7 @@ struct CaseResult {
   int width = 0, height = 0;
   // What the case cost before its first frame.
   std::optional<double> compile_ms, upload_ms, bake_ms;
+  std::string bake_cache;  // hit or miss where a lightmap was baked (bake_ms is the load time on a hit)
   std::optional<size_t> texture_bytes, geometry_bytes;
   std::optional<double> lights_shaded_avg;
   std::string guards;  // the trap guards compiled in, ';'-separated (docs/design.md, Conventions)

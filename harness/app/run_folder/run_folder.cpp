@@ -138,6 +138,7 @@ const std::vector<Column>& columns() {
       {"compile_ms", [](const R& r, const S&) { return opt(r.compile_ms); }, [](R& r, const C& c) { r.compile_ms = c.opt_number(); }},
       {"upload_ms", [](const R& r, const S&) { return opt(r.upload_ms); }, [](R& r, const C& c) { r.upload_ms = c.opt_number(); }},
       {"bake_ms", [](const R& r, const S&) { return opt(r.bake_ms); }, [](R& r, const C& c) { r.bake_ms = c.opt_number(); }},
+      {"bake_cache", [](const R& r, const S&) { return r.bake_cache; }, [](R& r, const C& c) { r.bake_cache = c.text; }},
       {"texture_bytes", [](const R& r, const S&) { return opt(r.texture_bytes); }, [](R& r, const C& c) { r.texture_bytes = c.opt_count(); }},
       {"geometry_bytes", [](const R& r, const S&) { return opt(r.geometry_bytes); }, [](R& r, const C& c) { r.geometry_bytes = c.opt_count(); }},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
@@ -357,7 +358,8 @@ RunFolder read_run_folder(const std::string& dir) {
   const int schema = run.meta["schema"].get<int>();
   if (schema != kRunSchema)
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
-                     std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)" : "") +
+                     std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)"
+                                   : schema == 4 ? " (schema 5 added the bake_cache column)" : "") +
                      ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 

@@ -34,7 +34,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
                                                     plan_.all_guards,
                                                     c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform,
                                                     plan_.program_cache ? &programs_ : nullptr, plan_.cull_lights,
-                                                    plan_.frustum_cull});
+                                                    plan_.frustum_cull, &bakes_});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -94,6 +94,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   result.compile_ms = compile_ms;
   result.upload_ms = p.geometry->upload_ms() + p.gpu_lights->upload_ms() + p.stats.upload_ms;
   if (p.stats.bake_ms >= 0) result.bake_ms = p.stats.bake_ms;
+  result.bake_cache = p.stats.bake_cache;
   result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo
   result.geometry_bytes = p.geometry->bytes() + p.stats.geometry_bytes;
   result.guards = p.stats.guards;

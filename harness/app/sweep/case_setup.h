@@ -7,6 +7,7 @@
 
 #include "harness/app/run_folder/case_result.h"
 #include "harness/app/sweep/geometry_cache.h"
+#include "harness/core/blob_cache.h"
 #include "harness/gl/shader_program.h"
 #include "variants/variant.h"
 
@@ -41,7 +42,7 @@ class RenderTargets {
 class CaseSetup {
  public:
   CaseSetup(const SweepPlan& plan, GeometryCache& geometry, const RenderTargets& targets)
-      : plan_(plan), geometry_(geometry), targets_(targets) {}
+      : plan_(plan), geometry_(geometry), targets_(targets), bakes_(plan.bake_cache_dir) {}
   // Empty when the case's variant can draw its scene, else why not (the case is `skipped`).
   std::string unsupported_reason(const PlannedCase& c);
   // Prepares the case on the chosen draw path (Auto: the faster in a short interleaved probe, noted in
@@ -57,6 +58,7 @@ class CaseSetup {
   GeometryCache& geometry_;
   const RenderTargets& targets_;
   ProgramCache programs_;  // used unless --no-program-cache; outlives no context (the runner's is older)
+  BlobCache bakes_;        // baked lightmaps, in memory and beside the reference cache
 };
 
 }  // namespace shadebench

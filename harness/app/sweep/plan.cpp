@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "harness/core/file_names.h"
@@ -44,6 +45,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   plan.program_cache = c.program_cache;
   plan.cull_lights = c.cull_lights;
   plan.frustum_cull = c.frustum_cull;
+  if (!c.ref_cache_dir.empty())
+    plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)

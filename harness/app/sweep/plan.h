@@ -30,6 +30,7 @@ struct SweepPlan {
   bool all_guards = false;
   bool program_cache = true;
   bool cull_lights = true, frustum_cull = true;
+  std::string bake_cache_dir;  // beside the reference cache (results/.cache/lightmap); empty: memory only
 };
 
 // Throws InputError naming the option or the scene file's field.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "harness/core/atomic_file.h"
+#include "harness/core/blob_cache.h"
 
 namespace shadebench {
 namespace {
@@ -21,11 +22,7 @@ struct Header {
   uint64_t checksum;  // FNV-1a of the payload
 };
 
-uint64_t fnv1a(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-  return h;
-}
+uint64_t fnv1a(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) { return fnv1a64(data, n, h); }
 }  // namespace
 
 std::string ReferenceCache::path_for(uint64_t key) const {
