@@ -49,7 +49,11 @@ double influence_radius(const Light& l, const Scene& scene, size_t unranged_poin
 }
 
 std::vector<std::vector<uint32_t>> light_lists(const Scene& scene, const std::vector<Light>& lights, bool cull) {
-  const std::vector<BoundingSphere> bounds = object_bounds(scene);
+  return light_lists(scene, object_bounds(scene), lights, cull);
+}
+
+std::vector<std::vector<uint32_t>> light_lists(const Scene& scene, const std::vector<BoundingSphere>& bounds,
+                                               const std::vector<Light>& lights, bool cull) {
   std::vector<std::vector<uint32_t>> out(scene.objects.size());
   size_t unranged = 0;
   for (const Light& l : lights) unranged += l.type == Light::Type::Point && !(l.range > 0.0);

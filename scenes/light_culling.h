@@ -30,6 +30,9 @@ double influence_radius(const Light& l, const Scene& scene, size_t unranged_poin
 // Per object, the indices (ascending) of the lights whose influence reaches its bounding sphere; every
 // light when `cull` is false.
 std::vector<std::vector<uint32_t>> light_lists(const Scene& scene, const std::vector<Light>& lights, bool cull);
+// The same with the objects' bounds already at hand (object_bounds(scene)).
+std::vector<std::vector<uint32_t>> light_lists(const Scene& scene, const std::vector<BoundingSphere>& bounds,
+                                               const std::vector<Light>& lights, bool cull);
 
 // Whether a sphere (in the frame whose view-projection is given) may be in view: outside any of the six
 // clip planes by more than its radius means not. Conservative: a sphere near a plane counts as in.

@@ -17,6 +17,19 @@
 namespace shadebench {
 namespace {
 
+// The values of the closed form below, exact in float.
+Material closed_form_material() {
+  Material m;
+  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
+  return m;
+}
+Light closed_form_light() {
+  Light l;
+  l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
+  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  return l;
+}
+
 TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
   // Unit sphere at the origin, one light at (0, 0, 3), camera at (0, 0, 5). At the sphere's point
   // nearest the light, p = (0, 0, 1): N = L = E = H = (0, 0, 1), d = 2, k = (1, 0.5, 0.25):
@@ -24,11 +37,8 @@ TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
   // Md = 0.5, Ms = 0.5, s = 16, La = 0.25, Ld = 0.75, Ls = 0.5), by hand:
   // C = G Ma + att (La Ma + Ld Md N.L + Ls Ms (N.H)^s) = 0.03125 + (0.0625 + 0.375 + 0.25) / 3
   //   = 0.03125 + 0.6875 / 3 = 0.260416666666666...
-  Material m;
-  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
-  Light l;
-  l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
-  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  const Material m = closed_form_material();
+  Light l = closed_form_light();
   const double expected = 0.26041666666666667;
   glm::dvec3 c = shade_exact({0, 0, 1}, {0, 0, 1}, {0, 0, 5}, m, glm::dvec3(0.125), {l});
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], expected, 1e-9);
@@ -54,11 +64,8 @@ TEST(Reference, NearestPointOfASphereToALightMatchesTheClosedForm) {
 // R = 4: x = d/R = 1/2, window (1 - 1/16)^2 = 225/256, so C = 0.03125 + (0.6875 / 3) (225/256)
 // = 0.2326660156...; with R = 2 (d = R) and R = 1.5 the light gives nothing: C = G Ma = 0.03125.
 TEST(Reference, ARangedLightFadesToNothingAtItsRange) {
-  Material m;
-  m.ambient = glm::vec3(0.25f), m.diffuse = glm::vec3(0.5f), m.specular = glm::vec3(0.5f), m.shininess = 16;
-  Light l;
-  l.position = glm::vec3(0, 0, 3), l.attenuation = glm::vec3(1, 0.5f, 0.25f);
-  l.ambient = glm::vec3(0.25f), l.diffuse = glm::vec3(0.75f), l.specular = glm::vec3(0.5f);
+  const Material m = closed_form_material();
+  Light l = closed_form_light();
   const struct {
     double range, expected;
   } cases[] = {{4.0, 0.03125 + 0.6875 / 3.0 * 225.0 / 256.0}, {2.0, 0.03125}, {1.5, 0.03125}, {0.0, 0.26041666666666667}};

@@ -73,7 +73,7 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
       visible.push_back(o);
   // Light culling needs the lights in a buffer (uniform) and a program that reads them.
   const bool can_cull = scene.cull_lights && reads_lights() && scene.specialization == Specialization::Uniform;
-  const auto lists = light_lists(s, scene.light_list, can_cull);
+  const auto lists = light_lists(s, bounds, scene.light_list, can_cull);
   culled_lights_ = false;
   for (int o : visible) culled_lights_ = culled_lights_ || lists[static_cast<size_t>(o)].size() < all;
   whole_scene_ = !culled_lights_ && visible.size() == static_cast<size_t>(objects);
