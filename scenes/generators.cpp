@@ -128,6 +128,7 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
                      "': the generator's camera, placed, breaks camera." + why.substr(0, why.find('\'')) + "'s rule (" +
                      why.substr(why.find(':') + 2) + ")");
   scene.global_ambient = spec.global_ambient;
+  scene.shadows = spec.shadows;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
     if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);
   return scene;

@@ -69,6 +69,7 @@ json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t reque
   j["materials"] = json::object();
   for (const auto& o : scene.objects) j["materials"][o.name] = material_json(o.material);
   j["global_ambient"] = vec(scene.global_ambient);
+  if (scene.shadows) j["shadows"] = true;
   const Camera& c = scene.camera;
   j["camera"] = {{"position", vec(c.position)}, {"target", vec(c.target)}, {"up", vec(c.up)},
                  {"fov_y", c.fov_y_degrees},   {"near", c.near_plane},      {"far", c.far_plane}};

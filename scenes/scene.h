@@ -73,6 +73,7 @@ struct Mesh {
   std::vector<glm::vec3> normals;   // unit length
   std::vector<glm::vec2> uvs;       // albedo texture coordinates
   std::vector<glm::vec2> chart_uvs; // lightmap chart coordinates (empty: no chart)
+  std::vector<uint32_t> chart_ids;  // which of the object's charts each vertex lies in (empty: chart 0)
   std::vector<uint32_t> indices;    // 3 per triangle
   size_t triangle_count() const { return indices.size() / 3; }
 };
@@ -88,6 +89,12 @@ struct SceneObject {
   AnalyticSurface surface;
   ChartKind chart = ChartKind::None;
   // For LatitudeLongitude charts: chart u wraps around (periodic), v runs pole to pole.
+  // A mesh's own charts (scenes/mesh_charts.h), where `chart` is None: each chart's box in chart
+  // coordinates, which are world units on the chart's plane.
+  struct ChartBox {
+    glm::dvec2 min{0.0}, max{0.0};
+  };
+  std::vector<ChartBox> mesh_charts;
 };
 
 // A scene's geometry, materials and camera. Its lights are a case's own (layout_lights), kept apart so
@@ -100,6 +107,9 @@ struct Scene {
   std::shared_ptr<const AlbedoTexture> albedo;  // the scene's one albedo texture, if a material uses it
   Camera camera;
   bool cull_back_faces = true;
+  // Whether lights cast shadows (the scene file's "shadows"): the reference and the lightmap baker then
+  // cast one shadow ray per light and point; the dynamic variants have none (docs/design.md, Shadows).
+  bool shadows = false;
   // d_min of docs/design.md, Conventions: attenuation and L use max(d, d_min), a fixed fraction of the
   // scene's bounding radius (set by build_scene), so that a light on a surface stays finite.
   double min_light_distance = 0.0;

@@ -56,7 +56,8 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   using namespace json_fields;
   require_finite(j, source);
   require_known_fields(j, source, "",
-                       {"name", "generator", "triangles", "lights", "global_ambient", "camera", "placement", "materials", "params"});
+                       {"name", "generator", "triangles", "lights", "global_ambient", "shadows", "camera", "placement", "materials",
+                        "params"});
   SceneSpec spec;
   spec.source = source;
   // The name makes case ids and so file names: a plain name, never a path.
@@ -74,6 +75,11 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   if (j.contains("triangles"))
     spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
+  if (j.contains("shadows")) {
+    if (!j.at("shadows").is_boolean())
+      throw InputError(source + ": field 'shadows': expected true or false, got " + j.at("shadows").dump());
+    spec.shadows = j.at("shadows").get<bool>();
+  }
   if (j.contains("lights")) {
     const json& l = j.at("lights");
     require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular", "list"});

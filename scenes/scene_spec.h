@@ -42,6 +42,7 @@ struct SceneSpec {
   std::optional<std::vector<Light>> light_list;
   Placement placement;
   glm::vec3 global_ambient{0.05f};
+  bool shadows = false;  // `shadows`: lights cast shadows (the reference and the lightmap's bake)
   std::optional<Camera> camera;                 // overrides the generator's framing
   nlohmann::json generator_params = nlohmann::json::object();  // the generator's own fields
   // `materials`: per object name, fields that replace the generator's material (applied by build_scene).

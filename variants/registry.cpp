@@ -7,6 +7,7 @@ std::unique_ptr<Variant> make_simple_variant();
 std::unique_ptr<Variant> make_vertex_variant();
 std::unique_ptr<Variant> make_pixel_variant();
 std::unique_ptr<Variant> make_lightmap_variant();
+std::unique_ptr<Variant> make_lightmap_spec_variant();
 
 const std::vector<VariantInfo>& variant_registry() {
   static const std::vector<VariantInfo> registry = {
@@ -18,6 +19,8 @@ const std::vector<VariantInfo>& variant_registry() {
        VariantModel::PerPixelBlinnPhong},
       {"lightmap", "baked ambient + attenuated diffuse, bilinear lookup times the albedo", make_lightmap_variant,
        VariantModel::Baked},
+      {"lightmap-spec", "the lightmap plus per-pixel Blinn-Phong specular from the same lights, unshadowed",
+       make_lightmap_spec_variant, VariantModel::BakedPlusSpecular},
   };
   return registry;
 }

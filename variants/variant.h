@@ -14,6 +14,8 @@ struct PrepareStats {
   double compile_ms = 0.0;     // compile + link of the timed program
   double upload_ms = 0.0;      // the variant's own uploads (textures); the harness adds the scene's
   double bake_ms = -1.0;       // < 0: not applicable; on a bake-cache hit, what loading it took
+  double atlas_utilization = -1.0;  // < 0: no atlas; covered texels over the atlas's texels
+  size_t lightmap_texels = 0;  // the atlas's texels (all pages)
   std::string bake_cache;      // hit or miss ("" where nothing is baked, or no cache)
   size_t texture_bytes = 0;
   size_t geometry_bytes = 0;   // the variant's own extra vertex data
@@ -21,6 +23,7 @@ struct PrepareStats {
   size_t programs = 0, programs_from_cache = 0;  // the programs the case uses, and how many the cache had
   std::vector<uint32_t> lights_per_object;  // lights each object's program evaluates (0: reads none)
   std::string draw_note;         // what culling left: objects drawn, lights per object, programs
+  std::string bake_note;         // what a bake did: texels and shadow rays, and their rates
 };
 
 enum class Pass {
@@ -42,7 +45,8 @@ class Variant {
 
 // Which model a variant evaluates on the GPU, so that the stress suite can score it against the same
 // model in double precision (docs/robustness.md). Baked: the GPU only filters what the CPU computed.
-enum class VariantModel { PerVertexLambert, PerVertexBlinnPhong, PerPixelBlinnPhong, Baked };
+// BakedPlusSpecular: the bake plus per-pixel Blinn-Phong specular (lightmap-spec).
+enum class VariantModel { PerVertexLambert, PerVertexBlinnPhong, PerPixelBlinnPhong, Baked, BakedPlusSpecular };
 
 struct VariantInfo {
   std::string name;
@@ -51,6 +55,8 @@ struct VariantInfo {
   VariantModel model;
   // Whether the program reads lights, so that --specialize means something for it (else `n/a`).
   bool reads_lights() const { return model != VariantModel::Baked; }
+  // Whether it bakes a lightmap, so that --lightmap-density means something for it.
+  bool bakes() const { return model == VariantModel::Baked || model == VariantModel::BakedPlusSpecular; }
 };
 const std::vector<VariantInfo>& variant_registry();
 const VariantInfo* find_variant(const std::string& name);

@@ -105,6 +105,9 @@ class GpuLights {
   double upload_ms_ = 0.0;
 };
 
+// The lightmap's texel density where --lightmap-density gives none (texels per world unit).
+constexpr double kDefaultLightmapDensity = 32.0;
+
 // Everything a variant reads of the scene on the GPU, plus the camera.
 struct SceneGpu {
   const Scene& scene;                     // geometry, materials, camera, G (its `lights` unused)
@@ -119,6 +122,8 @@ struct SceneGpu {
   bool cull_lights = true;                // each object shaded by the lights that reach it (--no-cull: all)
   bool frustum_cull = true;               // objects outside the view not drawn (--no-frustum-cull: all)
   BlobCache* bakes = nullptr;             // the run's cache of baked lightmaps (null: every case bakes)
+  double lightmap_density = kDefaultLightmapDensity;  // texels per world unit of a lightmap's atlas
+  bool lightmap_float32 = false;          // store the lightmap as RGBA32F (default RGBA16F)
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

@@ -79,10 +79,11 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const CsvTable t = parse_csv(test::read_file(out + "/stress.csv"), "stress.csv");
   const auto rows = rows_by_case(t);
-  ASSERT_EQ(rows.size(), 8u * 4u);  // every setting through every registered variant
+  ASSERT_EQ(rows.size(), 8u * 5u);  // every setting through every registered variant
   for (const auto& [id, c] : rows) {
-    if (c.at("status") == "skipped") {  // the chart baker needs analytic surfaces: not the mesh settings
-      EXPECT_EQ(c.at("variant"), "lightmap") << id;
+    const bool baked = c.at("variant") == "lightmap" || c.at("variant") == "lightmap-spec";
+    if (c.at("status") == "skipped") {  // a mesh without charts: nothing to bake
+      EXPECT_TRUE(baked) << id;
       EXPECT_NE(c.at("note").find("no lightmap chart"), std::string::npos) << id;
       continue;
     }
@@ -90,7 +91,7 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
     EXPECT_EQ(c.at("inf_pixels"), "0") << id;
     EXPECT_EQ(c.at("reference_non_finite"), "0") << id;
     EXPECT_GT(std::stoul(c.at("scored_pixels")), 1000u) << id;
-    if (c.at("variant") == "lightmap") {
+    if (baked) {
       EXPECT_EQ(c.at("status"), "census") << id;
     } else if (c.at("camera_relative") == "1") {
       EXPECT_EQ(c.at("status"), "pass") << id;

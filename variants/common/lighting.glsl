@@ -101,3 +101,15 @@ vec3 shade_blinn_phong(vec3 p, vec3 n, vec3 e, Material m) {
   shade_blinn_phong_terms(p, n, e, m, ambient_diffuse, specular);
   return ambient_diffuse + specular;
 }
+
+// The specular part alone, sum att Ls Ms (N.H)^s where N.L > 0: what lightmap-spec adds to its bake.
+vec3 shade_specular(vec3 p, vec3 n, vec3 e, Material m) {
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < NUM_LIGHTS; ++i) {
+    float att;
+    vec3 l = light_vector(LIGHT(i), p, n, att);
+    if (dot(n, l) > 0.0)
+      specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * blinn_phong_factor(n, l, e, m.specular_shininess.w));
+  }
+  return specular;
+}

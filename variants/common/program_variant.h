@@ -28,6 +28,7 @@ class ProgramVariant : public Variant {
   virtual void bind_extra() const {}
   // False for a variant whose program reads no lights (its specialisation is n/a: nothing is folded).
   virtual bool reads_lights() const { return true; }
+  GLuint vao() const { return vao_; }  // the case's vertex array (prepare_extra may add attributes)
 
  private:
   // The objects one program draws: under light culling, those reached by the same number of lights,

@@ -1,6 +1,6 @@
 #pragma once
-// Lightmap baking behind one interface, so that the atlas and the baker can grow (a later issue) without
-// touching the variant. A baker turns a scene into one RGB chart per object.
+// Lightmap baking behind one interface, so that the variant does not depend on how charts are made or
+// baked. The atlas baker bakes every chart of a scene's atlas (variants/lightmap/atlas.h).
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,11 +10,15 @@
 namespace shadebench {
 
 struct BakedLightmap {
-  int texels_u = 0, texels_v = 0;     // size of every layer
-  int layers = 0;                     // one per object
-  std::vector<float> rgba;            // layers * texels_v * texels_u * 4, layer-major, row 0 = chart v = 0
-  // Per object: texture coordinate = chart_uv * scale + offset (maps chart [0,1] onto texel centres).
-  std::vector<glm::vec4> chart_transform;  // xy = scale, zw = offset
+  int width = 0, height = 0, pages = 0;  // every page's size, and how many
+  std::vector<float> rgba;               // pages * height * width * 4, page-major, row 0 = t = 0; alpha 1
+  // Per texel: 1 baked, 2 a gutter texel filled by dilation, 0 empty (no chart's).
+  std::vector<uint8_t> coverage;
+  // Per vertex of every object, object after object: its lightmap coordinate (s, t, page).
+  std::vector<glm::vec3> coordinates;
+  size_t covered_texels = 0;  // texels some triangle touches
+  size_t shadow_rays = 0;     // cast by the bake (0 without shadows)
+  double utilization() const;  // covered texels over the pages' texels (xatlas's definition)
 };
 
 class LightmapBaker {
@@ -25,9 +29,11 @@ class LightmapBaker {
   virtual BakedLightmap bake(const Scene& scene, const std::vector<Light>& lights) const = 0;
 };
 
-// Bakes G Ma + sum att (La Ma + Ld Md max(N.L, 0)) at the texel centres of each object's chart, on the
-// exact analytic surface (latitude-longitude charts for spheres, planar charts for rectangles), in
-// double precision, on all cores.
-std::unique_ptr<LightmapBaker> make_chart_baker(int texels_per_side);
+// Bakes G Ma + sum att (La Ma + Ld Md max(N.L, 0)) at one sample per covered texel of the scene's atlas
+// at `density` texels per world unit: on the exact analytic surface where the object has one, else on
+// the interpolated mesh; with the scene's shadows, one shadow ray per light and texel (a shadowed
+// light keeps its ambient term). Double precision, all cores; then each chart's gutter is filled
+// by dilation from its covered texels.
+std::unique_ptr<LightmapBaker> make_atlas_baker(double density);
 
 }  // namespace shadebench

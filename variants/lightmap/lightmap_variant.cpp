@@ -1,5 +1,7 @@
-// The lightmap variant: bakes once per case (bake_ms), uploads an RGBA16F texture array with one layer
-// per object (texture_bytes), and draws with a single lookup per fragment.
+// The lightmap variants: bake the scene's atlas once per (geometry, lights, density, shadows) through the
+// run's bake cache (bake_ms), upload it as an RGBA16F (or RGBA32F) texture array with one layer per
+// page (texture_bytes), and draw with one bilinear lookup per fragment; lightmap-spec adds per-pixel
+// specular from the lights.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,78 +14,112 @@
 
 namespace shadebench {
 namespace {
-constexpr int kTexelsPerSide = 256;  // per object chart; the later atlas issue makes this a choice
-constexpr GLuint kChartBinding = 2;
-
 class LightmapVariant : public ProgramVariant {
  public:
-  LightmapVariant()
+  explicit LightmapVariant(bool specular)
       : ProgramVariant("variants/lightmap/lightmap.vert", "variants/lightmap/lightmap.frag",
-                       kUsePosition | kUseChartUv | kUseObject),
-        baker_(make_chart_baker(kTexelsPerSide)) {}
+                       kUsePosition | kUseObject | (specular ? kUseNormal : 0u)),
+        specular_(specular) {}
   ~LightmapVariant() override {
     if (texture_) glDeleteTextures(1, &texture_);
-    if (charts_) glDeleteBuffers(1, &charts_);
+    if (coordinates_) glDeleteBuffers(1, &coordinates_);
   }
-  std::string unsupported_reason(const Scene& scene) const override { return baker_->unsupported_reason(scene); }
+  std::string unsupported_reason(const Scene& scene) const override { return make_atlas_baker(1.0)->unsupported_reason(scene); }
 
  protected:
-  bool reads_lights() const override { return false; }  // the bake read them
+  bool reads_lights() const override { return specular_; }  // the plain lightmap's bake read them
+  void add_defines(const SceneGpu&, ShaderDefines& defines) const override {
+    if (specular_) defines.push_back({"LIGHTMAP_SPECULAR", "1"});
+  }
   void prepare_extra(const SceneGpu& scene, PrepareStats& stats) override {
     auto t0 = std::chrono::steady_clock::now();
     BakedLightmap map = bake_or_load(scene, stats);
     auto t1 = std::chrono::steady_clock::now();
     stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    stats.atlas_utilization = map.utilization();
+    stats.lightmap_texels = static_cast<size_t>(map.width) * map.height * map.pages;
 
     // Trap: RGBA16F overflows past 65504 and flushes below 6e-8, so a scene lit at 1e6 or 1e-6 would
-    // bake to Inf or 0. Each layer is stored divided by its largest value and multiplied back when read.
-    const size_t layer_floats = static_cast<size_t>(map.texels_u) * map.texels_v * 4;
-    std::vector<glm::vec4> charts;
-    for (int layer = 0; layer < map.layers; ++layer) {
-      float* texels = map.rgba.data() + layer * layer_floats;
+    // bake to Inf or 0. Each page is stored divided by its largest value and multiplied back when read.
+    const size_t page_floats = static_cast<size_t>(map.width) * map.height * 4;
+    std::vector<float> scale(static_cast<size_t>(map.pages), 1.0f);
+    for (int page = 0; page < map.pages; ++page) {
+      float* texels = map.rgba.data() + page * page_floats;
       float peak = 0.0f;
-      for (size_t i = 0; i < layer_floats; ++i)
+      for (size_t i = 0; i < page_floats; ++i)
         if (i % 4 != 3) peak = std::max(peak, texels[i]);
-      const float scale = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
-      for (size_t i = 0; i < layer_floats; ++i)
-        if (i % 4 != 3) texels[i] /= scale;
-      charts.push_back(map.chart_transform[static_cast<size_t>(layer)]);
-      charts.push_back(glm::vec4(scale, 0.0f, 0.0f, 0.0f));
+      scale[static_cast<size_t>(page)] = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
+      for (size_t i = 0; i < page_floats; ++i)
+        if (i % 4 != 3) texels[i] /= scale[static_cast<size_t>(page)];
     }
+    const GLenum format = scene.lightmap_float32 ? GL_RGBA32F : GL_RGBA16F;
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
-    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGBA16F, map.texels_u, map.texels_v, map.layers);
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, map.texels_u, map.texels_v, map.layers, GL_RGBA, GL_FLOAT, map.rgba.data());
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, format, map.width, map.height, map.pages);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, map.width, map.height, map.pages, GL_RGBA, GL_FLOAT, map.rgba.data());
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);  // latitude-longitude charts wrap in u
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);  // gutters keep charts apart
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glGenBuffers(1, &charts_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, charts_);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(charts.size() * sizeof(glm::vec4)), charts.data(),
-                 GL_STATIC_DRAW);
+
+    // Each vertex's (s, t, page, scale), in the geometry's own vertex order (arrays: per triangle corner).
+    const Scene& s = scene.scene;
+    std::vector<glm::vec4> coords;
+    size_t base = 0;
+    for (const SceneObject& o : s.objects) {
+      auto add = [&](uint32_t v) {
+        const glm::vec3 c = map.coordinates[base + v];
+        coords.emplace_back(c, scale[static_cast<size_t>(c.z)]);
+      };
+      if (scene.geometry.path() == DrawPath::Arrays)
+        for (uint32_t i : o.mesh.indices) add(i);
+      else
+        for (uint32_t v = 0; v < o.mesh.positions.size(); ++v) add(v);
+      base += o.mesh.positions.size();
+    }
+    glGenBuffers(1, &coordinates_);
+    glBindBuffer(GL_ARRAY_BUFFER, coordinates_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(coords.size() * sizeof(glm::vec4)), coords.data(), GL_STATIC_DRAW);
+    glBindVertexArray(vao());
+    glEnableVertexAttribArray(kChartUv);
+    glVertexAttribPointer(kChartUv, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
     glFinish();
     stats.upload_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-    stats.texture_bytes = static_cast<size_t>(map.texels_u) * map.texels_v * map.layers * 8;  // RGBA16F
+    stats.texture_bytes = stats.lightmap_texels * (scene.lightmap_float32 ? 16 : 8);
+    stats.geometry_bytes += coords.size() * sizeof(glm::vec4);
   }
   void bind_extra() const override {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kChartBinding, charts_);
   }
 
  private:
   // From the run's bake cache when it holds this bake, else baked and stored there.
   BakedLightmap bake_or_load(const SceneGpu& scene, PrepareStats& stats) const {
-    if (!scene.bakes) return baker_->bake(scene.scene, scene.light_list);
-    const uint64_t key = bake_key(scene.scene, scene.light_list, kTexelsPerSide);
+    const auto baker = make_atlas_baker(scene.lightmap_density);
+    auto bake = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      BakedLightmap map = baker->bake(scene.scene, scene.light_list);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char note[200];
+      const int n = std::snprintf(note, sizeof note, "baked %zu texels in %.0f ms (%.3g M texels/s)", map.covered_texels, s * 1e3,
+                                  map.covered_texels / s / 1e6);
+      if (map.shadow_rays && n > 0 && static_cast<size_t>(n) < sizeof note)
+        std::snprintf(note + n, sizeof note - static_cast<size_t>(n), ", %zu shadow rays (%.3g M rays/s)", map.shadow_rays,
+                      map.shadow_rays / s / 1e6);
+      stats.bake_note = note;
+      return map;
+    };
+    if (!scene.bakes) return bake();
+    const uint64_t key = bake_key(scene.scene, scene.light_list, scene.lightmap_density);
     if (auto bytes = scene.bakes->load(key, "sblm"))
       if (auto map = deserialize_lightmap(*bytes)) {
         stats.bake_cache = "hit";
         return std::move(*map);
       }
     stats.bake_cache = "miss";
-    BakedLightmap map = baker_->bake(scene.scene, scene.light_list);
+    BakedLightmap map = bake();
     try {
       scene.bakes->store(key, "sblm", serialize_lightmap(map));
     } catch (const std::exception& e) {
@@ -92,11 +128,12 @@ class LightmapVariant : public ProgramVariant {
     return map;
   }
 
-  std::unique_ptr<LightmapBaker> baker_;
-  GLuint texture_ = 0, charts_ = 0;
+  bool specular_;
+  GLuint texture_ = 0, coordinates_ = 0;
 };
 }  // namespace
 
-std::unique_ptr<Variant> make_lightmap_variant() { return std::make_unique<LightmapVariant>(); }
+std::unique_ptr<Variant> make_lightmap_variant() { return std::make_unique<LightmapVariant>(false); }
+std::unique_ptr<Variant> make_lightmap_spec_variant() { return std::make_unique<LightmapVariant>(true); }
 
 }  // namespace shadebench

@@ -79,6 +79,9 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --guards auto|all    trap guards: those the scene can reach (default), or all (results.csv guards)
   --specialize LIST    uniform (default: lights and materials read from buffers) and/or constant
                        (their values folded into the program); a sweep axis (specialization column)
+  --lightmap-density LIST  texels per world unit of the lightmap's atlas (default 32); a sweep
+                       axis of the variants that bake (lightmap_density column)
+  --lightmap-format rgba16f|rgba32f  how the lightmap is stored (default rgba16f)
   --no-program-cache   every case compiles its own programs (default: one per distinct source)
   --no-cull            every light evaluated for every object (default: only the lights that reach
                        it, under uniform; lights_shaded_avg says how many)
@@ -154,6 +157,18 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
     else if (a == "--specialize") {
       c.specializations.clear();
       for (const auto& name : parse_name_list(a, value())) c.specializations.push_back(parse_specialization(name));
+    } else if (a == "--lightmap-density") {
+      c.lightmap_densities.clear();
+      for (const auto& text : parse_name_list(a, value())) {
+        const double d = parse_number(a, text);
+        if (!(d >= 0.25 && d <= 1024))
+          throw InputError("--lightmap-density: " + text + " is outside 0.25 to 1024 texels per world unit");
+        c.lightmap_densities.push_back(d);
+      }
+    } else if (a == "--lightmap-format") {
+      const std::string& f = value();
+      if (f != "rgba16f" && f != "rgba32f") throw InputError("--lightmap-format: unknown format '" + f + "' (known: rgba16f, rgba32f)");
+      c.lightmap_float32 = f == "rgba32f";
     } else if (a == "--no-program-cache") c.program_cache = false;
     else if (a == "--no-cull") c.cull_lights = false;
     else if (a == "--no-frustum-cull") c.frustum_cull = false;
@@ -216,7 +231,7 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
       if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
     v = out;
   };
-  dedupe(c.scenes), dedupe(c.variants), dedupe(c.triangles), dedupe(c.lights), dedupe(c.sizes), dedupe(c.specializations);
+  dedupe(c.scenes), dedupe(c.variants), dedupe(c.triangles), dedupe(c.lights), dedupe(c.sizes), dedupe(c.specializations), dedupe(c.lightmap_densities);
   return c;
 }
 

@@ -118,7 +118,7 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   const nlohmann::json none;
   const auto& cb = base.meta.contains("config") ? base.meta["config"] : none;
   const auto& cn = fresh.meta.contains("config") ? fresh.meta["config"] : none;
-  for (const char* key : {"guards", "light_culling", "frustum_culling", "camera_relative"}) {
+  for (const char* key : {"guards", "light_culling", "frustum_culling", "camera_relative", "lightmap_format"}) {
     const nlohmann::json a = cb.is_object() && cb.contains(key) ? cb[key] : none, b = cn.is_object() && cn.contains(key) ? cn[key] : none;
     if (a != b)
       throw InputError("compare: the runs differ in config." + std::string(key) + " (" + a.dump() + " in " + base.dir + ", " + b.dump() +

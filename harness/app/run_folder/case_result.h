@@ -35,6 +35,9 @@ struct CaseResult {
   std::optional<double> compile_ms, upload_ms, bake_ms;
   std::string bake_cache;  // hit or miss where a lightmap was baked (bake_ms is the load time on a hit)
   std::optional<size_t> texture_bytes, geometry_bytes;
+  std::optional<double> lightmap_density;   // texels per world unit, where the variant bakes
+  std::optional<double> atlas_utilization;  // covered texels over the atlas's texels
+  std::optional<size_t> lightmap_texels;    // the atlas's texels, all pages
   std::optional<double> lights_shaded_avg;
   std::string guards;  // the trap guards compiled in, ';'-separated (docs/design.md, Conventions)
   std::string specialization;  // uniform, constant or n/a (docs/design.md, Specialisation)

@@ -141,6 +141,9 @@ const std::vector<Column>& columns() {
       {"bake_cache", [](const R& r, const S&) { return r.bake_cache; }, [](R& r, const C& c) { r.bake_cache = c.text; }},
       {"texture_bytes", [](const R& r, const S&) { return opt(r.texture_bytes); }, [](R& r, const C& c) { r.texture_bytes = c.opt_count(); }},
       {"geometry_bytes", [](const R& r, const S&) { return opt(r.geometry_bytes); }, [](R& r, const C& c) { r.geometry_bytes = c.opt_count(); }},
+      {"lightmap_density", [](const R& r, const S&) { return opt(r.lightmap_density); }, [](R& r, const C& c) { r.lightmap_density = c.opt_number(); }},
+      {"lightmap_texels", [](const R& r, const S&) { return opt(r.lightmap_texels); }, [](R& r, const C& c) { r.lightmap_texels = c.opt_count(); }},
+      {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
       {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
@@ -359,7 +362,8 @@ RunFolder read_run_folder(const std::string& dir) {
   if (schema != kRunSchema)
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
                      std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)"
-                                   : schema == 4 ? " (schema 5 added the bake_cache column)" : "") +
+                                   : schema == 4 ? " (schema 5 added the bake_cache column)"
+                                   : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)" : "") +
                      ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 

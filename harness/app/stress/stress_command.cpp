@@ -93,6 +93,7 @@ ReferenceOptions model_options(VariantModel m) {
     case VariantModel::PerVertexLambert: return {LightingTerms::Lambert, true, true};
     case VariantModel::PerVertexBlinnPhong: return {LightingTerms::BlinnPhong, true, true};
     case VariantModel::PerPixelBlinnPhong: return {LightingTerms::BlinnPhong, false, true};
+    case VariantModel::BakedPlusSpecular: return {LightingTerms::BlinnPhong, false, false};
     case VariantModel::Baked: break;
   }
   return {LightingTerms::Lambert, false, false};  // the baker's model, per pixel on the exact surfaces
@@ -103,6 +104,7 @@ const char* model_name(VariantModel m) {
     case VariantModel::PerVertexLambert: return "lambert per vertex";
     case VariantModel::PerVertexBlinnPhong: return "blinn-phong per vertex";
     case VariantModel::PerPixelBlinnPhong: return "blinn-phong per pixel";
+    case VariantModel::BakedPlusSpecular: return "baked lambert + specular per pixel";
     case VariantModel::Baked: break;
   }
   return "baked lambert";
@@ -240,7 +242,7 @@ int run_stress(const std::vector<std::string>& args) {
       const Score s = score(gpu, ref->second);
       const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
       const size_t nan = census.nan_pixels, inf = census.inf_pixels;
-      const bool bounded = v->model != VariantModel::Baked;
+      const bool bounded = !v->bakes();
       const double bound = 2.0 * s.f32 + s.allowance + s.sampling;
       const double ratio = bound > 0 ? s.error / bound : (s.error == 0 ? 0.0 : INFINITY);
       std::string status, note;

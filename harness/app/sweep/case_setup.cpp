@@ -34,7 +34,9 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
                                                     plan_.all_guards,
                                                     c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform,
                                                     plan_.program_cache ? &programs_ : nullptr, plan_.cull_lights,
-                                                    plan_.frustum_cull, &bakes_});
+                                                    plan_.frustum_cull, &bakes_,
+                                                    c.lightmap_density > 0 ? c.lightmap_density : kDefaultLightmapDensity,
+                                                    plan_.lightmap_float32});
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -80,12 +82,16 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   if (draw == DrawChoice::Auto) {
     auto a = prepare_on(c, DrawPath::Arrays), e = prepare_on(c, DrawPath::Elements);
     count(*a), count(*e);
+    // The bake is the first preparation's (the second loads it from the run's cache): what the case paid.
+    e->stats.bake_ms = a->stats.bake_ms, e->stats.bake_cache = a->stats.bake_cache;
+    e->stats.bake_note = a->stats.bake_note;
     owned = probe(c, *a, *e, result) == DrawPath::Arrays ? std::move(a) : std::move(e);
   } else {
     owned = prepare_on(c, draw == DrawChoice::Elements ? DrawPath::Elements : DrawPath::Arrays);
     count(*owned);
   }
   auto add_note = [&](const std::string& n) { result.note += (result.note.empty() ? "" : "; ") + n; };
+  if (!owned->stats.bake_note.empty()) add_note(owned->stats.bake_note);
   if (!owned->stats.draw_note.empty()) add_note(owned->stats.draw_note);
   if (programs > 0 && from_cache == programs) add_note("programs from the program cache");
   else if (from_cache > 0) add_note(std::to_string(from_cache) + " of " + std::to_string(programs) + " programs from the program cache");
@@ -95,6 +101,8 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   result.upload_ms = p.geometry->upload_ms() + p.gpu_lights->upload_ms() + p.stats.upload_ms;
   if (p.stats.bake_ms >= 0) result.bake_ms = p.stats.bake_ms;
   result.bake_cache = p.stats.bake_cache;
+  if (p.stats.atlas_utilization >= 0) result.atlas_utilization = p.stats.atlas_utilization;
+  if (p.stats.lightmap_texels) result.lightmap_texels = p.stats.lightmap_texels;
   result.texture_bytes = p.stats.texture_bytes + p.geometry->texture_bytes();  // the variant's and the scene's albedo
   result.geometry_bytes = p.geometry->bytes() + p.stats.geometry_bytes;
   result.guards = p.stats.guards;

@@ -36,6 +36,8 @@ nlohmann::json SweepConfig::to_json() const {
           {"camera_relative", camera_relative},
           {"guards", all_guards ? "all" : "auto"},
           {"specializations", spec_list},
+          {"lightmap_densities", lightmap_densities},
+          {"lightmap_format", lightmap_float32 ? "rgba32f" : "rgba16f"},
           {"program_cache", program_cache},
           {"light_culling", cull_lights},
           {"frustum_culling", frustum_cull}};

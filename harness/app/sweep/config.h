@@ -46,6 +46,9 @@ struct SweepConfig {
   bool all_guards = false;                 // --guards all: every trap guard compiled in (default auto: those the scene can reach)
   // --specialize: a sweep axis (docs/design.md, Specialisation); uniform alone by default.
   std::vector<Specialization> specializations = {Specialization::Uniform};
+  // --lightmap-density: a sweep axis of the lightmap variants (texels per world unit).
+  std::vector<double> lightmap_densities = {kDefaultLightmapDensity};
+  bool lightmap_float32 = false;           // --lightmap-format rgba32f (default rgba16f)
   bool program_cache = true;               // --no-program-cache: every case compiles its own programs
   bool cull_lights = true;                 // --no-cull: every light evaluated everywhere
   bool frustum_cull = true;                // --no-frustum-cull: every object drawn

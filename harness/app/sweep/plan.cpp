@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "harness/core/csv.h"
 #include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
 #include "scenes/generators.h"
@@ -32,9 +33,12 @@ std::string list_text(const std::vector<size_t>& v) {
 }  // namespace
 
 std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size,
-                    const std::string& specialization) {
+                    const std::string& specialization, double lightmap_density) {
   const bool shown = specialization != "uniform" && specialization != "n/a";
+  std::string density;
+  if (lightmap_density > 0 && lightmap_density != kDefaultLightmapDensity) density = "-d" + format_number(lightmap_density);
   return scene + "-t" + std::to_string(triangles) + "-l" + std::to_string(lights) + "-" + variant + (shown ? "-" + specialization : "") +
+         density +
          "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
@@ -45,6 +49,7 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   plan.program_cache = c.program_cache;
   plan.cull_lights = c.cull_lights;
   plan.frustum_cull = c.frustum_cull;
+  plan.lightmap_float32 = c.lightmap_float32;
   if (!c.ref_cache_dir.empty())
     plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
   for (const auto& name : c.scenes) {
@@ -93,7 +98,10 @@ SweepPlan plan_sweep(const SweepConfig& c) {
               const bool applies = find_variant(v)->reads_lights();
               if (!applies && sp != c.specializations.front()) continue;
               const std::string name = applies ? to_string(sp) : "n/a";
-              plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, name, case_id(spec.name, t ? t : exact, l, v, size, name)});
+              // A variant that bakes nothing has no density: one case, not one per density.
+              const bool bakes = find_variant(v)->bakes();
+              for (double d : bakes ? c.lightmap_densities : std::vector<double>{0.0})
+                plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, name, d, case_id(spec.name, t ? t : exact, l, v, size, name, d)});
             }
     }
   }

@@ -20,6 +20,7 @@ struct PlannedCase {
   Size size;
   std::string variant;
   std::string specialization;  // uniform, constant, or n/a (a variant whose program reads no lights)
+  double lightmap_density = 0.0;  // texels per world unit; 0: the variant bakes no lightmap
   std::string id;  // stable, from the configuration
 };
 
@@ -30,13 +31,15 @@ struct SweepPlan {
   bool all_guards = false;
   bool program_cache = true;
   bool cull_lights = true, frustum_cull = true;
+  bool lightmap_float32 = false;
   std::string bake_cache_dir;  // beside the reference cache (results/.cache/lightmap); empty: memory only
 };
 
 // Throws InputError naming the option or the scene file's field.
 SweepPlan plan_sweep(const SweepConfig& config);
-// The specialisation appears in the id only when it is not the default (uniform, or n/a).
+// The specialisation and the lightmap density appear in the id only when not the default (uniform or
+// n/a; kDefaultLightmapDensity or none).
 std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size,
-                    const std::string& specialization = "uniform");
+                    const std::string& specialization = "uniform", double lightmap_density = 0.0);
 
 }  // namespace shadebench

@@ -36,6 +36,7 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   r.scene = plan.scenes[c.scene].name;
   r.variant = c.variant;
   r.specialization = c.specialization;
+  if (c.lightmap_density > 0) r.lightmap_density = c.lightmap_density;
   r.backend = to_string(config.backend);
   r.renderer = info.renderer;
   r.clock = config.time ? to_string(clock) : "";

@@ -12,7 +12,7 @@
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kReferenceVersion = 3;  // bump when the reference's output changes: invalidates caches
+constexpr uint32_t kReferenceVersion = 4;  // bump when the reference's output changes: invalidates caches
 
 void hash_bytes(uint64_t& h, const void* data, size_t n) {  // FNV-1a, 64 bit
   const unsigned char* p = static_cast<const unsigned char*>(data);
@@ -34,7 +34,8 @@ glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec
 }
 
 glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye,
-                           const std::vector<FrameLight<double>>& lights, const ReferenceOptions& options) {
+                           const std::vector<FrameLight<double>>& lights, const ReferenceOptions& options,
+                           const unsigned char* lit) {
   const SceneObject& o = scene.objects[hit.object];
   const Material& m = o.material;
   const glm::dvec3 g(scene.global_ambient);
@@ -53,7 +54,7 @@ glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm:
   glm::dvec3 albedo(1.0);
   if (scene.albedo && !m.albedo_path.empty()) albedo = scene.albedo->sample_linear(hit.uv.x, hit.uv.y);
   const glm::dvec3 pf = hit.p - eye;
-  return shade_model<double>(pf, hit.n, glm::normalize(-pf), m, g, lights, scene.min_light_distance, options.terms, albedo);
+  return shade_model<double>(pf, hit.n, glm::normalize(-pf), m, g, lights, scene.min_light_distance, options.terms, albedo, lit);
 }
 
 ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& lights, int width, int height, int spp,
@@ -66,7 +67,9 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
   const CameraRays rays(scene.camera, width, height);
   const SceneCaster caster(scene, options.mesh_surfaces || options.per_vertex);
   const auto frame = frame_lights<double>(lights, rays.origin);
+  if (scene.shadows && options.per_vertex) throw std::logic_error("per-vertex reference with shadows");
   parallel_rows(height, [&](int j) {
+        std::vector<unsigned char> lit(lights.size(), 1);
         for (int i = 0; i < width; ++i) {
           glm::dvec3 sum(0.0);
           int centre_object = -1;
@@ -75,7 +78,9 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
               glm::dvec3 d = rays.direction(i + (sx + 0.5) / spp, j + (sy + 0.5) / spp);
               SurfaceHit hit = caster.cast(rays.origin, d);
               if (spp == 1) centre_object = hit.object;
-              if (hit.object >= 0) sum += reference_color(scene, hit, rays.origin, frame, options);
+              if (hit.object < 0) continue;
+              if (scene.shadows) shadow_rays(caster, scene, lights, hit.p, hit.n, lit.data());
+              sum += reference_color(scene, hit, rays.origin, frame, options, scene.shadows ? lit.data() : nullptr);
             }
           sum /= static_cast<double>(spp * spp);
           float* px = &out.color.pixels[(static_cast<size_t>(j) * width + i) * 4];
@@ -103,6 +108,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
   hash_value(h, height);
   hash_value(h, spp);
   hash_value(h, scene.cull_back_faces);
+  hash_value(h, scene.shadows);
   hash_value(h, scene.global_ambient);
   const Camera& c = scene.camera;
   for (const auto& v : {c.position, c.target, c.up}) hash_value(h, v);

@@ -3,6 +3,7 @@
 // exact analytic surfaces or on the meshes themselves (MeshCaster), in double precision.
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -30,11 +31,21 @@ struct SurfaceHit {
   glm::dvec3 barycentric{0.0};
 };
 
+// Which lights reach `p` (world) with unit normal `n`, one shadow ray each, from p moved off the surface
+// by kShadowBiasFraction times the scene's size so that a surface never shadows itself. lit[k] = 1: reached.
+constexpr double kShadowBiasFraction = 1e-4;  // of the scene's bounding radius: above float's error where Embree casts
+class SceneCaster;
+void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p,
+                 const glm::dvec3& n, unsigned char* lit);
+
 class SceneCaster {
  public:
   // `mesh_surfaces`: intersect every object's tessellation, even where it has an analytic surface.
   SceneCaster(const Scene& scene, bool mesh_surfaces = false);
   SurfaceHit cast(const glm::dvec3& origin, const glm::dvec3& direction) const;
+  // A shadow ray: whether any surface lies on the ray in (0, t_max), whichever way it faces (a mesh's
+  // back faces are skipped where the scene culls them: a closed mesh is entered through a front face).
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_max) const;
 
  private:
   const Scene& scene_;

@@ -61,14 +61,17 @@ T specular_power(T n_dot_h, T s) {
 // The colour at point p (frame coordinates) with unit normal n and unit eye vector e. `albedo`
 // multiplies Ma and Md. d_min: attenuation and L use max(d, d_min), and L = n within d_min (a light on
 // the surface stays finite); specular is 0 where |L + E|^2 < 1e-10 (L = -E has no half vector).
+// `lit`, where given, says per light whether it reaches p: a shadowed light keeps its ambient term only.
 template <class T>
 glm::tvec3<T> shade_model(const glm::tvec3<T>& p, const glm::tvec3<T>& n, const glm::tvec3<T>& e, const Material& m,
                           const glm::tvec3<T>& global_ambient, const std::vector<FrameLight<T>>& lights, T d_min,
-                          LightingTerms terms, const glm::tvec3<T>& albedo = glm::tvec3<T>(1)) {
+                          LightingTerms terms, const glm::tvec3<T>& albedo = glm::tvec3<T>(1),
+                          const unsigned char* lit = nullptr) {
   const glm::tvec3<T> ma = glm::tvec3<T>(m.ambient) * albedo, md = glm::tvec3<T>(m.diffuse) * albedo, ms(m.specular);
   const T s = static_cast<T>(m.shininess);
   glm::tvec3<T> c = global_ambient * ma;
-  for (const FrameLight<T>& light : lights) {
+  for (size_t k = 0; k < lights.size(); ++k) {
+    const FrameLight<T>& light = lights[k];
     glm::tvec3<T> l;
     T att = 1;
     if (light.point) {
@@ -82,17 +85,17 @@ glm::tvec3<T> shade_model(const glm::tvec3<T>& p, const glm::tvec3<T>& n, const 
       l = light.position;
     }
     const T n_dot_l = glm::dot(n, l);
-    glm::tvec3<T> lit = light.ambient * ma;
-    if (n_dot_l > T(0)) {
-      lit += light.diffuse * md * n_dot_l;
+    glm::tvec3<T> lit_color = light.ambient * ma;
+    if (n_dot_l > T(0) && (!lit || lit[k])) {
+      lit_color += light.diffuse * md * n_dot_l;
       if (terms == LightingTerms::BlinnPhong) {
         const glm::tvec3<T> sum = l + e;
         const T len2 = glm::dot(sum, sum);
         const T spec = len2 < T(kMinHalfVectorLength2) ? T(0) : specular_power(glm::dot(n, sum / std::sqrt(len2)), s);
-        lit += light.specular * ms * spec;
+        lit_color += light.specular * ms * spec;
       }
     }
-    c += att * lit;
+    c += att * lit_color;
   }
   return c;
 }

@@ -1,0 +1,262 @@
+#include "variants/lightmap/atlas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace shadebench {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxPages = 64;
+
+struct ChartBox {
+  glm::dvec2 min{0.0}, max{1.0};  // in chart coordinates
+  glm::dvec2 world{1.0};          // the world size the box spans
+};
+
+// An object's charts: analytic ones span [0, 1]^2 of their chart coordinate; a mesh's are in world units.
+std::vector<ChartBox> object_charts(const SceneObject& o) {
+  if (o.chart == ChartKind::Planar)
+    if (const auto* r = std::get_if<AnalyticRectangle>(&o.surface)) return {{{0, 0}, {1, 1}, {2 * r->half_u, 2 * r->half_v}}};
+  if (o.chart == ChartKind::LatitudeLongitude)
+    if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) return {{{0, 0}, {1, 1}, {2 * kPi * s->radius, kPi * s->radius}}};
+  std::vector<ChartBox> out;
+  if (o.chart == ChartKind::None && !o.mesh.chart_uvs.empty())
+    for (const auto& c : o.mesh_charts) out.push_back({c.min, c.max, c.max - c.min});
+  return out;
+}
+
+double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
+
+// The point of triangle (a, b, c) nearest p, as barycentrics.
+glm::dvec3 nearest_barycentric(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, double& dist2) {
+  const double area = cross2(b - a, c - a);
+  const glm::dvec3 inside(cross2(b - p, c - p) / area, cross2(c - p, a - p) / area, cross2(a - p, b - p) / area);
+  if (inside.x >= 0 && inside.y >= 0 && inside.z >= 0) {
+    dist2 = 0.0;
+    return inside;
+  }
+  const glm::dvec2 corner[3] = {a, b, c};
+  glm::dvec3 best(1, 0, 0);
+  dist2 = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < 3; ++e) {
+    const glm::dvec2 u = corner[e], v = corner[(e + 1) % 3], d = v - u;
+    const double len2 = glm::dot(d, d);
+    const double t = len2 > 0 ? std::clamp(glm::dot(p - u, d) / len2, 0.0, 1.0) : 0.0;
+    const glm::dvec2 q = u + t * d;
+    const double d2 = glm::dot(p - q, p - q);
+    if (d2 < dist2) {
+      dist2 = d2;
+      best = glm::dvec3(0.0);
+      best[e] = 1.0 - t;
+      best[(e + 1) % 3] = t;
+    }
+  }
+  return best;
+}
+
+// Every texel the triangle's interior overlaps (an overlap of zero area does not count) gets the
+// triangle, sampled at the texel centre or, outside it, at the nearest point inside; the nearest wins.
+void rasterise(AtlasChart& c, std::vector<float>& best, int32_t tri, glm::dvec2 q[3]) {
+  const double area = cross2(q[1] - q[0], q[2] - q[0]);
+  if (!(std::abs(area) > 1e-12)) return;  // no area in the chart: nothing of it is visible in the lightmap
+  const double sign = area > 0 ? 1.0 : -1.0;
+  const glm::dvec2 lo = glm::min(q[0], glm::min(q[1], q[2])), hi = glm::max(q[0], glm::max(q[1], q[2]));
+  const int i0 = std::max(0, static_cast<int>(std::floor(lo.x))), j0 = std::max(0, static_cast<int>(std::floor(lo.y)));
+  const int i1 = std::min(c.w - 1, static_cast<int>(std::ceil(hi.x)) - 1), j1 = std::min(c.h - 1, static_cast<int>(std::ceil(hi.y)) - 1);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      bool separated = false;
+      for (int e = 0; e < 3 && !separated; ++e) {  // an edge with every corner of the texel outside it
+        const glm::dvec2 a = q[e], d = q[(e + 1) % 3] - a;
+        separated = true;
+        for (int k = 0; k < 4 && separated; ++k) {
+          const glm::dvec2 corner(i + (k & 1), j + (k >> 1));
+          if (sign * cross2(d, corner - a) > 0) separated = false;
+        }
+      }
+      if (separated) continue;
+      double dist2 = 0.0;
+      const glm::dvec3 b = nearest_barycentric(glm::dvec2(i + 0.5, j + 0.5), q[0], q[1], q[2], dist2);
+      const size_t t = static_cast<size_t>(j) * c.w + i;
+      if (dist2 < best[t]) {
+        best[t] = static_cast<float>(dist2);
+        c.triangle[t] = tri;
+        c.bary[t] = glm::vec3(b);
+      }
+    }
+}
+
+AtlasChart raster_chart(const SceneObject& o, int object, uint32_t chart, const ChartBox& box, double density,
+                        const std::vector<uint32_t>& triangles) {
+  AtlasChart c;
+  c.object = object;
+  c.chart = chart;
+  const glm::dvec2 extent = box.max - box.min;
+  const int cw = std::max(1, static_cast<int>(std::ceil(box.world.x * density - 1e-9)));
+  const int ch = std::max(1, static_cast<int>(std::ceil(box.world.y * density - 1e-9)));
+  if (cw + 2 * kAtlasGutter > kMaxAtlasSide || ch + 2 * kAtlasGutter > kMaxAtlasSide)
+    throw std::runtime_error("object '" + o.name + "': a chart " + std::to_string(cw) + " x " + std::to_string(ch) +
+                             " texels at density " + std::to_string(density) + " does not fit a " +
+                             std::to_string(kMaxAtlasSide) + "-texel page (lower --lightmap-density)");
+  c.w = cw + 2 * kAtlasGutter;
+  c.h = ch + 2 * kAtlasGutter;
+  c.uv_min = box.min;
+  c.uv_scale = glm::dvec2(extent.x > 0 ? cw / extent.x : 0.0, extent.y > 0 ? ch / extent.y : 0.0);
+  const size_t n = static_cast<size_t>(c.w) * c.h;
+  c.triangle.assign(n, -1);
+  c.bary.assign(n, glm::vec3(0.0f));
+  std::vector<float> best(n, std::numeric_limits<float>::infinity());
+  const Mesh& m = o.mesh;
+  for (uint32_t t : triangles) {
+    glm::dvec2 q[3];
+    for (int k = 0; k < 3; ++k)
+      q[k] = (glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]) - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasGutter);
+    rasterise(c, best, static_cast<int32_t>(t), q);
+  }
+  // The footprint: covered texels grown by the gutter (Chebyshev distance).
+  c.footprint.assign(n, 0);
+  for (int j = 0; j < c.h; ++j)
+    for (int i = 0; i < c.w; ++i) {
+      if (c.triangle[static_cast<size_t>(j) * c.w + i] < 0) continue;
+      for (int y = std::max(0, j - kAtlasGutter); y <= std::min(c.h - 1, j + kAtlasGutter); ++y)
+        for (int x = std::max(0, i - kAtlasGutter); x <= std::min(c.w - 1, i + kAtlasGutter); ++x)
+          c.footprint[static_cast<size_t>(y) * c.w + x] = 1;
+    }
+  return c;
+}
+
+struct Profile {
+  std::vector<int> bottom, top;  // per column of the box: its footprint's lowest row, one past its highest (empty: bottom > top)
+};
+Profile profile_of(const AtlasChart& c) {
+  Profile p{std::vector<int>(static_cast<size_t>(c.w), c.h), std::vector<int>(static_cast<size_t>(c.w), 0)};
+  for (int j = 0; j < c.h; ++j)
+    for (int i = 0; i < c.w; ++i)
+      if (c.footprint[static_cast<size_t>(j) * c.w + i]) {
+        p.bottom[static_cast<size_t>(i)] = std::min(p.bottom[static_cast<size_t>(i)], j);
+        p.top[static_cast<size_t>(i)] = j + 1;
+      }
+  return p;
+}
+
+// Packs the charts (in `order`) into pages `width` wide: each chart drops to the lowest place its
+// footprint's column profile allows above what is packed (no footprints overlap); a chart that would
+// pass the page's top starts a new page. Returns the tallest page's height.
+int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, const std::vector<size_t>& order, int width,
+         int& pages) {
+  std::vector<int> heights(static_cast<size_t>(width), 0);
+  int page = 0, tallest = 0, page_height = 0;
+  for (size_t idx : order) {
+    AtlasChart& c = charts[idx];
+    const Profile& p = profiles[idx];
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      int best_x = 0, best_y = std::numeric_limits<int>::max();
+      for (int x = 0; x + c.w <= width; ++x) {
+        int y = 0;
+        for (int k = 0; k < c.w && y < best_y; ++k)
+          if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
+            y = std::max(y, heights[static_cast<size_t>(x + k)] - p.bottom[static_cast<size_t>(k)]);
+        if (y < best_y) best_y = y, best_x = x;
+      }
+      if (best_y + c.h > kMaxAtlasSide && attempt == 0) {  // the page is full: a new one
+        ++page;
+        std::fill(heights.begin(), heights.end(), 0);
+        page_height = 0;
+        continue;
+      }
+      c.x = best_x, c.y = best_y, c.page = page;
+      for (int k = 0; k < c.w; ++k)
+        if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
+          heights[static_cast<size_t>(best_x + k)] = best_y + p.top[static_cast<size_t>(k)];
+      page_height = std::max(page_height, best_y + c.h);
+      tallest = std::max(tallest, page_height);
+      break;
+    }
+  }
+  pages = page + 1;
+  return tallest;
+}
+
+int round_up4(int v) { return (v + 3) / 4 * 4; }
+}  // namespace
+
+size_t AtlasChart::covered() const {
+  return static_cast<size_t>(std::count_if(triangle.begin(), triangle.end(), [](int32_t t) { return t >= 0; }));
+}
+
+double Atlas::utilization() const {
+  const double texels = static_cast<double>(width) * height * pages;
+  return texels > 0 ? static_cast<double>(covered_texels) / texels : 0.0;
+}
+
+glm::vec3 Atlas::coordinate(int object, uint32_t chart, const glm::dvec2& chart_uv) const {
+  const AtlasChart& c = charts[first_chart[static_cast<size_t>(object)] + chart];
+  const glm::dvec2 t = (chart_uv - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasGutter + c.x, kAtlasGutter + c.y);
+  return glm::vec3(static_cast<float>(t.x / width), static_cast<float>(t.y / height), static_cast<float>(c.page));
+}
+
+std::vector<std::vector<uint32_t>> triangles_by_chart(const SceneObject& o, size_t charts) {
+  std::vector<std::vector<uint32_t>> out(charts);
+  const Mesh& m = o.mesh;
+  for (uint32_t t = 0; t < m.triangle_count(); ++t) {
+    const uint32_t c = m.chart_ids.empty() ? 0 : m.chart_ids[m.indices[3 * t]];
+    if (c < charts) out[c].push_back(t);
+  }
+  return out;
+}
+
+std::string atlas_unsupported_reason(const Scene& scene) {
+  for (const auto& o : scene.objects)
+    if (object_charts(o).empty() || o.mesh.chart_uvs.empty())
+      return "object '" + o.name + "' has no lightmap chart (analytic spheres and planes have theirs, meshes get theirs when loaded)";
+  return {};
+}
+
+Atlas build_atlas(const Scene& scene, double density) {
+  if (!(density > 0.0)) throw std::runtime_error("lightmap density " + std::to_string(density) + " is not positive");
+  Atlas atlas;
+  atlas.density = density;
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    atlas.first_chart.push_back(atlas.charts.size());
+    const std::vector<ChartBox> boxes = object_charts(scene.objects[o]);
+    const auto triangles = triangles_by_chart(scene.objects[o], boxes.size());
+    for (uint32_t k = 0; k < boxes.size(); ++k)
+      atlas.charts.push_back(raster_chart(scene.objects[o], static_cast<int>(o), k, boxes[k], density, triangles[k]));
+  }
+  std::vector<Profile> profiles;
+  double area = 0.0;
+  int widest = 1;
+  for (const AtlasChart& c : atlas.charts) {
+    profiles.push_back(profile_of(c));
+    area += static_cast<double>(std::count(c.footprint.begin(), c.footprint.end(), 1));
+    widest = std::max(widest, c.w);
+    atlas.covered_texels += c.covered();
+  }
+  std::vector<size_t> order(atlas.charts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const AtlasChart &x = atlas.charts[a], &y = atlas.charts[b];
+    return x.h != y.h ? x.h > y.h : x.w > y.w;
+  });
+  // A few page widths around the square that would hold the footprints; the one with the fewest texels wins.
+  double best_texels = std::numeric_limits<double>::infinity();
+  int best_width = 0;
+  for (double f : {1.0, 1.1, 1.25, 1.4, 1.6, 2.0}) {
+    const int width = std::min(kMaxAtlasSide, round_up4(std::max(widest, static_cast<int>(std::ceil(std::sqrt(area) * f)))));
+    int pages = 0;
+    const int height = round_up4(pack(atlas.charts, profiles, order, width, pages));
+    const double texels = static_cast<double>(width) * height * pages;
+    if (texels < best_texels) best_texels = texels, best_width = width;
+    if (width == kMaxAtlasSide) break;
+  }
+  atlas.width = best_width;
+  atlas.height = round_up4(pack(atlas.charts, profiles, order, best_width, atlas.pages));
+  if (atlas.pages > kMaxPages)
+    throw std::runtime_error("the lightmap needs " + std::to_string(atlas.pages) + " pages at density " + std::to_string(density) +
+                             ", more than " + std::to_string(kMaxPages) + " (lower --lightmap-density)");
+  return atlas;
+}
+
+}  // namespace shadebench

@@ -1,0 +1,55 @@
+#pragma once
+// A scene's lightmap atlas at a texel density (texels per world unit): every chart of every object
+// rasterised on whole texels in its own box, with a gutter around it, and packed into pages of at most
+// 4096 x 4096 texels. No GL: the baker fills it, the lightmap variant uploads it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadebench {
+
+constexpr int kMaxAtlasSide = 4096;
+constexpr int kAtlasGutter = 2;  // texels around each chart, filled by dilation: bilinear never reads a neighbour
+
+// One chart: which texels its triangles touch, the triangle and the point inside it that each such
+// texel bakes, and where its box lies in the atlas.
+struct AtlasChart {
+  int object = 0;
+  uint32_t chart = 0;     // the object's chart (Mesh::chart_ids)
+  int w = 0, h = 0;       // the box, gutter included
+  // chart coordinate -> box texel coordinate (texel (i, j) spans [i, i + 1] x [j, j + 1]):
+  // (uv - uv_min) * uv_scale + gutter.
+  glm::dvec2 uv_min{0.0}, uv_scale{1.0};
+  std::vector<int32_t> triangle;  // per box texel: the object's triangle it bakes, -1 where none touches
+  std::vector<glm::vec3> bary;    // the sample's barycentrics (the texel centre, or the nearest point inside)
+  std::vector<uint8_t> footprint; // covered texels and the gutter around them (what packing keeps apart)
+  int x = 0, y = 0, page = 0;     // the box's corner in the atlas
+  size_t covered() const;
+};
+
+struct Atlas {
+  double density = 0.0;  // texels per world unit
+  int width = 0, height = 0, pages = 0;
+  std::vector<AtlasChart> charts;
+  std::vector<size_t> first_chart;  // per object: index of its chart 0 in `charts`
+  size_t covered_texels = 0;        // texels some triangle touches, over all charts
+  // Covered texels over the atlas's texels (xatlas's definition).
+  double utilization() const;
+  // The lightmap texture coordinate (s, t, page) of an object's vertex: texel centres at (i + 0.5) / W.
+  glm::vec3 coordinate(int object, uint32_t chart, const glm::dvec2& chart_uv) const;
+};
+
+// Empty when every object has charts (planar or latitude-longitude analytic ones, or a mesh's own),
+// else which object has none.
+std::string atlas_unsupported_reason(const Scene& scene);
+// Throws std::runtime_error when the charts do not fit in 64 pages.
+Atlas build_atlas(const Scene& scene, double density);
+
+// Each chart's triangles (indices into the object's triangles), for `charts` charts.
+std::vector<std::vector<uint32_t>> triangles_by_chart(const SceneObject& o, size_t charts);
+
+}  // namespace shadebench
