@@ -6,6 +6,7 @@
 
 #include "harness/core/input_error.h"
 #include "scenes/json_fields.h"
+#include "scenes/mesh_charts.h"
 
 namespace shadebench {
 namespace {
@@ -112,6 +113,8 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
   gen->build(spec, triangles, scene);
   if (!spec.placement.identity()) place(spec.placement, !spec.camera, scene);
   if (spec.camera) scene.camera = *spec.camera;
+  for (SceneObject& o : scene.objects)  // a mesh without charts gets its own (after placement: world units)
+    if (o.chart == ChartKind::None && o.mesh.chart_uvs.empty() && o.mesh.triangle_count() > 0) build_mesh_charts(o.mesh, o.mesh_charts);
   for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it) {
     auto o = std::find_if(scene.objects.begin(), scene.objects.end(), [&](const SceneObject& x) { return x.name == it.key(); });
     if (o == scene.objects.end()) {

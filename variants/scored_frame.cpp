@@ -13,7 +13,8 @@ ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, con
   GpuGeometry geometry(scene, sw.draw_path, origin);
   GpuLights gpu_lights(lights, origin);
   SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, width, height, origin), origin,
-               sw.all_guards, sw.specialization, nullptr, sw.cull_lights, sw.frustum_cull};
+               sw.all_guards, sw.specialization, nullptr, sw.cull_lights, sw.frustum_cull, nullptr,
+               sw.lightmap_density, sw.lightmap_float32};
   auto variant = info.make();
   ScoredFrame out;
   variant->prepare(gpu, out.stats);

@@ -22,6 +22,8 @@ struct RenderSwitches {
   Specialization specialization = Specialization::Uniform;
   bool cull_lights = true, frustum_cull = true;
   DrawPath draw_path = DrawPath::Arrays;
+  double lightmap_density = kDefaultLightmapDensity;
+  bool lightmap_float32 = false;
 };
 
 // Throws std::runtime_error (a GL error, a program that does not build).

@@ -106,7 +106,7 @@ class GpuLights {
 };
 
 // The lightmap's texel density where --lightmap-density gives none (texels per world unit).
-constexpr double kDefaultLightmapDensity = 32.0;
+constexpr double kDefaultLightmapDensity = 16.0;
 
 // Everything a variant reads of the scene on the GPU, plus the camera.
 struct SceneGpu {

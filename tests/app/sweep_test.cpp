@@ -346,8 +346,8 @@ TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
   EXPECT_EQ(run("d", "1").bake_cache, "miss");
 }
 
-TEST(Scenes, AMeshWithoutChartsSkipsTheLightmap) {
-  const std::string dir = test::temp_dir("meshskip");
+TEST(Scenes, AMeshGetsItsOwnChartsAndBakes) {
+  const std::string dir = test::temp_dir("meshcharts");
   std::ofstream(dir + "/tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
   auto r = test::run_shadebench("run --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet --ref-cache none "
                                 "--variants pixel,lightmap --scene " + dir + "/tet.obj --out " + dir + "/run");
@@ -355,9 +355,37 @@ TEST(Scenes, AMeshWithoutChartsSkipsTheLightmap) {
   const RunFolder run = read_run_folder(dir + "/run");
   ASSERT_EQ(run.cases.size(), 2u);
   EXPECT_EQ(run.cases[0].triangles, 4u);  // the file's own count, not a preset's
-  EXPECT_EQ(run.cases[0].status, CaseStatus::Ok);
-  EXPECT_EQ(run.cases[1].status, CaseStatus::Skipped);
-  EXPECT_NE(run.cases[1].note.find("no lightmap chart"), std::string::npos);
+  for (const auto& c : run.cases) EXPECT_EQ(c.status, CaseStatus::Ok) << c.id << ": " << c.note;
+  EXPECT_GT(*run.cases[1].lightmap_texels, 0u);  // four faces at 90 degrees or more apart: four charts
+  EXPECT_GT(run.cases[1].error->interior_psnr_db, 20.0);
+}
+
+// The lightmap's quality against its density (docs/benchmarks.md, Lightmaps): on room-diffuse (no
+// shadows, no specular: the reference holds what a lightmap can) stored in RGBA32F, interior PSNR
+// grows by 9 to 15 dB per doubling from 2 to 16 (the default) texels per unit (bilinear error falls as
+// h^2, 12 dB); with shadows on the room, the lightmap beats pixel, which has none.
+TEST(Lightmap, ErrorFallsWithDensityAndShadowsAreWhereTheLightmapWins) {
+  const std::string dir = test::temp_dir("lmcurve");
+  auto r = test::run_shadebench("run --scene room-diffuse --triangles 2e5 --lights 8 --size 320x180 --variants lightmap "
+                                "--lightmap-density 2,4,8,16 --lightmap-format rgba32f --no-timing --quiet --ref-cache none --out " +
+                                dir + "/curve");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder curve = read_run_folder(dir + "/curve");
+  ASSERT_EQ(curve.cases.size(), 4u);
+  EXPECT_EQ(curve.meta["config"]["lightmap_format"], "rgba32f");
+  for (size_t i = 0; i + 1 < curve.cases.size(); ++i) {
+    EXPECT_EQ(*curve.cases[i + 1].lightmap_density, 2 * *curve.cases[i].lightmap_density);
+    const double gain = curve.cases[i + 1].error->interior_psnr_db - curve.cases[i].error->interior_psnr_db;
+    EXPECT_GE(gain, 9.0) << curve.cases[i + 1].id;
+    EXPECT_LE(gain, 15.0) << curve.cases[i + 1].id;
+  }
+  r = test::run_shadebench("run --scene room --triangles 2e5 --lights 8 --size 320x180 --variants lightmap,pixel --no-timing --quiet "
+                           "--ref-cache none --out " + dir + "/shadows");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder shadows = read_run_folder(dir + "/shadows");
+  ASSERT_EQ(shadows.cases.size(), 2u);
+  EXPECT_GT(shadows.cases[0].error->interior_psnr_db, shadows.cases[1].error->interior_psnr_db + 10.0);
+  EXPECT_NE(shadows.cases[0].note.find("shadow rays"), std::string::npos);
 }
 
 TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {

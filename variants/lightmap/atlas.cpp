@@ -96,12 +96,12 @@ AtlasChart raster_chart(const SceneObject& o, int object, uint32_t chart, const 
   const glm::dvec2 extent = box.max - box.min;
   const int cw = std::max(1, static_cast<int>(std::ceil(box.world.x * density - 1e-9)));
   const int ch = std::max(1, static_cast<int>(std::ceil(box.world.y * density - 1e-9)));
-  if (cw + 2 * kAtlasGutter > kMaxAtlasSide || ch + 2 * kAtlasGutter > kMaxAtlasSide)
+  if (cw + 2 * kAtlasRing > kMaxAtlasSide || ch + 2 * kAtlasRing > kMaxAtlasSide)
     throw std::runtime_error("object '" + o.name + "': a chart " + std::to_string(cw) + " x " + std::to_string(ch) +
                              " texels at density " + std::to_string(density) + " does not fit a " +
                              std::to_string(kMaxAtlasSide) + "-texel page (lower --lightmap-density)");
-  c.w = cw + 2 * kAtlasGutter;
-  c.h = ch + 2 * kAtlasGutter;
+  c.w = cw + 2 * kAtlasRing;
+  c.h = ch + 2 * kAtlasRing;
   c.uv_min = box.min;
   c.uv_scale = glm::dvec2(extent.x > 0 ? cw / extent.x : 0.0, extent.y > 0 ? ch / extent.y : 0.0);
   const size_t n = static_cast<size_t>(c.w) * c.h;
@@ -112,16 +112,16 @@ AtlasChart raster_chart(const SceneObject& o, int object, uint32_t chart, const 
   for (uint32_t t : triangles) {
     glm::dvec2 q[3];
     for (int k = 0; k < 3; ++k)
-      q[k] = (glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]) - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasGutter);
+      q[k] = (glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]) - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasRing);
     rasterise(c, best, static_cast<int32_t>(t), q);
   }
-  // The footprint: covered texels grown by the gutter (Chebyshev distance).
+  // The footprint: covered texels grown by the ring (Chebyshev distance).
   c.footprint.assign(n, 0);
   for (int j = 0; j < c.h; ++j)
     for (int i = 0; i < c.w; ++i) {
       if (c.triangle[static_cast<size_t>(j) * c.w + i] < 0) continue;
-      for (int y = std::max(0, j - kAtlasGutter); y <= std::min(c.h - 1, j + kAtlasGutter); ++y)
-        for (int x = std::max(0, i - kAtlasGutter); x <= std::min(c.w - 1, i + kAtlasGutter); ++x)
+      for (int y = std::max(0, j - kAtlasRing); y <= std::min(c.h - 1, j + kAtlasRing); ++y)
+        for (int x = std::max(0, i - kAtlasRing); x <= std::min(c.w - 1, i + kAtlasRing); ++x)
           c.footprint[static_cast<size_t>(y) * c.w + x] = 1;
     }
   return c;
@@ -141,24 +141,46 @@ Profile profile_of(const AtlasChart& c) {
   return p;
 }
 
-// Packs the charts (in `order`) into pages `width` wide: each chart drops to the lowest place its
-// footprint's column profile allows above what is packed (no footprints overlap); a chart that would
-// pass the page's top starts a new page. Returns the tallest page's height.
+// The profile of the chart turned by 180 degrees.
+Profile turned(const Profile& p, int h) {
+  const size_t w = p.bottom.size();
+  Profile t{std::vector<int>(w), std::vector<int>(w)};
+  for (size_t k = 0; k < w; ++k) {
+    const bool empty = p.bottom[w - 1 - k] >= p.top[w - 1 - k];
+    t.bottom[k] = empty ? h : h - p.top[w - 1 - k];
+    t.top[k] = empty ? 0 : h - p.bottom[w - 1 - k];
+  }
+  return t;
+}
+
+// Packs the charts (in `order`) into pages `width` wide: each chart, as it is or turned by 180 degrees,
+// drops to the lowest place its footprint's column profile allows above what is packed (no footprints
+// overlap), the fewest empty texels under it breaking ties; a chart that would pass the page's top
+// starts a new page. Returns the tallest page's height.
 int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, const std::vector<size_t>& order, int width,
          int& pages) {
   std::vector<int> heights(static_cast<size_t>(width), 0);
   int page = 0, tallest = 0, page_height = 0;
   for (size_t idx : order) {
     AtlasChart& c = charts[idx];
-    const Profile& p = profiles[idx];
+    const Profile both[2] = {profiles[idx], turned(profiles[idx], c.h)};
     for (int attempt = 0; attempt < 2; ++attempt) {
-      int best_x = 0, best_y = std::numeric_limits<int>::max();
-      for (int x = 0; x + c.w <= width; ++x) {
-        int y = 0;
-        for (int k = 0; k < c.w && y < best_y; ++k)
-          if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
-            y = std::max(y, heights[static_cast<size_t>(x + k)] - p.bottom[static_cast<size_t>(k)]);
-        if (y < best_y) best_y = y, best_x = x;
+      int best_x = 0, best_y = std::numeric_limits<int>::max(), best_turn = 0;
+      long best_waste = std::numeric_limits<long>::max();
+      for (int turn = 0; turn < 2; ++turn) {
+        const Profile& p = both[turn];
+        for (int x = 0; x + c.w <= width; ++x) {
+          int y = 0;
+          for (int k = 0; k < c.w; ++k)
+            if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
+              y = std::max(y, heights[static_cast<size_t>(x + k)] - p.bottom[static_cast<size_t>(k)]);
+          if (y > best_y) continue;
+          long waste = 0;
+          for (int k = 0; k < c.w; ++k)
+            if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
+              waste += y + p.bottom[static_cast<size_t>(k)] - heights[static_cast<size_t>(x + k)];
+          if (y < best_y || waste < best_waste) best_waste = waste, best_y = y, best_x = x, best_turn = turn;
+        }
       }
       if (best_y + c.h > kMaxAtlasSide && attempt == 0) {  // the page is full: a new one
         ++page;
@@ -166,7 +188,8 @@ int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, 
         page_height = 0;
         continue;
       }
-      c.x = best_x, c.y = best_y, c.page = page;
+      c.x = best_x, c.y = best_y, c.page = page, c.turned = best_turn == 1;
+      const Profile& p = both[best_turn];
       for (int k = 0; k < c.w; ++k)
         if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
           heights[static_cast<size_t>(best_x + k)] = best_y + p.top[static_cast<size_t>(k)];
@@ -191,9 +214,13 @@ double Atlas::utilization() const {
   return texels > 0 ? static_cast<double>(covered_texels) / texels : 0.0;
 }
 
+glm::ivec2 AtlasChart::texel(int i, int j) const { return turned ? glm::ivec2(x + w - 1 - i, y + h - 1 - j) : glm::ivec2(x + i, y + j); }
+
 glm::vec3 Atlas::coordinate(int object, uint32_t chart, const glm::dvec2& chart_uv) const {
   const AtlasChart& c = charts[first_chart[static_cast<size_t>(object)] + chart];
-  const glm::dvec2 t = (chart_uv - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasGutter + c.x, kAtlasGutter + c.y);
+  glm::dvec2 b = (chart_uv - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasRing);
+  if (c.turned) b = glm::dvec2(c.w, c.h) - b;
+  const glm::dvec2 t = b + glm::dvec2(c.x, c.y);
   return glm::vec3(static_cast<float>(t.x / width), static_cast<float>(t.y / height), static_cast<float>(c.page));
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A scene's lightmap atlas at a texel density (texels per world unit): every chart of every object
-// rasterised on whole texels in its own box, with a gutter around it, and packed into pages of at most
+// rasterised on whole texels in its own box, kAtlasPadding texels from any other chart, and packed into pages of at most
 // 4096 x 4096 texels. No GL: the baker fills it, the lightmap variant uploads it.
 #include <cstdint>
 #include <string>
@@ -13,22 +13,28 @@
 namespace shadebench {
 
 constexpr int kMaxAtlasSide = 4096;
-constexpr int kAtlasGutter = 2;  // texels around each chart, filled by dilation: bilinear never reads a neighbour
+// Texels between two charts' covered texels: each chart owns a ring of kAtlasRing texels around its
+// covered ones, filled by dilation, and rings never share a texel. A bilinear lookup at a point inside
+// a covered texel reads texel centres at most one texel away, so it never reads another chart.
+constexpr int kAtlasPadding = 2;
+constexpr int kAtlasRing = kAtlasPadding / 2;
 
 // One chart: which texels its triangles touch, the triangle and the point inside it that each such
 // texel bakes, and where its box lies in the atlas.
 struct AtlasChart {
   int object = 0;
   uint32_t chart = 0;     // the object's chart (Mesh::chart_ids)
-  int w = 0, h = 0;       // the box, gutter included
+  int w = 0, h = 0;       // the box, its ring included
   // chart coordinate -> box texel coordinate (texel (i, j) spans [i, i + 1] x [j, j + 1]):
-  // (uv - uv_min) * uv_scale + gutter.
+  // (uv - uv_min) * uv_scale + kAtlasRing.
   glm::dvec2 uv_min{0.0}, uv_scale{1.0};
   std::vector<int32_t> triangle;  // per box texel: the object's triangle it bakes, -1 where none touches
   std::vector<glm::vec3> bary;    // the sample's barycentrics (the texel centre, or the nearest point inside)
-  std::vector<uint8_t> footprint; // covered texels and the gutter around them (what packing keeps apart)
+  std::vector<uint8_t> footprint; // covered texels and their ring (what packing keeps apart)
   int x = 0, y = 0, page = 0;     // the box's corner in the atlas
+  bool turned = false;            // placed turned by 180 degrees
   size_t covered() const;
+  glm::ivec2 texel(int i, int j) const;  // where box texel (i, j) lies on its page
 };
 
 struct Atlas {

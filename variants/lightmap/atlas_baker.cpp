@@ -95,7 +95,8 @@ class AtlasBaker : public LightmapBaker {
         const glm::dvec3 col = shade_model<double>(p, sp.n, glm::normalize(-p), o.material, g, frames[static_cast<size_t>(c.object)],
                                                    scene.min_light_distance, LightingTerms::Lambert, glm::dvec3(1.0),
                                                    caster ? lit.data() : nullptr);
-        const size_t at = (static_cast<size_t>(c.page) * atlas.height + c.y + j) * atlas.width + c.x + i;
+        const glm::ivec2 xy = c.texel(i, j);
+        const size_t at = (static_cast<size_t>(c.page) * atlas.height + xy.y) * atlas.width + xy.x;
         out.rgba[at * 4 + 0] = static_cast<float>(col.x);
         out.rgba[at * 4 + 1] = static_cast<float>(col.y);
         out.rgba[at * 4 + 2] = static_cast<float>(col.z);
@@ -114,14 +115,25 @@ class AtlasBaker : public LightmapBaker {
   }
 
  private:
-  // Fills the chart's gutter, one ring of texels a pass: an empty texel of its footprint next to filled
-  // ones takes their mean. It reads the coverage, never the colour: a black texel is not an empty one.
+  // Fills the chart's ring, one texel deep a pass: an empty texel of its footprint next to filled ones
+  // takes the mean of what each such neighbour n predicts for it: the line through n and the texel
+  // beyond n (2 v(n) - v(beyond), at least 0) where that one is filled too, else v(n). The line keeps
+  // a bilinear lookup between a border texel and its ring on the surface's slope (docs/design.md,
+  // Lightmaps). It reads the coverage, never the colour: a black texel is not an empty one.
   static void dilate(const Atlas& atlas, const AtlasChart& c, BakedLightmap& out) {
-    auto at = [&](int i, int j) { return (static_cast<size_t>(c.page) * atlas.height + c.y + j) * atlas.width + c.x + i; };
+    auto at = [&](int i, int j) {
+      const glm::ivec2 xy = c.texel(i, j);
+      return (static_cast<size_t>(c.page) * atlas.height + xy.y) * atlas.width + xy.x;
+    };
+    auto value = [&](int i, int j) {
+      const float* src = &out.rgba[at(i, j) * 4];
+      return glm::dvec3(src[0], src[1], src[2]);
+    };
     std::vector<uint8_t> filled(static_cast<size_t>(c.w) * c.h);
     for (int j = 0; j < c.h; ++j)
       for (int i = 0; i < c.w; ++i) filled[static_cast<size_t>(j) * c.w + i] = c.triangle[static_cast<size_t>(j) * c.w + i] >= 0;
-    for (int pass = 0; pass < kAtlasGutter; ++pass) {
+    auto is_filled = [&](int i, int j) { return i >= 0 && j >= 0 && i < c.w && j < c.h && filled[static_cast<size_t>(j) * c.w + i]; };
+    for (int pass = 0; pass < kAtlasRing; ++pass) {
       std::vector<uint8_t> next = filled;
       for (int j = 0; j < c.h; ++j)
         for (int i = 0; i < c.w; ++i) {
@@ -129,12 +141,13 @@ class AtlasBaker : public LightmapBaker {
           if (filled[t] || !c.footprint[t]) continue;
           glm::dvec3 sum(0.0);
           int n = 0;
-          for (int y = std::max(0, j - 1); y <= std::min(c.h - 1, j + 1); ++y)
-            for (int x = std::max(0, i - 1); x <= std::min(c.w - 1, i + 1); ++x)
-              if (filled[static_cast<size_t>(y) * c.w + x]) {
-                const float* src = &out.rgba[at(x, y) * 4];
-                sum += glm::dvec3(src[0], src[1], src[2]), ++n;
-              }
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              if (!is_filled(i + dx, j + dy)) continue;
+              const glm::dvec3 near = value(i + dx, j + dy);
+              sum += is_filled(i + 2 * dx, j + 2 * dy) ? glm::max(2.0 * near - value(i + 2 * dx, j + 2 * dy), glm::dvec3(0.0)) : near;
+              ++n;
+            }
           if (!n) continue;
           float* dst = &out.rgba[at(i, j) * 4];
           dst[0] = static_cast<float>(sum.x / n), dst[1] = static_cast<float>(sum.y / n), dst[2] = static_cast<float>(sum.z / n);

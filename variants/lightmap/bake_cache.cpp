@@ -6,7 +6,7 @@
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kBakeVersion = 2;  // bump when the baker's output changes: invalidates cached bakes
+constexpr uint32_t kBakeVersion = 3;  // bump when the baker's output changes: invalidates cached bakes
 
 struct Hasher {
   uint64_t h = 0xcbf29ce484222325ull;

@@ -12,7 +12,7 @@ namespace shadebench {
 struct BakedLightmap {
   int width = 0, height = 0, pages = 0;  // every page's size, and how many
   std::vector<float> rgba;               // pages * height * width * 4, page-major, row 0 = t = 0; alpha 1
-  // Per texel: 1 baked, 2 a gutter texel filled by dilation, 0 empty (no chart's).
+  // Per texel: 1 baked, 2 a ring texel filled by dilation, 0 empty (no chart's).
   std::vector<uint8_t> coverage;
   // Per vertex of every object, object after object: its lightmap coordinate (s, t, page).
   std::vector<glm::vec3> coordinates;
@@ -32,7 +32,7 @@ class LightmapBaker {
 // Bakes G Ma + sum att (La Ma + Ld Md max(N.L, 0)) at one sample per covered texel of the scene's atlas
 // at `density` texels per world unit: on the exact analytic surface where the object has one, else on
 // the interpolated mesh; with the scene's shadows, one shadow ray per light and texel (a shadowed
-// light keeps its ambient term). Double precision, all cores; then each chart's gutter is filled
+// light keeps its ambient term). Double precision, all cores; then each chart's ring is filled
 // by dilation from its covered texels.
 std::unique_ptr<LightmapBaker> make_atlas_baker(double density);
 

@@ -79,7 +79,7 @@ rounds, renders its scored frame against the reference, and writes a run folder 
   --guards auto|all    trap guards: those the scene can reach (default), or all (results.csv guards)
   --specialize LIST    uniform (default: lights and materials read from buffers) and/or constant
                        (their values folded into the program); a sweep axis (specialization column)
-  --lightmap-density LIST  texels per world unit of the lightmap's atlas (default 32); a sweep
+  --lightmap-density LIST  texels per world unit of the lightmap's atlas (default 16); a sweep
                        axis of the variants that bake (lightmap_density column)
   --lightmap-format rgba16f|rgba32f  how the lightmap is stored (default rgba16f)
   --no-program-cache   every case compiles its own programs (default: one per distinct source)

@@ -1,0 +1,264 @@
+#include "scenes/mesh_charts.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <memory>
+#include <numeric>
+#include <unordered_map>
+
+namespace shadebench {
+namespace {
+using Vec2 = glm::dvec2;
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+
+// Whether two triangles' interiors overlap (touching along an edge or at a corner does not count):
+// no separating axis among their edges' normals, with `eps` of slack for shared edges' rounding.
+bool interiors_overlap(const Vec2 a[3], const Vec2 b[3], double eps) {
+  for (const Vec2* t : {a, b})
+    for (int e = 0; e < 3; ++e) {
+      const Vec2 d = t[(e + 1) % 3] - t[e], axis(-d.y, d.x);
+      double lo_a = INFINITY, hi_a = -INFINITY, lo_b = INFINITY, hi_b = -INFINITY;
+      for (int k = 0; k < 3; ++k) {
+        const double pa = glm::dot(a[k], axis), pb = glm::dot(b[k], axis);
+        lo_a = std::min(lo_a, pa), hi_a = std::max(hi_a, pa), lo_b = std::min(lo_b, pb), hi_b = std::max(hi_b, pb);
+      }
+      const double slack = eps * glm::length(axis);
+      if (hi_a <= lo_b + slack || hi_b <= lo_a + slack) return false;
+    }
+  return true;
+}
+
+// The chart's projected triangles, bucketed on a grid, to find which an incoming triangle could overlap.
+class ChartGrid {
+ public:
+  explicit ChartGrid(double cell) : cell_(cell > 0 ? cell : 1.0) {}
+  template <class F>
+  bool any_near(const Vec2 t[3], F f) const {
+    int x0, y0, x1, y1;
+    range(t, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        auto it = cells_.find(key(x, y));
+        if (it != cells_.end())
+          for (uint32_t k : it->second)
+            if (f(k)) return true;
+      }
+    return false;
+  }
+  void insert(const Vec2 t[3], uint32_t id) {
+    int x0, y0, x1, y1;
+    range(t, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cells_[key(x, y)].push_back(id);
+  }
+
+ private:
+  static int64_t key(int x, int y) { return (static_cast<int64_t>(x) << 32) ^ static_cast<uint32_t>(y); }
+  void range(const Vec2 t[3], int& x0, int& y0, int& x1, int& y1) const {
+    const Vec2 lo = glm::min(t[0], glm::min(t[1], t[2])) / cell_, hi = glm::max(t[0], glm::max(t[1], t[2])) / cell_;
+    // A triangle far larger than the cells is bucketed coarsely: at most 64 x 64 cells.
+    x0 = static_cast<int>(std::floor(lo.x)), y0 = static_cast<int>(std::floor(lo.y));
+    x1 = std::min(x0 + 63, static_cast<int>(std::floor(hi.x))), y1 = std::min(y0 + 63, static_cast<int>(std::floor(hi.y)));
+  }
+  double cell_;
+  std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+};
+
+struct PositionKey {
+  size_t operator()(const glm::vec3& p) const {
+    uint32_t b[3];
+    std::memcpy(b, &p, sizeof b);
+    return (static_cast<size_t>(b[0]) * 73856093u) ^ (static_cast<size_t>(b[1]) * 19349663u) ^ (static_cast<size_t>(b[2]) * 83492791u);
+  }
+};
+}  // namespace
+
+void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
+  const size_t nt = mesh.triangle_count();
+  // Neighbours share an edge between the same positions (an OBJ repeats a vertex for each normal or uv).
+  std::unordered_map<glm::vec3, uint32_t, PositionKey> weld;
+  std::vector<uint32_t> welded(mesh.positions.size());
+  for (size_t v = 0; v < mesh.positions.size(); ++v)
+    welded[v] = weld.emplace(mesh.positions[v], static_cast<uint32_t>(weld.size())).first->second;
+  std::vector<std::pair<uint64_t, uint32_t>> edges;  // (edge between welded ids, triangle), sorted
+  edges.reserve(nt * 3);
+  std::vector<glm::dvec3> face_normal(nt);
+  std::vector<double> face_area(nt);
+  for (uint32_t t = 0; t < nt; ++t) {
+    const uint32_t* v = &mesh.indices[3 * static_cast<size_t>(t)];
+    const glm::dvec3 a(mesh.positions[v[0]]), b(mesh.positions[v[1]]), c(mesh.positions[v[2]]);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    face_area[t] = 0.5 * glm::length(n);
+    face_normal[t] = face_area[t] > 0 ? n / (2.0 * face_area[t]) : glm::dvec3(0.0);
+    for (int e = 0; e < 3; ++e) {
+      const uint64_t p = welded[v[e]], q = welded[v[(e + 1) % 3]];
+      if (p != q) edges.emplace_back(std::min(p, q) << 32 | std::max(p, q), t);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) {
+    out.clear();
+    const uint32_t* v = &mesh.indices[3 * static_cast<size_t>(t)];
+    for (int e = 0; e < 3; ++e) {
+      const uint64_t p = welded[v[e]], q = welded[v[(e + 1) % 3]];
+      const uint64_t k = std::min(p, q) << 32 | std::max(p, q);
+      for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(k, 0u)); it != edges.end() && it->first == k; ++it)
+        if (it->second != t) out.push_back(it->second);
+    }
+  };
+
+  // Seeds in order of decreasing area (ties by index): the large flat parts become the large charts.
+  std::vector<uint32_t> order(nt);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return face_area[a] > face_area[b]; });
+  std::vector<int32_t> chart_of(nt, -1);
+  std::vector<std::array<Vec2, 3>> projected(nt);
+  struct Chart {
+    glm::dvec3 n, u, w;  // the seed's normal and plane: every member is projected onto (u, w)
+    double eps = 0;
+    std::unique_ptr<ChartGrid> grid;
+    std::vector<uint32_t> members;
+    void project(const Mesh& m, uint32_t t, Vec2 out[3]) const {
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 p(m.positions[m.indices[3 * static_cast<size_t>(t) + k]]);
+        out[k] = Vec2(glm::dot(p, u), glm::dot(p, w));
+      }
+    }
+  };
+  std::vector<Chart> charts_grown;
+  auto fits = [&](const Chart& c, uint32_t t, double min_cosine, Vec2 q[3]) {
+    if (glm::dot(face_normal[t], c.n) < min_cosine) return false;
+    c.project(mesh, t, q);
+    if (!(cross2(q[1] - q[0], q[2] - q[0]) > 0)) return false;  // it would flip (or vanish) on this plane
+    return !c.grid->any_near(q, [&](uint32_t k) {
+      const Vec2 other[3] = {projected[k][0], projected[k][1], projected[k][2]};
+      return interiors_overlap(q, other, c.eps);
+    });
+  };
+  auto accept = [&](Chart& c, int32_t id, uint32_t t, const Vec2 q[3]) {
+    chart_of[t] = id;
+    for (int k = 0; k < 3; ++k) projected[t][static_cast<size_t>(k)] = q[k];
+    c.grid->insert(q, t);
+    c.members.push_back(t);
+  };
+  std::vector<uint32_t> near;
+  for (uint32_t seed : order) {
+    if (chart_of[seed] >= 0) continue;
+    const int32_t id = static_cast<int32_t>(charts_grown.size());
+    charts_grown.emplace_back();
+    Chart& c = charts_grown.back();
+    c.n = face_normal[seed];
+    if (glm::length(c.n) == 0) c.n = glm::dvec3(0, 0, 1);  // no area: a chart alone, on any plane
+    c.u = glm::normalize(std::abs(c.n.x) < 0.9 ? glm::cross(c.n, glm::dvec3(1, 0, 0)) : glm::cross(c.n, glm::dvec3(0, 1, 0)));
+    c.w = glm::cross(c.n, c.u);
+    const double scale = std::sqrt(std::max(face_area[seed], 1e-30));
+    c.grid = std::make_unique<ChartGrid>(4.0 * scale);
+    c.eps = 1e-7 * scale;
+    Vec2 q[3];
+    c.project(mesh, seed, q);
+    accept(c, id, seed, q);
+    if (face_area[seed] == 0) continue;
+    std::deque<uint32_t> queue{seed};
+    while (!queue.empty()) {
+      const uint32_t t = queue.front();
+      queue.pop_front();
+      neighbours(t, near);
+      for (uint32_t m : near)
+        if (chart_of[m] < 0 && fits(c, m, kChartNormalCosine, q)) accept(c, id, m, q), queue.push_back(m);
+    }
+  }
+  // Small charts (a few triangles that joined no large one) are merged whole into a neighbouring chart
+  // whose plane takes them within kMergeNormalCosine, unflipped and without overlap: fewer charts, fewer
+  // rings of padding.
+  std::vector<size_t> by_size(charts_grown.size());
+  std::iota(by_size.begin(), by_size.end(), 0);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return charts_grown[a].members.size() < charts_grown[b].members.size(); });
+  for (size_t small : by_size) {
+    Chart& c = charts_grown[small];
+    if (c.members.empty() || c.members.size() > kSmallChartTriangles) continue;
+    std::vector<int32_t> candidates;
+    for (uint32_t t : c.members) {
+      neighbours(t, near);
+      for (uint32_t m : near)
+        if (chart_of[m] != static_cast<int32_t>(small) && std::find(candidates.begin(), candidates.end(), chart_of[m]) == candidates.end())
+          candidates.push_back(chart_of[m]);
+    }
+    for (int32_t d : candidates) {
+      Chart& into = charts_grown[static_cast<size_t>(d)];
+      if (into.members.size() < c.members.size()) continue;  // the larger takes the smaller
+      std::vector<std::array<Vec2, 3>> moved;
+      bool ok = true;
+      for (uint32_t t : c.members) {
+        Vec2 q[3];
+        ok = fits(into, t, kMergeNormalCosine, q);
+        for (size_t k = 0; ok && k < moved.size(); ++k) {  // nor may the moved triangles overlap each other there
+          const Vec2 other[3] = {moved[k][0], moved[k][1], moved[k][2]};
+          ok = !interiors_overlap(q, other, into.eps);
+        }
+        if (!ok) break;
+        moved.push_back({q[0], q[1], q[2]});
+      }
+      if (!ok) continue;
+      for (size_t k = 0; k < moved.size(); ++k) accept(into, d, c.members[k], moved[k].data());
+      c.members.clear();
+      break;
+    }
+  }
+  // The charts that remain, numbered in order.
+  std::vector<std::vector<uint32_t>> members;
+  for (Chart& c : charts_grown)
+    if (!c.members.empty()) {
+      for (uint32_t t : c.members) chart_of[t] = static_cast<int32_t>(members.size());
+      members.push_back(std::move(c.members));
+    }
+  const size_t n_charts = members.size();
+
+  // Each chart turned (in 5 degree steps) to its smallest bounding box, then split into its own vertices.
+  std::vector<Vec2> rotation(n_charts, Vec2(1, 0));
+  constexpr double kPi = 3.14159265358979323846;
+  for (size_t c = 0; c < n_charts; ++c) {
+    double best = INFINITY;
+    for (int k = 0; k < 18; ++k) {
+      const Vec2 r(std::cos(k * kPi / 36), std::sin(k * kPi / 36));
+      Vec2 lo(INFINITY), hi(-INFINITY);
+      for (uint32_t t : members[c])
+        for (const Vec2& p : projected[t]) {
+          const Vec2 s(r.x * p.x - r.y * p.y, r.y * p.x + r.x * p.y);
+          lo = glm::min(lo, s), hi = glm::max(hi, s);
+        }
+      const double area = (hi.x - lo.x) * (hi.y - lo.y);
+      if (area < best - 1e-12 * std::abs(best)) best = area, rotation[c] = r;
+    }
+  }
+  Mesh out;
+  out.indices.reserve(mesh.indices.size());
+  std::unordered_map<uint64_t, uint32_t> split;  // (old vertex, chart) -> new vertex
+  charts.assign(n_charts, SceneObject::ChartBox{glm::dvec2(INFINITY), glm::dvec2(-INFINITY)});
+  for (uint32_t t = 0; t < nt; ++t) {
+    const uint32_t c = static_cast<uint32_t>(chart_of[t]);
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.indices[3 * static_cast<size_t>(t) + k];
+      auto [it, fresh] = split.emplace(static_cast<uint64_t>(v) << 32 | c, static_cast<uint32_t>(out.positions.size()));
+      if (fresh) {
+        out.positions.push_back(mesh.positions[v]);
+        out.normals.push_back(mesh.normals[v]);
+        if (!mesh.uvs.empty()) out.uvs.push_back(mesh.uvs[v]);
+        const Vec2 p = projected[t][static_cast<size_t>(k)], r = rotation[c];
+        const Vec2 s(r.x * p.x - r.y * p.y, r.y * p.x + r.x * p.y);
+        out.chart_uvs.push_back(glm::vec2(s));
+        out.chart_ids.push_back(c);
+        // The box of what the GPU is given (float), so that every coordinate lies inside it.
+        charts[c].min = glm::min(charts[c].min, glm::dvec2(out.chart_uvs.back()));
+        charts[c].max = glm::max(charts[c].max, glm::dvec2(out.chart_uvs.back()));
+      }
+      out.indices.push_back(it->second);
+    }
+  }
+  mesh = std::move(out);
+}
+
+}  // namespace shadebench
