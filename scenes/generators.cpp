@@ -33,6 +33,13 @@ std::vector<std::string> generator_names() {
   return names;
 }
 
+int Scene::albedo_layer(const Material& m) const {
+  if (m.albedo_path.empty()) return -1;
+  for (size_t i = 0; i < albedo.size(); ++i)
+    if (albedo[i]->path == m.albedo_path) return static_cast<int>(i);
+  return -1;
+}
+
 size_t Scene::triangle_count() const {
   size_t n = 0;
   for (const auto& o : objects) n += o.mesh.triangle_count();
@@ -133,7 +140,14 @@ Scene build_scene(const SceneSpec& spec, size_t triangles) {
   scene.global_ambient = spec.global_ambient;
   scene.shadows = spec.shadows;
   for (const auto& o : scene.objects)  // paths were resolved and checked when the scene file was read
-    if (!o.material.albedo_path.empty() && !scene.albedo) scene.albedo = load_albedo_texture(o.material.albedo_path);
+    if (!o.material.albedo_path.empty() && scene.albedo_layer(o.material) < 0) {
+      scene.albedo.push_back(load_albedo_texture(o.material.albedo_path));
+      const AlbedoTexture &a = *scene.albedo.back(), &first = *scene.albedo.front();
+      if (a.width != first.width || a.height != first.height)
+        throw InputError(spec.source + ": object '" + o.name + "': albedo texture '" + a.path + "' is " + std::to_string(a.width) + "x" +
+                         std::to_string(a.height) + ", but '" + first.path + "' is " + std::to_string(first.width) + "x" +
+                         std::to_string(first.height) + " (a scene's albedo textures share one size)");
+    }
   return scene;
 }
 

@@ -29,9 +29,10 @@ std::vector<Face> faces() {
   std::vector<Face> f = {
       {"floor", {0, 0, 0}, x, z, kHalfSide, kHalfSide, true},
       {"ceiling", {0, kHeight, 0}, z, x, kHalfSide, kHalfSide, true},
+      // Walls run u along the floor and v up, so that their bricks' rows lie level.
       {"wall-x-", {-kHalfSide, h, 0}, z, y, kHalfSide, h, true},
-      {"wall-x+", {kHalfSide, h, 0}, y, z, h, kHalfSide, true},
-      {"wall-z-", {0, h, -kHalfSide}, y, x, h, kHalfSide, true},
+      {"wall-x+", {kHalfSide, h, 0}, -z, y, kHalfSide, h, true},
+      {"wall-z-", {0, h, -kHalfSide}, -x, y, kHalfSide, h, true},
       {"wall-z+", {0, h, kHalfSide}, x, y, kHalfSide, h, true},
   };
   struct Box {
@@ -51,7 +52,16 @@ std::vector<Face> faces() {
 }
 const glm::dvec3 kSpheres[2] = {{-2.3, 1.0, 1.2}, {2.2, 1.0, -2.2}};
 
-Material wall_material() { return plain_material({0.7f, 0.68f, 0.62f}, 0.0f, 0.0f); }
+// The floor is a checker and the walls are bricks (procedural albedo textures, made at load); the
+// ceiling is plain.
+Material textured(const char* texture) {
+  Material m = plain_material({0.85f, 0.85f, 0.85f}, 0.0f, 0.0f);
+  m.albedo_path = std::string(kProceduralAlbedoPrefix) + texture;
+  return m;
+}
+Material floor_material() { return textured("checker"); }
+Material wall_material() { return textured("bricks"); }
+Material ceiling_material() { return plain_material({0.7f, 0.68f, 0.62f}, 0.0f, 0.0f); }
 Material object_material() { return plain_material({0.35f, 0.5f, 0.75f}, 0.3f, 32.0f); }
 
 struct RoomTessellation {
@@ -82,9 +92,29 @@ RoomTessellation choose(size_t target) {
 }
 
 void validate(SceneSpec& spec, const std::string&) {
-  json_fields::require_known_fields(spec.generator_params, spec.source, "params", {"wall_material", "object_material"});
-  (void)param_material(spec, "wall_material", wall_material());
-  (void)param_material(spec, "object_material", object_material());
+  json_fields::require_known_fields(spec.generator_params, spec.source, "params",
+                                    {"floor_material", "wall_material", "ceiling_material", "object_material"});
+  // The defaults' procedural textures are 256 x 256: a file given for one face must match them.
+  const std::pair<const char*, Material> materials[] = {{"floor_material", param_material(spec, "floor_material", floor_material())},
+                                                        {"wall_material", param_material(spec, "wall_material", wall_material())},
+                                                        {"ceiling_material", param_material(spec, "ceiling_material", ceiling_material())},
+                                                        {"object_material", param_material(spec, "object_material", object_material())}};
+  // Measured against a face that keeps its default texture where one does, so that the error names
+  // the field the file gave.
+  const std::pair<const char*, Material>* anchor = nullptr;
+  for (const auto& entry : materials)
+    if (!entry.second.albedo_path.empty() && (!anchor || (spec.generator_params.contains(anchor->first) && !spec.generator_params.contains(entry.first))))
+      anchor = &entry;
+  if (!anchor) return;
+  const auto want = load_albedo_texture(anchor->second.albedo_path);  // checked readable already (scenes/scene_file.cpp)
+  for (const auto& [field, m] : materials) {
+    if (m.albedo_path.empty()) continue;
+    const auto tex = load_albedo_texture(m.albedo_path);
+    if (tex->width != want->width || tex->height != want->height)
+      throw InputError(spec.source + ": field 'params." + field + ".albedo_texture': a " + std::to_string(tex->width) + "x" +
+                       std::to_string(tex->height) + " texture, but the " + anchor->first + "'s is " + std::to_string(want->width) + "x" +
+                       std::to_string(want->height) + " (a scene's albedo textures share one size)");
+  }
 }
 
 size_t estimate_bytes(const SceneSpec&, size_t triangles) {
@@ -92,7 +122,9 @@ size_t estimate_bytes(const SceneSpec&, size_t triangles) {
 }
 
 void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
+  const Material fm = param_material(spec, "floor_material", floor_material());
   const Material wm = param_material(spec, "wall_material", wall_material());
+  const Material cm = param_material(spec, "ceiling_material", ceiling_material());
   const Material om = param_material(spec, "object_material", object_material());
   const RoomTessellation t = choose(triangles);
   const std::vector<Face> f = faces();
@@ -103,8 +135,10 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
     o.origin = face.center;
     o.mesh = tessellate_rectangle(glm::vec3(face.axis_u), glm::vec3(face.axis_v), static_cast<float>(face.half_u),
                                   static_cast<float>(face.half_v), t.quads[i].x, t.quads[i].y);
-    o.material = face.room ? wm : om;
-    o.surface = AnalyticRectangle{face.center, glm::cross(face.axis_v, face.axis_u), face.axis_u, face.axis_v, face.half_u, face.half_v};
+    o.material = !face.room ? om : face.name == "floor" ? fm : face.name == "ceiling" ? cm : wm;
+    // Albedo coordinates in world units, as tessellate_rectangle gives them: one texture repeat a unit.
+    o.surface = AnalyticRectangle{face.center, glm::cross(face.axis_v, face.axis_u), face.axis_u, face.axis_v, face.half_u, face.half_v,
+                                  glm::dvec2(2.0 * face.half_u, 2.0 * face.half_v)};
     o.chart = ChartKind::Planar;
     scene.objects.push_back(std::move(o));
   }

@@ -16,7 +16,9 @@ struct Material {
   glm::vec3 diffuse{0.8f};   // Md
   glm::vec3 specular{0.0f};  // Ms
   float shininess = 0.0f;    // s in [0, 1e4]; 0 means pow(x, 0) = 1 for x >= 0
-  std::string albedo_path;   // optional albedo texture: multiplies Ma and Md (docs/design.md, Scenes)
+  // Optional albedo texture, multiplying Ma and Md (docs/design.md, Scenes): a file, or a texture made
+  // at load ("procedural:checker", "procedural:bricks").
+  std::string albedo_path;
 };
 
 // An albedo texture as stored (8-bit sRGB, RGB, row 0 first). GL and the reference both decode sRGB,
@@ -29,8 +31,11 @@ struct AlbedoTexture {
                                      // own sRGB decoding is approximate)
   glm::dvec3 sample_linear(double u, double v) const;
 };
+// A file, or a procedural texture by name (kProceduralAlbedoPrefix + one of procedural_albedo_names()).
 // Throws InputError naming the file.
 std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path);
+constexpr const char* kProceduralAlbedoPrefix = "procedural:";
+std::vector<std::string> procedural_albedo_names();
 
 struct Light {
   enum class Type { Point, Directional };
@@ -63,6 +68,9 @@ struct AnalyticSphere {
 struct AnalyticRectangle {  // a finite plane piece: center + s*axis_u + t*axis_v, |s|,|t| <= half sizes
   glm::dvec3 center, normal, axis_u, axis_v;
   double half_u, half_v;
+  // Its albedo coordinate: the chart coordinate ((s / half_u + 1) / 2, likewise t) times this, as the
+  // tessellation's (1 for a texture stretched over the face; 2 half sizes for one repeat a world unit).
+  glm::dvec2 albedo_scale{1.0, 1.0};
 };
 struct NoAnalyticSurface {};
 using AnalyticSurface = std::variant<NoAnalyticSurface, AnalyticSphere, AnalyticRectangle>;
@@ -104,7 +112,10 @@ struct Scene {
   std::string generator;       // "spheres", "mesh"
   std::vector<SceneObject> objects;
   glm::vec3 global_ambient{0.0f};  // G
-  std::shared_ptr<const AlbedoTexture> albedo;  // the scene's one albedo texture, if a material uses it
+  // The scene's albedo textures, one per distinct albedo_path, all of one size (GL's texture array).
+  std::vector<std::shared_ptr<const AlbedoTexture>> albedo;
+  // The layer of a material's albedo texture, -1 without one.
+  int albedo_layer(const Material& m) const;
   Camera camera;
   bool cull_back_faces = true;
   // Whether lights cast shadows (the scene file's "shadows"): the reference and the lightmap baker then

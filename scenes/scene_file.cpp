@@ -22,28 +22,39 @@ std::vector<std::string> builtin_scene_names() {
 }
 
 namespace {
-// Every "albedo_texture" in the generator's params: resolved against the scene file's folder, loaded
-// once to prove it readable, and at most one distinct texture per scene (one sampler for one draw).
+// Every "albedo_texture" in the generator's params: a procedural texture's name, or a file resolved
+// against the scene file's folder; loaded once to prove it readable, and all of one size (the GPU
+// holds a scene's albedo textures as the layers of one texture array).
+struct FirstTexture {
+  std::string field;
+  int width = 0, height = 0;
+};
 void check_albedo_textures(json& params, const std::string& source, const std::string& base_dir, const std::string& where,
-                           std::string* first = nullptr) {
-  std::string local;
-  if (!first) first = &local;
+                           FirstTexture& first) {
   if (!params.is_object()) return;
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string field = where + "." + it.key();
     if (it.key() == "albedo_texture" && it.value().is_string()) {
-      fs::path p = it.value().get<std::string>();
-      if (p.is_relative()) p = fs::path(base_dir) / p;
-      if (!fs::exists(p)) throw InputError(source + ": field '" + field + "': no such file '" + p.string() + "'");
+      const std::string name = it.value().get<std::string>();
+      std::shared_ptr<const AlbedoTexture> tex;
       try {
-        load_albedo_texture(p.string());
+        if (name.rfind(kProceduralAlbedoPrefix, 0) == 0) {
+          tex = load_albedo_texture(name);
+        } else {
+          fs::path p = name;
+          if (p.is_relative()) p = fs::path(base_dir) / p;
+          if (!fs::exists(p)) throw InputError("no such file '" + p.string() + "'");
+          tex = load_albedo_texture(p.string());
+          it.value() = p.lexically_normal().string();
+        }
       } catch (const InputError& e) {
         throw InputError(source + ": field '" + field + "': " + e.what());
       }
-      it.value() = p.lexically_normal().string();
-      if (!first->empty() && *first != it.value().get<std::string>())
-        throw InputError(source + ": field '" + field + "': a second albedo texture (this version supports one per scene)");
-      *first = it.value().get<std::string>();
+      if (first.field.empty()) first = {field, tex->width, tex->height};
+      else if (tex->width != first.width || tex->height != first.height)
+        throw InputError(source + ": field '" + field + "': a " + std::to_string(tex->width) + "x" + std::to_string(tex->height) +
+                         " albedo texture, but '" + first.field + "' is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                         " (a scene's albedo textures share one size)");
     } else if (it.value().is_object()) {
       check_albedo_textures(it.value(), source, base_dir, field, first);
     }
@@ -131,10 +142,11 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it)
       (void)material(it.value(), source, "materials." + it.key(), Material{});
   }
+  // Albedo textures first: resolved and readable before the generator's own checks read them.
+  FirstTexture albedo;
+  check_albedo_textures(spec.generator_params, spec.source, base_dir, "params", albedo);
+  check_albedo_textures(spec.material_overrides, spec.source, base_dir, "materials", albedo);
   gen->validate(spec, base_dir);
-  std::string albedo;
-  check_albedo_textures(spec.generator_params, spec.source, base_dir, "params", &albedo);
-  check_albedo_textures(spec.material_overrides, spec.source, base_dir, "materials", &albedo);
   return spec;
 }
 

@@ -91,7 +91,7 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
   std::vector<GpuMaterial> materials;
   for (const auto& o : scene.objects) {
     const Material& m = o.material;
-    const float textured = m.albedo_path.empty() ? 0.0f : 1.0f;  // ambient.w: multiply by the albedo
+    const float textured = static_cast<float>(scene.albedo_layer(m) + 1);  // ambient.w: the albedo's layer + 1 (0: none)
     materials.push_back(GpuMaterial{{m.ambient.x, m.ambient.y, m.ambient.z, textured},
                                     {m.diffuse.x, m.diffuse.y, m.diffuse.z, 0},
                                     {m.specular.x, m.specular.y, m.specular.z, m.shininess}});
@@ -126,19 +126,21 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
   glGenBuffers(1, &materials_);
   glBindBuffer(GL_UNIFORM_BUFFER, materials_);
   glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
-  if (scene.albedo) {
+  if (!scene.albedo.empty()) {
     // Decoded on the CPU and filtered as linear floats, as the reference does: a driver's own sRGB8
-    // decoding is approximate, which would show up as shading error.
-    const AlbedoTexture& a = *scene.albedo;
+    // decoding is approximate, which would show up as shading error. One layer per texture.
+    const int w = scene.albedo[0]->width, h = scene.albedo[0]->height, layers = static_cast<int>(scene.albedo.size());
     glGenTextures(1, &albedo_);
-    glBindTexture(GL_TEXTURE_2D, albedo_);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, albedo_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, a.width, a.height, 0, GL_RGB, GL_FLOAT, a.linear.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // no mipmaps (docs/design.md, Scenes)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    texture_bytes_ = static_cast<size_t>(a.width) * a.height * 12;
+    glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGB32F, w, h, layers);
+    for (int l = 0; l < layers; ++l)
+      glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, l, w, h, 1, GL_RGB, GL_FLOAT, scene.albedo[static_cast<size_t>(l)]->linear.data());
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // no mipmaps (docs/design.md, Scenes)
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    texture_bytes_ = static_cast<size_t>(w) * h * 12 * static_cast<size_t>(layers);
   }
   glFinish();
   upload_ms_ = ms_since(t0);
@@ -176,7 +178,7 @@ void GpuGeometry::bind_materials() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, materials_);
   if (albedo_) {
     glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
-    glBindTexture(GL_TEXTURE_2D, albedo_);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, albedo_);
   }
 }
 

@@ -175,6 +175,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"light_count_range", {}, R"({"generator": "spheres", "lights": {"count": 2000}})", "field 'lights.count': value 2000"},
         BadInput{"missing_texture", {}, R"({"generator": "spheres", "params": {"ground_material": {"albedo_texture": "nope.png"}}})",
                  "field 'params.ground_material.albedo_texture': no such file"},
+        BadInput{"unknown_procedural", {}, R"({"generator": "room", "params": {"floor_material": {"albedo_texture": "procedural:marble"}}})",
+                 "field 'params.floor_material.albedo_texture': unknown procedural albedo texture 'procedural:marble' (known: procedural:checker procedural:bricks)"},
         BadInput{"unknown_scene", {"--scene", "nosuchscene"}, "", "--scene: unknown scene 'nosuchscene'"},
         BadInput{"same_name", {"--scene", "spheres"}, R"({"name": "spheres", "generator": "spheres"})", "are both named 'spheres'"},
         BadInput{"missing_obj", {"--scene", "/nonexistent/mesh.obj"}, "", "/nonexistent/mesh.obj: no such file"},

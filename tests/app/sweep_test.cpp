@@ -398,6 +398,24 @@ TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {
   const RunFolder run = read_run_folder(dir + "/run");
   EXPECT_GT(run.cases[0].error->interior_psnr_db, 40.0);
   EXPECT_GT(*run.cases[0].texture_bytes, 0u);  // the albedo counts
+  // Two textures of a scene are two layers of one array: a 2 x 2 file beside the room's 256 x 256
+  // bricks is refused in one line naming the field; two of one size render.
+  std::ofstream(dir + "/room.json") << R"({"generator": "room", "params": {"floor_material": {"albedo_texture": "tex.png"}}})";
+  auto bad = test::run_shadebench("run --scene " + dir + "/room.json --lights 1 --size 64x36 --no-timing --quiet --out " + dir + "/bad");
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("field 'params.floor_material.albedo_texture': a 2x2 texture, but the wall_material's is 256x256"), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
+  std::ofstream(dir + "/two.json")
+      << R"({"generator": "spheres", "params": {"sphere_material": {"albedo_texture": "tex.png"}, "ground_material": {"albedo_texture": "other.png"}}})";
+  save_png_rgb8(2, 2, std::vector<unsigned char>{255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255}, "test texture", dir + "/other.png");
+  ok = test::run_shadebench("run --scene " + dir + "/two.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,vertex,lightmap "
+                            "--no-timing --quiet --ref-cache none --out " + dir + "/two");
+  ASSERT_EQ(ok.exit_status, 0) << ok.err;
+  for (const auto& c : read_run_folder(dir + "/two").cases) {
+    EXPECT_EQ(*c.texture_bytes - (c.variant == "lightmap" ? *c.lightmap_texels * 8 : 0), 2u * 2 * 2 * 12) << c.id;  // two layers
+    EXPECT_GT(c.error->interior_psnr_db, c.variant == "pixel" ? 40.0 : 25.0) << c.id;
+  }
 }
 
 }  // namespace

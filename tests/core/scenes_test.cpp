@@ -75,6 +75,17 @@ TEST(RoomScene, FacesPointTheirWayAndTheCountLandsWithinTenPercent) {
     if (room) {
       EXPECT_GT(glm::dot(r->normal, inside - r->center), 0.0) << o.name;
     }
+    // The floor is a checker, the walls bricks in level rows (v up), the ceiling and the boxes plain.
+    const bool wall = o.name.rfind("wall", 0) == 0;
+    EXPECT_EQ(o.material.albedo_path, o.name == "floor" ? "procedural:checker" : wall ? "procedural:bricks" : "") << o.name;
+    if (wall) {
+      EXPECT_EQ(r->axis_v, glm::dvec3(0, 1, 0)) << o.name;
+    }
+    // The reference's albedo coordinate at a vertex (its chart coordinate times albedo_scale) is the mesh's.
+    for (size_t v = 0; v < o.mesh.uvs.size(); ++v) {
+      EXPECT_NEAR(o.mesh.uvs[v].x, o.mesh.chart_uvs[v].x * r->albedo_scale.x, 1e-5) << o.name;
+      EXPECT_NEAR(o.mesh.uvs[v].y, o.mesh.chart_uvs[v].y * r->albedo_scale.y, 1e-5) << o.name;
+    }
     const Mesh& m = o.mesh;
     for (size_t k = 0; k < m.indices.size(); k += 3) {
       const glm::dvec3 a(m.positions[m.indices[k]]), b(m.positions[m.indices[k + 1]]), c(m.positions[m.indices[k + 2]]);
@@ -90,6 +101,37 @@ TEST(RoomScene, FacesPointTheirWayAndTheCountLandsWithinTenPercent) {
     EXPECT_EQ(l.position.y, 2.5);
     EXPECT_LE(std::max(std::abs(l.position.x), std::abs(l.position.z)), 3.2 + 1e-12);
   }
+}
+
+// The procedural albedo textures, texel by texel as drawn by hand: the checker's 2 x 2 squares of 128
+// texels (light at texel (0, 0), dark at (128, 0) and (0, 128), light at (128, 128)); the bricks'
+// mortar along row 0 and column 0, a brick's red at (10, 10), the second row shifted by half a brick
+// (mortar at column 64 of rows 64 to 127, brick at column 0 there).
+TEST(ProceduralAlbedo, CheckerAndBricksAsDrawn) {
+  const auto checker = load_albedo_texture("procedural:checker");
+  ASSERT_EQ(checker->width, 256);
+  ASSERT_EQ(checker->height, 256);
+  auto texel = [](const AlbedoTexture& t, int i, int j) {
+    const unsigned char* p = &t.srgb8[(static_cast<size_t>(j) * t.width + i) * 3];
+    return glm::ivec3(p[0], p[1], p[2]);
+  };
+  EXPECT_EQ(texel(*checker, 0, 0), glm::ivec3(214, 208, 196));
+  EXPECT_EQ(texel(*checker, 127, 127), glm::ivec3(214, 208, 196));
+  EXPECT_EQ(texel(*checker, 128, 0), glm::ivec3(84, 80, 74));
+  EXPECT_EQ(texel(*checker, 0, 128), glm::ivec3(84, 80, 74));
+  EXPECT_EQ(texel(*checker, 128, 128), glm::ivec3(214, 208, 196));
+  const auto bricks = load_albedo_texture("procedural:bricks");
+  const glm::ivec3 mortar(196, 190, 178);
+  EXPECT_EQ(texel(*bricks, 100, 0), mortar);
+  EXPECT_EQ(texel(*bricks, 0, 30), mortar);
+  EXPECT_EQ(texel(*bricks, 128, 30), mortar);
+  EXPECT_EQ(texel(*bricks, 64, 100), mortar);  // row 1 shifted by 64 texels
+  EXPECT_NE(texel(*bricks, 0, 100), mortar);
+  const glm::ivec3 red = texel(*bricks, 10, 10);
+  EXPECT_NEAR(red.x, 168, 12);
+  EXPECT_NEAR(red.y, 82, 6);
+  EXPECT_NEAR(red.z, 60, 6);
+  EXPECT_FLOAT_EQ(checker->linear[0], static_cast<float>(std::pow((214 / 255.0 + 0.055) / 1.055, 2.4)));
 }
 
 TEST(SpheresScene, BuiltMeshMatchesThePinnedLayoutAndTheCount) {

@@ -19,7 +19,7 @@ std::string write_png(const std::string& path, int w, int h, const std::vector<u
 Scene textured_quad(const std::string& png) {
   Scene s = test::quad_scene(16);
   s.objects[0].material.albedo_path = png;
-  s.albedo = load_albedo_texture(png);
+  s.albedo = {load_albedo_texture(png)};
   return s;
 }
 

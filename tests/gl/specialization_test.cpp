@@ -123,7 +123,7 @@ TEST(Specialization, UniformAndConstantRenderTheSameImage) {
             Scene s = many_objects ? three_quads() : test::quad_scene(16);
             if (albedo) {
               s.objects[0].material.albedo_path = png;  // one textured object, the others plain
-              s.albedo = load_albedo_texture(png);
+              s.albedo = {load_albedo_texture(png)};
             }
             const std::vector<Light> used(lights->begin(), lights->begin() + static_cast<long>(n));
             SCOPED_TRACE(std::string(variant) + (many_objects ? ", 3 objects" : ", 1 object") + (albedo ? ", albedo" : "") + ", " +

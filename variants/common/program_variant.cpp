@@ -35,7 +35,7 @@ std::string materials_literal(const Scene& scene) {
   std::string list;
   for (const SceneObject& o : scene.objects) {
     const Material& m = o.material;
-    list += std::string(list.empty() ? "" : ", ") + "Material(" + vec4_literal(m.ambient, m.albedo_path.empty() ? 0.0f : 1.0f) +
+    list += std::string(list.empty() ? "" : ", ") + "Material(" + vec4_literal(m.ambient, static_cast<float>(scene.albedo_layer(m) + 1)) +
             ", " + vec4_literal(m.diffuse, 0.0f) + ", " + vec4_literal(m.specular, m.shininess) + ")";
   }
   return list;

@@ -20,7 +20,7 @@ layout(std140, binding = 0) uniform LightBlock { Light u_lights[NUM_LIGHTS]; };
 #endif
 
 struct Material {
-  vec4 ambient;             // Ma, and whether the albedo multiplies it (w)
+  vec4 ambient;             // Ma, and the layer + 1 of the albedo that multiplies it (w; 0: none)
   vec4 diffuse;             // Md
   vec4 specular_shininess;  // Ms, s
 };
@@ -34,9 +34,9 @@ layout(std140, binding = 1) uniform MaterialBlock { Material u_materials[NUM_OBJ
 #endif
 
 #ifdef HAS_ALBEDO
-// The albedo multiplies Ma and Md (docs/design.md, Scenes); ambient.w says whether a material uses it.
-layout(binding = 1) uniform sampler2D u_albedo;
-vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albedo, uv).rgb : vec3(1.0); }
+// The albedo multiplies Ma and Md (docs/design.md, Scenes); ambient.w says which layer a material uses.
+layout(binding = 1) uniform sampler2DArray u_albedo;
+vec3 albedo_of(Material m, vec2 uv) { return m.ambient.w > 0.5 ? texture(u_albedo, vec3(uv, m.ambient.w - 1.0)).rgb : vec3(1.0); }
 #endif
 
 // The case's camera and constants, in a block of its own so that cases can share one program.

@@ -41,7 +41,7 @@ glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm:
   const glm::dvec3 g(scene.global_ambient);
   if (options.per_vertex) {
     if (hit.triangle < 0) throw std::logic_error("per-vertex reference needs mesh surfaces");
-    if (scene.albedo && !m.albedo_path.empty()) throw std::logic_error("per-vertex reference with an albedo texture");
+    if (scene.albedo_layer(m) >= 0) throw std::logic_error("per-vertex reference with an albedo texture");
     glm::dvec3 c(0.0);
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = o.mesh.indices[3 * static_cast<size_t>(hit.triangle) + k];
@@ -52,7 +52,7 @@ glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm:
     return c;
   }
   glm::dvec3 albedo(1.0);
-  if (scene.albedo && !m.albedo_path.empty()) albedo = scene.albedo->sample_linear(hit.uv.x, hit.uv.y);
+  if (const int layer = scene.albedo_layer(m); layer >= 0) albedo = scene.albedo[static_cast<size_t>(layer)]->sample_linear(hit.uv.x, hit.uv.y);
   const glm::dvec3 pf = hit.p - eye;
   return shade_model<double>(pf, hit.n, glm::normalize(-pf), m, g, lights, scene.min_light_distance, options.terms, albedo, lit);
 }
@@ -113,7 +113,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
   const Camera& c = scene.camera;
   for (const auto& v : {c.position, c.target, c.up}) hash_value(h, v);
   hash_value(h, c.fov_y_degrees);
-  if (scene.albedo) hash_bytes(h, scene.albedo->srgb8.data(), scene.albedo->srgb8.size());
+  for (const auto& a : scene.albedo) hash_bytes(h, a->srgb8.data(), a->srgb8.size());
   for (const Light& l : lights) {
     hash_value(h, l.type);
     hash_value(h, l.position);
@@ -134,6 +134,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
       for (const auto& v : {r->center, r->normal, r->axis_u, r->axis_v}) hash_value(h, v);
       hash_value(h, r->half_u);
       hash_value(h, r->half_v);
+      hash_value(h, r->albedo_scale);
     }
     if (std::holds_alternative<NoAnalyticSurface>(o.surface) || options.mesh_surfaces || options.per_vertex) {
       // the mesh itself is the surface

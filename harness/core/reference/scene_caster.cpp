@@ -37,7 +37,7 @@ void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3
   hit.object = object;
   hit.p = p;
   hit.n = r.normal;
-  hit.uv = glm::dvec2((glm::dot(q, r.axis_u) / r.half_u + 1.0) / 2.0, (glm::dot(q, r.axis_v) / r.half_v + 1.0) / 2.0);
+  hit.uv = glm::dvec2((glm::dot(q, r.axis_u) / r.half_u + 1.0) / 2.0, (glm::dot(q, r.axis_v) / r.half_v + 1.0) / 2.0) * r.albedo_scale;
 }
 bool sphere_blocks(const AnalyticSphere& s, const glm::dvec3& o, const glm::dvec3& d, double t_max) {
   glm::dvec3 oc = o - s.center;

@@ -89,7 +89,7 @@ PointValue evaluate(const Scene& scene, const SurfaceHit& hit, const glm::dvec3&
   const glm::dvec3 g(scene.global_ambient);
   PointValue out;
   out.exact = reference_color(scene, hit, eye, ld, options);
-  if (scene.albedo && !m.albedo_path.empty()) throw std::logic_error("the stress reference takes no albedo texture");
+  if (scene.albedo_layer(m) >= 0) throw std::logic_error("the stress reference takes no albedo texture");
   if (options.per_vertex) {
     glm::vec3 f(0.0f);
     glm::dvec3 allow(0.0);
