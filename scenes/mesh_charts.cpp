@@ -18,6 +18,9 @@ double cross2(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
 // Whether two triangles' interiors overlap (touching along an edge or at a corner does not count):
 // no separating axis among their edges' normals, with `eps` of slack for shared edges' rounding.
 bool interiors_overlap(const Vec2 a[3], const Vec2 b[3], double eps) {
+  const Vec2 lo_a = glm::min(a[0], glm::min(a[1], a[2])), hi_a = glm::max(a[0], glm::max(a[1], a[2]));
+  const Vec2 lo_b = glm::min(b[0], glm::min(b[1], b[2])), hi_b = glm::max(b[0], glm::max(b[1], b[2]));
+  if (hi_a.x <= lo_b.x + eps || hi_b.x <= lo_a.x + eps || hi_a.y <= lo_b.y + eps || hi_b.y <= lo_a.y + eps) return false;
   for (const Vec2* t : {a, b})
     for (int e = 0; e < 3; ++e) {
       const Vec2 d = t[(e + 1) % 3] - t[e], axis(-d.y, d.x);
@@ -100,16 +103,22 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
     }
   }
   std::sort(edges.begin(), edges.end());
-  auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) {
-    out.clear();
-    const uint32_t* v = &mesh.indices[3 * static_cast<size_t>(t)];
-    for (int e = 0; e < 3; ++e) {
-      const uint64_t p = welded[v[e]], q = welded[v[(e + 1) % 3]];
-      const uint64_t k = std::min(p, q) << 32 | std::max(p, q);
-      for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(k, 0u)); it != edges.end() && it->first == k; ++it)
-        if (it->second != t) out.push_back(it->second);
-    }
-  };
+  // Each triangle's neighbours across its edges, as one list per triangle (CSR).
+  std::vector<uint32_t> first(nt + 1, 0), adjacent;
+  for (size_t a = 0, b = 0; a < edges.size(); a = b) {
+    for (b = a; b < edges.size() && edges[b].first == edges[a].first;) ++b;
+    for (size_t i = a; i < b; ++i) first[edges[i].second + 1] += static_cast<uint32_t>(b - a - 1);
+  }
+  for (size_t t = 0; t < nt; ++t) first[t + 1] += first[t];
+  adjacent.resize(first[nt]);
+  std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+  for (size_t a = 0, b = 0; a < edges.size(); a = b) {
+    for (b = a; b < edges.size() && edges[b].first == edges[a].first;) ++b;
+    for (size_t i = a; i < b; ++i)
+      for (size_t j = a; j < b; ++j)
+        if (i != j) adjacent[fill[edges[i].second]++] = edges[j].second;
+  }
+  auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) { out.assign(adjacent.begin() + first[t], adjacent.begin() + first[t + 1]); };
 
   // Seeds in order of decreasing area (ties by index): the large flat parts become the large charts.
   std::vector<uint32_t> order(nt);
@@ -156,7 +165,7 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
     c.u = glm::normalize(std::abs(c.n.x) < 0.9 ? glm::cross(c.n, glm::dvec3(1, 0, 0)) : glm::cross(c.n, glm::dvec3(0, 1, 0)));
     c.w = glm::cross(c.n, c.u);
     const double scale = std::sqrt(std::max(face_area[seed], 1e-30));
-    c.grid = std::make_unique<ChartGrid>(4.0 * scale);
+    c.grid = std::make_unique<ChartGrid>(2.0 * scale);
     c.eps = 1e-7 * scale;
     Vec2 q[3];
     c.project(mesh, seed, q);
