@@ -10,13 +10,13 @@
 
 namespace shadebench {
 namespace {
-constexpr char kMagic[8] = {'S', 'B', 'B', 'L', 'O', 'B', 0, 1};
+constexpr char kMagic[8] = {'S', 'B', 'B', 'L', 'O', 'B', 0, 2};
 
 struct Header {
   char magic[8];
   uint64_t key;
   uint64_t size;
-  uint64_t checksum;  // FNV-1a 64 of the payload
+  uint64_t checksum;  // fnv1a64_words of the payload
 };
 }  // namespace
 
@@ -26,13 +26,26 @@ uint64_t fnv1a64(const void* data, size_t n, uint64_t h) {
   return h;
 }
 
+uint64_t fnv1a64_words(const void* data, size_t n) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  uint64_t h = 0xcbf29ce484222325ull;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + i, sizeof w);
+    h = (h ^ w) * 0x100000001b3ull;
+  }
+  for (; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
+}
+
 std::string BlobCache::path_for(uint64_t key, const std::string& kind) const {
   char name[32];
   std::snprintf(name, sizeof name, "%016llx.", static_cast<unsigned long long>(key));
   return (std::filesystem::path(dir_) / (name + kind)).string();
 }
 
-std::shared_ptr<const std::string> BlobCache::load(uint64_t key, const std::string& kind) {
+std::shared_ptr<const Blob> BlobCache::load(uint64_t key, const std::string& kind) {
   auto it = memory_.find({key, kind});
   if (it != memory_.end()) return it->second;
   if (dir_.empty()) return nullptr;
@@ -45,15 +58,14 @@ std::shared_ptr<const std::string> BlobCache::load(uint64_t key, const std::stri
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key) return nullptr;
   const uintmax_t on_disk = std::filesystem::file_size(path, ec);
   if (ec || on_disk != sizeof h + h.size) return nullptr;  // truncated, or trailing bytes
-  std::string bytes(static_cast<size_t>(h.size), '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return nullptr;
-  if (fnv1a64(bytes.data(), bytes.size()) != h.checksum) return nullptr;
-  auto shared = std::make_shared<const std::string>(std::move(bytes));
-  remember(key, kind, shared);
-  return shared;
+  auto bytes = std::make_shared<Blob>(static_cast<size_t>(h.size));
+  if (!in.read(bytes->data(), static_cast<std::streamsize>(bytes->size()))) return nullptr;
+  if (fnv1a64_words(bytes->data(), bytes->size()) != h.checksum) return nullptr;
+  remember(key, kind, bytes);
+  return bytes;
 }
 
-void BlobCache::remember(uint64_t key, const std::string& kind, std::shared_ptr<const std::string> bytes) {
+void BlobCache::remember(uint64_t key, const std::string& kind, std::shared_ptr<const Blob> bytes) {
   if (bytes->size() > kMemoryBytes || memory_.count({key, kind})) return;
   while (memory_bytes_ + bytes->size() > kMemoryBytes && !order_.empty()) {
     memory_bytes_ -= memory_[order_.front()]->size();
@@ -65,8 +77,7 @@ void BlobCache::remember(uint64_t key, const std::string& kind, std::shared_ptr<
   order_.push_back({key, kind});
 }
 
-void BlobCache::store(uint64_t key, const std::string& kind, std::string bytes) {
-  auto shared = std::make_shared<const std::string>(std::move(bytes));
+void BlobCache::store(uint64_t key, const std::string& kind, std::shared_ptr<const Blob> shared) {
   remember(key, kind, shared);
   if (dir_.empty()) return;
   std::error_code ec;
@@ -74,11 +85,15 @@ void BlobCache::store(uint64_t key, const std::string& kind, std::string bytes) 
   if (ec) throw std::runtime_error("cache '" + dir_ + "': " + ec.message());
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
-  h.key = key, h.size = shared->size(), h.checksum = fnv1a64(shared->data(), shared->size());
-  std::string blob(sizeof h, '\0');
-  std::memcpy(blob.data(), &h, sizeof h);
-  blob += *shared;
-  write_file_atomic(path_for(key, kind), blob);
+  h.key = key, h.size = shared->size(), h.checksum = fnv1a64_words(shared->data(), shared->size());
+  const std::string path = path_for(key, kind);
+  write_via_temporary(path, [&](const std::string& tmp) {  // the header, then the payload: no copy of it
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(&h), sizeof h);
+    out.write(shared->data(), static_cast<std::streamsize>(shared->size()));
+    out.close();
+    if (!out) throw WriteError(path + ": cannot write");
+  });
 }
 
 }  // namespace shadebench

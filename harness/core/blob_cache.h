@@ -11,26 +11,43 @@
 
 namespace shadebench {
 
+// Bytes that are not zeroed before they are filled: a bake is tens of MiB, and zeroing them would cost
+// as much as reading them.
+class Blob {
+ public:
+  explicit Blob(size_t size) : size_(size), bytes_(new char[size]) {}
+  char* data() { return bytes_.get(); }
+  const char* data() const { return bytes_.get(); }
+  size_t size() const { return size_; }
+
+ private:
+  size_t size_;
+  std::unique_ptr<char[]> bytes_;
+};
+
 class BlobCache {
  public:
   explicit BlobCache(std::string dir) : dir_(std::move(dir)) {}  // empty: memory only
-  std::shared_ptr<const std::string> load(uint64_t key, const std::string& kind);  // null: a miss
+  std::shared_ptr<const Blob> load(uint64_t key, const std::string& kind);  // null: a miss
   // Keeps it in memory; writes it atomically to disk (a disk failure throws std::runtime_error, the
   // memory copy stays).
-  void store(uint64_t key, const std::string& kind, std::string bytes);
+  void store(uint64_t key, const std::string& kind, std::shared_ptr<const Blob> bytes);
   std::string path_for(uint64_t key, const std::string& kind) const;
 
  private:
-  void remember(uint64_t key, const std::string& kind, std::shared_ptr<const std::string> bytes);
+  void remember(uint64_t key, const std::string& kind, std::shared_ptr<const Blob> bytes);
   std::string dir_;
   // The most recent entries, at most kMemoryBytes in all (a field's bake is half a GiB).
   static constexpr size_t kMemoryBytes = size_t{768} << 20;
-  std::map<std::pair<uint64_t, std::string>, std::shared_ptr<const std::string>> memory_;
+  std::map<std::pair<uint64_t, std::string>, std::shared_ptr<const Blob>> memory_;
   std::vector<std::pair<uint64_t, std::string>> order_;  // oldest first
   size_t memory_bytes_ = 0;
 };
 
 // FNV-1a 64 over bytes, chained through `h`.
 uint64_t fnv1a64(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull);
+// The same mixing a 64-bit word at a time (the tail byte by byte): the payloads' checksum, 8 times
+// fewer steps than fnv1a64.
+uint64_t fnv1a64_words(const void* data, size_t n);
 
 }  // namespace shadebench

@@ -1,12 +1,12 @@
 #include "variants/lightmap/bake_cache.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
-
-#include "harness/core/blob_cache.h"
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kBakeVersion = 3;  // bump when the baker's output changes: invalidates cached bakes
+constexpr uint32_t kBakeVersion = 4;  // bump when the baker's output changes: invalidates cached bakes
 
 struct Hasher {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -43,38 +43,53 @@ uint64_t bake_key(const Scene& scene, const std::vector<Light>& lights, double d
   return h.h;
 }
 
-std::string serialize_lightmap(const BakedLightmap& m) {
-  const Header s{m.width, m.height, m.pages, 0, m.coordinates.size(), m.covered_texels, m.shadow_rays};
-  const size_t rgba = m.rgba.size() * sizeof(float), coords = m.coordinates.size() * sizeof(glm::vec3);
-  std::string out(sizeof s + rgba + m.coverage.size() + coords, '\0');
-  char* p = out.data();
-  std::memcpy(p, &s, sizeof s), p += sizeof s;
-  std::memcpy(p, m.rgba.data(), rgba), p += rgba;
-  std::memcpy(p, m.coverage.data(), m.coverage.size()), p += m.coverage.size();
-  std::memcpy(p, m.coordinates.data(), coords);
+double LightmapView::utilization() const {
+  const double texels = static_cast<double>(width) * height * pages;
+  return texels > 0 ? static_cast<double>(covered_texels) / texels : 0.0;
+}
+
+std::shared_ptr<const Blob> pack_lightmap(const BakedLightmap& m) {
+  const size_t page_texels = static_cast<size_t>(m.width) * m.height, texels = page_texels * static_cast<size_t>(m.pages);
+  const Header h{m.width, m.height, m.pages, 0, m.coordinates.size(), m.covered_texels, m.shadow_rays};
+  auto out = std::make_shared<Blob>(sizeof h + (static_cast<size_t>(m.pages) + texels * 3) * sizeof(float) +
+                                    m.coordinates.size() * sizeof(glm::vec3));
+  char* p = out->data();
+  std::memcpy(p, &h, sizeof h), p += sizeof h;
+  float* scales = reinterpret_cast<float*>(p);
+  float* rgb = scales + m.pages;
+  for (int page = 0; page < m.pages; ++page) {
+    const float* src = m.rgba.data() + static_cast<size_t>(page) * page_texels * 4;
+    float peak = 0.0f;
+    for (size_t t = 0; t < page_texels; ++t) peak = std::max({peak, src[4 * t], src[4 * t + 1], src[4 * t + 2]});
+    const float scale = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
+    scales[page] = scale;
+    float* dst = rgb + static_cast<size_t>(page) * page_texels * 3;
+    for (size_t t = 0; t < page_texels; ++t)
+      for (int c = 0; c < 3; ++c) dst[3 * t + c] = src[4 * t + c] / scale;
+  }
+  std::memcpy(rgb + texels * 3, m.coordinates.data(), m.coordinates.size() * sizeof(glm::vec3));
   return out;
 }
 
-std::optional<BakedLightmap> deserialize_lightmap(const std::string& bytes) {
-  Header s{};
-  if (bytes.size() < sizeof s) return std::nullopt;
-  std::memcpy(&s, bytes.data(), sizeof s);
-  if (s.width <= 0 || s.height <= 0 || s.pages <= 0 || s.width > 4096 || s.height > 4096 || s.pages > 64) return std::nullopt;
-  const size_t texels = static_cast<size_t>(s.width) * s.height * s.pages;
-  if (s.coordinates > bytes.size() || s.covered_texels > texels) return std::nullopt;
-  const size_t rgba = texels * 4 * sizeof(float), coords = s.coordinates * sizeof(glm::vec3);
-  if (bytes.size() != sizeof s + rgba + texels + coords) return std::nullopt;
-  BakedLightmap m;
-  m.width = s.width, m.height = s.height, m.pages = s.pages;
-  m.covered_texels = s.covered_texels, m.shadow_rays = s.shadow_rays;
-  m.rgba.resize(texels * 4);
-  m.coverage.resize(texels);
-  m.coordinates.resize(s.coordinates);
-  const char* p = bytes.data() + sizeof s;
-  std::memcpy(m.rgba.data(), p, rgba), p += rgba;
-  std::memcpy(m.coverage.data(), p, texels), p += texels;
-  std::memcpy(m.coordinates.data(), p, coords);
-  return m;
+std::optional<LightmapView> view_lightmap(const Blob& bytes) {
+  Header h{};
+  if (bytes.size() < sizeof h) return std::nullopt;
+  std::memcpy(&h, bytes.data(), sizeof h);
+  if (h.width <= 0 || h.height <= 0 || h.pages <= 0 || h.width > 4096 || h.height > 4096 || h.pages > 64) return std::nullopt;
+  const size_t texels = static_cast<size_t>(h.width) * h.height * h.pages;
+  if (h.coordinates > bytes.size() || h.covered_texels > texels) return std::nullopt;
+  if (bytes.size() != sizeof h + (static_cast<size_t>(h.pages) + texels * 3) * sizeof(float) + h.coordinates * sizeof(glm::vec3))
+    return std::nullopt;
+  LightmapView v;
+  v.width = h.width, v.height = h.height, v.pages = h.pages;
+  v.covered_texels = h.covered_texels, v.shadow_rays = h.shadow_rays;
+  v.scales = reinterpret_cast<const float*>(bytes.data() + sizeof h);
+  v.rgb = v.scales + h.pages;
+  v.coordinates = reinterpret_cast<const glm::vec3*>(v.rgb + texels * 3);
+  v.coordinate_count = h.coordinates;
+  for (int p = 0; p < h.pages; ++p)
+    if (!(v.scales[p] > 0.0f) || !std::isfinite(v.scales[p])) return std::nullopt;
+  return v;
 }
 
 }  // namespace shadebench

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "harness/core/blob_cache.h"
 #include "variants/common/program_variant.h"
@@ -33,43 +34,35 @@ class LightmapVariant : public ProgramVariant {
   }
   void prepare_extra(const SceneGpu& scene, PrepareStats& stats) override {
     auto t0 = std::chrono::steady_clock::now();
-    BakedLightmap map = bake_or_load(scene, stats);
+    double store_ms = 0.0;
+    const std::shared_ptr<const Blob> packed = bake_or_load(scene, stats, store_ms);
+    const LightmapView map = *view_lightmap(*packed);  // packed here or checked by the load
     auto t1 = std::chrono::steady_clock::now();
-    stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    // The bake (or, on a hit, the load), not the copy into the cache that a miss then writes.
+    stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - store_ms;
     stats.atlas_utilization = map.utilization();
     stats.lightmap_texels = static_cast<size_t>(map.width) * map.height * map.pages;
 
-    // Trap: RGBA16F overflows past 65504 and flushes below 6e-8, so a scene lit at 1e6 or 1e-6 would
-    // bake to Inf or 0. Each page is stored divided by its largest value and multiplied back when read.
-    const size_t page_floats = static_cast<size_t>(map.width) * map.height * 4;
-    std::vector<float> scale(static_cast<size_t>(map.pages), 1.0f);
-    for (int page = 0; page < map.pages; ++page) {
-      float* texels = map.rgba.data() + page * page_floats;
-      float peak = 0.0f;
-      for (size_t i = 0; i < page_floats; ++i)
-        if (i % 4 != 3) peak = std::max(peak, texels[i]);
-      scale[static_cast<size_t>(page)] = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
-      for (size_t i = 0; i < page_floats; ++i)
-        if (i % 4 != 3) texels[i] /= scale[static_cast<size_t>(page)];
-    }
     const GLenum format = scene.lightmap_float32 ? GL_RGBA32F : GL_RGBA16F;
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
     glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, format, map.width, map.height, map.pages);
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, map.width, map.height, map.pages, GL_RGBA, GL_FLOAT, map.rgba.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, map.width, map.height, map.pages, GL_RGB, GL_FLOAT, map.rgb);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);  // gutters keep charts apart
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);  // the rings keep charts apart
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
-    // Each vertex's (s, t, page, scale), in the geometry's own vertex order (arrays: per triangle corner).
+    // Each vertex's (s, t, page, the page's scale), in the geometry's own vertex order (arrays: per
+    // triangle corner).
     const Scene& s = scene.scene;
     std::vector<glm::vec4> coords;
     size_t base = 0;
     for (const SceneObject& o : s.objects) {
       auto add = [&](uint32_t v) {
         const glm::vec3 c = map.coordinates[base + v];
-        coords.emplace_back(c, scale[static_cast<size_t>(c.z)]);
+        coords.emplace_back(c, map.scales[static_cast<size_t>(c.z)]);
       };
       if (scene.geometry.path() == DrawPath::Arrays)
         for (uint32_t i : o.mesh.indices) add(i);
@@ -77,6 +70,7 @@ class LightmapVariant : public ProgramVariant {
         for (uint32_t v = 0; v < o.mesh.positions.size(); ++v) add(v);
       base += o.mesh.positions.size();
     }
+    if (base != map.coordinate_count) throw std::runtime_error("the lightmap's vertex coordinates do not match the scene's vertices");
     glGenBuffers(1, &coordinates_);
     glBindBuffer(GL_ARRAY_BUFFER, coordinates_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(coords.size() * sizeof(glm::vec4)), coords.data(), GL_STATIC_DRAW);
@@ -95,12 +89,12 @@ class LightmapVariant : public ProgramVariant {
   }
 
  private:
-  // From the run's bake cache when it holds this bake, else baked and stored there.
-  BakedLightmap bake_or_load(const SceneGpu& scene, PrepareStats& stats) const {
+  // From the run's bake cache when it holds this bake, else baked, packed and stored there.
+  std::shared_ptr<const Blob> bake_or_load(const SceneGpu& scene, PrepareStats& stats, double& store_ms) const {
     const auto baker = make_atlas_baker(scene.lightmap_density);
     auto bake = [&] {
       const auto t0 = std::chrono::steady_clock::now();
-      BakedLightmap map = baker->bake(scene.scene, scene.light_list);
+      const BakedLightmap map = baker->bake(scene.scene, scene.light_list);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char note[200];
       const int n = std::snprintf(note, sizeof note, "baked %zu texels in %.0f ms (%.3g M texels/s)", map.covered_texels, s * 1e3,
@@ -109,23 +103,28 @@ class LightmapVariant : public ProgramVariant {
         std::snprintf(note + n, sizeof note - static_cast<size_t>(n), ", %zu shadow rays (%.3g M rays/s)", map.shadow_rays,
                       map.shadow_rays / s / 1e6);
       stats.bake_note = note;
-      return map;
+      return pack_lightmap(map);
     };
     if (!scene.bakes) return bake();
     const uint64_t key = bake_key(scene.scene, scene.light_list, scene.lightmap_density);
     if (auto bytes = scene.bakes->load(key, "sblm"))
-      if (auto map = deserialize_lightmap(*bytes)) {
+      if (view_lightmap(*bytes)) {
         stats.bake_cache = "hit";
-        return std::move(*map);
+        return bytes;
       }
     stats.bake_cache = "miss";
-    BakedLightmap map = bake();
+    auto packed = bake();
+    const auto t0 = std::chrono::steady_clock::now();
     try {
-      scene.bakes->store(key, "sblm", serialize_lightmap(map));
+      scene.bakes->store(key, "sblm", packed);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "shadebench: warning: %s (the bake is not cached on disk)\n", e.what());
     }
-    return map;
+    store_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    char note[64];
+    std::snprintf(note, sizeof note, "; cached in %.0f ms", store_ms);
+    stats.bake_note += note;
+    return packed;
   }
 
   bool specular_;
