@@ -26,9 +26,8 @@ uint64_t fnv1a64(const void* data, size_t n, uint64_t h) {
   return h;
 }
 
-uint64_t fnv1a64_words(const void* data, size_t n) {
+uint64_t fnv1a64_words(const void* data, size_t n, uint64_t h) {
   const unsigned char* p = static_cast<const unsigned char*>(data);
-  uint64_t h = 0xcbf29ce484222325ull;
   size_t i = 0;
   for (; i + 8 <= n; i += 8) {
     uint64_t w;

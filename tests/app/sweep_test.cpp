@@ -344,6 +344,18 @@ TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
     io.put(static_cast<char>(~c));
   }
   EXPECT_EQ(run("d", "1").bake_cache, "miss");
+  // One light moved by 1 unit bakes again; put back, it is a hit.
+  auto room = [&](const std::string& name, double x) {
+    std::ofstream(dir + "/" + name + ".json")
+        << R"({"name": "lit", "generator": "room", "shadows": true, "lights": {"list": [{"position": [)" << x << R"(, 2.5, 0]}]}})";
+    auto r = test::run_shadebench("run --scene " + dir + "/" + name + ".json --triangles 2e3 --size 64x36 --variants lightmap --no-timing "
+                                  "--quiet --ref-cache " + dir + "/cache/reference --out " + dir + "/" + name + "-run");
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return read_run_folder(dir + "/" + name + "-run").cases.at(0).bake_cache;
+  };
+  EXPECT_EQ(room("at0", 0.0), "miss");
+  EXPECT_EQ(room("at0again", 0.0), "hit");
+  EXPECT_EQ(room("at1", 1.0), "miss");
 }
 
 TEST(Scenes, AMeshGetsItsOwnChartsAndBakes) {

@@ -15,8 +15,8 @@ struct Hasher {
     h = fnv1a64(&v, sizeof v, h);
   }
   template <class T>
-  void all(const std::vector<T>& v) {
-    h = fnv1a64(v.data(), v.size() * sizeof(T), h);
+  void all(const std::vector<T>& v) {  // a mesh's arrays: a word at a time (a cache hit hashes them all)
+    h = fnv1a64_words(v.data(), v.size() * sizeof(T), h);
   }
 };
 
