@@ -303,5 +303,19 @@ TEST(Lightmap, TheBunnysChartsNeitherFlipNorOverlap) {
   EXPECT_GE(build_atlas(build_scene(load_scene_spec("room"), 10000), kDefaultLightmapDensity).utilization(), 0.6);
 }
 
+// A strip 1000 units long at 16 texels per unit would be 16000 texels wide: the atlas is built at the
+// highest density a 4096-texel page holds, (4096 - 2 - 1) / 1000, as engines clamp a lightmap's size.
+TEST(Lightmap, AChartWiderThanAPageLowersTheDensityToFit) {
+  Scene s = bare_scene();
+  s.objects.push_back(plane("strip", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 500.0, 0.05, glm::vec3(0.5f), glm::vec3(0.5f)));
+  const Atlas atlas = build_atlas(s, 16.0);
+  EXPECT_EQ(atlas.requested_density, 16.0);
+  EXPECT_DOUBLE_EQ(atlas.density, 4093.0 / 1000.0);
+  ASSERT_EQ(atlas.charts.size(), 1u);
+  EXPECT_LE(atlas.charts[0].w, kMaxAtlasSide);
+  EXPECT_EQ(atlas.pages, 1);
+  EXPECT_EQ(make_atlas_baker(16.0)->bake(s, dark_light()).density, atlas.density);
+}
+
 }  // namespace
 }  // namespace shadebench

@@ -8,7 +8,7 @@
 namespace shadebench {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxPages = 64;
+constexpr int kMaxPages = 4;  // 67e6 texels: about 2 GiB while baking (samples, floats, the packed copy)
 
 struct ChartBox {
   glm::dvec2 min{0.0}, max{1.0};  // in chart coordinates
@@ -96,10 +96,8 @@ AtlasChart raster_chart(const SceneObject& o, int object, uint32_t chart, const 
   const glm::dvec2 extent = box.max - box.min;
   const int cw = std::max(1, static_cast<int>(std::ceil(box.world.x * density - 1e-9)));
   const int ch = std::max(1, static_cast<int>(std::ceil(box.world.y * density - 1e-9)));
-  if (cw + 2 * kAtlasRing > kMaxAtlasSide || ch + 2 * kAtlasRing > kMaxAtlasSide)
-    throw std::runtime_error("object '" + o.name + "': a chart " + std::to_string(cw) + " x " + std::to_string(ch) +
-                             " texels at density " + std::to_string(density) + " does not fit a " +
-                             std::to_string(kMaxAtlasSide) + "-texel page (lower --lightmap-density)");
+  if (cw + 2 * kAtlasRing > kMaxAtlasSide || ch + 2 * kAtlasRing > kMaxAtlasSide)  // build_atlas lowered the density first
+    throw std::logic_error("object '" + o.name + "': a chart " + std::to_string(cw) + " x " + std::to_string(ch) + " texels");
   c.w = cw + 2 * kAtlasRing;
   c.h = ch + 2 * kAtlasRing;
   c.uv_min = box.min;
@@ -241,8 +239,30 @@ std::string atlas_unsupported_reason(const Scene& scene) {
   return {};
 }
 
-Atlas build_atlas(const Scene& scene, double density) {
-  if (!(density > 0.0)) throw std::runtime_error("lightmap density " + std::to_string(density) + " is not positive");
+Atlas build_atlas(const Scene& scene, double requested) {
+  if (!(requested > 0.0)) throw std::runtime_error("lightmap density " + std::to_string(requested) + " is not positive");
+  // The density the pages can hold, as engines clamp a lightmap to its largest size: every chart within
+  // a page, and their area within kMaxPages pages (with room for the packing's gaps).
+  double fit = requested, area = 0.0;
+  for (const SceneObject& o : scene.objects)
+    for (const ChartBox& b : object_charts(o)) {
+      const double side = std::max(b.world.x, b.world.y);
+      if (side > 0) fit = std::min(fit, (kMaxAtlasSide - 2 * kAtlasRing - 1) / side);
+      area += b.world.x * b.world.y;
+    }
+  if (area > 0) fit = std::min(fit, std::sqrt(0.6 * kMaxPages * double(kMaxAtlasSide) * kMaxAtlasSide / area));
+  for (int attempt = 0;; ++attempt) {
+    Atlas atlas = build_atlas_at(scene, fit);
+    atlas.requested_density = requested;
+    if (atlas.pages <= kMaxPages) return atlas;
+    if (attempt == 4)
+      throw std::runtime_error("the lightmap needs " + std::to_string(atlas.pages) + " pages of " + std::to_string(kMaxAtlasSide) + "^2 at " +
+                               std::to_string(fit) + " texels per unit, more than " + std::to_string(kMaxPages));
+    fit *= 0.7;
+  }
+}
+
+Atlas build_atlas_at(const Scene& scene, double density) {
   Atlas atlas;
   atlas.density = density;
   for (size_t o = 0; o < scene.objects.size(); ++o) {
@@ -280,9 +300,6 @@ Atlas build_atlas(const Scene& scene, double density) {
   }
   atlas.width = best_width;
   atlas.height = round_up4(pack(atlas.charts, profiles, order, best_width, atlas.pages));
-  if (atlas.pages > kMaxPages)
-    throw std::runtime_error("the lightmap needs " + std::to_string(atlas.pages) + " pages at density " + std::to_string(density) +
-                             ", more than " + std::to_string(kMaxPages) + " (lower --lightmap-density)");
   return atlas;
 }
 

@@ -38,7 +38,8 @@ struct AtlasChart {
 };
 
 struct Atlas {
-  double density = 0.0;  // texels per world unit
+  double density = 0.0;            // texels per world unit, as built
+  double requested_density = 0.0;  // as asked: higher where the pages could not hold it
   int width = 0, height = 0, pages = 0;
   std::vector<AtlasChart> charts;
   std::vector<size_t> first_chart;  // per object: index of its chart 0 in `charts`
@@ -52,8 +53,12 @@ struct Atlas {
 // Empty when every object has charts (planar or latitude-longitude analytic ones, or a mesh's own),
 // else which object has none.
 std::string atlas_unsupported_reason(const Scene& scene);
-// Throws std::runtime_error when the charts do not fit in 64 pages.
+// At `density` texels per world unit, or lower where the pages cannot hold that (a chart wider than a
+// page, or more than 4 pages): then at the highest density they hold, as engines clamp a lightmap to
+// its largest size. Throws std::runtime_error where even that fails.
 Atlas build_atlas(const Scene& scene, double density);
+// At exactly `density`, in as many pages as it takes (every chart must fit a page).
+Atlas build_atlas_at(const Scene& scene, double density);
 
 // Each chart's triangles (indices into the object's triangles), for `charts` charts.
 std::vector<std::vector<uint32_t>> triangles_by_chart(const SceneObject& o, size_t charts);

@@ -53,7 +53,7 @@ class AtlasBaker : public LightmapBaker {
   BakedLightmap bake(const Scene& scene, const std::vector<Light>& lights) const override {
     const Atlas atlas = build_atlas(scene, density_);
     BakedLightmap out;
-    out.width = atlas.width, out.height = atlas.height, out.pages = atlas.pages;
+    out.width = atlas.width, out.height = atlas.height, out.pages = atlas.pages, out.density = atlas.density;
     const size_t texels = static_cast<size_t>(atlas.width) * atlas.height * atlas.pages;
     out.rgba.assign(texels * 4, 0.0f);
     out.coverage.assign(texels, 0);

@@ -6,7 +6,7 @@
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kBakeVersion = 4;  // bump when the baker's output changes: invalidates cached bakes
+constexpr uint32_t kBakeVersion = 5;  // bump when the baker's output changes: invalidates cached bakes
 
 struct Hasher {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -23,6 +23,7 @@ struct Hasher {
 struct Header {
   int32_t width, height, pages, reserved;
   uint64_t coordinates, covered_texels, shadow_rays;
+  double density;
 };
 }  // namespace
 
@@ -50,7 +51,7 @@ double LightmapView::utilization() const {
 
 std::shared_ptr<const Blob> pack_lightmap(const BakedLightmap& m) {
   const size_t page_texels = static_cast<size_t>(m.width) * m.height, texels = page_texels * static_cast<size_t>(m.pages);
-  const Header h{m.width, m.height, m.pages, 0, m.coordinates.size(), m.covered_texels, m.shadow_rays};
+  const Header h{m.width, m.height, m.pages, 0, m.coordinates.size(), m.covered_texels, m.shadow_rays, m.density};
   auto out = std::make_shared<Blob>(sizeof h + (static_cast<size_t>(m.pages) + texels * 3) * sizeof(float) +
                                     m.coordinates.size() * sizeof(glm::vec3));
   char* p = out->data();
@@ -82,7 +83,8 @@ std::optional<LightmapView> view_lightmap(const Blob& bytes) {
     return std::nullopt;
   LightmapView v;
   v.width = h.width, v.height = h.height, v.pages = h.pages;
-  v.covered_texels = h.covered_texels, v.shadow_rays = h.shadow_rays;
+  v.covered_texels = h.covered_texels, v.shadow_rays = h.shadow_rays, v.density = h.density;
+  if (!(h.density > 0.0) || !std::isfinite(h.density)) return std::nullopt;
   v.scales = reinterpret_cast<const float*>(bytes.data() + sizeof h);
   v.rgb = v.scales + h.pages;
   v.coordinates = reinterpret_cast<const glm::vec3*>(v.rgb + texels * 3);

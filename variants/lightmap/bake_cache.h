@@ -23,6 +23,7 @@ uint64_t bake_key(const Scene& scene, const std::vector<Light>& lights, double d
 // by their page's scale, and every vertex's (s, t, page), object after object.
 struct LightmapView {
   int width = 0, height = 0, pages = 0;
+  double density = 0.0;  // as built
   size_t covered_texels = 0, shadow_rays = 0;
   const float* scales = nullptr;   // pages
   const float* rgb = nullptr;      // pages * height * width * 3

@@ -11,6 +11,7 @@ namespace shadebench {
 
 struct BakedLightmap {
   int width = 0, height = 0, pages = 0;  // every page's size, and how many
+  double density = 0.0;                  // texels per world unit, as built (lower than asked where pages ran out)
   std::vector<float> rgba;               // pages * height * width * 4, page-major, row 0 = t = 0; alpha 1
   // Per texel: 1 baked, 2 a ring texel filled by dilation, 0 empty (no chart's).
   std::vector<uint8_t> coverage;

@@ -41,6 +41,12 @@ class LightmapVariant : public ProgramVariant {
     // The bake (or, on a hit, the load), not the copy into the cache that a miss then writes.
     stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - store_ms;
     stats.atlas_utilization = map.utilization();
+    if (map.density < scene.lightmap_density) {
+      char note[160];
+      std::snprintf(note, sizeof note, "density lowered from %g to %.4g texels per unit (4 pages of 4096^2 hold no more)",
+                    scene.lightmap_density, map.density);
+      stats.bake_note += std::string(stats.bake_note.empty() ? "" : "; ") + note;
+    }
     stats.lightmap_texels = static_cast<size_t>(map.width) * map.height * map.pages;
 
     const GLenum format = scene.lightmap_float32 ? GL_RGBA32F : GL_RGBA16F;

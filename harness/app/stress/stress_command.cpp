@@ -249,7 +249,7 @@ int run_stress(const std::vector<std::string>& args) {
       const bool finite = nan == 0 && inf == 0 && ref->second.non_finite == 0;
       if (s.scored == 0) status = "fail", note = "no pixel where both show the same object: nothing to judge";
       else if (!finite) status = "fail", note = "non-finite pixels";
-      else if (!bounded) status = "census", note = "baked in double on the CPU: NaN/Inf census only (error against per-pixel Lambert, unbounded)";
+      else if (!bounded) status = "census", note = "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
       else if (s.black) status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
       else status = ratio <= 1.0 ? "pass" : "fail";
       // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
