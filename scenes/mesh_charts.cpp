@@ -36,15 +36,24 @@ bool interiors_overlap(const Vec2 a[3], const Vec2 b[3], double eps) {
 }
 
 // The chart's projected triangles, bucketed on a grid, to find which an incoming triangle could overlap.
+// A triangle spanning more than 8 x 8 cells is kept on a list that every query checks, so that no
+// overlap is missed however its sizes differ.
 class ChartGrid {
  public:
-  explicit ChartGrid(double cell) : cell_(cell > 0 ? cell : 1.0) {}
+  explicit ChartGrid(double cell) : cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0) {}
   template <class F>
   bool any_near(const Vec2 t[3], F f) const {
-    int x0, y0, x1, y1;
-    range(t, x0, y0, x1, y1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
+    for (uint32_t k : large_)
+      if (f(k)) return true;
+    int64_t x0, y0, x1, y1;
+    if (!range(t, x0, y0, x1, y1)) {  // a query that spans many cells: every bucketed triangle
+      for (const auto& cell : cells_)
+        for (uint32_t k : cell.second)
+          if (f(k)) return true;
+      return false;
+    }
+    for (int64_t y = y0; y <= y1; ++y)
+      for (int64_t x = x0; x <= x1; ++x) {
         auto it = cells_.find(key(x, y));
         if (it != cells_.end())
           for (uint32_t k : it->second)
@@ -53,22 +62,27 @@ class ChartGrid {
     return false;
   }
   void insert(const Vec2 t[3], uint32_t id) {
-    int x0, y0, x1, y1;
-    range(t, x0, y0, x1, y1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) cells_[key(x, y)].push_back(id);
+    int64_t x0, y0, x1, y1;
+    if (!range(t, x0, y0, x1, y1)) {
+      large_.push_back(id);
+      return;
+    }
+    for (int64_t y = y0; y <= y1; ++y)
+      for (int64_t x = x0; x <= x1; ++x) cells_[key(x, y)].push_back(id);
   }
 
  private:
-  static int64_t key(int x, int y) { return (static_cast<int64_t>(x) << 32) ^ static_cast<uint32_t>(y); }
-  void range(const Vec2 t[3], int& x0, int& y0, int& x1, int& y1) const {
-    const Vec2 lo = glm::min(t[0], glm::min(t[1], t[2])) / cell_, hi = glm::max(t[0], glm::max(t[1], t[2])) / cell_;
-    // A triangle far larger than the cells is bucketed coarsely: at most 64 x 64 cells.
-    x0 = static_cast<int>(std::floor(lo.x)), y0 = static_cast<int>(std::floor(lo.y));
-    x1 = std::min(x0 + 63, static_cast<int>(std::floor(hi.x))), y1 = std::min(y0 + 63, static_cast<int>(std::floor(hi.y)));
+  static uint64_t key(int64_t x, int64_t y) { return static_cast<uint64_t>(x) * 0x9e3779b97f4a7c15ull ^ static_cast<uint64_t>(y); }
+  // The cells a triangle's box covers; false where that is more than 8 x 8 (or beyond int64's range).
+  bool range(const Vec2 t[3], int64_t& x0, int64_t& y0, int64_t& x1, int64_t& y1) const {
+    const Vec2 lo = glm::floor(glm::min(t[0], glm::min(t[1], t[2])) / cell_), hi = glm::floor(glm::max(t[0], glm::max(t[1], t[2])) / cell_);
+    if (!(hi.x - lo.x < 8 && hi.y - lo.y < 8 && std::abs(lo.x) < 1e15 && std::abs(lo.y) < 1e15)) return false;
+    x0 = static_cast<int64_t>(lo.x), y0 = static_cast<int64_t>(lo.y), x1 = static_cast<int64_t>(hi.x), y1 = static_cast<int64_t>(hi.y);
+    return true;
   }
   double cell_;
-  std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+  std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
+  std::vector<uint32_t> large_;
 };
 
 struct PositionKey {
@@ -104,23 +118,39 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
   }
   std::sort(edges.begin(), edges.end());
   // Each triangle's neighbours across its edges, as one list per triangle (CSR).
-  std::vector<uint32_t> first(nt + 1, 0), adjacent;
+  // Only an edge of exactly two triangles joins them: an edge of three or more (a non-manifold fin, or
+  // a face repeated) is a chart border, so that no edge adds more than two entries.
+  std::vector<size_t> first(nt + 1, 0);
+  std::vector<uint32_t> adjacent;
+  auto manifold = [&](size_t a, size_t b) { return b - a == 2 && edges[a].second != edges[a + 1].second; };
   for (size_t a = 0, b = 0; a < edges.size(); a = b) {
     for (b = a; b < edges.size() && edges[b].first == edges[a].first;) ++b;
-    for (size_t i = a; i < b; ++i) first[edges[i].second + 1] += static_cast<uint32_t>(b - a - 1);
+    if (manifold(a, b)) ++first[edges[a].second + 1], ++first[edges[a + 1].second + 1];
   }
   for (size_t t = 0; t < nt; ++t) first[t + 1] += first[t];
   adjacent.resize(first[nt]);
-  std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+  std::vector<size_t> fill(first.begin(), first.end() - 1);
   for (size_t a = 0, b = 0; a < edges.size(); a = b) {
     for (b = a; b < edges.size() && edges[b].first == edges[a].first;) ++b;
-    for (size_t i = a; i < b; ++i)
-      for (size_t j = a; j < b; ++j)
-        if (i != j) adjacent[fill[edges[i].second]++] = edges[j].second;
+    if (manifold(a, b)) {
+      adjacent[fill[edges[a].second]++] = edges[a + 1].second;
+      adjacent[fill[edges[a + 1].second]++] = edges[a].second;
+    }
   }
   auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) { out.assign(adjacent.begin() + first[t], adjacent.begin() + first[t + 1]); };
 
   // Seeds in order of decreasing area (ties by index): the large flat parts become the large charts.
+  // The median triangle's size sets the overlap grid's cells: a few triangles to a cell.
+  double typical_edge = 1.0;
+  {
+    std::vector<double> areas;
+    for (double a : face_area)
+      if (a > 0 && std::isfinite(a)) areas.push_back(a);
+    if (!areas.empty()) {
+      std::nth_element(areas.begin(), areas.begin() + static_cast<std::ptrdiff_t>(areas.size() / 2), areas.end());
+      typical_edge = std::sqrt(2.0 * areas[areas.size() / 2]);
+    }
+  }
   std::vector<uint32_t> order(nt);
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return face_area[a] > face_area[b]; });
@@ -164,9 +194,9 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
     if (glm::length(c.n) == 0) c.n = glm::dvec3(0, 0, 1);  // no area: a chart alone, on any plane
     c.u = glm::normalize(std::abs(c.n.x) < 0.9 ? glm::cross(c.n, glm::dvec3(1, 0, 0)) : glm::cross(c.n, glm::dvec3(0, 1, 0)));
     c.w = glm::cross(c.n, c.u);
-    const double scale = std::sqrt(std::max(face_area[seed], 1e-30));
-    c.grid = std::make_unique<ChartGrid>(2.0 * scale);
-    c.eps = 1e-7 * scale;
+    // Cells of the mesh's typical triangle (its seed is the largest one left, or of no area at all).
+    c.grid = std::make_unique<ChartGrid>(2.0 * typical_edge);
+    c.eps = 1e-7 * std::sqrt(std::max(face_area[seed], 1e-300));
     Vec2 q[3];
     c.project(mesh, seed, q);
     accept(c, id, seed, q);

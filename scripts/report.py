@@ -31,6 +31,7 @@ ORDER = []
 
 
 PATHS = set()  # the specialisations of the run's rows that read lights (docs/design.md, Specialisation)
+DENSITIES = set()  # the lightmap densities of the run's rows (texels per world unit)
 
 
 def style(variant):
@@ -39,9 +40,11 @@ def style(variant):
 
 
 def series(r):
-    """What a line or legend entry stands for: the variant, and its path when the run has both."""
-    path = r.get("specialization", "")
-    return r["variant"] + (f" ({path})" if len(PATHS) > 1 and path not in ("", "n/a") else "")
+    """What a line or legend entry stands for: the variant, its path when the run has both, and its
+    lightmap density when the run has several."""
+    path, density = r.get("specialization", ""), r.get("lightmap_density", "")
+    return (r["variant"] + (f" ({path})" if len(PATHS) > 1 and path not in ("", "n/a") else "")
+            + (f" d{density}" if len(DENSITIES) > 1 and density else ""))
 
 
 def series_style(r):
@@ -179,23 +182,25 @@ def plot_distributions(plots, rows, frames, calibration):
                "One box per case from frames.csv. Outliers are flagged, never dropped.")
 
 
-def plot_lightmap_cost(plots, rows):
-    cases = [r for r in rows if r["variant"] == "lightmap" and num(r, "interior_rmse") and num(r, "texture_bytes")]
+def plot_lightmap_cost(plots, rows, meta):
+    cases = [r for r in rows if r.get("lightmap_texels") and num(r, "interior_rmse") is not None]
     if not cases:
         return
+    per_texel = 16 if meta.get("config", {}).get("lightmap_format") == "rgba32f" else 8
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for ax, col, label in ((axes[0], "texture_bytes", "lightmap texture memory (MiB)"), (axes[1], "bake_ms", "bake time (ms)")):
+    for ax, col, label in ((axes[0], "lightmap_texels", "lightmap texture memory (MiB)"), (axes[1], "bake_ms", "bake time (ms)")):
         for r in cases:
-            x = num(r, col) / (1 << 20) if col == "texture_bytes" else num(r, col)
-            ax.plot([x], [num(r, "interior_rmse")], "D", color=style("lightmap")[0])
-            ax.annotate(f't{r["triangles"]} l{r["lights"]}', (x, num(r, "interior_rmse")), textcoords="offset points",
-                        xytext=(4, 3), fontsize=6.5)
+            x = num(r, col) * per_texel / (1 << 20) if col == "lightmap_texels" else num(r, col)
+            ax.plot([x], [num(r, "interior_rmse")], style(r["variant"])[1], color=style(r["variant"])[0])
+            ax.annotate(f'{r["variant"]} t{r["triangles"]} l{r["lights"]} d{r["lightmap_density"]}', (x, num(r, "interior_rmse")),
+                        textcoords="offset points", xytext=(4, 3), fontsize=6.5)
         ax.set_xlabel(label)
         ax.set_ylabel("interior RMSE (linear)")
         ax.grid(True, alpha=0.3)
     fig.suptitle("Lightmap: error against texture memory and bake time")
     plots.save(fig, "lightmap_cost", "Lightmap cost",
-               "The lightmap's preparation costs. Its error is dominated by the specular it cannot store.")
+               "The lightmaps' texture memory and bake time (on a bake-cache hit, the load time) against their error; "
+               "d is the density in texels per world unit.")
 
 
 def fmt(v, digits=3):
@@ -257,6 +262,7 @@ def main():
     rows, meta, frames = folder.cases, folder.meta, folder.frames
     ORDER.extend(folder.variants())
     PATHS.update(r.get("specialization", "") for r in rows if r.get("specialization") not in (None, "", "n/a"))
+    DENSITIES.update(r["lightmap_density"] for r in rows if r.get("lightmap_density"))
     plots = Plots(run, meta)
     ok = [r for r in rows if r["status"] == "ok"]
     for scene in dict.fromkeys(r["scene"] for r in ok):
@@ -273,7 +279,7 @@ def main():
            "Interpolating variants converge as O(h^2) (a slope of -1 per decade of triangles in RMSE); "
            "simple and lightmap flatten where the missing specular dominates.")
     plot_distributions(plots, rows, frames, folder.calibration)
-    plot_lightmap_cost(plots, rows)
+    plot_lightmap_cost(plots, rows, meta)
 
     skipped = [r for r in rows if r["status"] != "ok"]
     env = {
@@ -284,7 +290,7 @@ def main():
     }
     cols = ["case", "triangles", "lights", "specialization", "frames", "processes_measured", "frame_ms_median", "frame_ms_ci_lo",
             "frame_ms_ci_hi", "frame_ms_p99", "frame_ms_cv", "frame_ms_process_spread", "outliers", "draw_path",
-            "compile_ms", "upload_ms", "bake_ms",
+            "compile_ms", "upload_ms", "bake_ms", "lightmap_density", "atlas_utilization",
             "interior_psnr_db", "psnr_db", "ssim", "flip_mean", "coverage_mismatch_pixels", "nan_pixels"]
     plot_html = "\n".join(f'<figure><img src="{p}" alt="{html.escape(t)}"><figcaption><b>{html.escape(t)}.</b> '
                           f'{html.escape(x)} (<a href="{p[:-4]}.svg">SVG</a>)</figcaption></figure>'

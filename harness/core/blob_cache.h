@@ -37,7 +37,8 @@ class BlobCache {
  private:
   void remember(uint64_t key, const std::string& kind, std::shared_ptr<const Blob> bytes);
   std::string dir_;
-  // The most recent entries, at most kMemoryBytes in all (a field's bake is half a GiB).
+  // The most recent entries, at most kMemoryBytes in all (a full 4-page lightmap, 768 MiB packed, is
+  // kept on disk only).
   static constexpr size_t kMemoryBytes = size_t{768} << 20;
   std::map<std::pair<uint64_t, std::string>, std::shared_ptr<const Blob>> memory_;
   std::vector<std::pair<uint64_t, std::string>> order_;  // oldest first

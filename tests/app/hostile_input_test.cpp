@@ -84,6 +84,35 @@ TEST(Hostile, ADegenerateMeshIsRefusedNamingTheRuleItBreaks) {
   EXPECT_FALSE(fs::exists(d + "/run"));
 }
 
+// Lightmap charts for hostile meshes (found in review): 12,000 copies of one face share each edge
+// 12,000 times (40,000 once wrapped the adjacency's 32-bit count, which then wrote past its end);
+// 20,000 unconnected triangles are 20,000 charts, more than an atlas packs. Both run: the first bakes,
+// the second's lightmap is skipped in one line.
+TEST(Hostile, RepeatedFacesAndTriangleSoupsDoNotBreakTheLightmap) {
+  const std::string d = test::temp_dir("soup");
+  {
+    std::ofstream fan(d + "/fan.obj");
+    fan << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 12000; ++i) fan << "f 1 2 3\n";
+    std::ofstream soup(d + "/soup.obj");
+    for (int i = 0; i < 20000; ++i) {
+      const int x = i % 150, y = i / 150;
+      soup << "v " << 2 * x << " " << 2 * y << " 0\nv " << 2 * x + 1 << " " << 2 * y << " 0\nv " << 2 * x << " " << 2 * y + 1 << " 0\n";
+    }
+    for (int i = 0; i < 20000; ++i) soup << "f " << 3 * i + 1 << " " << 3 * i + 2 << " " << 3 * i + 3 << "\n";
+  }
+  auto fan = test::run_shadebench("run --lights 1 --size 64x36 --variants lightmap --no-timing --quiet --ref-cache none --scene " + d +
+                                  "/fan.obj --out " + d + "/fan");
+  ASSERT_EQ(fan.exit_status, 0) << fan.err;
+  EXPECT_EQ(read_run_folder(d + "/fan").cases.at(0).status, CaseStatus::Ok);
+  auto soup = test::run_shadebench("run --lights 1 --size 64x36 --variants lightmap --no-timing --quiet --ref-cache none --scene " + d +
+                                   "/soup.obj --out " + d + "/soup");
+  ASSERT_EQ(soup.exit_status, 0) << soup.err;
+  const CaseResult c = read_run_folder(d + "/soup").cases.at(0);
+  EXPECT_EQ(c.status, CaseStatus::Skipped);
+  EXPECT_CONTAINS(c.note, "20000 lightmap charts, more than the 16384 an atlas packs");
+}
+
 TEST(Hostile, NormalsOfAnyFiniteLengthBecomeUnitNormals) {
   // Found by fuzz_obj: `vn 0 0 5.5e24` squared overflows a float, and the normal became (0, 0, 0).
   const std::string d = test::temp_dir("normals");

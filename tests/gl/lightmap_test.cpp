@@ -147,6 +147,56 @@ TEST(Lightmap, DilationFillsRingsFromCoveredTexelsOnly) {
     }
 }
 
+// The ring extends a chart's slope: with covered texels holding the linear f = 0.1 + 0.01 x + 0.02 y
+// (x, y the texel's place on its page), a ring texel whose filled neighbours all have a filled texel
+// beyond them gets exactly f; and the texture coordinate of a texel's centre lands on that texel, the
+// chart as packed or turned by 180 degrees (what the GPU reads is where the baker wrote).
+TEST(Lightmap, TheRingExtendsTheSlopeAndTurnedChartsMapOntoTheirTexels) {
+  const Scene s = black_and_white();
+  Atlas atlas = build_atlas(s, 6.0);
+  BakedLightmap m;
+  m.width = atlas.width, m.height = atlas.height, m.pages = atlas.pages;
+  m.rgba.assign(static_cast<size_t>(m.width) * m.height * m.pages * 4, 0.0f);
+  m.coverage.assign(static_cast<size_t>(m.width) * m.height * m.pages, 0);
+  auto f = [](glm::ivec2 xy) { return 0.1f + 0.01f * static_cast<float>(xy.x) + 0.02f * static_cast<float>(xy.y); };
+  for (bool turned : {false, true}) {
+    SCOPED_TRACE(turned ? "turned" : "as packed");
+    for (AtlasChart& c : atlas.charts) c.turned = turned;  // the mapping only: placements may now overlap
+    const AtlasChart& c = atlas.charts[0];
+    std::fill(m.rgba.begin(), m.rgba.end(), 0.0f), std::fill(m.coverage.begin(), m.coverage.end(), 0);
+    auto at = [&](int i, int j) {
+      const glm::ivec2 xy = c.texel(i, j);
+      return (static_cast<size_t>(c.page) * m.height + xy.y) * m.width + xy.x;
+    };
+    auto covered = [&](int i, int j) { return i >= 0 && j >= 0 && i < c.w && j < c.h && c.triangle[static_cast<size_t>(j) * c.w + i] >= 0; };
+    for (int j = 0; j < c.h; ++j)
+      for (int i = 0; i < c.w; ++i)
+        if (covered(i, j)) {
+          m.rgba[at(i, j) * 4] = f(c.texel(i, j)), m.coverage[at(i, j)] = 1;
+          // The centre's chart coordinate, and the coordinate the GPU is given for it.
+          const glm::dvec2 uv = (glm::dvec2(i + 0.5, j + 0.5) - glm::dvec2(kAtlasRing)) / c.uv_scale + c.uv_min;
+          const glm::vec3 st = atlas.coordinate(0, 0, uv);
+          EXPECT_NEAR(st.x * m.width, c.texel(i, j).x + 0.5, 1e-3) << i << "," << j;
+          EXPECT_NEAR(st.y * m.height, c.texel(i, j).y + 0.5, 1e-3) << i << "," << j;
+        }
+    fill_ring(atlas, c, m);
+    size_t exact = 0;
+    for (int j = 0; j < c.h; ++j)
+      for (int i = 0; i < c.w; ++i) {
+        if (covered(i, j) || !c.footprint[static_cast<size_t>(j) * c.w + i]) continue;
+        ASSERT_EQ(m.coverage[at(i, j)], 2) << i << "," << j;
+        bool all_beyond = true, any = false;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (covered(i + dx, j + dy)) any = true, all_beyond = all_beyond && covered(i + 2 * dx, j + 2 * dy);
+        if (!any || !all_beyond) continue;
+        EXPECT_NEAR(m.rgba[at(i, j) * 4], f(c.texel(i, j)), 2e-6) << i << "," << j;
+        ++exact;
+      }
+    EXPECT_GE(exact, 16u);  // a 6 x 6 chart: the 4 x 6 ring texels along its sides, less corners' neighbours
+  }
+}
+
 // A 2 x 2 floor (y = 0, facing +y) under one light at (0, 1, 0) with k = (1, 0.5, 0), Ld = 1, Md = 1
 // and no ambient: at a texel centre (x, 0, z), d = sqrt(1 + x^2 + z^2), N.L = 1/d, att = 1/(1 + d/2),
 // so the bake is 1 / (d (1 + d/2)). At 4 texels per unit the floor's chart is 8 x 8 texels, texel k's
@@ -179,43 +229,50 @@ TEST(Lightmap, AFloorUnderOneLightBakesTheAttenuatedLambertValueAtTexelCentres) 
   }
 }
 
-// A 1 x 1 occluder at y = 1 over a 4 x 4 floor, the light at (0, 3, 0) with k = (1, 0, 0), La = 0.1,
-// Ld = 1; G = 0.2, the floor's Ma = 0.5, Md = 0.8. Under the occluder the light's direct term is gone:
-// G Ma + La Ma = 0.1 + 0.05 = 0.15 exactly, in the bake and in the reference (which casts the same
-// rays); at the floor's corner texel (x = z = -1.875 at 4 texels per unit), d^2 = 16.03125 and the
-// light adds Md 3/d = 0.8 * 0.749268649 = 0.599414919.
-TEST(Lightmap, AShadowedTexelIsExactlyTheAmbientTerm) {
+// A 1 x 1 x 1 box (top and four sides, facing out) on a 4 x 4 floor, the light at (-3, 3, 0) with
+// k = (1, 0, 0), La = 0.1, Ld = 1; G = 0.2, Ma = 0.5, Md = 0.8. On the floor beyond the box's +x side
+// (x = 0.875 and 1.125, |z| = 0.125: the segment to the light meets the side x = 0.5 at a height of
+// 0.29 and 0.45) the light's direct term is gone: G Ma + La Ma = 0.1 + 0.05 = 0.15 exactly, in the bake
+// and in the reference, which casts the same rays. On the light's side, at the floor's corner texel
+// (x = z = -1.875), d^2 = 1.265625 + 9 + 3.515625 = 13.78125 and the light adds Md 3/d = 0.646500.
+TEST(Lightmap, AShadowedTexelBehindABoxIsExactlyTheAmbientTerm) {
   Scene s = bare_scene();
-  s.objects.push_back(plane("floor", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 2.0, 2.0, glm::vec3(0.5f), glm::vec3(0.8f)));
-  s.objects.push_back(plane("occluder", {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 0.5, 0.5, glm::vec3(0.5f), glm::vec3(0.8f)));
+  const glm::vec3 ma(0.5f), md(0.8f);
+  s.objects.push_back(plane("floor", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 2.0, 2.0, ma, md));
+  s.objects.push_back(plane("box-top", {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 0.5, 0.5, ma, md));
+  s.objects.push_back(plane("box-x+", {0.5, 0.5, 0}, {0, 0, 1}, {0, 1, 0}, 0.5, 0.5, ma, md));
+  s.objects.push_back(plane("box-x-", {-0.5, 0.5, 0}, {0, 1, 0}, {0, 0, 1}, 0.5, 0.5, ma, md));
+  s.objects.push_back(plane("box-z+", {0, 0.5, 0.5}, {0, 1, 0}, {1, 0, 0}, 0.5, 0.5, ma, md));
+  s.objects.push_back(plane("box-z-", {0, 0.5, -0.5}, {1, 0, 0}, {0, 1, 0}, 0.5, 0.5, ma, md));
+  for (const SceneObject& o : s.objects)  // each side faces away from the box's centre
+    if (o.name != "floor") ASSERT_GT(glm::dot(std::get<AnalyticRectangle>(o.surface).normal, o.origin - glm::dvec3(0, 0.5, 0)), 0.0) << o.name;
   s.global_ambient = glm::vec3(0.2f);
   s.min_light_distance = 1e-5;
   s.shadows = true;
   Light l;
-  l.position = glm::dvec3(0, 3, 0);
+  l.position = glm::dvec3(-3, 3, 0);
   l.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
   l.ambient = glm::vec3(0.1f), l.diffuse = glm::vec3(1.0f);
   const Atlas atlas = build_atlas(s, 4.0);
   const BakedLightmap m = make_atlas_baker(4.0)->bake(s, {l});
   EXPECT_EQ(m.shadow_rays, m.covered_texels);  // one light: one ray a texel
   const AtlasChart& floor = atlas.charts[0];
-  // Texels 7 and 8 of 16 straddle x = 0: well inside the occluder's shadow (|x| < 0.25 at y = 0).
-  for (int kx : {6, 7, 8, 9})
-    for (int kz : {6, 7, 8, 9}) {
+  for (int kx : {11, 12})  // x = -2 + (k + 0.5) / 4
+    for (int kz : {7, 8}) {
       const glm::ivec2 xy = floor.texel(kAtlasRing + kx, kAtlasRing + kz);
       EXPECT_FLOAT_EQ(texel_at(m, floor.page, xy.x, xy.y)[0], 0.15f) << kx << "," << kz;
     }
   const glm::ivec2 corner = floor.texel(kAtlasRing, kAtlasRing);
-  EXPECT_NEAR(texel_at(m, floor.page, corner.x, corner.y)[0], 0.15 + 0.599414919, 1e-6);
-  // Without shadows the same texel gets the light: 0.15 + 0.8 (N.L = 1 at d = 3 straight above, minus a little).
+  EXPECT_NEAR(texel_at(m, floor.page, corner.x, corner.y)[0], 0.15 + 0.8 * 3.0 / std::sqrt(13.78125), 1e-6);
+  // Without shadows the same texels get the light.
   s.shadows = false;
   const BakedLightmap lit = make_atlas_baker(4.0)->bake(s, {l});
-  const glm::ivec2 mid = floor.texel(kAtlasRing + 8, kAtlasRing + 8);
-  EXPECT_GT(texel_at(lit, floor.page, mid.x, mid.y)[0], 0.9f);
-  // The reference casts the same shadow rays: looking under the occluder at the floor's centre.
+  const glm::ivec2 mid = floor.texel(kAtlasRing + 11, kAtlasRing + 7);
+  EXPECT_GT(texel_at(lit, floor.page, mid.x, mid.y)[0], 0.5f);
+  // The reference: looking at the floor at (1, 0, 0), in the box's shadow, from beyond it.
   s.shadows = true;
-  s.camera.position = glm::dvec3(2.5, 0.5, 0.0);
-  s.camera.target = glm::dvec3(0.0);
+  s.camera.position = glm::dvec3(3.5, 0.5, 0.0);
+  s.camera.target = glm::dvec3(1.0, 0.0, 0.0);
   const ReferenceImage ref = render_reference(s, {l}, 33, 33, 1);
   ASSERT_EQ(ref.ids.ids[16 * 33 + 16], 1u);  // the floor
   EXPECT_FLOAT_EQ(ref.color.pixels[(16 * 33 + 16) * 4], 0.15f);
@@ -243,6 +300,17 @@ TEST(Lightmap, EveryTexelATriangleTouchesIsBaked) {
           const int x = static_cast<int>(std::floor(p.x * m.width)), y = static_cast<int>(std::floor(p.y * m.height));
           const size_t at = (static_cast<size_t>(std::lround(p.z)) * m.height + y) * m.width + x;
           ASSERT_EQ(m.coverage[at], 1) << "triangle " << t << " point " << a << "," << b;
+          ++checked;
+        }
+      // And along each edge, 1e-3 of the way in from it (texels an edge only grazes).
+      for (int e = 0; e < 3; ++e)
+        for (int k = 1; k < 10; ++k) {
+          glm::dvec3 w(0.0);
+          w[e] = (1.0 - 1e-3) * (1.0 - k / 10.0), w[(e + 1) % 3] = (1.0 - 1e-3) * k / 10.0, w[(e + 2) % 3] = 1e-3;
+          const glm::dvec3 p = w.x * c[0] + w.y * c[1] + w.z * c[2];
+          const int x = static_cast<int>(std::floor(p.x * m.width)), y = static_cast<int>(std::floor(p.y * m.height));
+          const size_t at = (static_cast<size_t>(std::lround(p.z)) * m.height + y) * m.width + x;
+          ASSERT_EQ(m.coverage[at], 1) << "triangle " << t << " edge " << e << " point " << k;
           ++checked;
         }
     }

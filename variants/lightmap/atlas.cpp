@@ -8,7 +8,7 @@
 namespace shadebench {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxPages = 4;  // 67e6 texels: about 2 GiB while baking (samples, floats, the packed copy)
+constexpr int kMaxPages = kMaxAtlasPages;
 
 struct ChartBox {
   glm::dvec2 min{0.0}, max{1.0};  // in chart coordinates
@@ -156,7 +156,7 @@ Profile turned(const Profile& p, int h) {
 // overlap), the fewest empty texels under it breaking ties; a chart that would pass the page's top
 // starts a new page. Returns the tallest page's height.
 int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, const std::vector<size_t>& order, int width,
-         int& pages) {
+         int stride, int& pages) {
   std::vector<int> heights(static_cast<size_t>(width), 0);
   int page = 0, tallest = 0, page_height = 0;
   for (size_t idx : order) {
@@ -167,7 +167,7 @@ int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, 
       long best_waste = std::numeric_limits<long>::max();
       for (int turn = 0; turn < 2; ++turn) {
         const Profile& p = both[turn];
-        for (int x = 0; x + c.w <= width; ++x) {
+        for (int x = 0; x + c.w <= width; x += stride) {
           int y = 0;
           for (int k = 0; k < c.w; ++k)
             if (p.bottom[static_cast<size_t>(k)] < p.top[static_cast<size_t>(k)])
@@ -233,9 +233,15 @@ std::vector<std::vector<uint32_t>> triangles_by_chart(const SceneObject& o, size
 }
 
 std::string atlas_unsupported_reason(const Scene& scene) {
-  for (const auto& o : scene.objects)
+  size_t charts = 0;
+  for (const auto& o : scene.objects) {
     if (object_charts(o).empty() || o.mesh.chart_uvs.empty())
       return "object '" + o.name + "' has no lightmap chart (analytic spheres and planes have theirs, meshes get theirs when loaded)";
+    charts += object_charts(o).size();
+  }
+  if (charts > kMaxAtlasCharts)  // packing's cost grows with charts times the page's width
+    return std::to_string(charts) + " lightmap charts, more than the " + std::to_string(kMaxAtlasCharts) +
+           " an atlas packs (a triangle soup: each unconnected triangle is a chart)";
   return {};
 }
 
@@ -250,7 +256,12 @@ Atlas build_atlas(const Scene& scene, double requested) {
       if (side > 0) fit = std::min(fit, (kMaxAtlasSide - 2 * kAtlasRing - 1) / side);
       area += b.world.x * b.world.y;
     }
-  if (area > 0) fit = std::min(fit, std::sqrt(0.6 * kMaxPages * double(kMaxAtlasSide) * kMaxAtlasSide / area));
+  // Each chart's box is at least 3 x 3 texels (one covered, its ring) whatever the density.
+  size_t charts = 0;
+  for (const SceneObject& o : scene.objects) charts += object_charts(o).size();
+  const double room = 0.6 * kMaxPages * double(kMaxAtlasSide) * kMaxAtlasSide - 9.0 * static_cast<double>(charts);
+  if (room <= 0) throw std::runtime_error(std::to_string(charts) + " lightmap charts do not fit " + std::to_string(kMaxPages) + " pages");
+  if (area > 0) fit = std::min(fit, std::sqrt(room / area));
   for (int attempt = 0;; ++attempt) {
     Atlas atlas = build_atlas_at(scene, fit);
     atlas.requested_density = requested;
@@ -287,19 +298,28 @@ Atlas build_atlas_at(const Scene& scene, double density) {
     const AtlasChart &x = atlas.charts[a], &y = atlas.charts[b];
     return x.h != y.h ? x.h > y.h : x.w > y.w;
   });
-  // A few page widths around the square that would hold the footprints; the one with the fewest texels wins.
+  // A few page widths around the square that would hold the footprints; the one with the fewest texels
+  // wins. A pass costs about charts x width x chart width x 2: past 4e8 one width is tried, and past 4e9
+  // charts are placed only every 2nd, 4th, ... column (looser, in bounded time).
+  double chart_width = 0.0;
+  for (const AtlasChart& c : atlas.charts) chart_width += c.w;
+  const double work = 2.0 * chart_width * std::min<double>(kMaxAtlasSide, std::sqrt(area));
+  int stride = 1;
+  while (work / stride > 4e9) stride *= 2;
+  const std::vector<double> factors = work > 4e8 ? std::vector<double>{1.1} : std::vector<double>{1.0, 1.1, 1.25, 1.4, 1.6, 2.0};
   double best_texels = std::numeric_limits<double>::infinity();
-  int best_width = 0;
-  for (double f : {1.0, 1.1, 1.25, 1.4, 1.6, 2.0}) {
+  int best_width = 0, last_width = 0;
+  for (double f : factors) {
     const int width = std::min(kMaxAtlasSide, round_up4(std::max(widest, static_cast<int>(std::ceil(std::sqrt(area) * f)))));
     int pages = 0;
-    const int height = round_up4(pack(atlas.charts, profiles, order, width, pages));
+    const int height = round_up4(pack(atlas.charts, profiles, order, width, stride, pages));
     const double texels = static_cast<double>(width) * height * pages;
-    if (texels < best_texels) best_texels = texels, best_width = width;
+    if (texels < best_texels) best_texels = texels, best_width = width, atlas.height = height, atlas.pages = pages;
+    last_width = width;
     if (width == kMaxAtlasSide) break;
   }
   atlas.width = best_width;
-  atlas.height = round_up4(pack(atlas.charts, profiles, order, best_width, atlas.pages));
+  if (last_width != best_width) atlas.height = round_up4(pack(atlas.charts, profiles, order, best_width, stride, atlas.pages));
   return atlas;
 }
 

@@ -13,6 +13,8 @@
 namespace shadebench {
 
 constexpr int kMaxAtlasSide = 4096;
+constexpr int kMaxAtlasPages = 4;          // 67e6 texels: about 3 GiB while baking (samples, floats, the packed copy)
+constexpr size_t kMaxAtlasCharts = 16384;  // more is a triangle soup; packing's cost grows with charts x width
 // Texels between two charts' covered texels: each chart owns a ring of kAtlasRing texels around its
 // covered ones, filled by dilation, and rings never share a texel. A bilinear lookup at a point inside
 // a covered texel reads texel centres at most one texel away, so it never reads another chart.

@@ -23,7 +23,7 @@ SurfacePoint sample_point(const SceneObject& o, uint32_t triangle, const glm::ve
   const Mesh& m = o.mesh;
   const uint32_t* v = &m.indices[3 * static_cast<size_t>(triangle)];
   const glm::dvec3 w(b);
-  if (!std::holds_alternative<NoAnalyticSurface>(o.surface)) {
+  if (o.chart == ChartKind::Planar || o.chart == ChartKind::LatitudeLongitude) {  // the chart is the surface's parameters
     const glm::dvec2 uv = w.x * glm::dvec2(m.chart_uvs[v[0]]) + w.y * glm::dvec2(m.chart_uvs[v[1]]) + w.z * glm::dvec2(m.chart_uvs[v[2]]);
     if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) {
       const double theta = kPi * uv.y, phi = 2.0 * kPi * uv.x;  // as tessellate_sphere: u longitude, v pole to pole
@@ -105,7 +105,7 @@ class AtlasBaker : public LightmapBaker {
       }
     });
     for (size_t n : rays) out.shadow_rays += n;
-    parallel_rows(static_cast<int>(atlas.charts.size()), [&](int c) { dilate(atlas, atlas.charts[static_cast<size_t>(c)], out); });
+    parallel_rows(static_cast<int>(atlas.charts.size()), [&](int c) { fill_ring(atlas, atlas.charts[static_cast<size_t>(c)], out); });
     for (size_t o = 0; o < scene.objects.size(); ++o) {
       const Mesh& m = scene.objects[o].mesh;
       for (size_t v = 0; v < m.positions.size(); ++v)
@@ -115,53 +115,50 @@ class AtlasBaker : public LightmapBaker {
   }
 
  private:
-  // Fills the chart's ring, one texel deep a pass: an empty texel of its footprint next to filled ones
-  // takes the mean of what each such neighbour n predicts for it: the line through n and the texel
-  // beyond n (2 v(n) - v(beyond), at least 0) where that one is filled too, else v(n). The line keeps
-  // a bilinear lookup between a border texel and its ring on the surface's slope (docs/design.md,
-  // Lightmaps). It reads the coverage, never the colour: a black texel is not an empty one.
-  static void dilate(const Atlas& atlas, const AtlasChart& c, BakedLightmap& out) {
-    auto at = [&](int i, int j) {
-      const glm::ivec2 xy = c.texel(i, j);
-      return (static_cast<size_t>(c.page) * atlas.height + xy.y) * atlas.width + xy.x;
-    };
-    auto value = [&](int i, int j) {
-      const float* src = &out.rgba[at(i, j) * 4];
-      return glm::dvec3(src[0], src[1], src[2]);
-    };
-    std::vector<uint8_t> filled(static_cast<size_t>(c.w) * c.h);
-    for (int j = 0; j < c.h; ++j)
-      for (int i = 0; i < c.w; ++i) filled[static_cast<size_t>(j) * c.w + i] = c.triangle[static_cast<size_t>(j) * c.w + i] >= 0;
-    auto is_filled = [&](int i, int j) { return i >= 0 && j >= 0 && i < c.w && j < c.h && filled[static_cast<size_t>(j) * c.w + i]; };
-    for (int pass = 0; pass < kAtlasRing; ++pass) {
-      std::vector<uint8_t> next = filled;
-      for (int j = 0; j < c.h; ++j)
-        for (int i = 0; i < c.w; ++i) {
-          const size_t t = static_cast<size_t>(j) * c.w + i;
-          if (filled[t] || !c.footprint[t]) continue;
-          glm::dvec3 sum(0.0);
-          int n = 0;
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              if (!is_filled(i + dx, j + dy)) continue;
-              const glm::dvec3 near = value(i + dx, j + dy);
-              sum += is_filled(i + 2 * dx, j + 2 * dy) ? glm::max(2.0 * near - value(i + 2 * dx, j + 2 * dy), glm::dvec3(0.0)) : near;
-              ++n;
-            }
-          if (!n) continue;
-          float* dst = &out.rgba[at(i, j) * 4];
-          dst[0] = static_cast<float>(sum.x / n), dst[1] = static_cast<float>(sum.y / n), dst[2] = static_cast<float>(sum.z / n);
-          dst[3] = 1.0f;
-          out.coverage[at(i, j)] = 2;
-          next[t] = 1;
-        }
-      filled = std::move(next);
-    }
-  }
-
   double density_;
 };
 }  // namespace
+
+// The line keeps a bilinear lookup between a border texel and its ring on the surface's slope
+// (docs/design.md, Lightmaps); the mask, never the colour, says what is empty (black is not empty).
+void fill_ring(const Atlas& atlas, const AtlasChart& c, BakedLightmap& out) {
+  auto at = [&](int i, int j) {
+    const glm::ivec2 xy = c.texel(i, j);
+    return (static_cast<size_t>(c.page) * atlas.height + xy.y) * atlas.width + xy.x;
+  };
+  auto value = [&](int i, int j) {
+    const float* src = &out.rgba[at(i, j) * 4];
+    return glm::dvec3(src[0], src[1], src[2]);
+  };
+  std::vector<uint8_t> filled(static_cast<size_t>(c.w) * c.h);
+  for (int j = 0; j < c.h; ++j)
+    for (int i = 0; i < c.w; ++i) filled[static_cast<size_t>(j) * c.w + i] = c.triangle[static_cast<size_t>(j) * c.w + i] >= 0;
+  auto is_filled = [&](int i, int j) { return i >= 0 && j >= 0 && i < c.w && j < c.h && filled[static_cast<size_t>(j) * c.w + i]; };
+  for (int pass = 0; pass < kAtlasRing; ++pass) {
+    std::vector<uint8_t> next = filled;
+    for (int j = 0; j < c.h; ++j)
+      for (int i = 0; i < c.w; ++i) {
+        const size_t t = static_cast<size_t>(j) * c.w + i;
+        if (filled[t] || !c.footprint[t]) continue;
+        glm::dvec3 sum(0.0);
+        int n = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!is_filled(i + dx, j + dy)) continue;
+            const glm::dvec3 near = value(i + dx, j + dy);
+            sum += is_filled(i + 2 * dx, j + 2 * dy) ? glm::max(2.0 * near - value(i + 2 * dx, j + 2 * dy), glm::dvec3(0.0)) : near;
+            ++n;
+          }
+        if (!n) continue;
+        float* dst = &out.rgba[at(i, j) * 4];
+        dst[0] = static_cast<float>(sum.x / n), dst[1] = static_cast<float>(sum.y / n), dst[2] = static_cast<float>(sum.z / n);
+        dst[3] = 1.0f;
+        out.coverage[at(i, j)] = 2;
+        next[t] = 1;
+      }
+    filled = std::move(next);
+  }
+}
 
 double BakedLightmap::utilization() const {
   const double texels = static_cast<double>(width) * height * pages;

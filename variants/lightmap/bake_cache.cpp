@@ -1,12 +1,15 @@
 #include "variants/lightmap/bake_cache.h"
 
+#include "variants/lightmap/atlas.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kBakeVersion = 5;  // bump when the baker's output changes: invalidates cached bakes
+constexpr uint32_t kBakeVersion = 6;
+constexpr float kPagePeak = 32768.0f;  // what a page's largest value is stored as (half floats reach 65504)  // bump when the baker's output changes: invalidates cached bakes
 
 struct Hasher {
   uint64_t h = 0xcbf29ce484222325ull;
@@ -30,7 +33,7 @@ struct Header {
 uint64_t bake_key(const Scene& scene, const std::vector<Light>& lights, double density) {
   Hasher h;
   h(kBakeVersion), h(density), h(scene.shadows);
-  h(scene.global_ambient), h(scene.min_light_distance), h(scene.camera.position);
+  h(scene.global_ambient), h(scene.min_light_distance), h(scene.camera.position), h(scene.cull_back_faces);
   for (const SceneObject& o : scene.objects) {
     h(o.chart), h(o.origin), h(o.material.ambient), h(o.material.diffuse), h(o.surface.index());
     if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) h(s->center), h(s->radius);
@@ -62,7 +65,8 @@ std::shared_ptr<const Blob> pack_lightmap(const BakedLightmap& m) {
     const float* src = m.rgba.data() + static_cast<size_t>(page) * page_texels * 4;
     float peak = 0.0f;
     for (size_t t = 0; t < page_texels; ++t) peak = std::max({peak, src[4 * t], src[4 * t + 1], src[4 * t + 2]});
-    const float scale = peak > 0.0f && std::isfinite(peak) ? peak : 1.0f;
+    // The page's peak lands on 2^15: RGBA16F's normal range then spans 2^15 down to 6e-5 (2^-14) of it.
+    const float scale = peak / kPagePeak > 0.0f && std::isfinite(peak) ? peak / kPagePeak : 1.0f;
     scales[page] = scale;
     float* dst = rgb + static_cast<size_t>(page) * page_texels * 3;
     for (size_t t = 0; t < page_texels; ++t)
@@ -76,7 +80,8 @@ std::optional<LightmapView> view_lightmap(const Blob& bytes) {
   Header h{};
   if (bytes.size() < sizeof h) return std::nullopt;
   std::memcpy(&h, bytes.data(), sizeof h);
-  if (h.width <= 0 || h.height <= 0 || h.pages <= 0 || h.width > 4096 || h.height > 4096 || h.pages > 64) return std::nullopt;
+  if (h.width <= 0 || h.height <= 0 || h.pages <= 0 || h.width > kMaxAtlasSide || h.height > kMaxAtlasSide || h.pages > kMaxAtlasPages)
+    return std::nullopt;
   const size_t texels = static_cast<size_t>(h.width) * h.height * h.pages;
   if (h.coordinates > bytes.size() || h.covered_texels > texels) return std::nullopt;
   if (bytes.size() != sizeof h + (static_cast<size_t>(h.pages) + texels * 3) * sizeof(float) + h.coordinates * sizeof(glm::vec3))
@@ -91,6 +96,11 @@ std::optional<LightmapView> view_lightmap(const Blob& bytes) {
   v.coordinate_count = h.coordinates;
   for (int p = 0; p < h.pages; ++p)
     if (!(v.scales[p] > 0.0f) || !std::isfinite(v.scales[p])) return std::nullopt;
+  for (size_t i = 0; i < v.coordinate_count; ++i) {  // a page that exists, at a finite place
+    const glm::vec3 c = v.coordinates[i];
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !(c.z >= 0.0f) || c.z >= static_cast<float>(h.pages) || c.z != std::floor(c.z))
+      return std::nullopt;
+  }
   return v;
 }
 

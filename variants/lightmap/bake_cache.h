@@ -18,9 +18,9 @@ namespace shadebench {
 // the baker's version. A changed light changes the key.
 uint64_t bake_key(const Scene& scene, const std::vector<Light>& lights, double density);
 
-// Views into packed bytes: per page its scale (its largest value: RGBA16F overflows past 65504 and
-// flushes below 6e-8, so a scene lit at 1e6 or 1e-6 is stored divided by it), the texels' RGB divided
-// by their page's scale, and every vertex's (s, t, page), object after object.
+// Views into packed bytes: per page its scale (RGBA16F overflows past 65504 and flushes below 6e-8, so
+// a scene lit at 1e6 or 1e-6 is stored divided by a scale that puts the page's largest value at 2^15),
+// the texels' RGB divided by their page's scale, and every vertex's (s, t, page), object after object.
 struct LightmapView {
   int width = 0, height = 0, pages = 0;
   double density = 0.0;  // as built

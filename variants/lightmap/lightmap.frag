@@ -10,7 +10,7 @@
 #include "../common/object_frag.glsl"
 layout(binding = 0) uniform sampler2DArray u_lightmap;
 in vec3 v_lightmap;
-flat in float v_lightmap_scale;  // each page is stored divided by its peak (half floats' range)
+flat in float v_lightmap_scale;  // each page is stored scaled so that its peak is 2^15 (half floats' range)
 #ifdef HAS_ALBEDO
 in vec2 v_uv;
 #endif

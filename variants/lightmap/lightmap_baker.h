@@ -37,4 +37,12 @@ class LightmapBaker {
 // by dilation from its covered texels.
 std::unique_ptr<LightmapBaker> make_atlas_baker(double density);
 
+struct Atlas;
+struct AtlasChart;
+// Fills chart `c`'s ring in `out` (coverage 2) from its covered texels (coverage 1), one texel deep a
+// pass: an empty texel of its footprint next to filled ones takes the mean of what each such neighbour
+// n predicts for it: the line through n and the texel beyond n (2 v(n) - v(beyond), at least 0) where
+// that one is filled too, else v(n).
+void fill_ring(const Atlas& atlas, const AtlasChart& c, BakedLightmap& out);
+
 }  // namespace shadebench

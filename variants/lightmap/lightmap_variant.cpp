@@ -63,6 +63,9 @@ class LightmapVariant : public ProgramVariant {
     // Each vertex's (s, t, page, the page's scale), in the geometry's own vertex order (arrays: per
     // triangle corner).
     const Scene& s = scene.scene;
+    size_t vertices = 0;
+    for (const SceneObject& o : s.objects) vertices += o.mesh.positions.size();
+    if (vertices != map.coordinate_count) throw std::runtime_error("the lightmap's vertex coordinates do not match the scene's vertices");
     std::vector<glm::vec4> coords;
     size_t base = 0;
     for (const SceneObject& o : s.objects) {
@@ -76,7 +79,6 @@ class LightmapVariant : public ProgramVariant {
         for (uint32_t v = 0; v < o.mesh.positions.size(); ++v) add(v);
       base += o.mesh.positions.size();
     }
-    if (base != map.coordinate_count) throw std::runtime_error("the lightmap's vertex coordinates do not match the scene's vertices");
     glGenBuffers(1, &coordinates_);
     glBindBuffer(GL_ARRAY_BUFFER, coordinates_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(coords.size() * sizeof(glm::vec4)), coords.data(), GL_STATIC_DRAW);

@@ -113,7 +113,10 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
   const Camera& c = scene.camera;
   for (const auto& v : {c.position, c.target, c.up}) hash_value(h, v);
   hash_value(h, c.fov_y_degrees);
-  for (const auto& a : scene.albedo) hash_bytes(h, a->srgb8.data(), a->srgb8.size());
+  for (const auto& a : scene.albedo) {
+    hash_value(h, a->width), hash_value(h, a->height);
+    hash_bytes(h, a->srgb8.data(), a->srgb8.size());
+  }
   for (const Light& l : lights) {
     hash_value(h, l.type);
     hash_value(h, l.position);
@@ -141,6 +144,7 @@ uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int
       hash_bytes(h, o.mesh.positions.data(), o.mesh.positions.size() * sizeof(glm::vec3));
       hash_bytes(h, o.mesh.normals.data(), o.mesh.normals.size() * sizeof(glm::vec3));
       hash_bytes(h, o.mesh.indices.data(), o.mesh.indices.size() * sizeof(uint32_t));
+      if (scene.albedo_layer(m) >= 0) hash_bytes(h, o.mesh.uvs.data(), o.mesh.uvs.size() * sizeof(glm::vec2));
     }
   }
   return h;

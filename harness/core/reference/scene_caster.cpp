@@ -39,22 +39,22 @@ void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3
   hit.n = r.normal;
   hit.uv = glm::dvec2((glm::dot(q, r.axis_u) / r.half_u + 1.0) / 2.0, (glm::dot(q, r.axis_v) / r.half_v + 1.0) / 2.0) * r.albedo_scale;
 }
-bool sphere_blocks(const AnalyticSphere& s, const glm::dvec3& o, const glm::dvec3& d, double t_max) {
+bool sphere_blocks(const AnalyticSphere& s, const glm::dvec3& o, const glm::dvec3& d, double t_min, double t_max) {
   glm::dvec3 oc = o - s.center;
   double b = glm::dot(d, oc), c = glm::dot(oc, oc) - s.radius * s.radius;
   double disc = b * b - c;
   if (disc < 0.0) return false;
   const double r = std::sqrt(disc);
   for (double t : {-b - r, -b + r})
-    if (t > 0.0 && t < t_max) return true;
+    if (t > t_min && t < t_max) return true;
   return false;
 }
 
-bool rectangle_blocks(const AnalyticRectangle& r, const glm::dvec3& o, const glm::dvec3& d, double t_max) {
+bool rectangle_blocks(const AnalyticRectangle& r, const glm::dvec3& o, const glm::dvec3& d, double t_min, double t_max) {
   double denom = glm::dot(d, r.normal);
   if (denom == 0.0) return false;
   double t = glm::dot(r.center - o, r.normal) / denom;
-  if (t <= 0.0 || t >= t_max) return false;
+  if (t <= t_min || t >= t_max) return false;
   glm::dvec3 q = o + t * d - r.center;
   return std::abs(glm::dot(q, r.axis_u)) <= r.half_u && std::abs(glm::dot(q, r.axis_v)) <= r.half_v;
 }
@@ -107,16 +107,16 @@ SurfaceHit SceneCaster::cast(const glm::dvec3& o, const glm::dvec3& d) const {
   return hit;
 }
 
-bool SceneCaster::occluded(const glm::dvec3& o, const glm::dvec3& d, double t_max) const {
+bool SceneCaster::occluded(const glm::dvec3& o, const glm::dvec3& d, double t_min, double t_max) const {
   if (!mesh_surfaces_)
     for (const auto& object : scene_.objects) {
       if (const auto* sphere = std::get_if<AnalyticSphere>(&object.surface)) {
-        if (sphere_blocks(*sphere, o, d, t_max)) return true;
+        if (sphere_blocks(*sphere, o, d, t_min, t_max)) return true;
       } else if (const auto* rect = std::get_if<AnalyticRectangle>(&object.surface)) {
-        if (rectangle_blocks(*rect, o, d, t_max)) return true;
+        if (rectangle_blocks(*rect, o, d, t_min, t_max)) return true;
       }
     }
-  return meshes_ && meshes_->cast(o, d, t_max).object >= 0;
+  return meshes_ && t_max > t_min && meshes_->cast(o + t_min * d, d, t_max - t_min).object >= 0;
 }
 
 void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p,
@@ -136,7 +136,7 @@ void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vecto
       d /= len;
       t_max = len - bias;
     }
-    lit[k] = caster.occluded(from, d, t_max) ? 0 : 1;
+    lit[k] = caster.occluded(from, d, bias, t_max) ? 0 : 1;
   }
 }
 

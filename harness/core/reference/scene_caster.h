@@ -43,9 +43,10 @@ class SceneCaster {
   // `mesh_surfaces`: intersect every object's tessellation, even where it has an analytic surface.
   SceneCaster(const Scene& scene, bool mesh_surfaces = false);
   SurfaceHit cast(const glm::dvec3& origin, const glm::dvec3& direction) const;
-  // A shadow ray: whether any surface lies on the ray in (0, t_max), whichever way it faces (a mesh's
-  // back faces are skipped where the scene culls them: a closed mesh is entered through a front face).
-  bool occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_max) const;
+  // A shadow ray: whether any surface lies on the ray in (t_min, t_max), whichever way it faces (a
+  // mesh's back faces are skipped where the scene culls them: a closed mesh is entered through a front
+  // face). t_min keeps a surface that meets the point's own (a wall at the floor's edge) from counting.
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& direction, double t_min, double t_max) const;
 
  private:
   const Scene& scene_;
