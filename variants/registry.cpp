@@ -8,6 +8,12 @@ std::unique_ptr<Variant> make_vertex_variant();
 std::unique_ptr<Variant> make_pixel_variant();
 std::unique_ptr<Variant> make_lightmap_variant();
 std::unique_ptr<Variant> make_lightmap_spec_variant();
+std::unique_ptr<Variant> make_vertex_phong_variant();
+std::unique_ptr<Variant> make_pixel_phong_variant();
+std::unique_ptr<Variant> make_pixel_infinite_viewer_variant();
+std::unique_ptr<Variant> make_pixel_no_renormalize_variant();
+std::unique_ptr<Variant> make_pixel_ungated_specular_variant();
+std::unique_ptr<Variant> make_flat_variant();
 
 const std::vector<VariantInfo>& variant_registry() {
   static const std::vector<VariantInfo> registry = {
@@ -21,8 +27,27 @@ const std::vector<VariantInfo>& variant_registry() {
        VariantModel::Baked},
       {"lightmap-spec", "the lightmap plus per-pixel Blinn-Phong specular from the same lights, unshadowed",
        make_lightmap_spec_variant, VariantModel::BakedPlusSpecular},
+      // The lecture's approximations, one change each from an exact sibling (docs/design.md, Approximations).
+      {"vertex-phong", "vertex with Phong's R.E instead of N.H, at the same exponent", make_vertex_phong_variant,
+       VariantModel::PerVertexBlinnPhong, "vertex"},
+      {"pixel-phong", "pixel with Phong's R.E instead of N.H, at the same exponent", make_pixel_phong_variant,
+       VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"pixel-infinite-viewer", "pixel with E the constant view axis (the fixed-function half vector's viewer)",
+       make_pixel_infinite_viewer_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"pixel-no-renormalize", "pixel with the interpolated normal not renormalised", make_pixel_no_renormalize_variant,
+       VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"pixel-ungated-specular", "pixel with specular where N.L <= 0 too (the lecture's pixel shader)",
+       make_pixel_ungated_specular_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"flat", "pixel with one normal per face", make_flat_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
   };
   return registry;
+}
+
+std::vector<std::string> approximations_group() {
+  std::vector<std::string> names = {"vertex", "pixel"};
+  for (const auto& v : variant_registry())
+    if (v.approximation()) names.push_back(v.name);
+  return names;
 }
 
 const VariantInfo* find_variant(const std::string& name) {

@@ -53,12 +53,19 @@ struct VariantInfo {
   std::string summary;
   std::function<std::unique_ptr<Variant>()> make;
   VariantModel model;
+  // An approximation's exact sibling (`pixel`, `vertex`): the same variant with one of the lecture's
+  // simplifications (docs/design.md, Approximations); empty for the exact variants.
+  std::string exact_sibling;
+  bool approximation() const { return !exact_sibling.empty(); }
   // Whether the program reads lights, so that --specialize means something for it (else `n/a`).
   bool reads_lights() const { return model != VariantModel::Baked; }
   // Whether it bakes a lightmap, so that --lightmap-density means something for it.
   bool bakes() const { return model == VariantModel::Baked || model == VariantModel::BakedPlusSpecular; }
 };
 const std::vector<VariantInfo>& variant_registry();
+// `--variants approximations`: every approximation beside its exact siblings (vertex, pixel).
+constexpr const char* kApproximationsGroup = "approximations";
+std::vector<std::string> approximations_group();
 const VariantInfo* find_variant(const std::string& name);
 
 }  // namespace shadebench

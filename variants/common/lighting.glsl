@@ -46,10 +46,16 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 }
 
 // Unit vector towards the eye; trap: a vertex at the eye (only behind the near plane) would give 0/0.
+// INFINITE_VIEWER (an approximation, docs/design.md): E is the view axis everywhere, (0, 0, 1) in eye
+// space, as the fixed-function half vector assumes.
 vec3 eye_vector(vec3 p, vec3 n) {
+#ifdef INFINITE_VIEWER
+  return u_view_back;
+#else
   vec3 v = u_camera_position - p;
   float len2 = dot(v, v);
   return len2 > 0.0 ? v * inversesqrt(len2) : n;
+#endif
 }
 
 // max(N.H, 0)^s. Traps: GLSL leaves pow(x, y) undefined for x < 0 and for x = 0 with y <= 0, and N.H
@@ -60,12 +66,24 @@ float specular_power(float n_dot_h, float shininess) {
 }
 
 // Blinn-Phong's specular factor. Trap: L = -E makes H = normalize(0); there is no half vector, so no
-// specular where |L + E|^2 < 1e-10.
+// specular where |L + E|^2 < 1e-10. SPECULAR_PHONG (an approximation): the lecture's Phong, R.E with
+// R = reflect(-L, N), at the exponent times PHONG_EXPONENT_SCALE.
 float blinn_phong_factor(vec3 n, vec3 l, vec3 e, float shininess) {
+#ifdef SPECULAR_PHONG
+  return specular_power(dot(reflect(-l, n), e), shininess * float(PHONG_EXPONENT_SCALE));
+#else
   vec3 sum = l + e;
   float len2 = dot(sum, sum);
   return len2 < 1e-10 ? 0.0 : specular_power(dot(n, sum * inversesqrt(len2)), shininess);
+#endif
 }
+
+// UNGATED_SPECULAR (an approximation): specular where N.L <= 0 too, as the lecture's pixel shader adds it.
+#ifdef UNGATED_SPECULAR
+#define SPECULAR_GATE(n_dot_l) true
+#else
+#define SPECULAR_GATE(n_dot_l) ((n_dot_l) > 0.0)
+#endif
 
 // G Ma + sum att (La Ma + Ld Md max(N.L, 0)): ambient plus Lambert, no specular.
 vec3 shade_lambert(vec3 p, vec3 n, Material m) {
@@ -89,10 +107,9 @@ void shade_blinn_phong_terms(vec3 p, vec3 n, vec3 e, Material m, out vec3 ambien
     vec3 l = light_vector(LIGHT(i), p, n, att);
     float n_dot_l = dot(n, l);
     ambient_diffuse += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb);
-    if (n_dot_l > 0.0) {
-      ambient_diffuse += att * (LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l);
+    if (n_dot_l > 0.0) ambient_diffuse += att * (LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l);
+    if (SPECULAR_GATE(n_dot_l))
       specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * blinn_phong_factor(n, l, e, m.specular_shininess.w));
-    }
   }
 }
 

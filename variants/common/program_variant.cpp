@@ -47,8 +47,10 @@ struct GpuFrame {  // std140 FrameBlock of variants/common/scene.glsl
   float min_light_distance;
   float global_ambient[3];
   float pad;
+  float view_back[3];  // unit, from the target towards the camera: the infinite viewer's E
+  float pad2;
 };
-static_assert(sizeof(GpuFrame) == 96, "FrameBlock layout");
+static_assert(sizeof(GpuFrame) == 112, "FrameBlock layout");
 }  // namespace
 
 ProgramVariant::~ProgramVariant() {
@@ -187,6 +189,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
     if (!scene.light_list.empty()) defines.push_back({"LIGHTS_CONSTANT", lights_literal(scene.light_list, scene.frame_origin)});
     defines.push_back({"MATERIALS_CONSTANT", materials_literal(s)});
   }
+  defines.insert(defines.end(), fixed_.begin(), fixed_.end());
   add_defines(scene, defines);
 
   plan_draws(scene, defines, stats);
@@ -197,6 +200,8 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   std::memcpy(frame.camera_position, glm::value_ptr(eye), sizeof frame.camera_position);
   frame.min_light_distance = static_cast<float>(s.min_light_distance);
   std::memcpy(frame.global_ambient, glm::value_ptr(s.global_ambient), sizeof frame.global_ambient);
+  const glm::vec3 back(glm::normalize(s.camera.position - s.camera.target));
+  std::memcpy(frame.view_back, glm::value_ptr(back), sizeof frame.view_back);
   glGenBuffers(1, &frame_block_);
   glBindBuffer(GL_UNIFORM_BUFFER, frame_block_);
   glBufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STATIC_DRAW);

@@ -14,8 +14,9 @@ namespace shadebench {
 
 class ProgramVariant : public Variant {
  public:
-  ProgramVariant(std::string vert, std::string frag, unsigned attributes)
-      : vert_(std::move(vert)), frag_(std::move(frag)), attributes_(attributes) {}
+  // `fixed`: defines of the variant itself (an approximation's one change: variants/pixel-phong/...).
+  ProgramVariant(std::string vert, std::string frag, unsigned attributes, ShaderDefines fixed = {})
+      : vert_(std::move(vert)), frag_(std::move(frag)), attributes_(attributes), fixed_(std::move(fixed)) {}
   ~ProgramVariant() override;
   void prepare(const SceneGpu& scene, PrepareStats& stats) override;
   void draw(Pass pass, int frame_index) override;
@@ -48,6 +49,7 @@ class ProgramVariant : public Variant {
 
   std::string vert_, frag_;
   unsigned attributes_;
+  ShaderDefines fixed_;
   std::vector<Batch> batches_;
   bool whole_scene_ = true;    // one draw of everything (nothing culled)
   bool culled_lights_ = false;  // per-object light ranges from culled_lights_buffer_

@@ -45,4 +45,5 @@ layout(std140, binding = 2) uniform FrameBlock {
   vec3 u_camera_position;
   float u_min_light_distance;  // d_min (docs/design.md, Conventions)
   vec3 u_global_ambient;       // G
+  vec3 u_view_back;            // unit, towards the camera along its axis: E of an infinite viewer
 };

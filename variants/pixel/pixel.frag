@@ -14,7 +14,13 @@ in vec2 v_uv;
 // NaN: where |n| < 1e-3 the face normal, turned towards the eye, stands in. The derivatives are taken
 // outside the branch, where they are defined.
 vec3 surface_normal(vec3 interpolated, vec3 e) {
-#ifdef GUARD_VANISHING_NORMALS
+#if defined(FLAT_NORMALS)
+  // An approximation (variants/flat): one normal per face, the triangle's own, towards the eye.
+  vec3 f = normalize(cross(dFdx(v_position), dFdy(v_position)));
+  return dot(f, e) < 0.0 ? -f : f;
+#elif defined(NO_RENORMALIZE)
+  return interpolated;  // an approximation (variants/pixel-no-renormalize): shorter than 1 inside a face
+#elif defined(GUARD_VANISHING_NORMALS)
   vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
   float len2 = dot(interpolated, interpolated);
   if (len2 >= 1e-6) return interpolated * inversesqrt(len2);

@@ -44,7 +44,8 @@ rounds, renders its scored frame against the reference, and writes a run folder 
                        workload: 20 processes of 3 rounds, 9 frames a case each, one CPU, indexed
                        draws), full (default over spheres and bunny)
   --scene LIST         built-in scenes (spheres, bunny), scene files (.json) or OBJ files
-  --variants LIST      the lecture's simple,vertex,pixel,lightmap (default), or any of: VARIANTS
+  --variants LIST      the lecture's simple,vertex,pixel,lightmap (default), or any of: VARIANTS;
+                       `approximations` names vertex, pixel and every approximation of them
   --triangles LIST     total triangles, e.g. 1e3,1e4 or 1e3..1e6x10 (default: a scene file's own
                        `triangles`, a mesh's own count, else the preset's)
   --lights LIST        point lights, 1 to 1024, e.g. 1,8,64 or 1..1024x4 (default: a scene file's
@@ -128,7 +129,16 @@ SweepConfig parse_run_options(const std::vector<std::string>& args) {
     };
     if (a == "--preset") value();
     else if (a == "--scene") c.scenes = parse_name_list(a, value());
-    else if (a == "--variants") c.variants = parse_name_list(a, value());
+    else if (a == "--variants") {
+      c.variants.clear();
+      for (const auto& name : parse_name_list(a, value())) {
+        if (name == kApproximationsGroup) {
+          for (const auto& v : approximations_group()) c.variants.push_back(v);
+        } else {
+          c.variants.push_back(name);
+        }
+      }
+    }
     else if (a == "--triangles") c.triangles = parse_count_list(a, value()), c.triangles_given = true;
     else if (a == "--lights") c.lights = parse_count_list(a, value()), c.lights_given = true;
     else if (a == "--size") c.sizes = parse_size_list(a, value());

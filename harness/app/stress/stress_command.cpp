@@ -32,7 +32,7 @@ against the variant's own model in double precision: NaN and Inf pixels before a
 relative to the reference's magnitude, and its bound (the float32 evaluation's error twice, plus the
 GLSL precision table's and the rasteriser's allowances). Writes stress.csv, scenes/ (every setting as a
 scene file), meshes/, images/ and meta.json into the output folder, and a table on stdout.
-  --variants LIST   the variants (default: all registered)
+  --variants LIST   the variants (default: all registered but the approximations)
   --out DIR         a new or empty folder (default: results/stress-<UTC time>)
   --size N          N x N pixels (default 256; the suite's claims are made at 256 or more)
   --triangles N     the spheres' triangle budget (default 20000)
@@ -182,7 +182,8 @@ int run_stress(const std::vector<std::string>& args) {
   }
   std::vector<const VariantInfo*> variants;
   for (const auto& v : variant_registry())
-    if (opt.variants.empty() || std::find(opt.variants.begin(), opt.variants.end(), v.name) != opt.variants.end())
+    // By default every variant but the approximations, whose error is their simplification, not arithmetic.
+    if (opt.variants.empty() ? !v.approximation() : std::find(opt.variants.begin(), opt.variants.end(), v.name) != opt.variants.end())
       variants.push_back(&v);
   const std::string out = opt.out.empty() ? "results/stress-" + utc_timestamp_compact() : opt.out;
 
@@ -242,14 +243,16 @@ int run_stress(const std::vector<std::string>& args) {
       const Score s = score(gpu, ref->second);
       const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
       const size_t nan = census.nan_pixels, inf = census.inf_pixels;
-      const bool bounded = !v->bakes();
+      const bool bounded = !v->bakes() && !v->approximation();
       const double bound = 2.0 * s.f32 + s.allowance + s.sampling;
       const double ratio = bound > 0 ? s.error / bound : (s.error == 0 ? 0.0 : INFINITY);
       std::string status, note;
       const bool finite = nan == 0 && inf == 0 && ref->second.non_finite == 0;
       if (s.scored == 0) status = "fail", note = "no pixel where both show the same object: nothing to judge";
       else if (!finite) status = "fail", note = "non-finite pixels";
-      else if (!bounded) status = "census", note = "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
+      else if (!bounded)
+        status = "census", note = v->approximation() ? "an approximation of " + v->exact_sibling + ": NaN/Inf census only (its error is its simplification)"
+                                                     : "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
       else if (s.black) status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
       else status = ratio <= 1.0 ? "pass" : "fail";
       // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
