@@ -16,6 +16,7 @@
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/image_io.h"
 #include "tests/support/process.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace {
@@ -430,5 +431,38 @@ TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {
   }
 }
 
+}  // namespace
+}  // namespace shadebench
+
+namespace shadebench {
+namespace {
+// `--variants approximations` runs every approximation beside vertex and pixel; each is scored against
+// its sibling's frame too (a heatmap, and the shares that differ by more than 1/255); on spheres at 1e5
+// triangles and 8 lights none is closer to the reference than its sibling, and the ungated specular
+// (the seeded lights all on the camera's side) changes nothing there.
+TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
+  const std::string dir = test::temp_dir("approx");
+  auto r = test::run_shadebench("run --scene spheres --triangles 1e5 --lights 8 --size 320x180 --variants approximations --no-timing "
+                                "--quiet --ref-cache none --out " + dir + "/run");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const RunFolder run = read_run_folder(dir + "/run");
+  std::map<std::string, CaseResult> by;
+  for (const auto& c : run.cases) by[c.variant] = c;
+  ASSERT_EQ(by.size(), 8u);
+  for (const auto& [name, c] : by) {
+    const VariantInfo* info = find_variant(name);
+    ASSERT_NE(info, nullptr) << name;
+    if (!info->approximation()) {
+      EXPECT_FALSE(c.sibling_differ_share.has_value()) << name;
+      continue;
+    }
+    ASSERT_TRUE(c.sibling_differ_share.has_value()) << name;
+    EXPECT_LE(c.error->interior_psnr_db, by.at(info->exact_sibling).error->interior_psnr_db + 1e-9) << name;
+    EXPECT_TRUE(fs::exists(dir + "/run/images/" + c.id + ".sibling.heat.png")) << name;
+  }
+  EXPECT_EQ(*by.at("pixel-ungated-specular").sibling_differ_share, 0.0);
+  EXPECT_GT(*by.at("pixel-phong").sibling_differ_share, 0.01);
+  EXPECT_GT(*by.at("flat").sibling_error_grew_share, 0.01);
+}
 }  // namespace
 }  // namespace shadebench

@@ -33,6 +33,22 @@ ImageRgbaF gradient(int w, int h) {
   return img;
 }
 
+// An approximation against its sibling, by hand on 4 pixels (all in the mask but the last): the
+// reference 0.5; the sibling 0.5, 0.5, 0.6, 0.5; the approximation 0.5, 0.51 (differs by 0.01 > 1/255,
+// error grew 0.01), 0.5 (differs by 0.1, but its error shrank from 0.1 to 0), 0.9 (not in the mask).
+// Differ share 2/3, error-grew share 1/3; with no pixel in the mask, NaN.
+TEST(Metrics, SiblingDifferenceCountsDifferingAndWorsenedPixels) {
+  const ImageRgbaF ref = constant(4, 1, 0.5f, 0.5f, 0.5f);
+  ImageRgbaF sib = ref, approx = ref;
+  sib.pixels[2 * 4 + 1] = 0.6f;                                   // green of pixel 2
+  approx.pixels[1 * 4 + 0] = 0.51f, approx.pixels[3 * 4 + 2] = 0.9f;  // red of pixel 1, blue of pixel 3
+  const SiblingDifference d = sibling_difference(approx, sib, ref, {1, 1, 1, 0}, 1.0 / 255.0);
+  EXPECT_DOUBLE_EQ(d.differ_share, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(d.error_grew_share, 1.0 / 3.0);
+  EXPECT_TRUE(std::isnan(sibling_difference(approx, sib, ref, {0, 0, 0, 0}, 1.0 / 255.0).differ_share));
+  EXPECT_THROW(sibling_difference(approx, constant(3, 1, 0, 0, 0), ref, {1, 1, 1, 0}, 0.01), std::invalid_argument);
+}
+
 TEST(Metrics, IdenticalImages) {
   ImageRgbaF a = gradient(64, 48);
   BasicError e = basic_error(a, a);

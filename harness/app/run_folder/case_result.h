@@ -45,6 +45,9 @@ struct CaseResult {
   std::optional<double> coverage;
   std::optional<size_t> nan_pixels, inf_pixels;
   std::optional<ErrorMetrics> error;
+  // An approximation against its exact sibling's scored frame in the same run (docs/design.md,
+  // Approximations): interior shares that differ from it, and whose error grew, by more than 1/255.
+  std::optional<double> sibling_differ_share, sibling_error_grew_share;
   size_t ref_spp = 0;
   std::optional<double> reference_ms;
   std::optional<bool> reference_cached;

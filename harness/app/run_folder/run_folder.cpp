@@ -144,6 +144,8 @@ const std::vector<Column>& columns() {
       {"lightmap_density", [](const R& r, const S&) { return opt(r.lightmap_density); }, [](R& r, const C& c) { r.lightmap_density = c.opt_number(); }},
       {"lightmap_texels", [](const R& r, const S&) { return opt(r.lightmap_texels); }, [](R& r, const C& c) { r.lightmap_texels = c.opt_count(); }},
       {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
+      {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_number(); }},
+      {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_number(); }},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
       {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
@@ -363,7 +365,8 @@ RunFolder read_run_folder(const std::string& dir) {
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
                      std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)"
                                    : schema == 4 ? " (schema 5 added the bake_cache column)"
-                                   : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)" : "") +
+                                   : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)"
+                                   : schema == 6 ? " (schema 7 added the sibling_differ_share and sibling_error_grew_share columns)" : "") +
                      ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 

@@ -5,10 +5,12 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "harness/app/sweep/plan.h"
 #include "harness/core/file_names.h"
 #include "harness/core/heatmap.h"
 #include "harness/core/image_io.h"
 #include "harness/gl/gl_info.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -70,6 +72,18 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   save_exr(ref.image->color, base + ".ref.exr");
   save_ids_exr(ref.image->ids, base + ".ref.ids.exr");
   save_error_heatmap(color, ref.image->color, base + ".heat.png");
+  // An approximation beside its exact sibling, when the sibling's frame is already in the run's images.
+  const VariantInfo* info = find_variant(c.variant);
+  if (!info || !info->approximation()) return;
+  const std::string sibling = path_inside(images_dir, case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights,
+                                                              info->exact_sibling, c.size, c.specialization) + ".exr");
+  if (!std::filesystem::exists(sibling)) return;
+  const ImageRgbaF other = load_image_rgba(sibling);
+  if (other.width != color.width || other.height != color.height) return;
+  const SiblingDifference d = sibling_difference(color, other, ref.image->color, interior_mask(ids, ref.image->ids), 1.0 / 255.0);
+  result.sibling_differ_share = d.differ_share;
+  result.sibling_error_grew_share = d.error_grew_share;
+  save_error_heatmap(color, other, base + ".sibling.heat.png");
 }
 
 }  // namespace shadebench

@@ -52,6 +52,26 @@ BasicError basic_error(const ImageRgbaF& a, const ImageRgbaF& b, const std::vect
   return e;
 }
 
+SiblingDifference sibling_difference(const ImageRgbaF& a, const ImageRgbaF& s, const ImageRgbaF& r, const std::vector<unsigned char>& mask,
+                                     double threshold) {
+  if (a.width != s.width || a.height != s.height || a.width != r.width || a.height != r.height ||
+      mask.size() != static_cast<size_t>(a.width) * a.height)
+    throw std::invalid_argument("image sizes differ");
+  size_t n = 0, differ = 0, grew = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    ++n;
+    double d = 0, ea = 0, es = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double va = clamp01(a.pixels[i * 4 + c]), vs = clamp01(s.pixels[i * 4 + c]), vr = clamp01(r.pixels[i * 4 + c]);
+      d = std::max(d, std::abs(va - vs)), ea = std::max(ea, std::abs(va - vr)), es = std::max(es, std::abs(vs - vr));
+    }
+    differ += d > threshold, grew += ea - es > threshold;
+  }
+  if (!n) return {NAN, NAN};
+  return {static_cast<double>(differ) / static_cast<double>(n), static_cast<double>(grew) / static_cast<double>(n)};
+}
+
 std::vector<unsigned char> interior_mask(const ImageIds& a, const ImageIds& b) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("object-id map sizes differ");
   const int w = a.width, h = a.height;

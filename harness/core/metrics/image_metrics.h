@@ -33,6 +33,15 @@ double psnr_from_rmse(double rmse);  // 20 log10(1 / rmse); +inf for 0
 // both maps. Border pixels (no full neighbourhood) are not interior.
 std::vector<unsigned char> interior_mask(const ImageIds& a, const ImageIds& b);
 
+// An approximation against its exact sibling, over the `mask` pixels (the interior): the share whose
+// clamped value differs from the sibling's by more than `threshold` in some channel, and the share whose
+// error against the reference (the largest channel's) grew by more than `threshold`. NaN without pixels.
+struct SiblingDifference {
+  double differ_share = 0, error_grew_share = 0;
+};
+SiblingDifference sibling_difference(const ImageRgbaF& approximation, const ImageRgbaF& sibling, const ImageRgbaF& reference,
+                                     const std::vector<unsigned char>& mask, double threshold);
+
 // SSIM of Wang et al. 2004 on the sRGB-encoded luma (docs/metrics.md); throws std::invalid_argument.
 double ssim_srgb_luma(const ImageRgbaF& a, const ImageRgbaF& b);
 
