@@ -463,6 +463,17 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   EXPECT_EQ(*by.at("pixel-ungated-specular").sibling_differ_share, 0.0);
   EXPECT_GT(*by.at("pixel-phong").sibling_differ_share, 0.01);
   EXPECT_GT(*by.at("flat").sibling_error_grew_share, 0.01);
+  // The scenes that show what spheres hides: `backlit` (lights under the ground and behind the spheres:
+  // the ungated specular lights the ground through itself) and `ground-close` (a wide view low over
+  // the ground: the infinite viewer's E is far from the exact one at the image's edges).
+  for (const auto& [scene, variant] : {std::pair<std::string, std::string>{"backlit", "pixel-ungated-specular"}, {"ground-close", "pixel-infinite-viewer"}}) {
+    r = test::run_shadebench("run --scene " + scene + " --triangles 1e4 --size 320x180 --variants pixel," + variant +
+                             " --no-timing --quiet --ref-cache none --out " + dir + "/" + scene);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    const CaseResult c = read_run_folder(dir + "/" + scene).cases.at(1);
+    EXPECT_EQ(c.variant, variant);
+    EXPECT_GT(*c.sibling_differ_share, 0.01) << scene;
+  }
 }
 }  // namespace
 }  // namespace shadebench
