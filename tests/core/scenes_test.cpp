@@ -23,15 +23,20 @@ TEST(SpheresScene, LandsWithinTenPercentOfEveryTargetFrom100To5Million) {
   EXPECT_LE(std::abs(static_cast<double>(choose_spheres_tessellation(5000000).total_triangles) - 5e6) / 5e6, 0.10);
 }
 
+// The generator's exact count for targets from `lo` to `hi` (times `step`) lands within 10% of each.
+void expect_within_ten_percent(const SceneSpec& spec, const Generator& gen, double lo, double hi, double step) {
+  for (double t = lo; t <= hi * 1.0001; t *= step) {
+    const size_t got = gen.exact_triangles(spec, static_cast<size_t>(t));
+    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << t << " got " << got;
+  }
+}
+
 // The field: 16 x 16 spheres and as many tiles (512 objects), within 10% of every target from 1e4 to
 // 5e6 (what docs/scenes.md promises), each tile under its sphere.
 TEST(FieldScene, LandsWithinTenPercentFrom1e4To5e6WithOneTilePerSphere) {
   const SceneSpec spec = load_scene_spec("field");
   const Generator* gen = find_generator("field");
-  for (double t = 1e4; t <= 5e6 * 1.0001; t *= 1.5) {
-    const size_t got = gen->exact_triangles(spec, static_cast<size_t>(t));
-    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << t << " got " << got;
-  }
+  expect_within_ten_percent(spec, *gen, 1e4, 5e6, 1.5);
   const Scene s = build_scene(spec, 20000);
   ASSERT_EQ(s.objects.size(), 512u);
   EXPECT_EQ(s.triangle_count(), gen->exact_triangles(spec, 20000));
@@ -59,10 +64,7 @@ TEST(FieldScene, LandsWithinTenPercentFrom1e4To5e6WithOneTilePerSphere) {
 TEST(RoomScene, FacesPointTheirWayAndTheCountLandsWithinTenPercent) {
   const SceneSpec spec = load_scene_spec("room");
   const Generator* gen = find_generator("room");
-  for (double t = 1e3; t <= 1e6 * 1.0001; t *= 1.6) {
-    const size_t got = gen->exact_triangles(spec, static_cast<size_t>(t));
-    EXPECT_LE(std::abs(static_cast<double>(got) - t) / t, 0.10) << "target " << t << " got " << got;
-  }
+  expect_within_ten_percent(spec, *gen, 1e3, 1e6, 1.6);
   const Scene s = build_scene(spec, 50000);
   ASSERT_EQ(s.objects.size(), 18u);
   EXPECT_EQ(s.triangle_count(), gen->exact_triangles(spec, 50000));

@@ -289,6 +289,11 @@ TEST(Lightmap, EveryTexelATriangleTouchesIsBaked) {
     ASSERT_EQ(m.coordinates.size(), mesh.positions.size());
     constexpr int kN = 9;
     size_t checked = 0;
+    // The coverage of the texel under a point of the atlas (s, t, page).
+    auto coverage_at = [&](const glm::dvec3& p) {
+      const int x = static_cast<int>(std::floor(p.x * m.width)), y = static_cast<int>(std::floor(p.y * m.height));
+      return m.coverage[(static_cast<size_t>(std::lround(p.z)) * m.height + y) * m.width + x];
+    };
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
       glm::dvec3 c[3];
       for (int k = 0; k < 3; ++k) c[k] = glm::dvec3(m.coordinates[mesh.indices[3 * t + k]]);
@@ -296,10 +301,7 @@ TEST(Lightmap, EveryTexelATriangleTouchesIsBaked) {
         for (int b = 0; a + b <= kN; ++b) {
           const double wa = (a + 1.0 / 3.0) / (kN + 1), wb = (b + 1.0 / 3.0) / (kN + 1), wc = 1.0 - wa - wb;
           if (wc <= 0) continue;
-          const glm::dvec3 p = wa * c[0] + wb * c[1] + wc * c[2];
-          const int x = static_cast<int>(std::floor(p.x * m.width)), y = static_cast<int>(std::floor(p.y * m.height));
-          const size_t at = (static_cast<size_t>(std::lround(p.z)) * m.height + y) * m.width + x;
-          ASSERT_EQ(m.coverage[at], 1) << "triangle " << t << " point " << a << "," << b;
+          ASSERT_EQ(coverage_at(wa * c[0] + wb * c[1] + wc * c[2]), 1) << "triangle " << t << " point " << a << "," << b;
           ++checked;
         }
       // And along each edge, 1e-3 of the way in from it (texels an edge only grazes).
@@ -307,10 +309,7 @@ TEST(Lightmap, EveryTexelATriangleTouchesIsBaked) {
         for (int k = 1; k < 10; ++k) {
           glm::dvec3 w(0.0);
           w[e] = (1.0 - 1e-3) * (1.0 - k / 10.0), w[(e + 1) % 3] = (1.0 - 1e-3) * k / 10.0, w[(e + 2) % 3] = 1e-3;
-          const glm::dvec3 p = w.x * c[0] + w.y * c[1] + w.z * c[2];
-          const int x = static_cast<int>(std::floor(p.x * m.width)), y = static_cast<int>(std::floor(p.y * m.height));
-          const size_t at = (static_cast<size_t>(std::lround(p.z)) * m.height + y) * m.width + x;
-          ASSERT_EQ(m.coverage[at], 1) << "triangle " << t << " edge " << e << " point " << k;
+          ASSERT_EQ(coverage_at(w.x * c[0] + w.y * c[1] + w.z * c[2]), 1) << "triangle " << t << " edge " << e << " point " << k;
           ++checked;
         }
     }
