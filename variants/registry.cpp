@@ -14,6 +14,10 @@ std::unique_ptr<Variant> make_pixel_infinite_viewer_variant();
 std::unique_ptr<Variant> make_pixel_no_renormalize_variant();
 std::unique_ptr<Variant> make_pixel_ungated_specular_variant();
 std::unique_ptr<Variant> make_flat_variant();
+std::unique_ptr<Variant> make_vertex_phong_matched_variant();
+std::unique_ptr<Variant> make_pixel_phong_matched_variant();
+std::unique_ptr<Variant> make_pixel_interpolated_distance_variant();
+std::unique_ptr<Variant> make_lecture_variant();
 
 const std::vector<VariantInfo>& variant_registry() {
   static const std::vector<VariantInfo> registry = {
@@ -38,7 +42,15 @@ const std::vector<VariantInfo>& variant_registry() {
        VariantModel::PerPixelBlinnPhong, "pixel"},
       {"pixel-ungated-specular", "pixel with specular where N.L <= 0 too (the lecture's pixel shader)",
        make_pixel_ungated_specular_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"vertex-phong-matched", "vertex-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)",
+       make_vertex_phong_matched_variant, VariantModel::PerVertexBlinnPhong, "vertex"},
+      {"pixel-phong-matched", "pixel-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)",
+       make_pixel_phong_matched_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"pixel-interpolated-distance", "pixel with each light's distance interpolated from the vertices",
+       make_pixel_interpolated_distance_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
       {"flat", "pixel with one normal per face", make_flat_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      {"lecture", "the lecture's pixel shader pair ported as it is: fixed-function half vector, ungated specular, interpolated light vector",
+       make_lecture_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
   };
   return registry;
 }

@@ -24,6 +24,7 @@ struct PrepareStats {
   std::vector<uint32_t> lights_per_object;  // lights each object's program evaluates (0: reads none)
   std::string draw_note;         // what culling left: objects drawn, lights per object, programs
   std::string bake_note;         // what a bake did: texels and shadow rays, and their rates
+  std::string variant_note;      // what the variant chose for the scene (the matched Phong exponents)
 };
 
 enum class Pass {
@@ -34,8 +35,9 @@ enum class Pass {
 class Variant {
  public:
   virtual ~Variant() = default;
-  // Empty when the variant can draw `scene`; else why not (the case becomes a `skipped` row).
-  virtual std::string unsupported_reason(const Scene&) const { return {}; }
+  // Empty when the variant can draw `scene` under `lights` lights; else why not (the case becomes a
+  // `skipped` row). Called with the case's GL context current.
+  virtual std::string unsupported_reason(const Scene&, size_t /*lights*/) const { return {}; }
   // Builds programs and resources. Throws std::runtime_error (the case becomes a `failed` row).
   virtual void prepare(const SceneGpu& scene, PrepareStats& stats) = 0;
   // Issues this frame's draws; the harness has bound and cleared the target. The hot path: no

@@ -32,11 +32,6 @@ struct AttributeBlocks {
 };
 constexpr size_t kBytesPerVertex = 12 + 12 + 8 + 8 + 4;
 
-struct GpuMaterial {  // std140: three vec4
-  float ambient[4];
-  float diffuse[4];
-  float specular_shininess[4];
-};
 static_assert(sizeof(GpuLight) == 64, "GpuLight layout");  // 1024 lights fill the guaranteed 64 KiB block
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -59,6 +54,19 @@ Specialization parse_specialization(const std::string& name) {
   if (name == "uniform") return Specialization::Uniform;
   if (name == "constant") return Specialization::Constant;
   throw InputError("--specialize: unknown specialisation '" + name + "' (known: uniform, constant)");
+}
+
+std::vector<float> material_block(const Scene& scene, const std::vector<float>& shininess) {
+  std::vector<float> block;
+  block.reserve(scene.objects.size() * 12);
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    const Material& m = scene.objects[o].material;
+    const float layer = static_cast<float>(scene.albedo_layer(m) + 1);  // ambient.w: the albedo's layer + 1 (0: none)
+    const float s = shininess.empty() ? m.shininess : shininess[o];
+    block.insert(block.end(), {m.ambient.x, m.ambient.y, m.ambient.z, layer, m.diffuse.x, m.diffuse.y, m.diffuse.z, 0.0f,
+                               m.specular.x, m.specular.y, m.specular.z, s});
+  }
+  return block;
 }
 
 GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin) : path_(path) {
@@ -88,14 +96,6 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
       object_size_.push_back(static_cast<GLsizei>(m.indices.size()));
     }
   }
-  std::vector<GpuMaterial> materials;
-  for (const auto& o : scene.objects) {
-    const Material& m = o.material;
-    const float textured = static_cast<float>(scene.albedo_layer(m) + 1);  // ambient.w: the albedo's layer + 1 (0: none)
-    materials.push_back(GpuMaterial{{m.ambient.x, m.ambient.y, m.ambient.z, textured},
-                                    {m.diffuse.x, m.diffuse.y, m.diffuse.z, 0},
-                                    {m.specular.x, m.specular.y, m.specular.z, m.shininess}});
-  }
   glFinish();
   auto t0 = std::chrono::steady_clock::now();
   const size_t n = v.positions.size();
@@ -123,9 +123,10 @@ GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& fr
     index_count_ = static_cast<GLsizei>(indices.size());
     bytes_ += indices.size() * 4;
   }
+  const std::vector<float> materials = material_block(scene);
   glGenBuffers(1, &materials_);
   glBindBuffer(GL_UNIFORM_BUFFER, materials_);
-  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(GpuMaterial)), materials.data(), GL_STATIC_DRAW);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(float)), materials.data(), GL_STATIC_DRAW);
   if (!scene.albedo.empty()) {
     // Decoded on the CPU and filtered as linear floats, as the reference does: a driver's own sRGB8
     // decoding is approximate, which would show up as shading error. One layer per texture.

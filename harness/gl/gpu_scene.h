@@ -37,6 +37,10 @@ enum AttributeMask : unsigned {
 constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1, kFrameBinding = 2;
 constexpr GLuint kAlbedoUnit = 1;  // texture unit of the albedo (unit 0 is the lightmap's)
 
+// The MaterialBlock's std140 contents (three vec4 per object: Ma and the albedo layer + 1, Md, Ms and s);
+// `shininess`, when not empty, replaces each object's s (the matched Phong exponents).
+std::vector<float> material_block(const Scene& scene, const std::vector<float>& shininess = {});
+
 class GpuGeometry {
  public:
   // Positions reach the GPU as float(origin + p - frame_origin), subtracted in double.

@@ -448,7 +448,7 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   const RunFolder run = read_run_folder(dir + "/run");
   std::map<std::string, CaseResult> by;
   for (const auto& c : run.cases) by[c.variant] = c;
-  ASSERT_EQ(by.size(), 8u);
+  ASSERT_EQ(by.size(), 12u);
   for (const auto& [name, c] : by) {
     const VariantInfo* info = find_variant(name);
     ASSERT_NE(info, nullptr) << name;
@@ -461,18 +461,27 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
     EXPECT_TRUE(fs::exists(dir + "/run/images/" + c.id + ".sibling.heat.png")) << name;
   }
   EXPECT_EQ(*by.at("pixel-ungated-specular").sibling_differ_share, 0.0);
-  EXPECT_GT(*by.at("pixel-phong").sibling_differ_share, 0.01);
+  // The faults this case shows (docs/design.md, Approximations, names a case for each).
+  for (const char* v : {"vertex-phong", "pixel-phong", "vertex-phong-matched", "pixel-phong-matched", "flat", "lecture"})
+    EXPECT_GT(*by.at(v).sibling_differ_share, 0.01) << v;
   EXPECT_GT(*by.at("flat").sibling_error_grew_share, 0.01);
-  // The scenes that show what spheres hides: `backlit` (lights under the ground and behind the spheres:
-  // the ungated specular lights the ground through itself) and `ground-close` (a wide view low over
-  // the ground: the infinite viewer's E is far from the exact one at the image's edges).
-  for (const auto& [scene, variant] : {std::pair<std::string, std::string>{"backlit", "pixel-ungated-specular"}, {"ground-close", "pixel-infinite-viewer"}}) {
-    r = test::run_shadebench("run --scene " + scene + " --triangles 1e4 --size 320x180 --variants pixel," + variant +
-                             " --no-timing --quiet --ref-cache none --out " + dir + "/" + scene);
+  // The cases that show what spheres at 1e5 hides: `backlit` (lights under the ground and behind the
+  // spheres: the ungated specular lights the ground through itself), `ground-close` (a wide view low
+  // over the ground: the infinite viewer's E is far from the exact one at the image's edges; at 1e3
+  // triangles its ground cells are 1.7 units wide under a light 0.8 above them: the interpolated
+  // distance), and spheres at 1e3 (coarse rings: the unrenormalised normal).
+  struct Fault {
+    std::string scene, triangles, variant;
+  };
+  for (const Fault& f : {Fault{"backlit", "1e4", "pixel-ungated-specular"}, Fault{"ground-close", "1e4", "pixel-infinite-viewer"},
+                         Fault{"ground-close", "1e3", "pixel-interpolated-distance"}, Fault{"spheres --lights 8", "1e3", "pixel-no-renormalize"}}) {
+    const std::string out = dir + "/" + f.variant;
+    r = test::run_shadebench("run --scene " + f.scene + " --triangles " + f.triangles + " --size 320x180 --variants pixel," + f.variant +
+                             " --no-timing --quiet --ref-cache none --out " + out);
     ASSERT_EQ(r.exit_status, 0) << r.err;
-    const CaseResult c = read_run_folder(dir + "/" + scene).cases.at(1);
-    EXPECT_EQ(c.variant, variant);
-    EXPECT_GT(*c.sibling_differ_share, 0.01) << scene;
+    const CaseResult c = read_run_folder(out).cases.at(1);
+    EXPECT_EQ(c.variant, f.variant);
+    EXPECT_GT(*c.sibling_differ_share, 0.01) << f.scene << " " << f.variant;
   }
 }
 }  // namespace

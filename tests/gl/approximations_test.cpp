@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "harness/core/phong_match.h"
 #include "tests/support/gl.h"
 
 namespace shadebench {
@@ -93,6 +94,52 @@ TEST(Approximations, FlatShadesWithTheFacesNormal) {
   EXPECT_NEAR(at(test::render_variant("flat", s, lights, kSize), 32, 32), 0.32, kFloat);
   EXPECT_NEAR(at(test::render_variant("pixel", s, lights, kSize), 32, 32), 0.21777411037998484, kFloat);
   EXPECT_NEAR(at(test::render_variant("flat", test::quad_scene(16), lights, kSize), 32, 32), 0.32, kFloat);
+}
+
+
+// The matched exponent: the off-axis light of the first test, s = 16, Phong at the searched p (a quarter
+// of s by the rule of thumb): A + S (2 / sqrt 5)^p with A = 0.1812189 and S = att Ls Ms = 0.0890727.
+TEST(Approximations, MatchedPhongUsesTheSearchedExponent) {
+  const double p = match_phong_exponent(16.0).exponent;
+  ASSERT_GT(p, 16.0 / 5.0);
+  ASSERT_LT(p, 16.0 / 3.0);
+  const double expected = 0.18121888465308958 + 0.08907273531148367 * std::pow(2.0 / std::sqrt(5.0), p);
+  const Scene s = test::quad_scene(16);
+  EXPECT_NEAR(at(test::render_variant("pixel-phong-matched", s, test::quad_lights({1, 0, 2}), kSize), 32, 32), expected, kFloat);
+  EXPECT_NEAR(at(test::render_variant("pixel-phong-matched", s, test::quad_lights({1, 0, 2}), kSize, Specialization::Constant), 32, 32),
+              expected, kFloat);
+  // s = 0 matches p = 0: both factors are 1, and vertex-phong-matched gives vertex's value.
+  EXPECT_NEAR(at(test::render_variant("vertex-phong-matched", test::quad_scene(0), test::quad_lights({0, 0, 2}), kSize), 32, 32),
+              0.23502362748451755, kFloat);
+}
+
+// Interpolated distance: light at (0, 0, 0.5) over the centre, s = 16 (N.L = N.H = 1): a pixel is
+// 0.02 + 0.9 att. Exact d = 0.5, att = 1 / 1.3125: 0.7057143; every corner is 1.5 away, so the
+// interpolated d is 1.5 and att = 1 / 2.3125: 0.4091892. Without distance attenuation (k = (1, 0, 0))
+// both give 0.92.
+TEST(Approximations, InterpolatedDistanceMissesALightCloseToALargeTriangle) {
+  const Scene s = test::quad_scene(16);
+  EXPECT_NEAR(at(test::render_variant("pixel-interpolated-distance", s, test::quad_lights({0, 0, 0.5f}), kSize), 32, 32),
+              0.40918918918918923, kFloat);
+  EXPECT_NEAR(at(test::render_variant("pixel", s, test::quad_lights({0, 0, 0.5f}), kSize), 32, 32), 0.7057142857142857, kFloat);
+  auto unattenuated = test::quad_lights({0, 0, 0.5f});
+  unattenuated[0].attenuation = glm::vec3(1, 0, 0);
+  EXPECT_NEAR(at(test::render_variant("pixel-interpolated-distance", s, unattenuated, kSize), 32, 32), 0.92, kFloat);
+}
+
+// The lecture's shader pair, light at (1, 0, 2), s = 16, at the centre (halfway between corners
+// (-1, -1) and (1, 1)): its lightDir interpolates (2, 1, 2) / 3 and (0, -1, 2) / sqrt 5, renormalised
+// N.L = 0.9175879 (exact: 0.8944272); its dist, the length of the interpolated (1, 0, 2), is the exact
+// sqrt 5; its half vector normalize(normalize((1, 0, -3)) + (0, 0, 1)) has N.H = 0.1601822, so no
+// visible specular: 0.02 + att (0.54 N.L + 0.06) = 0.1849323 (pixel: 0.2389391). A light behind the
+// camera on its axis, (0, 0, 8), makes every term exact at the centre: both 0.02 + 0.9 / 21.
+TEST(Approximations, TheLecturesShaderPair) {
+  const Scene s = test::quad_scene(16);
+  EXPECT_NEAR(at(test::render_variant("lecture", s, test::quad_lights({1, 0, 2}), kSize), 32, 32), 0.18493227004988197, kFloat);
+  EXPECT_NEAR(at(test::render_variant("lecture", s, test::quad_lights({0, 0, 8}), kSize), 32, 32), 0.06285714285714286, kFloat);
+  EXPECT_NEAR(at(test::render_variant("pixel", s, test::quad_lights({0, 0, 8}), kSize), 32, 32), 0.06285714285714286, kFloat);
+  EXPECT_NEAR(at(test::render_variant("lecture", s, test::quad_lights({1, 0, 2}), kSize, Specialization::Constant), 32, 32),
+              0.18493227004988197, kFloat);
 }
 
 }  // namespace

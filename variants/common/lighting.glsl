@@ -45,6 +45,32 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 #endif
 }
 
+#ifdef INTERPOLATED_DISTANCE
+// An approximation (variants/pixel-interpolated-distance): d is the vertices' distances interpolated
+// (INTERPOLATED_LIGHT_DISTANCE(i), declared by the fragment stage), the attenuation is per fragment from
+// it, and L stays exact.
+vec3 light_vector_at_distance(Light light, float d, vec3 p, vec3 n, out float att) {
+#ifdef HAS_DIRECTIONAL_LIGHTS
+  if (light.position.w < 0.0) {
+    att = 1.0;
+    return normalize(light.position.xyz);
+  }
+#endif
+  vec3 to_light = light.position.xyz - p;
+  float d2 = dot(to_light, to_light);
+#ifdef GUARD_MIN_LIGHT_DISTANCE
+  d = max(d, u_min_light_distance);
+  if (d2 < u_min_light_distance * u_min_light_distance) to_light = n;
+#endif
+  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * d + light.specular_k2.w * d * d);
+  att *= RANGE_WINDOW(d * d, light.position.w);
+  return normalize(to_light);
+}
+#define LIGHT_VECTOR(i, p, n, att) light_vector_at_distance(LIGHT(i), INTERPOLATED_LIGHT_DISTANCE(i), p, n, att)
+#else
+#define LIGHT_VECTOR(i, p, n, att) light_vector(LIGHT(i), p, n, att)
+#endif
+
 // Unit vector towards the eye; trap: a vertex at the eye (only behind the near plane) would give 0/0.
 // INFINITE_VIEWER (an approximation, docs/design.md): E is the view axis everywhere, (0, 0, 1) in eye
 // space, as the fixed-function half vector assumes.
@@ -67,10 +93,10 @@ float specular_power(float n_dot_h, float shininess) {
 
 // Blinn-Phong's specular factor. Trap: L = -E makes H = normalize(0); there is no half vector, so no
 // specular where |L + E|^2 < 1e-10. SPECULAR_PHONG (an approximation): the lecture's Phong, R.E with
-// R = reflect(-L, N), at the exponent times PHONG_EXPONENT_SCALE.
+// R = reflect(-L, N), at the material's exponent (which the matched variants replace).
 float blinn_phong_factor(vec3 n, vec3 l, vec3 e, float shininess) {
 #ifdef SPECULAR_PHONG
-  return specular_power(dot(reflect(-l, n), e), shininess * float(PHONG_EXPONENT_SCALE));
+  return specular_power(dot(reflect(-l, n), e), shininess);
 #else
   vec3 sum = l + e;
   float len2 = dot(sum, sum);
@@ -90,7 +116,7 @@ vec3 shade_lambert(vec3 p, vec3 n, Material m) {
   vec3 c = u_global_ambient * m.ambient.rgb;
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(LIGHT(i), p, n, att);
+    vec3 l = LIGHT_VECTOR(i, p, n, att);
     c += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb + LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * max(dot(n, l), 0.0));
   }
   return c;
@@ -104,7 +130,7 @@ void shade_blinn_phong_terms(vec3 p, vec3 n, vec3 e, Material m, out vec3 ambien
   specular = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(LIGHT(i), p, n, att);
+    vec3 l = LIGHT_VECTOR(i, p, n, att);
     float n_dot_l = dot(n, l);
     ambient_diffuse += att * (LIGHT(i).ambient_k0.rgb * m.ambient.rgb);
     if (n_dot_l > 0.0) ambient_diffuse += att * (LIGHT(i).diffuse_k1.rgb * m.diffuse.rgb * n_dot_l);
@@ -124,7 +150,7 @@ vec3 shade_specular(vec3 p, vec3 n, vec3 e, Material m) {
   vec3 specular = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     float att;
-    vec3 l = light_vector(LIGHT(i), p, n, att);
+    vec3 l = LIGHT_VECTOR(i, p, n, att);
     if (dot(n, l) > 0.0)
       specular += att * (LIGHT(i).specular_k2.rgb * m.specular_shininess.rgb * blinn_phong_factor(n, l, e, m.specular_shininess.w));
   }

@@ -1,5 +1,6 @@
 #include "variants/common/program_variant.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -31,12 +32,13 @@ std::string lights_literal(const std::vector<Light>& lights, const glm::dvec3& f
   return list;
 }
 
-std::string materials_literal(const Scene& scene) {
+std::string materials_literal(const Scene& scene, const std::vector<float>& shininess) {
   std::string list;
-  for (const SceneObject& o : scene.objects) {
-    const Material& m = o.material;
-    list += std::string(list.empty() ? "" : ", ") + "Material(" + vec4_literal(m.ambient, static_cast<float>(scene.albedo_layer(m) + 1)) +
-            ", " + vec4_literal(m.diffuse, 0.0f) + ", " + vec4_literal(m.specular, m.shininess) + ")";
+  const std::vector<float> block = material_block(scene, shininess);
+  for (size_t o = 0; o < scene.objects.size(); ++o) {
+    const float* v = &block[o * 12];
+    list += std::string(list.empty() ? "" : ", ") + "Material(" + vec4_literal(glm::vec3(v[0], v[1], v[2]), v[3]) + ", " +
+            vec4_literal(glm::vec3(v[4], v[5], v[6]), v[7]) + ", " + vec4_literal(glm::vec3(v[8], v[9], v[10]), v[11]) + ")";
   }
   return list;
 }
@@ -53,10 +55,20 @@ struct GpuFrame {  // std140 FrameBlock of variants/common/scene.glsl
 static_assert(sizeof(GpuFrame) == 112, "FrameBlock layout");
 }  // namespace
 
+std::string varying_budget_reason(size_t lights, double per_light, size_t fixed) {
+  GLint vectors = 15;  // GL 4.5's guaranteed minimum
+  glGetIntegerv(GL_MAX_VARYING_VECTORS, &vectors);
+  const size_t need = fixed + static_cast<size_t>(std::ceil(per_light * static_cast<double>(lights)));
+  if (need <= static_cast<size_t>(vectors)) return {};
+  return std::to_string(lights) + " lights need " + std::to_string(need) + " varying vectors, more than this GL's " +
+         std::to_string(vectors) + " (GL_MAX_VARYING_VECTORS)";
+}
+
 ProgramVariant::~ProgramVariant() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (frame_block_) glDeleteBuffers(1, &frame_block_);
   if (culled_lights_buffer_) glDeleteBuffers(1, &culled_lights_buffer_);
+  if (own_materials_) glDeleteBuffers(1, &own_materials_);
 }
 
 // Which objects are drawn (frustum culling), by which lights (light culling), with which programs:
@@ -185,9 +197,15 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   if (!stats.guards.empty()) stats.guards.pop_back();
   // --specialize constant folds every light's and material's value into the program; `uniform` (the
   // default) reads them from the blocks, so that its defines carry counts and feature flags only.
+  const std::vector<float> exponents = specular_exponents(s, stats);
   if (reads_lights() && scene.specialization == Specialization::Constant) {
     if (!scene.light_list.empty()) defines.push_back({"LIGHTS_CONSTANT", lights_literal(scene.light_list, scene.frame_origin)});
-    defines.push_back({"MATERIALS_CONSTANT", materials_literal(s)});
+    defines.push_back({"MATERIALS_CONSTANT", materials_literal(s, exponents)});
+  } else if (!exponents.empty()) {
+    const std::vector<float> block = material_block(s, exponents);
+    glGenBuffers(1, &own_materials_);
+    glBindBuffer(GL_UNIFORM_BUFFER, own_materials_);
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(block.size() * sizeof(float)), block.data(), GL_STATIC_DRAW);
   }
   defines.insert(defines.end(), fixed_.begin(), fixed_.end());
   add_defines(scene, defines);
@@ -217,6 +235,7 @@ void ProgramVariant::draw(Pass pass, int /*frame_index*/) {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBinding, frame_block_);
   if (!culled_lights_) scene_->lights.bind();
   scene_->geometry.bind_materials();
+  if (own_materials_) glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, own_materials_);
   bind_extra();
   glEnable(GL_DEPTH_TEST);
   if (cull_) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);

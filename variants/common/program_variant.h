@@ -12,6 +12,10 @@
 
 namespace shadebench {
 
+// Empty when a program that passes `per_light` varying slots per light and `fixed` others fits this GL's
+// GL_MAX_VARYING_VECTORS under `lights` lights; else the one line that says it does not.
+std::string varying_budget_reason(size_t lights, double per_light, size_t fixed);
+
 class ProgramVariant : public Variant {
  public:
   // `fixed`: defines of the variant itself (an approximation's one change: variants/pixel-phong/...).
@@ -27,6 +31,9 @@ class ProgramVariant : public Variant {
   virtual void add_defines(const SceneGpu&, ShaderDefines&) const {}
   virtual void prepare_extra(const SceneGpu&, PrepareStats&) {}
   virtual void bind_extra() const {}
+  // Each object's specular exponent where the variant replaces the scene's s (empty: it does not); the
+  // program then reads its own material block (the matched Phong variants).
+  virtual std::vector<float> specular_exponents(const Scene&, PrepareStats&) const { return {}; }
   // False for a variant whose program reads no lights (its specialisation is n/a: nothing is folded).
   virtual bool reads_lights() const { return true; }
   GLuint vao() const { return vao_; }  // the case's vertex array (prepare_extra may add attributes)
@@ -57,7 +64,7 @@ class ProgramVariant : public Variant {
   std::vector<GLint> visible_first_;
   std::vector<GLsizei> visible_count_;
   std::vector<const void*> visible_offsets_;
-  GLuint vao_ = 0, frame_block_ = 0, culled_lights_buffer_ = 0;
+  GLuint vao_ = 0, frame_block_ = 0, culled_lights_buffer_ = 0, own_materials_ = 0;
   const SceneGpu* scene_ = nullptr;
   bool cull_ = true;
 };

@@ -25,7 +25,7 @@ class LightmapVariant : public ProgramVariant {
     if (texture_) glDeleteTextures(1, &texture_);
     if (coordinates_) glDeleteBuffers(1, &coordinates_);
   }
-  std::string unsupported_reason(const Scene& scene) const override { return make_atlas_baker(1.0)->unsupported_reason(scene); }
+  std::string unsupported_reason(const Scene& scene, size_t) const override { return make_atlas_baker(1.0)->unsupported_reason(scene); }
 
  protected:
   bool reads_lights() const override { return specular_; }  // the plain lightmap's bake read them

@@ -2,6 +2,10 @@
 // Per-pixel Blinn-Phong with point-light attenuation: the interpolated normal is renormalised and
 // L, d, E and H are exact at each fragment (docs/shading-models.md, 5, with its faults removed).
 #include "../common/scene.glsl"
+#if defined(INTERPOLATED_DISTANCE) && NUM_LIGHTS > 0
+in vec4 v_light_distance[(NUM_LIGHTS + 3) / 4];
+#define INTERPOLATED_LIGHT_DISTANCE(i) v_light_distance[(i) / 4][(i) % 4]
+#endif
 #include "../common/lighting.glsl"
 #include "../common/output.glsl"
 #include "../common/object_frag.glsl"

@@ -4,6 +4,6 @@
 
 namespace shadebench {
 std::unique_ptr<Variant> make_vertex_phong_variant() {
-  return std::make_unique<ProgramVariant>("variants/vertex/vertex.vert", "variants/common/interpolated_color.frag", kUsePosition | kUseNormal | kUseObject, ShaderDefines{{"SPECULAR_PHONG", "1"}, {"PHONG_EXPONENT_SCALE", "1.0"}});
+  return std::make_unique<ProgramVariant>("variants/vertex/vertex.vert", "variants/common/interpolated_color.frag", kUsePosition | kUseNormal | kUseObject, ShaderDefines{{"SPECULAR_PHONG", "1"}});
 }
 }  // namespace shadebench

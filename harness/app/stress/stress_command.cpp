@@ -223,7 +223,7 @@ int run_stress(const std::vector<std::string>& args) {
       std::vector<std::string> row = {st.name, st.parameter, st.value, v->name, model_name(v->model), st.camera_relative ? "1" : "0",
                                       st.camera_relative ? "1" : "0", std::to_string(opt.size), std::to_string(opt.size),
                                       std::to_string(scene.triangle_count()), std::to_string(lights.size())};
-      const std::string why = v->make()->unsupported_reason(scene);
+      const std::string why = v->make()->unsupported_reason(scene, lights.size());
       if (!why.empty()) {
         row.resize(table.header.size());
         row[23] = "skipped", row[24] = "scenes/" + st.name + ".json", row[25] = why;

@@ -18,7 +18,7 @@ RenderTargets::RenderTargets(const std::vector<Size>& sizes, ColorFormat timed_f
 }
 
 std::string CaseSetup::unsupported_reason(const PlannedCase& c) {
-  return find_variant(c.variant)->make()->unsupported_reason(geometry_.scene(c));
+  return find_variant(c.variant)->make()->unsupported_reason(geometry_.scene(c), c.lights);
 }
 
 std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPath path) {
@@ -92,6 +92,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   }
   auto add_note = [&](const std::string& n) { result.note += (result.note.empty() ? "" : "; ") + n; };
   if (!owned->stats.bake_note.empty()) add_note(owned->stats.bake_note);
+  if (!owned->stats.variant_note.empty()) add_note(owned->stats.variant_note);
   if (!owned->stats.draw_note.empty()) add_note(owned->stats.draw_note);
   if (programs > 0 && from_cache == programs) add_note("programs from the program cache");
   else if (from_cache > 0) add_note(std::to_string(from_cache) + " of " + std::to_string(programs) + " programs from the program cache");
