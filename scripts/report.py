@@ -250,6 +250,48 @@ def image_grid(run, rows):
     return "\n".join(parts)
 
 
+def approximations(run, rows):
+    """Per scene configuration: each approximation against its exact sibling in the same run."""
+    by_id = {r["case"]: r for r in rows if r["status"] == "ok"}
+    groups = defaultdict(list)
+    for r in by_id.values():
+        if r.get("sibling_case") in by_id:
+            groups[(r["scene"], r["triangles"], r["lights"], r["width"], r["height"])].append(r)
+    if not groups:
+        return ""
+    parts = ["<h2>Approximations</h2>",
+             "<p>Each of the lecture's approximations against its exact sibling (the same variant with that one "
+             "simplification undone), measured in the same processes: the frame-time ratio with its 95% interval from "
+             "the per-process medians paired by process (the gate's independent samples; no interval under 6 "
+             "processes), the interior PSNR and FLIP it loses, and the interior shares that differ from the sibling, "
+             "and whose error grew, by more than 1/255. Beneath, each one's difference heatmap against its sibling "
+             "(max |approximation - sibling| over R, G, B, viridis from 0 to 0.1).</p>"]
+    for (scene, tri, lights, w, h), cases in sorted(groups.items(), key=lambda kv: (kv[0][0], int(kv[0][1]), int(kv[0][2]))):
+        lines = ["<table><tr><th>approximation</th><th>sibling</th><th>time ratio</th><th>95% interval</th><th>processes</th>"
+                 "<th>PSNR lost (dB)</th><th>FLIP lost</th><th>differ</th><th>error grew</th></tr>"]
+        heat = []
+        for r in cases:
+            sib = by_id[r["sibling_case"]]
+            ratio, lo, hi = num(r, "sibling_time_ratio"), num(r, "sibling_time_ratio_lo"), num(r, "sibling_time_ratio_hi")
+            p_a, p_s = num(r, "interior_psnr_db"), num(sib, "interior_psnr_db")
+            f_a, f_s = num(r, "flip_mean"), num(sib, "flip_mean")
+            cells = [r["variant"], sib["variant"], fmt(ratio), f"{fmt(lo)} to {fmt(hi)}" if lo is not None else "",
+                     r.get("processes_measured", ""),
+                     fmt(p_s - p_a) if p_a is not None and p_s is not None else "",
+                     fmt(f_a - f_s) if f_a is not None and f_s is not None else "",
+                     fmt(num(r, "sibling_differ_share")), fmt(num(r, "sibling_error_grew_share"))]
+            lines.append("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in cells) + "</tr>")
+            img = f'images/{r["case"]}.sibling.heat.png'
+            if os.path.exists(os.path.join(run, img)):
+                heat.append(f'<td><img src="{img}" alt="{html.escape(r["variant"])} against {html.escape(sib["variant"])}">'
+                            f'<br>{html.escape(r["variant"])} - {html.escape(sib["variant"])}</td>')
+        parts.append(f"<h3>{html.escape(scene)}, {int(tri):,} triangles, {lights} lights, {w}x{h}</h3>")
+        parts.append("\n".join(lines + ["</table>"]))
+        if heat:
+            parts.append(f'<table class="grid"><tr>{"".join(heat)}</tr></table>')
+    return "\n".join(parts)
+
+
 def main():
     args = sys.argv[1:]
     stress_dir = None
@@ -318,6 +360,7 @@ double-precision reference; interior metrics exclude silhouettes.</p>
 <p>Reference, each variant's scored frame (interior PSNR), and beneath it the error heatmap: max |render - reference|
 over R, G, B, viridis from 0 to 0.1.</p>
 {image_grid(run, rows)}
+{approximations(run, rows)}
 {stress_report.section(stress_dir, run) if stress_dir else ""}
 <h2>Results</h2>
 {table([r for r in rows if r["status"] == "ok"], cols)}

@@ -8,7 +8,7 @@ import os
 import sys
 from collections import defaultdict
 
-SCHEMA = 7  # harness/app/run_folder/run_folder.h, kRunSchema
+SCHEMA = 8  # harness/app/run_folder/run_folder.h, kRunSchema
 
 
 class RunFolder:

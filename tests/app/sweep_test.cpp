@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/app/run_folder/run_folder.h"
+#include "harness/core/csv.h"
 #include "harness/core/image_io.h"
 #include "tests/support/process.h"
 #include "variants/variant.h"
@@ -459,8 +460,17 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
     ASSERT_TRUE(c.sibling_differ_share.has_value()) << name;
     EXPECT_LE(c.error->interior_psnr_db, by.at(info->exact_sibling).error->interior_psnr_db + 1e-9) << name;
     EXPECT_TRUE(fs::exists(dir + "/run/images/" + c.id + ".sibling.heat.png")) << name;
+    EXPECT_EQ(c.sibling_case, by.at(info->exact_sibling).id) << name;
   }
   EXPECT_EQ(*by.at("pixel-ungated-specular").sibling_differ_share, 0.0);
+  // The report's approximations table and its row of sibling heatmaps, one per approximation.
+  r = test::run_command("/usr/bin/python3 " SHADEBENCH_SOURCE_DIR "/scripts/report.py " + dir + "/run");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string report = test::read_file(dir + "/run/report.html");
+  const size_t section = report.find("<h2>Approximations</h2>");
+  ASSERT_NE(section, std::string::npos);
+  for (const auto& [name, c] : by)
+    if (find_variant(name)->approximation()) EXPECT_NE(report.find("images/" + c.id + ".sibling.heat.png", section), std::string::npos) << name;
   // The faults this case shows (docs/design.md, Approximations, names a case for each).
   for (const char* v : {"vertex-phong", "pixel-phong", "vertex-phong-matched", "pixel-phong-matched", "flat", "lecture"})
     EXPECT_GT(*by.at(v).sibling_differ_share, 0.01) << v;
@@ -483,6 +493,21 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
     EXPECT_EQ(c.variant, f.variant);
     EXPECT_GT(*c.sibling_differ_share, 0.01) << f.scene << " " << f.variant;
   }
+  // Timed in 6 processes (the fewest that give a 95% interval): the time ratio to the sibling and its
+  // interval, from the frames of both.
+  r = test::run_shadebench("run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel,pixel-interpolated-distance --frames 2 "
+                           "--rounds 1 --warmup 0 --processes 6 --quiet --ref-cache none --out " + dir + "/timed");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const CsvTable t = parse_csv(test::read_file(dir + "/timed/results.csv"), "results.csv");
+  const auto& row = t.rows.at(1);
+  ASSERT_EQ(row[static_cast<size_t>(t.column("variant"))], "pixel-interpolated-distance");
+  const double ratio = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio"))]);
+  const double lo = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_lo"))]);
+  const double hi = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_hi"))]);
+  EXPECT_GT(ratio, 0.0);
+  EXPECT_LE(lo, ratio);
+  EXPECT_LE(ratio, hi);
+  EXPECT_EQ(t.rows.at(0)[static_cast<size_t>(t.column("sibling_time_ratio"))], "");  // the exact sibling has none
 }
 }  // namespace
 }  // namespace shadebench

@@ -12,5 +12,7 @@ struct CommandResult {
 };
 // Runs shadebench with `args` (a shell-quoted string) after `env` (e.g. "env -u DISPLAY").
 CommandResult run_shadebench(const std::string& args, const std::string& env = "");
+// Runs any shell command line, capturing its output the same way.
+CommandResult run_command(const std::string& command);
 
 }  // namespace shadebench::test

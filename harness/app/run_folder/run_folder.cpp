@@ -7,6 +7,7 @@
 #include <functional>
 #include <sstream>
 
+#include "harness/app/compare/sibling_timing.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/csv.h"
@@ -66,6 +67,7 @@ struct FrameStats {
   size_t processes = 0;
   double process_spread = NAN;  // sd of log(per-process median)
   double gpu_median = NAN;
+  SiblingTiming sibling;  // an approximation's time against its exact sibling's (write_tables fills it)
 };
 
 FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string& clock) {
@@ -146,6 +148,10 @@ const std::vector<Column>& columns() {
       {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
       {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_number(); }},
       {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_number(); }},
+      {"sibling_case", [](const R& r, const S&) { return r.sibling_case; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
+      {"sibling_time_ratio", [](const R&, const S& s) { return std::isfinite(s.sibling.ratio) ? num(s.sibling.ratio) : ""; }, nullptr},
+      {"sibling_time_ratio_lo", [](const R&, const S& s) { return std::isfinite(s.sibling.lo) ? num(s.sibling.lo) : ""; }, nullptr},
+      {"sibling_time_ratio_hi", [](const R&, const S& s) { return std::isfinite(s.sibling.hi) ? num(s.sibling.hi) : ""; }, nullptr},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
       {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
@@ -396,9 +402,13 @@ RunFolder read_run_folder(const std::string& dir) {
 void write_tables(const RunFolder& run) {
   CsvTable results;
   results.header = results_columns();
+  const SampleClock clock = choose_clock(run, run, SampleChoice::Auto);  // the gate's clock for this run
+  const std::set<uint32_t> finished = run.finished_processes();
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
-    const FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
+    FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
+    if (auto sib = run.frames.find(r.sibling_case); !r.sibling_case.empty() && it != run.frames.end() && sib != run.frames.end())
+      stats.sibling = sibling_timing(it->second, sib->second, clock, finished);
     std::vector<std::string> row;
     for (const auto& c : columns()) row.push_back(c.write(r, stats));
     results.rows.push_back(std::move(row));

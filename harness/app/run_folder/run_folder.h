@@ -19,7 +19,7 @@
 
 namespace shadebench {
 
-constexpr int kRunSchema = 7;  // bumped whenever a file's columns or meaning change
+constexpr int kRunSchema = 8;  // bumped whenever a file's columns or meaning change
 constexpr const char* kMetaFile = "meta.json";
 constexpr const char* kResultsFile = "results.csv";
 constexpr const char* kFramesFile = "frames.csv";

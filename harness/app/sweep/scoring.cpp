@@ -75,14 +75,16 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   // An approximation beside its exact sibling, when the sibling's frame is already in the run's images.
   const VariantInfo* info = find_variant(c.variant);
   if (!info || !info->approximation()) return;
-  const std::string sibling = path_inside(images_dir, case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights,
-                                                              info->exact_sibling, c.size, c.specialization) + ".exr");
+  const std::string sibling_id =
+      case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights, info->exact_sibling, c.size, c.specialization);
+  const std::string sibling = path_inside(images_dir, sibling_id + ".exr");
   if (!std::filesystem::exists(sibling)) return;
   const ImageRgbaF other = load_image_rgba(sibling);
   if (other.width != color.width || other.height != color.height) return;
   const SiblingDifference d = sibling_difference(color, other, ref.image->color, interior_mask(ids, ref.image->ids), 1.0 / 255.0);
   result.sibling_differ_share = d.differ_share;
   result.sibling_error_grew_share = d.error_grew_share;
+  result.sibling_case = sibling_id;
   save_error_heatmap(color, other, base + ".sibling.heat.png");
 }
 
