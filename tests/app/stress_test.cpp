@@ -114,6 +114,31 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
 // The sweep's switches of this suite: --guards all compiles every guard and renders the ordinary scene
 // to the same error (the guards change nothing where their traps are not reached); --no-camera-relative
 // renders a scene at the origin alike (within float rounding); both are recorded.
+// The approximations' own shader code (the lecture's pair, the interpolated distance, the matched
+// exponents' material block) through the traps that reach it: a census, every pixel finite; the lecture
+// and the interpolated distance skip 1024 lights in one line (their varyings).
+TEST(Stress, TheApproximationsStayFiniteThroughTheTraps) {
+  const std::string out = test::temp_dir("stress-approx") + "/run";
+  auto r = test::run_shadebench("stress --variants lecture,pixel-interpolated-distance,pixel-phong-matched,vertex-phong-matched --size 128 "
+                                "--triangles 4000 --out " + out + " --only light-on-ground-k1,light-within-dmin,l-opposite-e-directional,"
+                                "directional,opposing-normals,zero-normals,shininess-1e4,lights-1024");
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const auto rows = rows_by_case(parse_csv(test::read_file(out + "/stress.csv"), "stress.csv"));
+  ASSERT_EQ(rows.size(), 8u * 4u);
+  for (const auto& [id, c] : rows) {
+    if (c.at("status") == "skipped") {
+      EXPECT_EQ(c.at("setting"), "lights-1024") << id;
+      EXPECT_NE(c.at("note").find("GL_MAX_VARYING_VECTORS"), std::string::npos) << id;
+      continue;
+    }
+    EXPECT_EQ(c.at("status"), "census") << id;
+    EXPECT_EQ(c.at("nan_pixels"), "0") << id;
+    EXPECT_EQ(c.at("inf_pixels"), "0") << id;
+  }
+  EXPECT_EQ(rows.at("lights-1024/lecture").at("status"), "skipped");
+  EXPECT_EQ(rows.at("lights-1024/pixel-phong-matched").at("status"), "census");
+}
+
 TEST(Stress, GuardsAndCameraRelativeSwitchesThroughTheSweep) {
   const std::string dir = test::temp_dir("switches");
   const std::string base = "run --scene spheres --triangles 3000 --lights 2 --variants pixel,vertex --size 96x54 --no-timing --quiet --ref-cache none";
