@@ -2,18 +2,18 @@
 # The lecture's approximations, each against its exact sibling (docs/benchmarks.md, Approximations):
 # `--variants approximations` on the case named for each fault (docs/design.md, Approximations), at
 # 640x360, indexed draws for every variant (so that a ratio compares shading, not draw paths), PROCESSES
-# fresh processes of 2 interleaved rounds of 8 frames a case: the time ratio's interval needs at least 6.
+# fresh processes of 4 interleaved rounds of 4 frames a case: the time ratio's interval needs at least 6.
 #   spheres       1e3 and 1e5 triangles, 8 seeded lights (Phong, matched Phong, flat, lecture; 1e3: no renormalisation)
 #   backlit       1e5 (the ungated specular), ground-close 1e3 (interpolated distance) and 1e5 (infinite viewer)
 # Then one markdown table per case and the report (OUT/*/report.html, with the sibling heatmaps).
-# Usage: scripts/bench_approximations.sh [OUT_DIR] [PROCESSES (default 8)]
+# Usage: scripts/bench_approximations.sh [OUT_DIR] [PROCESSES (default 12)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-$(mktemp -d /tmp/bench-approximations-XXXXXX)}
-processes=${2:-8}
+processes=${2:-12}
 bin=build/shadebench
 mkdir -p "$out"
-timing=(--variants approximations --size 640x360 --draw elements --frames 8 --min-time 0 --rounds 2 --warmup 2
+timing=(--variants approximations --size 640x360 --draw elements --frames 4 --min-time 0 --rounds 4 --warmup 2
         --processes "$processes" --quiet --ref-cache "$out/cache/reference")
 "$bin" run --scene spheres --lights 8 --triangles 1e3,1e5 "${timing[@]}" --out "$out/spheres" >/dev/null
 "$bin" run --scene backlit,ground-close --triangles 1e3,1e5 "${timing[@]}" --out "$out/faults" >/dev/null
@@ -31,7 +31,7 @@ configs = sorted({(r["scene"], int(r["triangles"]), r["lights"]) for r in rows},
 for scene, tri, lights in configs:
     case = [r for r in rows if (r["scene"], int(r["triangles"]), r["lights"]) == (scene, tri, lights)]
     print(f"\n{scene}, {tri} triangles, {lights} lights, 640x360 ({case[0]['processes_measured']} processes)\n")
-    print("| variant | sibling | frame ms | time ratio [95%] | interior PSNR | PSNR lost | FLIP lost | differ | error grew |")
+    print("| variant | sibling | median frame ms (wall) | time ratio [95%] | interior PSNR | PSNR lost | FLIP lost | differ | error grew |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in case:
         if r["status"] != "ok":

@@ -108,6 +108,11 @@ TEST(Approximations, MatchedPhongUsesTheSearchedExponent) {
   EXPECT_NEAR(at(test::render_variant("pixel-phong-matched", s, test::quad_lights({1, 0, 2}), kSize), 32, 32), expected, kFloat);
   EXPECT_NEAR(at(test::render_variant("pixel-phong-matched", s, test::quad_lights({1, 0, 2}), kSize, Specialization::Constant), 32, 32),
               expected, kFloat);
+  // vertex-phong-matched at the corners of the second test: A + S R.E^p with R.E = 8 / sqrt 162,
+  // d = sqrt 6, att = 1 / (2.5 + 0.5 sqrt 6), A = 0.02 + att (0.06 + 0.54 * 2 / sqrt 6) = 0.1544812 and
+  // S = 0.3 att = 0.0805424.
+  EXPECT_NEAR(at(test::render_variant("vertex-phong-matched", s, test::quad_lights({0, 0, 2}), kSize), 32, 32),
+              0.15448119830924942 + 0.08054242917526806 * std::pow(8.0 / std::sqrt(162.0), p), kFloat);
   // s = 0 matches p = 0: both factors are 1, and vertex-phong-matched gives vertex's value.
   EXPECT_NEAR(at(test::render_variant("vertex-phong-matched", test::quad_scene(0), test::quad_lights({0, 0, 2}), kSize), 32, 32),
               0.23502362748451755, kFloat);
