@@ -11,6 +11,7 @@
 #include "harness/app/cli/diff_command.h"
 #include "harness/app/cli/info_command.h"
 #include "harness/app/cli/merge_command.h"
+#include "harness/app/cli/phong_match_command.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/stress/stress_command.h"
 #include "harness/gl/context.h"
@@ -27,6 +28,7 @@ const char* kUsage = R"(usage: shadebench COMMAND [options]
   merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   stress [--variants L] [--out DIR]  numerical stability: every stress setting against its bound
+  phong-match [S ...]                the Phong exponent matched to each Blinn-Phong exponent S, and its search
   --version                          the version
 Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on
 stderr), 3 (compare, ab) inconclusive.
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
         {"merge", merge_usage, run_merge},
         {"diff", diff_usage, run_diff},
         {"stress", stress_usage, run_stress},
+        {"phong-match", phong_match_usage, run_phong_match},
     };
     for (const auto& c : commands)
       if (command == c.name) {
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
         }
         return c.run(args);
       }
-    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff, stress; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff, stress, phong-match; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

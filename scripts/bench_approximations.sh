@@ -27,6 +27,8 @@ for run in ("spheres", "faults"):
     rows += list(csv.DictReader(open(os.path.join(out, run, "results.csv"))))
 by_id = {r["case"]: r for r in rows}
 f = lambda r, c: float(r[c]) if r.get(c) not in (None, "") else None  # noqa: E731
+g = lambda v, spec: "" if v is None else format(v, spec)  # noqa: E731
+minus = lambda a, b: None if a is None or b is None else a - b  # noqa: E731
 configs = sorted({(r["scene"], int(r["triangles"]), r["lights"]) for r in rows}, key=lambda k: (k[0], k[1]))
 for scene, tri, lights in configs:
     case = [r for r in rows if (r["scene"], int(r["triangles"]), r["lights"]) == (scene, tri, lights)]
@@ -39,13 +41,14 @@ for scene, tri, lights in configs:
             continue
         s = by_id.get(r.get("sibling_case", ""))
         ms, p = f(r, "frame_ms_median"), f(r, "interior_psnr_db")
-        if s is None:
-            print(f"| {r['variant']} | | {ms:.2f} | | {p:.1f} | | | | |")
+        if s is None or s["status"] != "ok":
+            print(f"| {r['variant']} | {s['variant'] + ' (' + s['status'] + ')' if s else ''} | {g(ms, '.2f')} | | {g(p, '.1f')} | | | | |")
             continue
-        lo, hi = f(r, "sibling_time_ratio_lo"), f(r, "sibling_time_ratio_hi")
-        interval = f"{f(r, 'sibling_time_ratio'):.3f} [{lo:.3f}, {hi:.3f}]" if lo is not None else f"{f(r, 'sibling_time_ratio'):.3f}"
-        print(f"| {r['variant']} | {s['variant']} | {ms:.2f} | {interval} | {p:.1f} | {f(s, 'interior_psnr_db') - p:.1f} | "
-              f"{f(r, 'flip_mean') - f(s, 'flip_mean'):.4f} | {100 * f(r, 'sibling_differ_share'):.1f}% | "
-              f"{100 * f(r, 'sibling_error_grew_share'):.1f}% |")
+        ratio, lo, hi = f(r, "sibling_time_ratio"), f(r, "sibling_time_ratio_lo"), f(r, "sibling_time_ratio_hi")
+        interval = g(ratio, ".3f") + (f" [{lo:.3f}, {hi:.3f}]" if lo is not None else "")
+        share = lambda c: "" if f(r, c) is None else f"{100 * f(r, c):.1f}%"  # noqa: E731
+        print(f"| {r['variant']} | {s['variant']} | {g(ms, '.2f')} | {interval} | {g(p, '.1f')} | "
+              f"{g(minus(f(s, 'interior_psnr_db'), p), '.1f')} | {g(minus(f(r, 'flip_mean'), f(s, 'flip_mean')), '.4f')} | "
+              f"{share('sibling_differ_share')} | {share('sibling_error_grew_share')} |")
 print(f"\nreports: {out}/spheres/report.html {out}/faults/report.html")
 PY

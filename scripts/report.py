@@ -256,7 +256,7 @@ def approximations(run, rows):
     groups = defaultdict(list)
     for r in by_id.values():
         if r.get("sibling_case") in by_id:
-            groups[(r["scene"], r["triangles"], r["lights"], r["width"], r["height"])].append(r)
+            groups[(r["scene"], r["triangles"], r["lights"], r["width"], r["height"], r.get("specialization", ""))].append(r)
     if not groups:
         return ""
     parts = ["<h2>Approximations</h2>",
@@ -266,7 +266,7 @@ def approximations(run, rows):
              "processes), the interior PSNR and FLIP it loses, and the interior shares that differ from the sibling, "
              "and whose error grew, by more than 1/255. Beneath, each one's difference heatmap against its sibling "
              "(max |approximation - sibling| over R, G, B, viridis from 0 to 0.1).</p>"]
-    for (scene, tri, lights, w, h), cases in sorted(groups.items(), key=lambda kv: (kv[0][0], int(kv[0][1]), int(kv[0][2]))):
+    for (scene, tri, lights, w, h, spec), cases in sorted(groups.items(), key=lambda kv: (kv[0][0], int(kv[0][1]), int(kv[0][2]), kv[0][5])):
         lines = ["<table><tr><th>approximation</th><th>sibling</th><th>time ratio</th><th>95% interval</th><th>processes</th>"
                  "<th>PSNR lost (dB)</th><th>FLIP lost</th><th>differ</th><th>error grew</th></tr>"]
         heat = []
@@ -276,7 +276,7 @@ def approximations(run, rows):
             p_a, p_s = num(r, "interior_psnr_db"), num(sib, "interior_psnr_db")
             f_a, f_s = num(r, "flip_mean"), num(sib, "flip_mean")
             cells = [r["variant"], sib["variant"], fmt(ratio), f"{fmt(lo)} to {fmt(hi)}" if lo is not None else "",
-                     r.get("processes_measured", ""),
+                     r.get("sibling_time_processes", ""),
                      fmt(p_s - p_a) if p_a is not None and p_s is not None else "",
                      fmt(f_a - f_s) if f_a is not None and f_s is not None else "",
                      fmt(num(r, "sibling_differ_share")), fmt(num(r, "sibling_error_grew_share"))]
@@ -285,7 +285,8 @@ def approximations(run, rows):
             if os.path.exists(os.path.join(run, img)):
                 heat.append(f'<td><img src="{img}" alt="{html.escape(r["variant"])} against {html.escape(sib["variant"])}">'
                             f'<br>{html.escape(r["variant"])} - {html.escape(sib["variant"])}</td>')
-        parts.append(f"<h3>{html.escape(scene)}, {int(tri):,} triangles, {lights} lights, {w}x{h}</h3>")
+        path = f", {html.escape(spec)}" if len({k[5] for k in groups}) > 1 else ""  # named where a run has both paths
+        parts.append(f"<h3>{html.escape(scene)}, {int(tri):,} triangles, {lights} lights, {w}x{h}{path}</h3>")
         parts.append("\n".join(lines + ["</table>"]))
         if heat:
             parts.append(f'<table class="grid"><tr>{"".join(heat)}</tr></table>')

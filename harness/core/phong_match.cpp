@@ -21,7 +21,7 @@ struct LobeGrid {
 };
 
 LobeGrid make_grid(double s, double light_angle) {
-  // Beyond 16/sqrt(s) from H both lobes (p >= s/16) are below 1e-12 of their peak.
+  // Beyond 16/sqrt(s) from H both lobes (p >= s/16) are below 1e-10 of their peak.
   const double theta_max = s > 0.0 ? std::min(kPi / 2.0, 16.0 / std::sqrt(s)) : kPi / 2.0;
   const double half = light_angle / 2.0;
   // E = z; L in the x-z plane; H between them; the frame (x', y, H).
@@ -90,6 +90,7 @@ PhongMatch match_phong_exponent(double s) {
     scan[static_cast<size_t>(k)] = total(std::exp(lo + (hi - lo) * k / (kScan - 1)));
     if (scan[static_cast<size_t>(k)] < scan[static_cast<size_t>(best)]) best = k;
   }
+  m.at_range_end = best == 0 || best == kScan - 1;
   // Golden section on log p between the best scanned exponent's neighbours.
   double a = lo + (hi - lo) * std::max(best - 1, 0) / (kScan - 1), b = lo + (hi - lo) * std::min(best + 1, kScan - 1) / (kScan - 1);
   const double r = (std::sqrt(5.0) - 1.0) / 2.0;

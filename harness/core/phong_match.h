@@ -21,6 +21,7 @@ struct PhongMatch {
   double error_same = 0;      // relative L2 difference at p = s (the lecture's Phong at the same exponent)
   double error_matched = 0;   // relative L2 difference at the matched p
   int evaluations = 0;        // how many exponents the search tried
+  bool at_range_end = false;  // the best scanned exponent was s/16 or s: the true match may lie beyond
 };
 // Memoised per s (thread-safe). s = 0 gives p = 0 (both factors are 1). The search: 33 exponents spaced
 // evenly in log p over [s/16, s], then a golden-section search between the best one's neighbours to a

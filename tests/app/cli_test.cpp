@@ -32,7 +32,7 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNothingWritten) {
 }
 
 TEST(Cli, EveryCommandHasHelpAndAnUnknownOneIsRefused) {
-  for (const char* c : {"info", "run", "ab", "compare", "merge", "diff"}) {
+  for (const char* c : {"info", "run", "ab", "compare", "merge", "diff", "stress", "phong-match"}) {
     auto r = test::run_shadebench(std::string(c) + " --help");
     EXPECT_EQ(r.exit_status, 0) << c;
     EXPECT_NE(r.out.find("usage: shadebench " + std::string(c)), std::string::npos) << c << ": " << r.out;
@@ -40,6 +40,18 @@ TEST(Cli, EveryCommandHasHelpAndAnUnknownOneIsRefused) {
   auto r = test::run_shadebench("frobnicate");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+}
+
+// The matched Phong exponents as docs/design.md states them (tests/core/phong_match_test.cpp checks them
+// against an independent implementation); bad values exit 2.
+TEST(Cli, PhongMatchPrintsTheExponentsTheDocsState) {
+  auto r = test::run_shadebench("phong-match 16 32");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("        16      3.89518   0.2434"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("        32      8.13794   0.2543         0.6520         0.0641"), std::string::npos) << r.out;
+  auto bad = test::run_shadebench("phong-match 2e4");
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("phong-match: '2e4' is outside [0, 1e4]"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, DiffScoresTwoImageFilesAsTheSweepDoes) {

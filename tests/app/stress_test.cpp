@@ -111,9 +111,6 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
   EXPECT_EQ(r.exit_status, 0) << r.err;
 }
 
-// The sweep's switches of this suite: --guards all compiles every guard and renders the ordinary scene
-// to the same error (the guards change nothing where their traps are not reached); --no-camera-relative
-// renders a scene at the origin alike (within float rounding); both are recorded.
 // The approximations' own shader code (the lecture's pair, the interpolated distance, the matched
 // exponents' material block) through the traps that reach it: a census, every pixel finite; the lecture
 // and the interpolated distance skip 1024 lights in one line (their varyings).
@@ -139,6 +136,9 @@ TEST(Stress, TheApproximationsStayFiniteThroughTheTraps) {
   EXPECT_EQ(rows.at("lights-1024/pixel-phong-matched").at("status"), "census");
 }
 
+// The sweep's switches of this suite: --guards all compiles every guard and renders the ordinary scene
+// to the same error (the guards change nothing where their traps are not reached); --no-camera-relative
+// renders a scene at the origin alike (within float rounding); both are recorded.
 TEST(Stress, GuardsAndCameraRelativeSwitchesThroughTheSweep) {
   const std::string dir = test::temp_dir("switches");
   const std::string base = "run --scene spheres --triangles 3000 --lights 2 --variants pixel,vertex --size 96x54 --no-timing --quiet --ref-cache none";

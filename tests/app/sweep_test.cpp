@@ -483,7 +483,7 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   struct Fault {
     std::string scene, triangles, variant;
   };
-  for (const Fault& f : {Fault{"backlit", "1e4", "pixel-ungated-specular"}, Fault{"ground-close", "1e4", "pixel-infinite-viewer"},
+  for (const Fault& f : {Fault{"backlit", "1e5", "pixel-ungated-specular"}, Fault{"ground-close", "1e5", "pixel-infinite-viewer"},
                          Fault{"ground-close", "1e3", "pixel-interpolated-distance"}, Fault{"spheres --lights 8", "1e3", "pixel-no-renormalize"}}) {
     const std::string out = dir + "/" + f.variant;
     r = test::run_shadebench("run --scene " + f.scene + " --triangles " + f.triangles + " --size 320x180 --variants pixel," + f.variant +
@@ -493,21 +493,23 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
     EXPECT_EQ(c.variant, f.variant);
     EXPECT_GT(*c.sibling_differ_share, 0.01) << f.scene << " " << f.variant;
   }
-  // Timed in 6 processes (the fewest that give a 95% interval): the time ratio to the sibling and its
-  // interval, from the frames of both.
-  r = test::run_shadebench("run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel,pixel-interpolated-distance --frames 2 "
+  // Timed in 6 processes (the fewest that give a 95% interval), the approximation listed before its
+  // sibling: the time ratio to the sibling and its interval, from the frames of both.
+  r = test::run_shadebench("run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-interpolated-distance,pixel --frames 2 "
                            "--rounds 1 --warmup 0 --processes 6 --quiet --ref-cache none --out " + dir + "/timed");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const CsvTable t = parse_csv(test::read_file(dir + "/timed/results.csv"), "results.csv");
-  const auto& row = t.rows.at(1);
+  const auto& row = t.rows.at(0);
   ASSERT_EQ(row[static_cast<size_t>(t.column("variant"))], "pixel-interpolated-distance");
+  EXPECT_EQ(row[static_cast<size_t>(t.column("sibling_case"))], t.rows.at(1)[static_cast<size_t>(t.column("case"))]);
+  EXPECT_EQ(row[static_cast<size_t>(t.column("sibling_time_processes"))], "6");
   const double ratio = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio"))]);
   const double lo = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_lo"))]);
   const double hi = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_hi"))]);
   EXPECT_GT(ratio, 0.0);
   EXPECT_LE(lo, ratio);
   EXPECT_LE(ratio, hi);
-  EXPECT_EQ(t.rows.at(0)[static_cast<size_t>(t.column("sibling_time_ratio"))], "");  // the exact sibling has none
+  EXPECT_EQ(t.rows.at(1)[static_cast<size_t>(t.column("sibling_time_ratio"))], "");  // the exact sibling has none
 }
 }  // namespace
 }  // namespace shadebench

@@ -40,6 +40,14 @@ TEST(PhongMatch, TheSearchFindsAQuarterAndAMinimum) {
     EXPECT_LT(at, below) << s;
     EXPECT_LT(at, above) << s;
   }
+  // An independent numpy implementation (tests/fixtures/phong_match.py: the sphere's orthographic image
+  // at 2400 x 2400 pixels, a scan in log p) gives 3.8953 (differences 0.6497 and 0.0738) at s = 16 and
+  // 8.1384 (0.6520, 0.0641) at s = 32.
+  EXPECT_NEAR(match_phong_exponent(16.0).exponent, 3.8953, 2e-3);
+  EXPECT_NEAR(match_phong_exponent(32.0).exponent, 8.1384, 4e-3);
+  EXPECT_NEAR(match_phong_exponent(32.0).error_same, 0.6520, 1e-3);
+  EXPECT_NEAR(match_phong_exponent(32.0).error_matched, 0.0641, 1e-3);
+  EXPECT_FALSE(match_phong_exponent(32.0).at_range_end);
   EXPECT_EQ(match_phong_exponent(0.0).exponent, 0.0);
   EXPECT_EQ(match_phong_exponent(32.0).exponent, match_phong_exponent(32.0).exponent);  // memoised, deterministic
   EXPECT_THROW(match_phong_exponent(-1.0), std::invalid_argument);

@@ -21,7 +21,7 @@ float at(const ImageRgbaF& img, int i, int j) { return img.pixels[((static_cast<
 constexpr double kFloat = 3e-6;  // float32 arithmetic on values below 1
 
 // Phong at the same exponent. Light at (1, 0, 2), s = 16, at the origin: d = sqrt 5, att = 1 / (2.25 +
-// 0.5 sqrt 5) = 0.2969090, N.L = 2 / sqrt 5, A = 0.02 + att (0.06 + 0.54 * 0.8944272) = 0.1812186.
+// 0.5 sqrt 5) = 0.2969090, N.L = 2 / sqrt 5, A = 0.02 + att (0.06 + 0.54 * 0.8944272) = 0.1812189.
 // Phong: R = reflect(-L, N) = (-1, 0, 2) / sqrt 5, R.E = 2 / sqrt 5, f = 0.8^8 = 0.16777216:
 // 0.1961628. Blinn-Phong: H = normalize(L + E), N.H = 0.9732490, f = 0.6480029: 0.2389391. With the
 // light on the axis (0, 0, 2), R = H = N = E: both give the exact 0.32.

@@ -76,6 +76,12 @@ TEST(LightCulling, UnrangedTailsDroppedStayWithinTheBudgetAndNearIt) {
     EXPECT_NEAR(culled.color.pixels[centre + ch], 0.02, 1e-6);  // G Ma alone
   }
   EXPECT_LE(max_abs_difference(culled.color, all.color), 1.0f / 255.0f);
+  // The approximations whose shaders declare per-light varyings compile without lights too: G Ma alone.
+  for (const char* variant : {"lecture", "pixel-interpolated-distance"}) {
+    const ScoredFrame none = render(variant, s, lights, 65, 65, true, true);
+    EXPECT_EQ(none.stats.lights_per_object, (std::vector<uint32_t>{0})) << variant;
+    EXPECT_NEAR(none.color.pixels[centre], 0.02, 1e-6) << variant;
+  }
 }
 
 // An object behind the camera is not drawn under frustum culling (the note counts it; GL would clip it

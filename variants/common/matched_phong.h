@@ -21,7 +21,15 @@ class MatchedPhongVariant : public ProgramVariant {
     for (const SceneObject& o : scene.objects) {
       const float s = o.material.shininess;
       auto it = chosen.find(s);
-      if (it == chosen.end()) it = chosen.emplace(s, static_cast<float>(match_phong_exponent(s).exponent)).first;
+      if (it == chosen.end()) {
+        const PhongMatch m = match_phong_exponent(s);
+        it = chosen.emplace(s, static_cast<float>(m.exponent)).first;
+        if (m.at_range_end) {
+          char warn[96];
+          std::snprintf(warn, sizeof warn, "the match for s %.4g is at the end of the searched range; ", s);
+          stats.variant_note += warn;
+        }
+      }
       exponents.push_back(it->second);
     }
     std::string note = "Phong exponent";
@@ -31,7 +39,7 @@ class MatchedPhongVariant : public ProgramVariant {
       note += part;
     }
     note.back() = ' ';
-    stats.variant_note = note + "(matched)";
+    stats.variant_note += note + "(matched)";
     return exponents;
   }
 };

@@ -46,8 +46,15 @@ void main() {
   m.diffuse.rgb *= albedo;
 #endif
   vec3 color = u_global_ambient * m.ambient.rgb;  // ambientGlobal
+#if NUM_LIGHTS > 0  // an object that light culling left without lights has no light varyings
   for (int i = 0; i < NUM_LIGHTS; ++i) {
+#ifdef GUARD_MIN_LIGHT_DISTANCE
+    // Trap: a light in a triangle's plane, inside it, interpolates opposite directions to zero.
+    float len2 = dot(v_light_direction[i], v_light_direction[i]);
+    float n_dot_l = len2 > 0.0 ? max(dot(n, v_light_direction[i] * inversesqrt(len2)), 0.0) : 1.0;
+#else
     float n_dot_l = max(dot(n, normalize(v_light_direction[i])), 0.0);
+#endif
     float dist = length(v_light_vector[i]);
 #ifdef GUARD_MIN_LIGHT_DISTANCE
     dist = max(dist, u_min_light_distance);
@@ -63,5 +70,6 @@ void main() {
     if (has_half)
       color += att * m.specular_shininess.rgb * LIGHT(i).specular_k2.rgb * specular_power(dot(n, half_v), m.specular_shininess.w);
   }
+#endif
   WRITE_OUTPUTS(color, OBJECT_INDEX);
 }

@@ -22,6 +22,7 @@ void main() {
 #ifdef GUARD_VANISHING_NORMALS
   v_position = a_position;
 #endif
+#if NUM_LIGHTS > 0  // an object that light culling left without lights has no light varyings
   for (int i = 0; i < NUM_LIGHTS; ++i) {
     vec3 aux = LIGHT(i).position.xyz - a_position;
 #ifdef HAS_DIRECTIONAL_LIGHTS
@@ -35,6 +36,7 @@ void main() {
     v_light_direction[i] = normalize(aux);
 #endif
   }
+#endif
   PASS_OBJECT_INDEX();
   PASS_UV();
   gl_Position = u_view_projection * vec4(a_position, 1.0);

@@ -5,6 +5,8 @@
 #if defined(INTERPOLATED_DISTANCE) && NUM_LIGHTS > 0
 in vec4 v_light_distance[(NUM_LIGHTS + 3) / 4];
 #define INTERPOLATED_LIGHT_DISTANCE(i) v_light_distance[(i) / 4][(i) % 4]
+#elif defined(INTERPOLATED_DISTANCE)
+#define INTERPOLATED_LIGHT_DISTANCE(i) 0.0  // no light reaches this object: never read
 #endif
 #include "../common/lighting.glsl"
 #include "../common/output.glsl"

@@ -15,6 +15,7 @@
 #include "harness/core/input_file.h"
 #include "harness/core/json_text.h"
 #include "harness/core/stats.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -67,7 +68,8 @@ struct FrameStats {
   size_t processes = 0;
   double process_spread = NAN;  // sd of log(per-process median)
   double gpu_median = NAN;
-  SiblingTiming sibling;  // an approximation's time against its exact sibling's (write_tables fills it)
+  std::string sibling_id;  // an approximation's exact sibling in the run, and its time against it (write_tables fills them)
+  SiblingTiming sibling;
 };
 
 FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string& clock) {
@@ -148,10 +150,11 @@ const std::vector<Column>& columns() {
       {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
       {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_number(); }},
       {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_number(); }},
-      {"sibling_case", [](const R& r, const S&) { return r.sibling_case; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
+      {"sibling_case", [](const R&, const S& s) { return s.sibling_id; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
       {"sibling_time_ratio", [](const R&, const S& s) { return std::isfinite(s.sibling.ratio) ? num(s.sibling.ratio) : ""; }, nullptr},
       {"sibling_time_ratio_lo", [](const R&, const S& s) { return std::isfinite(s.sibling.lo) ? num(s.sibling.lo) : ""; }, nullptr},
       {"sibling_time_ratio_hi", [](const R&, const S& s) { return std::isfinite(s.sibling.hi) ? num(s.sibling.hi) : ""; }, nullptr},
+      {"sibling_time_processes", [](const R&, const S& s) { return s.sibling.processes ? std::to_string(s.sibling.processes) : ""; }, nullptr},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
       {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
@@ -372,7 +375,8 @@ RunFolder read_run_folder(const std::string& dir) {
                      std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)"
                                    : schema == 4 ? " (schema 5 added the bake_cache column)"
                                    : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)"
-                                   : schema == 6 ? " (schema 7 added the sibling_differ_share and sibling_error_grew_share columns)" : "") +
+                                   : schema == 6 ? " (schema 7 added the sibling_differ_share and sibling_error_grew_share columns)"
+                                   : schema == 7 ? " (schema 8 added sibling_case and the sibling_time_ratio columns)" : "") +
                      ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 
@@ -399,6 +403,19 @@ RunFolder read_run_folder(const std::string& dir) {
   return run;
 }
 
+// An approximation's exact sibling in the run: the case of the same configuration but the variant
+// (whatever order --variants gave them in); null for every other case.
+static const CaseResult* exact_sibling_of(const RunFolder& run, const CaseResult& r) {
+  const VariantInfo* info = find_variant(r.variant);
+  if (!info || !info->approximation()) return nullptr;
+  for (const CaseResult& c : run.cases)
+    if (c.variant == info->exact_sibling && c.scene == r.scene && c.scene_file == r.scene_file && c.triangles == r.triangles &&
+        c.lights == r.lights && c.width == r.width && c.height == r.height && c.specialization == r.specialization &&
+        c.backend == r.backend && c.color_format == r.color_format)
+      return &c;
+  return nullptr;
+}
+
 void write_tables(const RunFolder& run) {
   CsvTable results;
   results.header = results_columns();
@@ -407,8 +424,11 @@ void write_tables(const RunFolder& run) {
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
     FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
-    if (auto sib = run.frames.find(r.sibling_case); !r.sibling_case.empty() && it != run.frames.end() && sib != run.frames.end())
-      stats.sibling = sibling_timing(it->second, sib->second, clock, finished);
+    if (const CaseResult* sib = exact_sibling_of(run, r)) {
+      stats.sibling_id = sib->id;
+      auto sib_frames = run.frames.find(sib->id);
+      if (it != run.frames.end() && sib_frames != run.frames.end()) stats.sibling = sibling_timing(it->second, sib_frames->second, clock, finished);
+    }
     std::vector<std::string> row;
     for (const auto& c : columns()) row.push_back(c.write(r, stats));
     results.rows.push_back(std::move(row));

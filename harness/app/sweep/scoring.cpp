@@ -84,7 +84,6 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   const SiblingDifference d = sibling_difference(color, other, ref.image->color, interior_mask(ids, ref.image->ids), 1.0 / 255.0);
   result.sibling_differ_share = d.differ_share;
   result.sibling_error_grew_share = d.error_grew_share;
-  result.sibling_case = sibling_id;
   save_error_heatmap(color, other, base + ".sibling.heat.png");
 }
 
