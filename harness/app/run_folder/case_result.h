@@ -48,7 +48,7 @@ struct CaseResult {
   // An approximation against its exact sibling's scored frame in the same run (docs/design.md,
   // Approximations): interior shares that differ from it, and whose error grew, by more than 1/255.
   std::optional<double> sibling_differ_share, sibling_error_grew_share;
-  std::string sibling_case;  // as read back: the sibling's case id (results.csv derives it from the run's cases)
+  std::string sibling_case;  // an approximation's exact sibling's case id, when the run has that case
   size_t ref_spp = 0;
   std::optional<double> reference_ms;
   std::optional<bool> reference_cached;

@@ -15,7 +15,6 @@
 #include "harness/core/input_file.h"
 #include "harness/core/json_text.h"
 #include "harness/core/stats.h"
-#include "variants/variant.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -403,19 +402,6 @@ RunFolder read_run_folder(const std::string& dir) {
   return run;
 }
 
-// An approximation's exact sibling in the run: the case of the same configuration but the variant
-// (whatever order --variants gave them in); null for every other case.
-static const CaseResult* exact_sibling_of(const RunFolder& run, const CaseResult& r) {
-  const VariantInfo* info = find_variant(r.variant);
-  if (!info || !info->approximation()) return nullptr;
-  for (const CaseResult& c : run.cases)
-    if (c.variant == info->exact_sibling && c.scene == r.scene && c.scene_file == r.scene_file && c.triangles == r.triangles &&
-        c.lights == r.lights && c.width == r.width && c.height == r.height && c.specialization == r.specialization &&
-        c.backend == r.backend && c.color_format == r.color_format)
-      return &c;
-  return nullptr;
-}
-
 void write_tables(const RunFolder& run) {
   CsvTable results;
   results.header = results_columns();
@@ -424,9 +410,9 @@ void write_tables(const RunFolder& run) {
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
     FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
-    if (const CaseResult* sib = exact_sibling_of(run, r)) {
-      stats.sibling_id = sib->id;
-      auto sib_frames = run.frames.find(sib->id);
+    if (!r.sibling_case.empty() && std::any_of(run.cases.begin(), run.cases.end(), [&](const CaseResult& c) { return c.id == r.sibling_case; })) {
+      stats.sibling_id = r.sibling_case;
+      auto sib_frames = run.frames.find(r.sibling_case);
       if (it != run.frames.end() && sib_frames != run.frames.end()) stats.sibling = sibling_timing(it->second, sib_frames->second, clock, finished);
     }
     std::vector<std::string> row;

@@ -25,6 +25,7 @@
 #include "harness/core/file_names.h"
 #include "scenes/generators.h"
 #include "scenes/resolved_scene.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -47,6 +48,12 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   r.lights = c.lights;
   r.width = c.size.width;
   r.height = c.size.height;
+  // An approximation's exact sibling, when the plan has it (in whatever order --variants gave them).
+  if (const VariantInfo* v = find_variant(c.variant); v && v->approximation())
+    for (const PlannedCase& s : plan.cases)
+      if (s.variant == v->exact_sibling && s.scene == c.scene && s.requested_triangles == c.requested_triangles && s.lights == c.lights &&
+          s.size == c.size && s.specialization == c.specialization)
+        r.sibling_case = s.id;
   return r;
 }
 
