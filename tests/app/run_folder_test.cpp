@@ -88,6 +88,14 @@ TEST(RunFolder, TheFrameStatisticsLandInTheRow) {
   EXPECT_EQ(test::read_file(dir + "/frames.csv").substr(0, 35), "case,process,round,frame,ms,cpu_ms,");
 }
 
+// The run the README quotes (results/example) is one this version reads: a change of the files' columns
+// must regenerate it.
+TEST(RunFolder, TheCommittedExampleReadsBack) {
+  const RunFolder run = read_run_folder(SHADEBENCH_SOURCE_DIR "/results/example");
+  EXPECT_EQ(run.cases.size(), 24u);
+  for (const auto& c : run.cases) EXPECT_EQ(c.status, CaseStatus::Ok) << c.id;
+}
+
 TEST(RunFolder, AnOlderFolderIsOneLineSayingSo) {
   const std::string dir = test::temp_dir("old");
   RunFolder run = sample(dir);
