@@ -15,6 +15,11 @@ float range_window(float d2, float inv_range2) {
 #define RANGE_WINDOW(d2, inv_range2) 1.0  // no light has a range: nothing to compile
 #endif
 
+// A point light's attenuation at distance d (d2 = d^2): 1 / (k0 + k1 d + k2 d^2) times its range window.
+float distance_attenuation(Light light, float d, float d2) {
+  return RANGE_WINDOW(d2, light.position.w) / (light.ambient_k0.w + light.diffuse_k1.w * d + light.specular_k2.w * d2);
+}
+
 // Unit vector towards light `light` from `p` (surface normal `n`), and the attenuation
 // att = 1 / (k0 + k1 d + k2 d^2) (1 for directional lights, as fixed-function OpenGL does). d^2 comes
 // straight from the dot product and d from one inverse square root.
@@ -33,14 +38,12 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
   float min_d2 = u_min_light_distance * u_min_light_distance;
   float clamped_d2 = max(d2, min_d2);
   float inv_d = inversesqrt(clamped_d2);
-  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (clamped_d2 * inv_d) + light.specular_k2.w * clamped_d2);
-  att *= RANGE_WINDOW(clamped_d2, light.position.w);
+  att = distance_attenuation(light, clamped_d2 * inv_d, clamped_d2);
   return d2 < min_d2 ? n : to_light * inv_d;
 #else
   // Compiled where no light comes within d_min of a surface (scenes/trap_checks.h): the same values.
   float inv_d = inversesqrt(d2);
-  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * (d2 * inv_d) + light.specular_k2.w * d2);
-  att *= RANGE_WINDOW(d2, light.position.w);
+  att = distance_attenuation(light, d2 * inv_d, d2);
   return to_light * inv_d;
 #endif
 }
@@ -62,8 +65,7 @@ vec3 light_vector_at_distance(Light light, float d, vec3 p, vec3 n, out float at
   d = max(d, u_min_light_distance);
   if (d2 < u_min_light_distance * u_min_light_distance) to_light = n;
 #endif
-  att = 1.0 / (light.ambient_k0.w + light.diffuse_k1.w * d + light.specular_k2.w * d * d);
-  att *= RANGE_WINDOW(d * d, light.position.w);
+  att = distance_attenuation(light, d, d * d);
   return normalize(to_light);
 }
 #define LIGHT_VECTOR(i, p, n, att) light_vector_at_distance(LIGHT(i), INTERPOLATED_LIGHT_DISTANCE(i), p, n, att)

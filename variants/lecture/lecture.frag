@@ -59,8 +59,7 @@ void main() {
 #ifdef GUARD_MIN_LIGHT_DISTANCE
     dist = max(dist, u_min_light_distance);
 #endif
-    float att = 1.0 / (LIGHT(i).ambient_k0.w + LIGHT(i).diffuse_k1.w * dist + LIGHT(i).specular_k2.w * dist * dist);
-    att *= RANGE_WINDOW(dist * dist, LIGHT(i).position.w);
+    float att = distance_attenuation(LIGHT(i), dist, dist * dist);
 #ifdef HAS_DIRECTIONAL_LIGHTS
     if (LIGHT(i).position.w < 0.0) att = 1.0;
 #endif
