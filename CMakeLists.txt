@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(shadebench VERSION 0.2.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -9,6 +9,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_TESTING "Build the tests (GoogleTest; the window test also needs xvfb-run)" ON)
+option(SHADEBENCH_WERROR "Treat compiler warnings as errors (CI builds with it: CMakePresets.json, preset ci)" OFF)
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -22,6 +24,9 @@ find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)  # the reference renderer's ray casting of meshes
 
 set(WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(SHADEBENCH_WERROR)
+  list(APPEND WARNINGS -Werror)
+endif()
 
 # --- GL loader: glad2, generated at build time (never committed; libepoxy crashes under OSMesa) ---
 find_program(GLAD_EXECUTABLE glad PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -50,15 +55,24 @@ add_custom_command(
   COMMENT "Embedding shaders and scene files"
   VERBATIM)
 
+# --- What the binary is built from (cmake/build_info.cmake): checked at every build, rewritten on a change ---
+set(BUILD_INFO_CPP ${CMAKE_BINARY_DIR}/build_info.cpp)
+add_custom_target(build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${BUILD_INFO_CPP} -DVERSION=${PROJECT_VERSION}
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${BUILD_INFO_CPP}
+  COMMENT "Recording the commit the binary is built from"
+  VERBATIM)
+
 # --- The three layers, each a library that depends only on the one below (docs/design.md, Layout) ---
 # Layer 0, core: scenes, images, statistics, metrics, the reference. No GL: its include path has no glad.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/core/*.cpp ${CMAKE_SOURCE_DIR}/scenes/*.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/harness/core/image_io_oiio.cpp)
-add_library(shadebench_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
+add_library(shadebench_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${BUILD_INFO_CPP})
+add_dependencies(shadebench_core build_info)
 target_include_directories(shadebench_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(shadebench_core PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(shadebench_core PUBLIC GLM_FORCE_CXX17 SHADEBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                           PRIVATE SHADEBENCH_MODULE_DIR="${CMAKE_BINARY_DIR}")
+target_compile_definitions(shadebench_core PUBLIC GLM_FORCE_CXX17)
 target_compile_options(shadebench_core PRIVATE ${WARNINGS})
 # OpenImageIO, loaded by harness/core/image_io.cpp on first use: linking it costs every process its
 # dependencies' start-up (docs/machine.md).
@@ -79,12 +93,17 @@ target_compile_options(shadebench_gl PRIVATE ${WARNINGS})
 file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/app/*.cpp)
 add_library(shadebench_app STATIC ${APP_SOURCES})
 target_link_libraries(shadebench_app PUBLIC shadebench_gl)
-target_compile_definitions(shadebench_app PRIVATE SHADEBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SHADEBENCH_VERSION="${PROJECT_VERSION}")
 target_compile_options(shadebench_app PRIVATE ${WARNINGS})
 
 add_executable(shadebench harness/main.cpp)
 target_link_libraries(shadebench PRIVATE shadebench_app)
-target_compile_definitions(shadebench PRIVATE SHADEBENCH_VERSION="${PROJECT_VERSION}")
+
+# --- Installation: the binary and its image module (found beside it or in ../lib/shadebench), and the
+# report scripts. Nothing refers back to the source or build tree, so the prefix can move.
+install(TARGETS shadebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS shadebench_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/shadebench)
+install(PROGRAMS scripts/report.py scripts/stress_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebench/scripts)
+install(FILES scripts/run_folder.py DESTINATION ${CMAKE_INSTALL_DATADIR}/shadebench/scripts)
 target_compile_options(shadebench PRIVATE ${WARNINGS})
 
 # --- Tests: one executable per layer, one CTest entry per test (ctest -j works) ---
@@ -98,8 +117,8 @@ if(BUILD_TESTING)
     add_executable(${name} ${sources} ${ARGN})
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE shadebench_${layer} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>"
-                               SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")
+    target_compile_definitions(${name} PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>" SHADEBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               SHADEBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}" SHADEBENCH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")
     target_compile_options(${name} PRIVATE ${WARNINGS})
     add_dependencies(${name} shadebench)
   endfunction()
@@ -119,6 +138,7 @@ if(BUILD_TESTING)
   target_include_directories(glfw_tests PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(glfw_tests PRIVATE shadebench_gl GTest::gtest GTest::gtest_main)
   target_compile_definitions(glfw_tests PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>")
+  target_compile_options(glfw_tests PRIVATE ${WARNINGS})
   add_dependencies(glfw_tests shadebench)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)

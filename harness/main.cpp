@@ -11,13 +11,15 @@
 #include "harness/app/cli/diff_command.h"
 #include "harness/app/cli/info_command.h"
 #include "harness/app/cli/merge_command.h"
+#include "harness/app/cli/parse.h"
 #include "harness/app/cli/phong_match_command.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/stress/stress_command.h"
-#include "harness/gl/context.h"
-#include "harness/core/atomic_file.h"
-#include "harness/core/input_error.h"
 #include "harness/app/sweep/runner.h"
+#include "harness/core/atomic_file.h"
+#include "harness/core/build_info.h"
+#include "harness/core/input_error.h"
+#include "harness/gl/context.h"
 
 namespace {
 const char* kUsage = R"(usage: shadebench COMMAND [options]
@@ -29,15 +31,24 @@ const char* kUsage = R"(usage: shadebench COMMAND [options]
   diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
   stress [--variants L] [--out DIR]  numerical stability: every stress setting against its bound
   phong-match [S ...]                the Phong exponent matched to each Blinn-Phong exponent S, and its search
-  --version                          the version
+  --version                          the version and the commit it was built from (also after any command)
+Options take their value as `--option VALUE` or `--option=VALUE`; `COMMAND --help` says more.
 Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on
 stderr), 3 (compare, ab) inconclusive.
 )";
 
-bool wants_help(const std::vector<std::string>& args) {
+bool has(const std::vector<std::string>& args, std::initializer_list<const char*> names) {
   for (const auto& a : args)
-    if (a == "--help" || a == "-h") return true;
+    for (const char* n : names)
+      if (a == n) return true;
   return false;
+}
+
+// `shadebench 0.2.0 (commit 1a2b..., 2026-12-21T10:00:00+00:00, Release)`: which build measured.
+std::string version_line() {
+  const shadebench::BuildInfo& b = shadebench::build_info();
+  return std::string("shadebench ") + b.version + " (commit " + b.commit + (b.dirty ? " with local changes" : "") + ", " + b.commit_date +
+         ", " + b.build_type + ")\n";
 }
 }  // namespace
 
@@ -45,16 +56,20 @@ int main(int argc, char** argv) {
   using namespace shadebench;
   // A file-size limit (RLIMIT_FSIZE) must fail the write with EFBIG, reported like a full disk, not kill.
   std::signal(SIGXFSZ, SIG_IGN);
-  std::vector<std::string> all(argv, argv + argc);
-  std::vector<std::string> args(all.begin() + (argc > 1 ? 2 : 1), all.end());
+  const std::vector<std::string> all(argv, argv + argc);
+  const std::vector<std::string> args = split_option_values(std::vector<std::string>(all.begin() + (argc > 1 ? 2 : 1), all.end()));
   const std::string command = argc > 1 ? argv[1] : "";
   try {
-    if (command.empty() || command == "--help" || command == "-h" || command == "help") {
-      std::cout << kUsage;
-      return command.empty() ? 2 : 0;
+    if (command.empty()) {  // a usage error: the usage goes where errors go
+      std::cerr << kUsage;
+      return 2;
     }
-    if (command == "--version") {
-      std::cout << "shadebench " << SHADEBENCH_VERSION << "\n";
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (command == "--version" || has(args, {"--version"})) {
+      std::cout << version_line();
       return 0;
     }
     // One row per command: its usage text and how it runs (the run command also records its argv).
@@ -80,13 +95,14 @@ int main(int argc, char** argv) {
     };
     for (const auto& c : commands)
       if (command == c.name) {
-        if (wants_help(args)) {
+        if (has(args, {"--help", "-h"})) {
           std::cout << c.usage();
           return 0;
         }
         return c.run(args);
       }
-    throw InputError("unknown command '" + command + "' (known: info, run, ab, compare, merge, diff, stress, phong-match; see shadebench --help)");
+    throw InputError("unknown command '" + command +
+                     "' (known: info, run, ab, compare, merge, diff, stress, phong-match; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << e.what() << "\n";
     return 2;

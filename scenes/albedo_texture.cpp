@@ -2,8 +2,8 @@
 // samples them.
 #include <cmath>
 #include <cstdint>
-#include <string>
 #include <filesystem>
+#include <string>
 
 #include "harness/core/image_io.h"
 #include "harness/core/input_error.h"
@@ -53,7 +53,8 @@ void bricks(std::vector<unsigned char>& rgb) {
         t[0] = 196, t[1] = 190, t[2] = 178;
       } else {
         const int v = static_cast<int>(texel_hash(static_cast<uint32_t>(row), static_cast<uint32_t>(col)) % 25) - 12;
-        t[0] = static_cast<unsigned char>(168 + v), t[1] = static_cast<unsigned char>(82 + v / 2), t[2] = static_cast<unsigned char>(60 + v / 2);
+        t[0] = static_cast<unsigned char>(168 + v), t[1] = static_cast<unsigned char>(82 + v / 2),
+        t[2] = static_cast<unsigned char>(60 + v / 2);
       }
     }
 }
@@ -64,8 +65,10 @@ std::shared_ptr<AlbedoTexture> procedural_texture(const std::string& path) {
   tex->path = path;
   tex->width = tex->height = kProceduralSide;
   tex->srgb8.assign(static_cast<size_t>(kProceduralSide) * kProceduralSide * 3, 0);
-  if (name == "checker") checker(tex->srgb8);
-  else if (name == "bricks") bricks(tex->srgb8);
+  if (name == "checker")
+    checker(tex->srgb8);
+  else if (name == "bricks")
+    bricks(tex->srgb8);
   else {
     std::string known;
     for (const auto& n : procedural_albedo_names()) known += " " + std::string(kProceduralAlbedoPrefix) + n;
@@ -94,8 +97,8 @@ std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path
   try {
     const ImageSpecification spec = read_image_specification(path);  // the header only: the size is checked before decoding
     if (spec.width > kMaxAlbedoSide || spec.height > kMaxAlbedoSide)
-      throw InputError(path + ": the albedo texture is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       ", more than " + std::to_string(kMaxAlbedoSide) + " a side");
+      throw InputError(path + ": the albedo texture is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", more than " +
+                       std::to_string(kMaxAlbedoSide) + " a side");
     img = load_image_rgb8(path);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;

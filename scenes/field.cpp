@@ -32,8 +32,8 @@ Grid grid_of(const SceneSpec& spec) {
   g.nx = v[0].get<int>(), g.nz = v[1].get<int>();
   for (int n : {g.nx, g.nz})
     if (n < 1 || n > kMaxGrid)
-      throw InputError(spec.source + ": field 'params.grid': " + std::to_string(n) + " is out of range [1, " +
-                       std::to_string(kMaxGrid) + "]");
+      throw InputError(spec.source + ": field 'params.grid': " + std::to_string(n) + " is out of range [1, " + std::to_string(kMaxGrid) +
+                       "]");
   return g;
 }
 
@@ -160,8 +160,6 @@ std::vector<Light> layout(const LightRig& rig, int count, const Scene& scene) {
 }
 }  // namespace
 
-Generator make_field_generator() {
-  return Generator{"field", validate, estimate_bytes, build, exact_triangles, false, layout};
-}
+Generator make_field_generator() { return Generator{"field", validate, estimate_bytes, build, exact_triangles, false, layout}; }
 
 }  // namespace shadebench

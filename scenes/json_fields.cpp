@@ -31,8 +31,7 @@ void require_finite(const nlohmann::json& j, const std::string& source, const st
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
     fail(source, path.empty() ? "(root)" : path, "value is not finite (" + show(j) + ")");
   if (j.is_object())
-    for (auto it = j.begin(); it != j.end(); ++it)
-      require_finite(it.value(), source, path.empty() ? it.key() : path + "." + it.key());
+    for (auto it = j.begin(); it != j.end(); ++it) require_finite(it.value(), source, path.empty() ? it.key() : path + "." + it.key());
   if (j.is_array())
     for (size_t i = 0; i < j.size(); ++i) require_finite(j[i], source, path + "[" + std::to_string(i) + "]");
 }
@@ -95,8 +94,7 @@ std::string string(const nlohmann::json& j, const char* field, const std::string
   return v.get<std::string>();
 }
 
-Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
-                  const Material& defaults) {
+Material material(const nlohmann::json& j, const std::string& source, const std::string& where, const Material& defaults) {
   require_known_fields(j, source, where, {"ambient", "diffuse", "specular", "shininess", "albedo_texture"});
   Material m = defaults;
   try {
@@ -177,8 +175,10 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
     } else {
       fail(source, "type", "unknown light type " + show(j.at("type")) + " (known: point, directional)");
     }
-    if (j.contains("ambient")) l.ambient = vec3(j, "ambient", source, 0.0f, kMaxLightColor);
-    else l.ambient = glm::vec3(0.0f);
+    if (j.contains("ambient"))
+      l.ambient = vec3(j, "ambient", source, 0.0f, kMaxLightColor);
+    else
+      l.ambient = glm::vec3(0.0f);
     if (j.contains("diffuse")) l.diffuse = vec3(j, "diffuse", source, 0.0f, kMaxLightColor);
     if (j.contains("specular")) l.specular = vec3(j, "specular", source, 0.0f, kMaxLightColor);
   } catch (const InputError& e) {

@@ -26,8 +26,7 @@ glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& so
 glm::dvec3 dvec3(const nlohmann::json& j, const char* field, const std::string& source, double lo, double hi);
 std::string string(const nlohmann::json& j, const char* field, const std::string& source);
 
-Material material(const nlohmann::json& j, const std::string& source, const std::string& where,
-                  const Material& defaults);
+Material material(const nlohmann::json& j, const std::string& source, const std::string& where, const Material& defaults);
 Camera camera(const nlohmann::json& j, const std::string& source);
 // What is wrong with a camera, as "FIELD': reason" under camera. ("" when nothing is): shared by the
 // loader and build_scene's check of a placed or framed camera.

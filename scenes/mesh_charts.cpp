@@ -24,13 +24,13 @@ bool interiors_overlap(const Vec2 a[3], const Vec2 b[3], double eps) {
   for (const Vec2* t : {a, b})
     for (int e = 0; e < 3; ++e) {
       const Vec2 d = t[(e + 1) % 3] - t[e], axis(-d.y, d.x);
-      double lo_a = INFINITY, hi_a = -INFINITY, lo_b = INFINITY, hi_b = -INFINITY;
+      double min_a = INFINITY, max_a = -INFINITY, min_b = INFINITY, max_b = -INFINITY;  // along the axis
       for (int k = 0; k < 3; ++k) {
         const double pa = glm::dot(a[k], axis), pb = glm::dot(b[k], axis);
-        lo_a = std::min(lo_a, pa), hi_a = std::max(hi_a, pa), lo_b = std::min(lo_b, pb), hi_b = std::max(hi_b, pb);
+        min_a = std::min(min_a, pa), max_a = std::max(max_a, pa), min_b = std::min(min_b, pb), max_b = std::max(max_b, pb);
       }
       const double slack = eps * glm::length(axis);
-      if (hi_a <= lo_b + slack || hi_b <= lo_a + slack) return false;
+      if (max_a <= min_b + slack || max_b <= min_a + slack) return false;
     }
   return true;
 }
@@ -137,7 +137,9 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
       adjacent[fill[edges[a + 1].second]++] = edges[a].second;
     }
   }
-  auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) { out.assign(adjacent.begin() + first[t], adjacent.begin() + first[t + 1]); };
+  auto neighbours = [&](uint32_t t, std::vector<uint32_t>& out) {
+    out.assign(adjacent.begin() + first[t], adjacent.begin() + first[t + 1]);
+  };
 
   // Seeds in order of decreasing area (ties by index): the large flat parts become the large charts.
   // The median triangle's size sets the overlap grid's cells: a few triangles to a cell.
@@ -215,7 +217,8 @@ void build_mesh_charts(Mesh& mesh, std::vector<SceneObject::ChartBox>& charts) {
   // rings of padding.
   std::vector<size_t> by_size(charts_grown.size());
   std::iota(by_size.begin(), by_size.end(), 0);
-  std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return charts_grown[a].members.size() < charts_grown[b].members.size(); });
+  std::stable_sort(by_size.begin(), by_size.end(),
+                   [&](size_t a, size_t b) { return charts_grown[a].members.size() < charts_grown[b].members.size(); });
   for (size_t small : by_size) {
     Chart& c = charts_grown[small];
     if (c.members.empty() || c.members.size() > kSmallChartTriangles) continue;

@@ -90,7 +90,10 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
         if (end == s) fail(path, line_no, "malformed face corner '" + corner + "'");
         if (*end == '/') {
           s = end + 1;
-          if (*s != '/') ti = std::strtol(s, &end, 10); else end = const_cast<char*>(s);
+          if (*s != '/')
+            ti = std::strtol(s, &end, 10);
+          else
+            end = const_cast<char*>(s);
           if (*end == '/') ni = std::strtol(end + 1, &end, 10);
         }
         int v = resolve(vi, vs.size(), path, line_no, "vertex");
@@ -115,7 +118,8 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
   }
   if (mesh.indices.empty()) throw InputError(path + ": OBJ file has no faces");
   if (mesh.indices.size() / 3 > kMaxObjTriangles)
-    throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " + std::to_string(kMaxObjTriangles));
+    throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " +
+                     std::to_string(kMaxObjTriangles));
   check_extent(mesh, path);
   if (any_missing_normal) compute_smooth_normals(mesh);
   // Trap rule (docs/design.md, Conventions): a given normal of zero length is no direction; the
@@ -124,8 +128,10 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
   for (size_t i = 0; i < mesh.normals.size(); ++i) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
     const glm::dvec3 d(mesh.normals[i]);
     const double len = glm::length(d);
-    if (len > 0.0 && std::isfinite(len)) mesh.normals[i] = glm::vec3(d / len);
-    else repair.push_back(i);
+    if (len > 0.0 && std::isfinite(len))
+      mesh.normals[i] = glm::vec3(d / len);
+    else
+      repair.push_back(i);
   }
   if (!repair.empty()) {
     Mesh smooth = mesh;

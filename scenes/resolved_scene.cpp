@@ -60,8 +60,10 @@ json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t reque
   const Generator* gen = find_generator(spec.generator);
   const size_t exact = scene.triangle_count();
   const bool own_count = gen && gen->own_triangle_count && requested_triangles == 0;
-  if (!own_count && gen && gen->exact_triangles(spec, exact) == exact) j["triangles"] = exact;
-  else if (!own_count && requested_triangles > 0) j["triangles"] = requested_triangles;
+  if (!own_count && gen && gen->exact_triangles(spec, exact) == exact)
+    j["triangles"] = exact;
+  else if (!own_count && requested_triangles > 0)
+    j["triangles"] = requested_triangles;
   json params = spec.generator_params;
   if (spec.generator == "mesh" && params.contains("file") && !params.contains("file_hash"))
     params["file_hash"] = file_content_hash(params["file"].get<std::string>(), kMaxObjFileBytes);
@@ -72,7 +74,7 @@ json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t reque
   if (scene.shadows) j["shadows"] = true;
   const Camera& c = scene.camera;
   j["camera"] = {{"position", vec(c.position)}, {"target", vec(c.target)}, {"up", vec(c.up)},
-                 {"fov_y", c.fov_y_degrees},   {"near", c.near_plane},      {"far", c.far_plane}};
+                 {"fov_y", c.fov_y_degrees},    {"near", c.near_plane},    {"far", c.far_plane}};
   if (!spec.placement.identity()) j["placement"] = {{"offset", vec(spec.placement.offset)}, {"scale", spec.placement.scale}};
   j["lights"] = {{"list", json::array()}};
   for (const Light& l : lights) j["lights"]["list"].push_back(light_json(l));

@@ -14,8 +14,7 @@
 namespace shadebench {
 
 // `requested_triangles` is what the generator was asked for (0: its own count).
-nlohmann::json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t requested_triangles,
-                                   const std::vector<Light>& lights);
+nlohmann::json resolved_scene_json(const SceneSpec& spec, const Scene& scene, size_t requested_triangles, const std::vector<Light>& lights);
 // The file name a run folder gives it: NAME-tTRIANGLES-lLIGHTS.json.
 std::string resolved_scene_file_name(const std::string& scene_name, size_t triangles, size_t lights);
 

@@ -12,7 +12,7 @@
 namespace shadebench {
 namespace {
 constexpr double kHalfSide = 4.0, kHeight = 3.0;
-constexpr double kSphereShare = 0.3;  // of the triangle budget: curved surfaces need the triangles
+constexpr double kSphereShare = 0.3;                      // of the triangle budget: curved surfaces need the triangles
 constexpr double kLightHeight = 2.5, kLightMargin = 0.8;  // lights stay this far from the walls
 
 struct Face {
@@ -103,7 +103,8 @@ void validate(SceneSpec& spec, const std::string&) {
   // the field the file gave.
   const std::pair<const char*, Material>* anchor = nullptr;
   for (const auto& entry : materials)
-    if (!entry.second.albedo_path.empty() && (!anchor || (spec.generator_params.contains(anchor->first) && !spec.generator_params.contains(entry.first))))
+    if (!entry.second.albedo_path.empty() &&
+        (!anchor || (spec.generator_params.contains(anchor->first) && !spec.generator_params.contains(entry.first))))
       anchor = &entry;
   if (!anchor) return;
   const auto want = load_albedo_texture(anchor->second.albedo_path);  // checked readable already (scenes/scene_file.cpp)
@@ -137,7 +138,12 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
                                   static_cast<float>(face.half_v), t.quads[i].x, t.quads[i].y);
     o.material = !face.room ? om : face.name == "floor" ? fm : face.name == "ceiling" ? cm : wm;
     // Albedo coordinates in world units, as tessellate_rectangle gives them: one texture repeat a unit.
-    o.surface = AnalyticRectangle{face.center, glm::cross(face.axis_v, face.axis_u), face.axis_u, face.axis_v, face.half_u, face.half_v,
+    o.surface = AnalyticRectangle{face.center,
+                                  glm::cross(face.axis_v, face.axis_u),
+                                  face.axis_u,
+                                  face.axis_v,
+                                  face.half_u,
+                                  face.half_v,
                                   glm::dvec2(2.0 * face.half_u, 2.0 * face.half_v)};
     o.chart = ChartKind::Planar;
     scene.objects.push_back(std::move(o));

@@ -40,15 +40,15 @@ std::vector<std::string> procedural_albedo_names();
 struct Light {
   enum class Type { Point, Directional };
   Type type = Type::Point;
-  glm::dvec3 position{0.0};   // point: world position (double: scenes may sit far from the origin);
-                              // directional: direction towards the light
+  glm::dvec3 position{0.0};                 // point: world position (double: scenes may sit far from the origin);
+                                            // directional: direction towards the light
   glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k0, k1, k2 (point lights only)
   // Point lights: the range R beyond which the light is dropped, smoothly, as engines bound a light
   // (att times the window (1 - (d/R)^4)^2 within R, 0 beyond; docs/design.md, Light culling); 0: none.
   double range = 0.0;
-  glm::vec3 ambient{0.0f};    // La
-  glm::vec3 diffuse{1.0f};    // Ld
-  glm::vec3 specular{1.0f};   // Ls
+  glm::vec3 ambient{0.0f};   // La
+  glm::vec3 diffuse{1.0f};   // Ld
+  glm::vec3 specular{1.0f};  // Ls
 };
 
 struct Camera {  // positions in double: the eye is subtracted in double before the GPU sees a position
@@ -78,11 +78,11 @@ using AnalyticSurface = std::variant<NoAnalyticSurface, AnalyticSphere, Analytic
 // Indexed triangle mesh of one object. `chart_uv` is the object's own lightmap chart in [0,1]^2.
 struct Mesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;   // unit length
-  std::vector<glm::vec2> uvs;       // albedo texture coordinates
-  std::vector<glm::vec2> chart_uvs; // lightmap chart coordinates (empty: no chart)
-  std::vector<uint32_t> chart_ids;  // which of the object's charts each vertex lies in (empty: chart 0)
-  std::vector<uint32_t> indices;    // 3 per triangle
+  std::vector<glm::vec3> normals;    // unit length
+  std::vector<glm::vec2> uvs;        // albedo texture coordinates
+  std::vector<glm::vec2> chart_uvs;  // lightmap chart coordinates (empty: no chart)
+  std::vector<uint32_t> chart_ids;   // which of the object's charts each vertex lies in (empty: chart 0)
+  std::vector<uint32_t> indices;     // 3 per triangle
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
@@ -108,8 +108,8 @@ struct SceneObject {
 // A scene's geometry, materials and camera. Its lights are a case's own (layout_lights), kept apart so
 // that one tessellation serves every light count.
 struct Scene {
-  std::string name;            // scene name (built-in name or file stem)
-  std::string generator;       // "spheres", "mesh"
+  std::string name;       // scene name (built-in name or file stem)
+  std::string generator;  // "spheres", "mesh"
   std::vector<SceneObject> objects;
   glm::vec3 global_ambient{0.0f};  // G
   // The scene's albedo textures, one per distinct albedo_path, all of one size (GL's texture array).

@@ -50,11 +50,12 @@ void check_albedo_textures(json& params, const std::string& source, const std::s
       } catch (const InputError& e) {
         throw InputError(source + ": field '" + field + "': " + e.what());
       }
-      if (first.field.empty()) first = {field, tex->width, tex->height};
+      if (first.field.empty())
+        first = {field, tex->width, tex->height};
       else if (tex->width != first.width || tex->height != first.height)
         throw InputError(source + ": field '" + field + "': a " + std::to_string(tex->width) + "x" + std::to_string(tex->height) +
-                         " albedo texture, but '" + first.field + "' is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
-                         " (a scene's albedo textures share one size)");
+                         " albedo texture, but '" + first.field + "' is " + std::to_string(first.width) + "x" +
+                         std::to_string(first.height) + " (a scene's albedo textures share one size)");
     } else if (it.value().is_object()) {
       check_albedo_textures(it.value(), source, base_dir, field, first);
     }
@@ -66,9 +67,9 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   json j = parse_json_text(text, source);
   using namespace json_fields;
   require_finite(j, source);
-  require_known_fields(j, source, "",
-                       {"name", "generator", "triangles", "lights", "global_ambient", "shadows", "camera", "placement", "materials",
-                        "params"});
+  require_known_fields(
+      j, source, "",
+      {"name", "generator", "triangles", "lights", "global_ambient", "shadows", "camera", "placement", "materials", "params"});
   SceneSpec spec;
   spec.source = source;
   // The name makes case ids and so file names: a plain name, never a path.
@@ -83,8 +84,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
     for (const auto& g : generator_names()) known += " " + g;
     throw InputError(source + ": field 'generator': unknown generator '" + spec.generator + "' (known:" + known + ")");
   }
-  if (j.contains("triangles"))
-    spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
+  if (j.contains("triangles")) spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
   if (j.contains("shadows")) {
     if (!j.at("shadows").is_boolean())
@@ -103,8 +103,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
       if (!list.is_array() || list.empty() || list.size() > static_cast<size_t>(kMaxLights))
         throw InputError(source + ": field 'lights.list': expected an array of 1 to " + std::to_string(kMaxLights) + " lights");
       std::vector<Light> lights;
-      for (size_t i = 0; i < list.size(); ++i)
-        lights.push_back(light(list[i], source, "lights.list[" + std::to_string(i) + "]"));
+      for (size_t i = 0; i < list.size(); ++i) lights.push_back(light(list[i], source, "lights.list[" + std::to_string(i) + "]"));
       spec.light_list = std::move(lights);
       spec.lights = spec.light_list->size();
     }
@@ -115,8 +114,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
         rethrow_under(e, "lights.");
       }
     };
-    if (l.contains("count"))
-      spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
+    if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
     if (l.contains("seed"))
       spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
     if (l.contains("attenuation")) {
@@ -164,12 +162,12 @@ SceneSpec load_scene_spec(const std::string& name_or_path) {
     return parse_scene_spec(read_regular_file(name_or_path, kMaxSceneFileBytes, "scene file"), name_or_path,
                             fs::absolute(p).parent_path().string());
   }
+  // A built-in scene lives in the binary, not on disk: the files it names are absolute paths.
   if (auto text = embedded_file("scenes/" + name_or_path + ".json"))
-    return parse_scene_spec(std::string(*text), "built-in scene '" + name_or_path + "'", SHADEBENCH_SOURCE_DIR "/scenes");
+    return parse_scene_spec(std::string(*text), "built-in scene '" + name_or_path + "'", "/");
   std::string known;
   for (const auto& n : builtin_scene_names()) known += " " + n;
-  throw InputError("--scene: unknown scene '" + name_or_path + "' (built-in:" + known +
-                   "; or give a .json scene file or an .obj mesh)");
+  throw InputError("--scene: unknown scene '" + name_or_path + "' (built-in:" + known + "; or give a .json scene file or an .obj mesh)");
 }
 
 }  // namespace shadebench

@@ -13,7 +13,7 @@
 
 namespace shadebench {
 
-struct LightRig {        // what the seeded layout places, before scaling by 1/N
+struct LightRig {  // what the seeded layout places, before scaling by 1/N
   unsigned seed = 1;
   glm::vec3 attenuation{1.0f, 0.05f, 0.01f};
   glm::vec3 ambient{0.05f};
@@ -30,9 +30,9 @@ struct Placement {
 };
 
 struct SceneSpec {
-  std::string name;         // built-in name or the file's stem
-  std::string source;       // where it came from (file path or "built-in NAME"), for error messages
-  std::string generator;    // "spheres" or "mesh"
+  std::string name;       // built-in name or the file's stem
+  std::string source;     // where it came from (file path or "built-in NAME"), for error messages
+  std::string generator;  // "spheres" or "mesh"
   // The file's own `triangles` and `lights.count`: the sweep's defaults for this scene where the
   // command line gives none (absent: the preset's lists, or a mesh's own count).
   std::optional<size_t> triangles;
@@ -42,8 +42,8 @@ struct SceneSpec {
   std::optional<std::vector<Light>> light_list;
   Placement placement;
   glm::vec3 global_ambient{0.05f};
-  bool shadows = false;  // `shadows`: lights cast shadows (the reference and the lightmap's bake)
-  std::optional<Camera> camera;                 // overrides the generator's framing
+  bool shadows = false;                                        // `shadows`: lights cast shadows (the reference and the lightmap's bake)
+  std::optional<Camera> camera;                                // overrides the generator's framing
   nlohmann::json generator_params = nlohmann::json::object();  // the generator's own fields
   // `materials`: per object name, fields that replace the generator's material (applied by build_scene).
   nlohmann::json material_overrides = nlohmann::json::object();

@@ -10,8 +10,8 @@
 
 namespace shadebench {
 namespace {
-constexpr int kGrid = 3;              // spheres per side
-constexpr float kSpacing = 3.0f;      // centre to centre
+constexpr int kGrid = 3;          // spheres per side
+constexpr float kSpacing = 3.0f;  // centre to centre
 constexpr float kRadius = 1.0f;
 constexpr float kGroundSide = 12.0f;
 
@@ -58,8 +58,8 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   ground.name = "ground";
   ground.mesh = tessellate_ground(kGroundSide, t.ground_quads_per_side);
   ground.material = gm;
-  ground.surface = AnalyticRectangle{glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1),
-                                     kGroundSide / 2.0, kGroundSide / 2.0};
+  ground.surface = AnalyticRectangle{glm::dvec3(0.0),     glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0),
+                                     glm::dvec3(0, 0, 1), kGroundSide / 2.0,   kGroundSide / 2.0};
   ground.chart = ChartKind::Planar;
   scene.objects.push_back(std::move(ground));
   for (int iz = 0; iz < kGrid; ++iz)
@@ -82,9 +82,7 @@ void build(const SceneSpec& spec, size_t triangles, Scene& scene) {
   scene.camera.far_plane = 40.0f;
 }
 
-size_t exact_triangles(const SceneSpec&, size_t requested) {
-  return choose_spheres_tessellation(requested).total_triangles;
-}
+size_t exact_triangles(const SceneSpec&, size_t requested) { return choose_spheres_tessellation(requested).total_triangles; }
 }  // namespace
 
 Generator make_spheres_generator() { return Generator{"spheres", validate, estimate_bytes, build, exact_triangles, false}; }

@@ -7,8 +7,8 @@
 namespace shadebench {
 
 struct SpheresTessellation {
-  int sphere_rings;            // R; segments S = 2R
-  int ground_quads_per_side;   // n: n x n quads, 2n^2 triangles
+  int sphere_rings;           // R; segments S = 2R
+  int ground_quads_per_side;  // n: n x n quads, 2n^2 triangles
   size_t total_triangles;
 };
 SpheresTessellation choose_spheres_tessellation(size_t target_triangles);

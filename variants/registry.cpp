@@ -1,56 +1,86 @@
-// Adding a variant: a folder variants/<name>/ with its shaders and class, and one line here.
+// Every variant, one row each. A variant that is one program over the scene is a ProgramSpec here (its
+// shaders in variants/NAME/); one that needs more (a bake, its own material block) has a class of its
+// own. An approximation is its exact sibling's shaders plus one define (docs/design.md, Approximations).
+#include "variants/common/matched_phong.h"
+#include "variants/common/program_variant.h"
 #include "variants/variant.h"
 
 namespace shadebench {
 
-std::unique_ptr<Variant> make_simple_variant();
-std::unique_ptr<Variant> make_vertex_variant();
-std::unique_ptr<Variant> make_pixel_variant();
 std::unique_ptr<Variant> make_lightmap_variant();
 std::unique_ptr<Variant> make_lightmap_spec_variant();
-std::unique_ptr<Variant> make_vertex_phong_variant();
-std::unique_ptr<Variant> make_pixel_phong_variant();
-std::unique_ptr<Variant> make_pixel_infinite_viewer_variant();
-std::unique_ptr<Variant> make_pixel_no_renormalize_variant();
-std::unique_ptr<Variant> make_pixel_ungated_specular_variant();
-std::unique_ptr<Variant> make_flat_variant();
-std::unique_ptr<Variant> make_vertex_phong_matched_variant();
-std::unique_ptr<Variant> make_pixel_phong_matched_variant();
-std::unique_ptr<Variant> make_pixel_interpolated_distance_variant();
-std::unique_ptr<Variant> make_lecture_variant();
+
+namespace {
+using Factory = std::function<std::unique_ptr<Variant>()>;
+
+const ProgramSpec kSimple{"variants/simple/simple.vert", "variants/common/interpolated_color.frag"};
+const ProgramSpec kVertex{"variants/vertex/vertex.vert", "variants/common/interpolated_color.frag"};
+const ProgramSpec kPixel{"variants/pixel/pixel.vert", "variants/pixel/pixel.frag"};
+// Two varyings per light (its direction and its vector) beside the normal, position, uv and object.
+const ProgramSpec kLecture{
+    "variants/lecture/lecture.vert", "variants/lecture/lecture.frag", kUsePosition | kUseNormal | kUseObject, {}, 2.0, 4};
+
+Factory program(ProgramSpec spec) {
+  return [spec] { return std::make_unique<ProgramVariant>(spec); };
+}
+// `sibling` with one define: the lecture's simplification that the define names.
+ProgramSpec with_define(ProgramSpec sibling, const char* define) {
+  sibling.defines.push_back({define, "1"});
+  return sibling;
+}
+Factory matched_phong(const ProgramSpec& sibling) {
+  const ProgramSpec spec = with_define(sibling, "SPECULAR_PHONG");
+  return [spec] { return std::make_unique<MatchedPhongVariant>(spec); };
+}
+VariantInfo exact(const char* name, VariantModel model, Factory make, const char* summary) {
+  VariantInfo v;
+  v.name = name, v.summary = summary, v.make = std::move(make), v.model = model;
+  return v;
+}
+VariantInfo approximation(const char* name, const char* sibling, VariantModel model, Factory make, const char* summary) {
+  VariantInfo v = exact(name, model, std::move(make), summary);
+  v.exact_sibling = sibling;
+  return v;
+}
+// Four interpolated distances to a varying vector.
+ProgramSpec interpolated_distance() {
+  ProgramSpec spec = with_define(kPixel, "INTERPOLATED_DISTANCE");
+  spec.varyings_per_light = 0.25, spec.fixed_varyings = 4;
+  return spec;
+}
+}  // namespace
 
 const std::vector<VariantInfo>& variant_registry() {
+  using M = VariantModel;
   static const std::vector<VariantInfo> registry = {
-      {"simple", "ambient + attenuated Lambert diffuse per vertex, no specular", make_simple_variant,
-       VariantModel::PerVertexLambert},
-      {"vertex", "Blinn-Phong per vertex (Gouraud), exact local viewer and distance at each vertex", make_vertex_variant,
-       VariantModel::PerVertexBlinnPhong},
-      {"pixel", "Blinn-Phong per fragment, exact H and distance at each fragment", make_pixel_variant,
-       VariantModel::PerPixelBlinnPhong},
-      {"lightmap", "baked ambient + attenuated diffuse, bilinear lookup times the albedo", make_lightmap_variant,
-       VariantModel::Baked},
-      {"lightmap-spec", "the lightmap plus per-pixel Blinn-Phong specular from the same lights, unshadowed",
-       make_lightmap_spec_variant, VariantModel::BakedPlusSpecular},
-      // The lecture's approximations, one change each from an exact sibling (docs/design.md, Approximations).
-      {"vertex-phong", "vertex with Phong's R.E instead of N.H, at the same exponent", make_vertex_phong_variant,
-       VariantModel::PerVertexBlinnPhong, "vertex"},
-      {"pixel-phong", "pixel with Phong's R.E instead of N.H, at the same exponent", make_pixel_phong_variant,
-       VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"pixel-infinite-viewer", "pixel with E the constant view axis (the fixed-function half vector's viewer)",
-       make_pixel_infinite_viewer_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"pixel-no-renormalize", "pixel with the interpolated normal not renormalised", make_pixel_no_renormalize_variant,
-       VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"pixel-ungated-specular", "pixel with specular where N.L <= 0 too (the lecture's pixel shader)",
-       make_pixel_ungated_specular_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"vertex-phong-matched", "vertex-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)",
-       make_vertex_phong_matched_variant, VariantModel::PerVertexBlinnPhong, "vertex"},
-      {"pixel-phong-matched", "pixel-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)",
-       make_pixel_phong_matched_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"pixel-interpolated-distance", "pixel with each light's distance interpolated from the vertices",
-       make_pixel_interpolated_distance_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"flat", "pixel with one normal per face", make_flat_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
-      {"lecture", "the lecture's pixel shader pair ported as it is: fixed-function half vector, ungated specular, interpolated light vector",
-       make_lecture_variant, VariantModel::PerPixelBlinnPhong, "pixel"},
+      exact("simple", M::PerVertexLambert, program(kSimple), "ambient + attenuated Lambert diffuse per vertex, no specular"),
+      exact("vertex", M::PerVertexBlinnPhong, program(kVertex),
+            "Blinn-Phong per vertex (Gouraud), exact local viewer and distance at each vertex"),
+      exact("pixel", M::PerPixelBlinnPhong, program(kPixel), "Blinn-Phong per fragment, exact H and distance at each fragment"),
+      exact("lightmap", M::Baked, make_lightmap_variant, "baked ambient + attenuated diffuse, bilinear lookup times the albedo"),
+      exact("lightmap-spec", M::BakedPlusSpecular, make_lightmap_spec_variant,
+            "the lightmap plus per-pixel Blinn-Phong specular from the same lights, unshadowed"),
+      // The lecture's approximations, one change each from an exact sibling.
+      approximation("vertex-phong", "vertex", M::PerVertexBlinnPhong, program(with_define(kVertex, "SPECULAR_PHONG")),
+                    "vertex with Phong's R.E instead of N.H, at the same exponent"),
+      approximation("pixel-phong", "pixel", M::PerPixelBlinnPhong, program(with_define(kPixel, "SPECULAR_PHONG")),
+                    "pixel with Phong's R.E instead of N.H, at the same exponent"),
+      approximation("pixel-infinite-viewer", "pixel", M::PerPixelBlinnPhong, program(with_define(kPixel, "INFINITE_VIEWER")),
+                    "pixel with E the constant view axis (the fixed-function half vector's viewer)"),
+      approximation("pixel-no-renormalize", "pixel", M::PerPixelBlinnPhong, program(with_define(kPixel, "NO_RENORMALIZE")),
+                    "pixel with the interpolated normal not renormalised"),
+      approximation("pixel-ungated-specular", "pixel", M::PerPixelBlinnPhong, program(with_define(kPixel, "UNGATED_SPECULAR")),
+                    "pixel with specular where N.L <= 0 too (the lecture's pixel shader)"),
+      approximation("vertex-phong-matched", "vertex", M::PerVertexBlinnPhong, matched_phong(kVertex),
+                    "vertex-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)"),
+      approximation("pixel-phong-matched", "pixel", M::PerPixelBlinnPhong, matched_phong(kPixel),
+                    "pixel-phong at the Phong exponent matched to each Blinn-Phong exponent (a measured search)"),
+      approximation("pixel-interpolated-distance", "pixel", M::PerPixelBlinnPhong, program(interpolated_distance()),
+                    "pixel with each light's distance interpolated from the vertices"),
+      approximation("flat", "pixel", M::PerPixelBlinnPhong, program(with_define(kPixel, "FLAT_NORMALS")), "pixel with one normal per face"),
+      approximation("lecture", "pixel", M::PerPixelBlinnPhong, program(kLecture),
+                    "the lecture's pixel shader pair ported as it is: fixed-function half vector, ungated specular, interpolated light "
+                    "vector"),
   };
   return registry;
 }

@@ -7,14 +7,11 @@
 
 namespace shadebench {
 
-ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, const std::vector<Light>& lights, int width,
-                                int height, const RenderSwitches& sw) {
-  const glm::dvec3 origin = frame_origin(scene, sw.camera_relative);
-  GpuGeometry geometry(scene, sw.draw_path, origin);
-  GpuLights gpu_lights(lights, origin);
-  SceneGpu gpu{scene, lights, geometry, gpu_lights, view_projection(scene.camera, width, height, origin), origin,
-               sw.all_guards, sw.specialization, nullptr, sw.cull_lights, sw.frustum_cull, nullptr,
-               sw.lightmap_density, sw.lightmap_float32};
+ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, const std::vector<Light>& lights, int width, int height,
+                                const FrameOptions& options) {
+  GpuGeometry geometry(scene, options.draw_path, frame_origin(scene, options.switches.camera_relative));
+  GpuLights gpu_lights(lights, geometry.frame_origin());
+  const SceneGpu gpu(scene, lights, geometry, gpu_lights, Size{width, height}, options.switches, options.choices);
   auto variant = info.make();
   ScoredFrame out;
   variant->prepare(gpu, out.stats);

@@ -15,19 +15,15 @@ struct ScoredFrame {
   PrepareStats stats;  // what preparing cost, and the guards it compiled
 };
 
-// The switches a sweep sets per run (docs/design.md): each default is the sweep's.
-struct RenderSwitches {
-  bool camera_relative = true;
-  bool all_guards = false;
-  Specialization specialization = Specialization::Uniform;
-  bool cull_lights = true, frustum_cull = true;
+// How the frame is drawn: each default is the sweep's.
+struct FrameOptions {
+  RenderSwitches switches;
+  CaseChoices choices;
   DrawPath draw_path = DrawPath::Arrays;
-  double lightmap_density = kDefaultLightmapDensity;
-  bool lightmap_float32 = false;
 };
 
 // Throws std::runtime_error (a GL error, a program that does not build).
-ScoredFrame render_scored_frame(const VariantInfo& variant, const Scene& scene, const std::vector<Light>& lights, int width,
-                                int height, const RenderSwitches& switches = {});
+ScoredFrame render_scored_frame(const VariantInfo& variant, const Scene& scene, const std::vector<Light>& lights, int width, int height,
+                                const FrameOptions& options = {});
 
 }  // namespace shadebench

@@ -11,20 +11,20 @@
 namespace shadebench {
 
 struct PrepareStats {
-  double compile_ms = 0.0;     // compile + link of the timed program
-  double upload_ms = 0.0;      // the variant's own uploads (textures); the harness adds the scene's
-  double bake_ms = -1.0;       // < 0: not applicable; on a bake-cache hit, what loading it took
+  double compile_ms = 0.0;          // compile + link of the timed program
+  double upload_ms = 0.0;           // the variant's own uploads (textures); the harness adds the scene's
+  double bake_ms = -1.0;            // < 0: not applicable; on a bake-cache hit, what loading it took
   double atlas_utilization = -1.0;  // < 0: no atlas; covered texels over the atlas's texels
-  size_t lightmap_texels = 0;  // the atlas's texels (all pages)
-  std::string bake_cache;      // hit or miss ("" where nothing is baked, or no cache)
+  size_t lightmap_texels = 0;       // the atlas's texels (all pages)
+  std::string bake_cache;           // hit or miss ("" where nothing is baked, or no cache)
   size_t texture_bytes = 0;
-  size_t geometry_bytes = 0;   // the variant's own extra vertex data
-  std::string guards;          // the trap guards compiled in (docs/design.md, Conventions), ';'-separated
+  size_t geometry_bytes = 0;                     // the variant's own extra vertex data
+  std::string guards;                            // the trap guards compiled in (docs/design.md, Conventions), ';'-separated
   size_t programs = 0, programs_from_cache = 0;  // the programs the case uses, and how many the cache had
-  std::vector<uint32_t> lights_per_object;  // lights each object's program evaluates (0: reads none)
-  std::string draw_note;         // what culling left: objects drawn, lights per object, programs
-  std::string bake_note;         // what a bake did: texels and shadow rays, and their rates
-  std::string variant_note;      // what the variant chose for the scene (the matched Phong exponents)
+  std::vector<uint32_t> lights_per_object;       // lights each object's program evaluates (0: reads none)
+  std::string draw_note;                         // what culling left: objects drawn, lights per object, programs
+  std::string bake_note;                         // what a bake did: texels and shadow rays, and their rates
+  std::string variant_note;                      // what the variant chose for the scene (the matched Phong exponents)
 };
 
 enum class Pass {
@@ -54,7 +54,7 @@ struct VariantInfo {
   std::string name;
   std::string summary;
   std::function<std::unique_ptr<Variant>()> make;
-  VariantModel model;
+  VariantModel model = VariantModel::PerPixelBlinnPhong;
   // An approximation's exact sibling (`pixel`, `vertex`): the same variant with one of the lecture's
   // simplifications (docs/design.md, Approximations); empty for the exact variants.
   std::string exact_sibling;

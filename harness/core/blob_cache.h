@@ -27,7 +27,7 @@ class Blob {
 
 class BlobCache {
  public:
-  explicit BlobCache(std::string dir) : dir_(std::move(dir)) {}  // empty: memory only
+  explicit BlobCache(std::string dir) : dir_(std::move(dir)) {}             // empty: memory only
   std::shared_ptr<const Blob> load(uint64_t key, const std::string& kind);  // null: a miss
   // Keeps it in memory; writes it atomically to disk (a disk failure throws std::runtime_error, the
   // memory copy stays).

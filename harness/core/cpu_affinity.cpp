@@ -20,6 +20,11 @@ std::vector<int> allowed_cpus() {
   return out;
 }
 
+unsigned worker_count() {
+  const size_t allowed = allowed_cpus().size();
+  return static_cast<unsigned>(std::clamp<size_t>(allowed, 1, 64));
+}
+
 std::string format_cpu_list(const std::vector<int>& cpus) {
   std::string s;
   for (size_t i = 0; i < cpus.size();) {

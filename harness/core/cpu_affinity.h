@@ -14,6 +14,10 @@ namespace shadebench {
 // The CPUs this process may run on now (sched_getaffinity), ascending.
 std::vector<int> allowed_cpus();
 
+// The threads a pool of CPU work should start: one per CPU this process may use (not the machine's
+// count, which taskset and --cpus do not change), at least 1 and at most 64.
+unsigned worker_count();
+
 // "all" (leave the mask alone: an empty list), "last" (the highest-numbered allowed CPU: CPU 0 takes
 // more of the kernel's housekeeping), or a list such as "1" or "0,2-3". Throws InputError naming
 // --cpus and the value for a malformed list or a CPU outside `allowed`.

@@ -54,8 +54,10 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
     char c = text[i];
     if (quoted) {
       if (c == '"') {
-        if (i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-        else quoted = false;
+        if (i + 1 < text.size() && text[i + 1] == '"')
+          field += '"', ++i;
+        else
+          quoted = false;
       } else {
         if (c == '\n') ++line;
         field += c;

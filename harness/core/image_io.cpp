@@ -16,7 +16,7 @@ namespace shadebench {
 namespace fs = std::filesystem;
 namespace {
 
-// The module sits beside the executable; the build folder is the fallback for binaries run elsewhere.
+// The module sits beside the executable (the build folder) or in ../lib/shadebench (an installed prefix).
 const ShadebenchImageIo& module() {
   static const ShadebenchImageIo* api = nullptr;
   static std::string failure;
@@ -25,8 +25,9 @@ const ShadebenchImageIo& module() {
     std::vector<fs::path> candidates;
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) candidates.push_back(exe.parent_path() / "libshadebench_oiio.so");
-    candidates.push_back(fs::path(SHADEBENCH_MODULE_DIR) / "libshadebench_oiio.so");
+    if (!ec)
+      for (const fs::path& dir : {exe.parent_path(), exe.parent_path().parent_path() / "lib" / "shadebench"})
+        candidates.push_back(dir / "libshadebench_oiio.so");
     for (const auto& c : candidates) {
       void* handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (!handle) {
@@ -62,19 +63,16 @@ void write(const std::string& path, int width, int height, int channels, bool is
 void save_png_srgb(const ImageRgbaF& image, const std::string& path) {
   std::vector<unsigned char> bytes(static_cast<size_t>(image.width) * image.height * 3);
   for (size_t i = 0; i < bytes.size() / 3; ++i)
-    for (int c = 0; c < 3; ++c)
-      bytes[i * 3 + c] = static_cast<unsigned char>(std::lround(srgb_encode(image.pixels[i * 4 + c]) * 255.0f));
+    for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = static_cast<unsigned char>(std::lround(srgb_encode(image.pixels[i * 4 + c]) * 255.0f));
   write(path, image.width, image.height, 3, false, bytes.data(), {}, {{"oiio:ColorSpace", "sRGB"}});
 }
 
-void save_png_rgb8(int width, int height, const std::vector<unsigned char>& rgb, const std::string& description,
-                   const std::string& path) {
+void save_png_rgb8(int width, int height, const std::vector<unsigned char>& rgb, const std::string& description, const std::string& path) {
   write(path, width, height, 3, false, rgb.data(), {}, {{"ImageDescription", description.c_str()}});
 }
 
 void save_exr(const ImageRgbaF& image, const std::string& path) {
-  write(path, image.width, image.height, 4, true, image.pixels.data(), {},
-        {{"oiio:ColorSpace", "Linear"}, {"compression", "zip"}});
+  write(path, image.width, image.height, 4, true, image.pixels.data(), {}, {{"oiio:ColorSpace", "Linear"}, {"compression", "zip"}});
 }
 
 void save_ids_exr(const ImageIds& ids, const std::string& path) {

@@ -12,8 +12,7 @@ namespace shadebench {
 // Each throws std::runtime_error naming the file.
 void save_png_srgb(const ImageRgbaF& image, const std::string& path);
 // 8-bit RGB as given (a picture already encoded for display, e.g. a heatmap), with a description.
-void save_png_rgb8(int width, int height, const std::vector<unsigned char>& rgb, const std::string& description,
-                   const std::string& path);
+void save_png_rgb8(int width, int height, const std::vector<unsigned char>& rgb, const std::string& description, const std::string& path);
 void save_exr(const ImageRgbaF& image, const std::string& path);
 void save_ids_exr(const ImageIds& ids, const std::string& path);
 

@@ -16,9 +16,8 @@ struct ShadebenchImageIo {
   int version;  // kShadebenchImageIoVersion
   // Writes width x height x channels values of `is_float` ? float : uint8 to `path` (format by its
   // extension). 0 on success, else the reason in `error`.
-  int (*write)(const char* path, int width, int height, int channels, int is_float, const void* data,
-               const char* const* channel_names, const ShadebenchImageAttribute* attributes, int attribute_count,
-               char* error, size_t error_size);
+  int (*write)(const char* path, int width, int height, int channels, int is_float, const void* data, const char* const* channel_names,
+               const ShadebenchImageAttribute* attributes, int attribute_count, char* error, size_t error_size);
   // The first subimage's size and channel count.
   int (*read_spec)(const char* path, int* width, int* height, int* channels, char* error, size_t error_size);
   // Its pixels as float (or uint8) into `data` of `bytes` bytes.

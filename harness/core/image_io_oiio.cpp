@@ -13,9 +13,8 @@ int fail(char* error, size_t size, const std::string& why) {
   return 1;
 }
 
-int write_image(const char* path, int width, int height, int channels, int is_float, const void* data,
-                const char* const* channel_names, const ShadebenchImageAttribute* attributes, int attribute_count,
-                char* error, size_t error_size) {
+int write_image(const char* path, int width, int height, int channels, int is_float, const void* data, const char* const* channel_names,
+                const ShadebenchImageAttribute* attributes, int attribute_count, char* error, size_t error_size) {
   const OIIO::TypeDesc type = is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(width, height, channels, type);
   if (channel_names) {

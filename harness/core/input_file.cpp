@@ -20,13 +20,10 @@ std::string kind_of(mode_t mode) {
   return "not a regular file";
 }
 
-std::string size_text(uintmax_t bytes) {
-  return bytes >= kMiB ? std::to_string(bytes / kMiB) + " MiB" : std::to_string(bytes) + " bytes";
-}
+std::string size_text(uintmax_t bytes) { return bytes >= kMiB ? std::to_string(bytes / kMiB) + " MiB" : std::to_string(bytes) + " bytes"; }
 
 void check(const std::string& path, const struct stat& st, uintmax_t max_bytes, const std::string& what) {
-  if (!S_ISREG(st.st_mode))
-    throw InputError(path + ": the " + what + " is " + kind_of(st.st_mode) + ", not a regular file");
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": the " + what + " is " + kind_of(st.st_mode) + ", not a regular file");
   if (static_cast<uintmax_t>(st.st_size) > max_bytes)
     throw InputError(path + ": the " + what + " is " + size_text(static_cast<uintmax_t>(st.st_size)) + ", more than the " +
                      size_text(max_bytes) + " it may be");

@@ -19,14 +19,16 @@ void check_depth(const std::string& text, const std::string& source) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
-        throw InputError(source + ":" + std::to_string(line_at(text, i)) + ": JSON nested deeper than " +
-                         std::to_string(kMaxJsonDepth) + " levels");
+        throw InputError(source + ":" + std::to_string(line_at(text, i)) + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels");
     } else if (c == ']' || c == '}') {
       --depth;
     }
@@ -39,8 +41,10 @@ class PathTracker : public nlohmann::json_sax<nlohmann::json> {
   std::string path() const {
     std::string p;
     for (const Frame& f : frames_) {
-      if (f.array) p += "[" + std::to_string(f.index) + "]";
-      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+      if (f.array)
+        p += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty())
+        p += (p.empty() ? "" : ".") + f.key;
     }
     return p;
   }
@@ -51,11 +55,26 @@ class PathTracker : public nlohmann::json_sax<nlohmann::json> {
   bool number_float(number_float_t, const string_t&) override { return done(); }
   bool string(string_t&) override { return done(); }
   bool binary(binary_t&) override { return done(); }
-  bool start_object(std::size_t) override { frames_.push_back({false, "", 0}); return true; }
-  bool key(string_t& k) override { frames_.back().key = k; return true; }
-  bool end_object() override { frames_.pop_back(); return done(); }
-  bool start_array(std::size_t) override { frames_.push_back({true, "", 0}); return true; }
-  bool end_array() override { frames_.pop_back(); return done(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({false, "", 0});
+    return true;
+  }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    return done();
+  }
+  bool start_array(std::size_t) override {
+    frames_.push_back({true, "", 0});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    return done();
+  }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
  private:
@@ -98,7 +117,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     const auto at = what.find("parse error");
     const std::string token = non_number_token(text, e.byte);
     throw InputError(source + ":" + std::to_string(line_at(text, e.byte)) + ": " + field_at(text, e.byte) + "malformed JSON: " +
-                     (!token.empty() ? token : at == std::string::npos ? what : what.substr(at)));
+                     (!token.empty()            ? token
+                      : at == std::string::npos ? what
+                                                : what.substr(at)));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number beyond double range (1e999): nlohmann names the token, not the position; find it.
     const std::string what = e.what();

@@ -1,5 +1,5 @@
 #pragma once
-// Runs f(row) for rows 0..rows-1 on every core, rows interleaved across threads (so that costly rows,
+// Runs f(row) for rows 0..rows-1 on every CPU the process may use (worker_count()), rows interleaved across threads (so that costly rows,
 // e.g. the ones crossing many objects, spread evenly). Used by the reference, the baker and the metrics.
 // An exception in any row stops the other threads at their next row and is rethrown to the caller.
 #include <algorithm>
@@ -9,10 +9,12 @@
 #include <thread>
 #include <vector>
 
+#include "harness/core/cpu_affinity.h"
+
 namespace shadebench {
 template <class F>
 void parallel_rows(int rows, F f) {
-  const unsigned n = std::max(1u, std::min(std::thread::hardware_concurrency(), 64u));
+  const unsigned n = worker_count();
   std::vector<std::thread> pool;
   std::atomic<bool> failed{false};
   std::exception_ptr first;

@@ -37,7 +37,7 @@ LobeGrid make_grid(double s, double light_angle) {
       const double nx = a * ux + ct * hx, nz = a * uz + ct * hz;  // (N.y = sin(theta) sin(phi) enters no dot product)
       const double n_dot_e = nz, n_dot_l = nx * lx + nz * lz;
       if (n_dot_e <= 0.0 || n_dot_l <= 0.0) continue;
-      const double r_dot_e = 2.0 * n_dot_l * n_dot_e - lz;  // R = 2 (N.L) N - L
+      const double r_dot_e = 2.0 * n_dot_l * n_dot_e - lz;     // R = 2 (N.L) N - L
       g.weight.push_back(2.0 * n_dot_e * st * dtheta * dphi);  // 2: both halves of phi
       g.blinn.push_back(s == 0.0 ? 1.0 : std::pow(ct, s));     // N.H = cos(theta)
       g.log_phong.push_back(r_dot_e > 0.0 ? std::log(r_dot_e) : -INFINITY);
@@ -74,7 +74,8 @@ PhongMatch match_phong_exponent(double s) {
   double blinn_energy = 0.0;  // the sum of max(N.H, 0)^(2s) (N.E) d(omega): what the relative errors divide
   for (double a : kLightAngles) {
     grids.push_back(make_grid(s, a));
-    for (size_t k = 0; k < grids.back().weight.size(); ++k) blinn_energy += grids.back().weight[k] * grids.back().blinn[k] * grids.back().blinn[k];
+    for (size_t k = 0; k < grids.back().weight.size(); ++k)
+      blinn_energy += grids.back().weight[k] * grids.back().blinn[k] * grids.back().blinn[k];
   }
   auto total = [&](double p) {
     ++m.evaluations;
@@ -96,8 +97,10 @@ PhongMatch match_phong_exponent(double s) {
   const double r = (std::sqrt(5.0) - 1.0) / 2.0;
   double c = b - r * (b - a), d = a + r * (b - a), fc = total(std::exp(c)), fd = total(std::exp(d));
   while (b - a > 1e-6) {
-    if (fc < fd) b = d, d = c, fd = fc, c = b - r * (b - a), fc = total(std::exp(c));
-    else a = c, c = d, fc = fd, d = a + r * (b - a), fd = total(std::exp(d));
+    if (fc < fd)
+      b = d, d = c, fd = fc, c = b - r * (b - a), fc = total(std::exp(c));
+    else
+      a = c, c = d, fc = fd, d = a + r * (b - a), fd = total(std::exp(d));
   }
   m.exponent = std::exp((a + b) / 2.0);
   m.error_matched = std::sqrt(total(m.exponent) / blinn_energy);

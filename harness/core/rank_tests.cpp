@@ -169,8 +169,8 @@ double smallest_p_paired(size_t pairs) { return pairs == 0 ? 1.0 : std::min(1.0,
 
 double smallest_p_unpaired(size_t n1, size_t n2) {
   if (n1 == 0 || n2 == 0) return 1.0;
-  double log_choose = std::lgamma(static_cast<double>(n1 + n2) + 1) - std::lgamma(static_cast<double>(n1) + 1) -
-                      std::lgamma(static_cast<double>(n2) + 1);
+  double log_choose =
+      std::lgamma(static_cast<double>(n1 + n2) + 1) - std::lgamma(static_cast<double>(n1) + 1) - std::lgamma(static_cast<double>(n2) + 1);
   return std::min(1.0, 2.0 * std::exp(-log_choose));
 }
 
@@ -188,7 +188,7 @@ ShiftEstimate hodges_lehmann(const std::vector<double>& a, const std::vector<dou
     std::vector<long> ranks(m + n);
     std::iota(ranks.begin(), ranks.end(), 1L);
     const std::vector<double> r1 = subset_sums_of_size(ranks, m);  // index: the first sample's rank sum
-    const size_t offset = m * (m + 1) / 2;                          // U = R1 - m(m+1)/2
+    const size_t offset = m * (m + 1) / 2;                         // U = R1 - m(m+1)/2
     c = interval_rank(std::vector<double>(r1.begin() + static_cast<long>(offset), r1.end()), confidence);
   } else {
     const double mn = static_cast<double>(m) * n, z = normal_quantile(0.5 + confidence / 2.0);

@@ -12,10 +12,10 @@ namespace shadebench {
 constexpr size_t kExactLimit = 60;  // pooled values (Mann-Whitney) or non-zero differences (signed-rank)
 
 struct RankTest {
-  double statistic = 0;    // U of the first sample, or W+ (the rank sum of the positive differences)
+  double statistic = 0;  // U of the first sample, or W+ (the rank sum of the positive differences)
   double p_two_sided = 1;
   bool exact = false;
-  size_t n = 0;            // values used: n1 + n2, or the non-zero differences
+  size_t n = 0;  // values used: n1 + n2, or the non-zero differences
 };
 
 // Each throws std::invalid_argument for an empty sample or a NaN or infinite value.

@@ -1,7 +1,7 @@
 // EGL on the surfaceless platform (Mesa): a GL core context made current with no surface.
-#include <glad/gl.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <glad/gl.h>
 
 #include "harness/gl/context.h"
 
@@ -26,19 +26,17 @@ std::string egl_error_name(EGLint e) {
 class EglContext : public GlContext {
  public:
   EglContext() {
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (get_platform_display)
-      display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (get_platform_display) display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) display_ = eglGetDisplay(EGL_DEFAULT_DISPLAY);  // e.g. NVIDIA's EGL
     EGLint major = 0, minor = 0;
     if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
       throw ContextError("egl: cannot initialise an EGL display (" + egl_error_name(eglGetError()) +
                          "); install libegl-mesa0 and libgl1-mesa-dri, or try --backend osmesa");
-    if (!eglBindAPI(EGL_OPENGL_API))
-      throw ContextError("egl: the EGL implementation has no desktop OpenGL; try --backend osmesa");
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, kGlMajor, EGL_CONTEXT_MINOR_VERSION, kGlMinor,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    if (!eglBindAPI(EGL_OPENGL_API)) throw ContextError("egl: the EGL implementation has no desktop OpenGL; try --backend osmesa");
+    const EGLint attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           kGlMajor, EGL_CONTEXT_MINOR_VERSION, kGlMinor, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
     major_ = kGlMajor, minor_ = kGlMinor;
     if (context_ == EGL_NO_CONTEXT)
@@ -60,8 +58,7 @@ class EglContext : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       throw ContextError("egl: cannot make the context current without a surface (" + egl_error_name(eglGetError()) +
                          "); try --backend osmesa");
-    if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress)))
-      throw ContextError("egl: cannot load the GL entry points");
+    if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress))) throw ContextError("egl: cannot load the GL entry points");
   }
 
  private:

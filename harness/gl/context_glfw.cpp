@@ -21,10 +21,8 @@ class GlfwContext : public GlContext {
  public:
   GlfwContext() {
     const char* display = std::getenv("DISPLAY");
-    if (!display || !*display)
-      throw ContextError("glfw: no X display (DISPLAY is not set); use --backend egl, or run under xvfb-run -a");
-    if (!glfwInit())
-      throw ContextError("glfw: cannot initialise (" + last_glfw_error() + "); use --backend egl, or run under xvfb-run -a");
+    if (!display || !*display) throw ContextError("glfw: no X display (DISPLAY is not set); use --backend egl, or run under xvfb-run -a");
+    if (!glfwInit()) throw ContextError("glfw: cannot initialise (" + last_glfw_error() + "); use --backend egl, or run under xvfb-run -a");
     glfwDefaultWindowHints();
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGlMajor);
@@ -48,8 +46,7 @@ class GlfwContext : public GlContext {
   Backend backend() const override { return Backend::Glfw; }
   void make_current() override {
     glfwMakeContextCurrent(window_);
-    if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress)))
-      throw ContextError("glfw: cannot load the GL entry points");
+    if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) throw ContextError("glfw: cannot load the GL entry points");
   }
 
  private:

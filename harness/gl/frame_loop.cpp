@@ -15,9 +15,8 @@ double process_cpu_ms() {
 }
 }  // namespace
 
-double measure_frames(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
-                      const FrameBudget& budget, uint32_t& next_frame, std::vector<FrameTime>& out,
-                      std::chrono::steady_clock::time_point epoch) {
+double measure_frames(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock, const FrameBudget& budget,
+                      uint32_t& next_frame, std::vector<FrameTime>& out, std::chrono::steady_clock::time_point epoch) {
   using Clock = std::chrono::steady_clock;
   target.bind();
   const auto warmup_start = Clock::now();

@@ -12,9 +12,9 @@
 namespace shadebench {
 
 struct FrameTime {
-  double ms = 0;      // on the chosen clock
-  double cpu_ms = 0;  // the whole process's CPU time in the frame (the driver's threads too); NaN if unknown
-  double start_s = 0; // when the frame started, in seconds since the caller's epoch
+  double ms = 0;       // on the chosen clock
+  double cpu_ms = 0;   // the whole process's CPU time in the frame (the driver's threads too); NaN if unknown
+  double start_s = 0;  // when the frame started, in seconds since the caller's epoch
 };
 
 // One call's frames: at least `frames_at_least` and `ms_at_least` of wall time, never more than
@@ -29,8 +29,7 @@ struct FrameBudget {
 
 // Draws `draw(frame_index)` into `target` (frame_index continues from `next_frame`, which it advances),
 // appending the measured frames to `out`. Returns the wall-clock ms the measured frames took.
-double measure_frames(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock,
-                      const FrameBudget& budget, uint32_t& next_frame, std::vector<FrameTime>& out,
-                      std::chrono::steady_clock::time_point epoch);
+double measure_frames(const RenderTarget& target, const std::function<void(int)>& draw, ClockKind clock, const FrameBudget& budget,
+                      uint32_t& next_frame, std::vector<FrameTime>& out, std::chrono::steady_clock::time_point epoch);
 
 }  // namespace shadebench

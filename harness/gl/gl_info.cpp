@@ -39,8 +39,7 @@ GlInfo query_gl_info() {
   std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   for (const char* soft : {"llvmpipe", "softpipe", "swrast", "software", "lavapipe", "swiftshader"})
     info.software_rasteriser = info.software_rasteriser || r.find(soft) != std::string::npos;
-  while (glGetError() != GL_NO_ERROR) {
-  }
+  while (glGetError() != GL_NO_ERROR) {}
   return info;
 }
 

@@ -17,9 +17,7 @@ struct AttributeBlocks {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs, chart_uvs;
   std::vector<uint32_t> objects;
-  void reserve(size_t n) {
-    positions.reserve(n), normals.reserve(n), uvs.reserve(n), chart_uvs.reserve(n), objects.reserve(n);
-  }
+  void reserve(size_t n) { positions.reserve(n), normals.reserve(n), uvs.reserve(n), chart_uvs.reserve(n), objects.reserve(n); }
   glm::dvec3 frame_origin{0.0};
   void add(const SceneObject& o, uint32_t i, uint32_t object) {
     const Mesh& m = o.mesh;
@@ -63,13 +61,13 @@ std::vector<float> material_block(const Scene& scene, const std::vector<float>& 
     const Material& m = scene.objects[o].material;
     const float layer = static_cast<float>(scene.albedo_layer(m) + 1);  // ambient.w: the albedo's layer + 1 (0: none)
     const float s = shininess.empty() ? m.shininess : shininess[o];
-    block.insert(block.end(), {m.ambient.x, m.ambient.y, m.ambient.z, layer, m.diffuse.x, m.diffuse.y, m.diffuse.z, 0.0f,
-                               m.specular.x, m.specular.y, m.specular.z, s});
+    block.insert(block.end(), {m.ambient.x, m.ambient.y, m.ambient.z, layer, m.diffuse.x, m.diffuse.y, m.diffuse.z, 0.0f, m.specular.x,
+                               m.specular.y, m.specular.z, s});
   }
   return block;
 }
 
-GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin) : path_(path) {
+GpuGeometry::GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin) : path_(path), frame_origin_(frame_origin) {
   AttributeBlocks v;
   v.frame_origin = frame_origin;
   std::vector<uint32_t> indices;
@@ -196,9 +194,18 @@ glm::vec4 gpu_light_position(const Light& l, const glm::dvec3& frame_origin) {
   return glm::vec4(glm::vec3(l.position - frame_origin), inv_range2);
 }
 
-glm::dvec3 frame_origin(const Scene& scene, bool camera_relative) {
-  return camera_relative ? scene.camera.position : glm::dvec3(0.0);
-}
+SceneGpu::SceneGpu(const Scene& s, const std::vector<Light>& case_lights, const GpuGeometry& g, const GpuLights& gpu_lights, Size size,
+                   const RenderSwitches& sw, const CaseChoices& ch)
+    : scene(s),
+      light_list(case_lights),
+      geometry(g),
+      lights(gpu_lights),
+      view_projection(shadebench::view_projection(s.camera, size.width, size.height, g.frame_origin())),
+      frame_origin(g.frame_origin()),
+      switches(sw),
+      choices(ch) {}
+
+glm::dvec3 frame_origin(const Scene& scene, bool camera_relative) { return camera_relative ? scene.camera.position : glm::dvec3(0.0); }
 
 GpuLight gpu_light(const Light& l, const glm::dvec3& frame_origin) {
   const glm::vec4 p = gpu_light_position(l, frame_origin);
@@ -208,8 +215,7 @@ GpuLight gpu_light(const Light& l, const glm::dvec3& frame_origin) {
                   {l.specular.x, l.specular.y, l.specular.z, l.attenuation.z}};
 }
 
-GpuLights::GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_origin)
-    : count_(static_cast<int>(lights.size())) {
+GpuLights::GpuLights(const std::vector<Light>& lights, const glm::dvec3& frame_origin) : count_(static_cast<int>(lights.size())) {
   std::vector<GpuLight> data;
   for (const auto& l : lights) {
     any_directional_ = any_directional_ || l.type == Light::Type::Directional;

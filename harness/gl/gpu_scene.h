@@ -9,6 +9,8 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
+#include "harness/core/image.h"
+#include "harness/core/render_switches.h"
 #include "scenes/scene.h"
 
 namespace shadebench {
@@ -30,8 +32,11 @@ class BlobCache;
 // Vertex attribute locations, as the vertex shaders declare them.
 enum Attribute : unsigned { kPosition = 0, kNormal = 1, kUv = 2, kChartUv = 3, kObject = 4 };
 enum AttributeMask : unsigned {
-  kUsePosition = 1u << kPosition, kUseNormal = 1u << kNormal, kUseUv = 1u << kUv,
-  kUseChartUv = 1u << kChartUv, kUseObject = 1u << kObject,
+  kUsePosition = 1u << kPosition,
+  kUseNormal = 1u << kNormal,
+  kUseUv = 1u << kUv,
+  kUseChartUv = 1u << kChartUv,
+  kUseObject = 1u << kObject,
 };
 // Uniform block binding points: the lights, the materials, the case's camera and constants.
 constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1, kFrameBinding = 2;
@@ -45,6 +50,7 @@ class GpuGeometry {
  public:
   // Positions reach the GPU as float(origin + p - frame_origin), subtracted in double.
   GpuGeometry(const Scene& scene, DrawPath path, const glm::dvec3& frame_origin);
+  const glm::dvec3& frame_origin() const { return frame_origin_; }
   ~GpuGeometry();
   GpuGeometry(const GpuGeometry&) = delete;
   GpuGeometry& operator=(const GpuGeometry&) = delete;
@@ -69,6 +75,7 @@ class GpuGeometry {
 
  private:
   DrawPath path_;
+  glm::dvec3 frame_origin_;
   GLuint vertices_ = 0, indices_ = 0, materials_ = 0, albedo_ = 0;
   size_t texture_bytes_ = 0;
   GLsizei vertex_count_ = 0, index_count_ = 0;
@@ -112,22 +119,27 @@ class GpuLights {
 // The lightmap's texel density where --lightmap-density gives none (texels per world unit).
 constexpr double kDefaultLightmapDensity = 16.0;
 
-// Everything a variant reads of the scene on the GPU, plus the camera.
+// What a case chooses on its sweep axes beyond scene, triangles, lights and size.
+struct CaseChoices {
+  Specialization specialization = Specialization::Uniform;
+  double lightmap_density = kDefaultLightmapDensity;  // texels per world unit of a lightmap's atlas
+};
+
+// Everything a variant reads of the scene on the GPU, plus the camera and the run's switches.
 struct SceneGpu {
-  const Scene& scene;                     // geometry, materials, camera, G (its `lights` unused)
-  const std::vector<Light>& light_list;   // this case's lights (world coordinates)
+  // The camera's matrix for a `size` target, in the geometry's frame.
+  SceneGpu(const Scene& scene, const std::vector<Light>& lights, const GpuGeometry& geometry, const GpuLights& gpu_lights, Size size,
+           const RenderSwitches& switches, const CaseChoices& choices);
+  const Scene& scene;                    // geometry, materials, camera, G (its `lights` unused)
+  const std::vector<Light>& light_list;  // this case's lights (world coordinates)
   const GpuGeometry& geometry;
   const GpuLights& lights;
-  glm::mat4 view_projection;              // from the frame's coordinates
-  glm::dvec3 frame_origin;                // what was subtracted from every position on the GPU
-  bool all_guards = false;                // --guards all: every trap guard, whether the scene can reach its trap or not
-  Specialization specialization = Specialization::Uniform;
-  ProgramCache* programs = nullptr;       // programs shared across cases (null: each case compiles its own)
-  bool cull_lights = true;                // each object shaded by the lights that reach it (--no-cull: all)
-  bool frustum_cull = true;               // objects outside the view not drawn (--no-frustum-cull: all)
-  BlobCache* bakes = nullptr;             // the run's cache of baked lightmaps (null: every case bakes)
-  double lightmap_density = kDefaultLightmapDensity;  // texels per world unit of a lightmap's atlas
-  bool lightmap_float32 = false;          // store the lightmap as RGBA32F (default RGBA16F)
+  glm::mat4 view_projection;  // from the frame's coordinates
+  glm::dvec3 frame_origin;    // what was subtracted from every position on the GPU
+  RenderSwitches switches;
+  CaseChoices choices;
+  ProgramCache* programs = nullptr;  // programs shared across cases (null: each case compiles its own)
+  BlobCache* bakes = nullptr;        // the run's cache of baked lightmaps (null: every case bakes)
 };
 
 // The GPU's coordinate frame: the eye when positions are camera-relative (the default), so that a

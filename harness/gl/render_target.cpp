@@ -56,9 +56,8 @@ RenderTarget::RenderTarget(int width, int height, ColorFormat format, bool with_
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   GLenum err = glGetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || err != GL_NO_ERROR)
-    throw std::runtime_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " " +
-                             to_string(format) + " framebuffer (status 0x" + std::to_string(status) +
-                             ", GL error " + std::to_string(err) + ")");
+    throw std::runtime_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " " + to_string(format) +
+                             " framebuffer (status 0x" + std::to_string(status) + ", GL error " + std::to_string(err) + ")");
 }
 
 RenderTarget::~RenderTarget() {

@@ -2,10 +2,10 @@
 // ab, independent otherwise), the calibration as a diagnostic, the quality gate and the exit statuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <functional>
 
 #include "harness/app/compare/comparison.h"
@@ -35,9 +35,13 @@ RunFolder make_run(const std::string& dir, size_t processes, const std::function
   RunFolder run;
   run.dir = dir;
   fs::create_directories(dir);
-  run.meta = {{"schema", kRunSchema}, {"gl", {{"renderer", "llvmpipe"}, {"version", "4.5"}, {"software_rasteriser", true}}},
-              {"clock", "wall"}, {"cpu", {{"affinity", "1"}}}, {"calibration", {{"version", 2}}},
-              {"config", {{"processes", processes}}}, {"processes", nlohmann::json::array()}};
+  run.meta = {{"schema", kRunSchema},
+              {"gl", {{"renderer", "llvmpipe"}, {"version", "4.5"}, {"software_rasteriser", true}}},
+              {"clock", "wall"},
+              {"cpu", {{"affinity", "1"}}},
+              {"calibration", {{"version", 2}}},
+              {"config", {{"processes", processes}}},
+              {"processes", nlohmann::json::array()}};
   Jitter jitter{seed};
   for (int c = 0; c < kCases; ++c) {
     CaseResult r;
@@ -77,9 +81,10 @@ Comparison compare(const RunFolder& a, const RunFolder& b) { return compare_runs
 
 TEST(Compare, TheSameWorkAgainIsUnchanged) {
   const std::string d = test::temp_dir("same");
-  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2));
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(
+                                                                 d + "/b", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2));
   EXPECT_FALSE(c.paired);
-  EXPECT_EQ(c.family, 25u);     // 24 cases and the suite
+  EXPECT_EQ(c.family, 25u);        // 24 cases and the suite
   EXPECT_EQ(c.min_processes, 8u);  // 2 / C(16, 8) = 1.6e-4 is the first n a side below 0.01 / 25
   EXPECT_EQ(c.regressions, 0u);
   EXPECT_EQ(c.inconclusive, 0u) << c.cases[0].note;
@@ -89,7 +94,8 @@ TEST(Compare, TheSameWorkAgainIsUnchanged) {
 
 TEST(Compare, EveryCaseTwentyPercentSlowerIsARegression) {
   const std::string d = test::temp_dir("slower");
-  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 2));
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(
+                                                                 d + "/b", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 2));
   EXPECT_EQ(c.regressions, 24u);
   EXPECT_EQ(c.suite.verdict, Verdict::Regression);
   EXPECT_NEAR(c.suite.ratio, 1.2, 0.01);
@@ -98,7 +104,8 @@ TEST(Compare, EveryCaseTwentyPercentSlowerIsARegression) {
 
 TEST(Compare, TwoPercentSlowerIsUnchanged) {
   const std::string d = test::temp_dir("two");
-  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(d + "/b", 15, [](int, uint32_t p) { return 1.02 * draw(p, 12); }, {}, 2));
+  const Comparison c = compare(make_run(d + "/a", 15, same), make_run(
+                                                                 d + "/b", 15, [](int, uint32_t p) { return 1.02 * draw(p, 12); }, {}, 2));
   EXPECT_EQ(c.regressions, 0u);
   EXPECT_EQ(c.suite.verdict, Verdict::Unchanged);  // significant or not, within the threshold
   EXPECT_LT(c.suite.hi, 1.05);
@@ -109,7 +116,8 @@ TEST(Compare, ThreeProcessesCannotJudgeEvenThirtyPercent) {
   // The quick preset's single process (or 3) can never reach Holm's first level: inconclusive, exit 3,
   // and the suite's ratio is still shown.
   const std::string d = test::temp_dir("few");
-  const Comparison c = compare(make_run(d + "/a", 3, same), make_run(d + "/b", 3, [](int, uint32_t) { return 1.3; }, {}, 2));
+  const Comparison c = compare(make_run(d + "/a", 3, same), make_run(
+                                                                d + "/b", 3, [](int, uint32_t) { return 1.3; }, {}, 2));
   EXPECT_EQ(c.regressions, 0u);
   EXPECT_EQ(c.inconclusive, 24u);
   EXPECT_EQ(c.suite.verdict, Verdict::Inconclusive);
@@ -123,8 +131,10 @@ TEST(Compare, TheSidesOfOneAbArePairedAndThePairingCancelsTheMachine) {
   // a pair; the new build is 8% slower. Paired, that is a regression; as independent runs it cannot be told.
   const std::string d = test::temp_dir("paired");
   auto machine = [](uint32_t p) { return 1.0 + 0.3 * std::sin(1.7 * p); };
-  const RunFolder a = make_run(d + "/a", 15, [&](int, uint32_t p) { return machine(p) * draw(p, 11); }, machine);
-  const RunFolder b = make_run(d + "/b", 15, [&](int, uint32_t p) { return 1.08 * machine(p) * draw(p, 12); }, machine, 2);
+  const RunFolder a = make_run(
+      d + "/a", 15, [&](int, uint32_t p) { return machine(p) * draw(p, 11); }, machine);
+  const RunFolder b = make_run(
+      d + "/b", 15, [&](int, uint32_t p) { return 1.08 * machine(p) * draw(p, 12); }, machine, 2);
   const Comparison independent = compare(a, b);
   EXPECT_FALSE(independent.paired);
   EXPECT_EQ(independent.regressions, 0u);
@@ -144,7 +154,8 @@ TEST(Compare, APairThatStraddledAChangeOfMachineStateIsLeftOut) {
   const std::string d = test::temp_dir("straddle");
   auto slow_in_b = [](uint32_t p) { return p == 3 || p == 9 || p == 16 ? 1.4 : 1.0; };
   const RunFolder a = make_run(d + "/a", 20, [](int, uint32_t p) { return draw(p, 11); });
-  const RunFolder b = make_run(d + "/b", 20, [&](int, uint32_t p) { return 1.08 * slow_in_b(p) * draw(p, 12); }, slow_in_b, 2);
+  const RunFolder b = make_run(
+      d + "/b", 20, [&](int, uint32_t p) { return 1.08 * slow_in_b(p) * draw(p, 12); }, slow_in_b, 2);
   std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
   const Comparison c = compare(a, b);
   EXPECT_EQ(c.pairs, 20u);
@@ -160,7 +171,8 @@ TEST(Compare, RunsOfDifferentTimesWhoseCalibrationMovedAreInconclusive) {
   // (Between the sides of one ab: the next test.)
   const std::string d = test::temp_dir("moved");
   const RunFolder a = make_run(d + "/a", 15, same);
-  const RunFolder b = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.05; }, 2);
+  const RunFolder b = make_run(
+      d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.05; }, 2);
   const Comparison c = compare(a, b);
   EXPECT_TRUE(c.calibration_moved);
   EXPECT_NEAR(c.calibration.ratio, 1.05, 0.01);
@@ -175,13 +187,15 @@ TEST(Compare, BetweenTheSidesOfAnAbOnlyACalibrationTheBuildsMoveGates) {
   // differently, and then it cannot vouch for the pairs: inconclusive.
   const std::string d = test::temp_dir("abcalibration");
   const RunFolder a = make_run(d + "/a", 15, same);
-  const RunFolder near = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.03; }, 2);
+  const RunFolder near = make_run(
+      d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.03; }, 2);
   std::ofstream(d + "/ab.json") << R"({"a": "a", "b": "b"})";
-  const Comparison p = compare(a, near);
-  EXPECT_FALSE(p.calibration_moved);
-  EXPECT_TRUE(p.dropped_pairs.empty());
-  EXPECT_EQ(p.regressions, 24u);
-  const RunFolder far = make_run(d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.07; }, 2);
+  const Comparison shown = compare(a, near);
+  EXPECT_FALSE(shown.calibration_moved);
+  EXPECT_TRUE(shown.dropped_pairs.empty());
+  EXPECT_EQ(shown.regressions, 24u);
+  const RunFolder far = make_run(
+      d + "/b", 15, [](int, uint32_t p) { return 1.1 * draw(p, 12); }, [](uint32_t) { return 1.07; }, 2);
   const Comparison q = compare(a, far);
   EXPECT_TRUE(q.calibration_moved);
   EXPECT_EQ(q.calibration_tolerance, kPairTolerance / 2);
@@ -194,7 +208,8 @@ TEST(Compare, TheSuiteOfMergedShardsTakesTheIthProcessOfEveryCase) {
   // As merge leaves them: the first 12 cases measured by processes 1-15, the others by 16-30.
   const std::string d = test::temp_dir("merged");
   const RunFolder a = make_run(d + "/a", 15, same);
-  RunFolder m = make_run(d + "/m", 30, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
+  RunFolder m = make_run(
+      d + "/m", 30, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
   for (int c = 0; c < kCases; ++c) {
     auto& f = m.frames[id_of(c)];
     f.erase(std::remove_if(f.begin(), f.end(), [c](const FrameRecord& r) { return (c < 12) != (r.process <= 15); }), f.end());
@@ -266,8 +281,10 @@ TEST(Compare, RunsThatDifferInASwitchAreRefused) {
 TEST(CompareCli, ExitStatusesZeroOneTwoThree) {
   const std::string d = test::temp_dir("cli");
   make_run(d + "/a", 15, same);
-  make_run(d + "/same", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
-  make_run(d + "/slow", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 3);
+  make_run(
+      d + "/same", 15, [](int, uint32_t p) { return draw(p, 12); }, {}, 2);
+  make_run(
+      d + "/slow", 15, [](int, uint32_t p) { return 1.2 * draw(p, 12); }, {}, 3);
   make_run(d + "/few", 3, same, {}, 4);
   EXPECT_EQ(test::run_shadebench("compare " + d + "/a " + d + "/same").exit_status, 0);
   auto slow = test::run_shadebench("compare " + d + "/a " + d + "/slow --json " + d + "/c.json");

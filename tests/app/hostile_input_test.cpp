@@ -56,7 +56,8 @@ void expect_one_line_refusal(const test::CommandResult& r, const std::string& ne
 }
 
 TEST(Hostile, ASceneNested100000DeepIsRefusedBeforeItIsParsed) {
-  const std::string text = R"({"name":"s","generator":"spheres","params":{"x":)" + std::string(100000, '[') + std::string(100000, ']') + "}}";
+  const std::string text =
+      R"({"name":"s","generator":"spheres","params":{"x":)" + std::string(100000, '[') + std::string(100000, ']') + "}}";
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_CONTAINS(input_error([&] { parse_scene_spec(text, "deep.json", "."); }), "deep.json:1: JSON nested deeper than 64 levels");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
@@ -177,9 +178,10 @@ TEST(Hostile, OptionsThatWouldNeverFinishAreRefusedAtOnce) {
   EXPECT_CONTAINS(refused({"--max-time", "1e9"}), "--max-time: ");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
   // The frames a run would hold, counted by the plan before any work: 88 cases x 1000 processes x 20000 frames.
-  SweepConfig c = parse_run_options({"--triangles", "1e3", "--lights", "1..1024x2", "--size", "64x36,96x54", "--processes", "1000",
-                                     "--frames", "20000"});
-  EXPECT_CONTAINS(input_error([&] { plan_sweep(c); }), "--frames: 20000 frames x 1000 processes x 88 cases would record more than 20000000");
+  SweepConfig c = parse_run_options(
+      {"--triangles", "1e3", "--lights", "1..1024x2", "--size", "64x36,96x54", "--processes", "1000", "--frames", "20000"});
+  EXPECT_CONTAINS(input_error([&] { plan_sweep(c); }),
+                  "--frames: 20000 frames x 1000 processes x 88 cases would record more than 20000000");
 }
 
 // A PNG whose header declares width x height, with no pixel data behind it.
@@ -204,10 +206,12 @@ TEST(Hostile, AnImageIsMeasuredByItsHeaderBeforeItIsDecoded) {
   write(d + "/big.png", png_header(16384, 16384));
   ASSERT_LT(fs::file_size(d + "/big.png"), 100u);
   const auto t0 = std::chrono::steady_clock::now();
-  expect_one_line_refusal(test::run_shadebench("diff " + d + "/big.png " + d + "/big.png"), "big.png: the image is 16384x16384, more than diff compares");
+  expect_one_line_refusal(test::run_shadebench("diff " + d + "/big.png " + d + "/big.png"),
+                          "big.png: the image is 16384x16384, more than diff compares");
   write(d + "/textured.json", R"({"generator":"spheres","params":{"sphere_material":{"albedo_texture":"big.png"}}})");
-  EXPECT_CONTAINS(input_error([&] { load_scene_spec(d + "/textured.json"); }),
-                  "field 'params.sphere_material.albedo_texture': " + d + "/big.png: the albedo texture is 16384x16384, more than 4096 a side");
+  EXPECT_CONTAINS(
+      input_error([&] { load_scene_spec(d + "/textured.json"); }),
+      "field 'params.sphere_material.albedo_texture': " + d + "/big.png: the albedo texture is 16384x16384, more than 4096 a side");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
 }
 
@@ -241,8 +245,8 @@ pid_t spawn(const std::string& command) {
 
 TEST(Hostile, ARunFolderIsOwnedByOneRunAtATime) {
   const std::string d = test::temp_dir("lock"), out = d + "/run";
-  const pid_t first = spawn(std::string("exec ") + SHADEBENCH_BINARY + " run " + kSmall + "--variants simple --min-time 1.5 --no-error --out " +
-                            out + " >" + d + "/first.txt 2>&1");
+  const pid_t first = spawn(std::string("exec ") + SHADEBENCH_BINARY + " run " + kSmall +
+                            "--variants simple --min-time 1.5 --no-error --out " + out + " >" + d + "/first.txt 2>&1");
   for (int i = 0; i < 100 && !fs::exists(out + "/meta.json"); ++i) usleep(50000);
   ASSERT_TRUE(fs::exists(out + "/meta.json"));
   auto second = test::run_shadebench("run " + kSmall + "--variants simple --no-error --out " + out);
@@ -367,7 +371,8 @@ TEST_F(BadRun, FramesCutMidLineOrTimesThatAreNoTimesAreRefused) {
 }
 
 TEST_F(BadRun, AMalformedMetaJsonNamesTheFieldNotTheLibrary) {
-  expect_refused(damaged("truncated", "meta.json", [](std::string t) { return t.substr(0, t.size() / 2); }), ": malformed JSON: parse error");
+  expect_refused(damaged("truncated", "meta.json", [](std::string t) { return t.substr(0, t.size() / 2); }),
+                 ": malformed JSON: parse error");
   expect_refused(damaged("processes", "meta.json",
                          [](std::string t) {
                            auto j = nlohmann::json::parse(t);

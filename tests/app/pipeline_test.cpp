@@ -18,8 +18,10 @@ namespace {
 
 TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
   std::string out = test::temp_dir("bunnyref") + "/run";
-  auto r = test::run_shadebench("run --scene bunny --variants pixel --lights 2 --size 200x150 --no-timing --quiet "
-                                "--ref-cache none --out " + out);
+  auto r = test::run_shadebench(
+      "run --scene bunny --variants pixel --lights 2 --size 200x150 --no-timing --quiet "
+      "--ref-cache none --out " +
+      out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder run = read_run_folder(out);
   ASSERT_EQ(run.cases.size(), 1u);
@@ -37,7 +39,8 @@ class Convergence : public ::testing::Test {
     std::string out = test::temp_dir("convergence") + "/run";
     auto r = test::run_shadebench(
         "run --variants simple,vertex,pixel --triangles 1e4,4e4,1.6e5,6.4e5,1e6 --lights 8 --size 640x360 "
-        "--no-timing --quiet --ref-cache none --out " + out);
+        "--no-timing --quiet --ref-cache none --out " +
+        out);
     ASSERT_EQ(r.exit_status, 0) << r.err;
     run_ = new RunFolder(read_run_folder(out));
   }
@@ -94,8 +97,10 @@ TEST(CpuAffinity, APinnedRunRunsOnThatCpuAndRecordsIt) {
     if (CPU_ISSET(c, &set)) last = c;
   ASSERT_GE(last, 0);
   const std::string out = test::temp_dir("cpus") + "/run";
-  auto r = test::run_shadebench("run --triangles 1e3 --lights 1 --size 64x36 --variants simple --frames 3 --min-time 0 "
-                                "--rounds 1 --quiet --no-error --cpus last --out " + out);
+  auto r = test::run_shadebench(
+      "run --triangles 1e3 --lights 1 --size 64x36 --variants simple --frames 3 --min-time 0 "
+      "--rounds 1 --quiet --no-error --cpus last --out " +
+      out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   auto meta = nlohmann::json::parse(test::read_file(out + "/meta.json"));
   EXPECT_EQ(meta["cpu"]["affinity"], std::to_string(last));  // read after pinning, in the run itself

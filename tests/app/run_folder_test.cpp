@@ -33,7 +33,8 @@ RunFolder sample(const std::string& dir) {
   b.id = "spheres-t1000-l1-lightmap-64x36", b.variant = "lightmap", b.status = CaseStatus::Skipped, b.error.reset();
   b.nan_pixels.reset(), b.inf_pixels.reset(), b.coverage.reset(), b.bake_ms = 7;
   run.cases = {a, b};
-  for (uint32_t i = 0; i < 10; ++i) run.frames[a.id].push_back({1 + i / 5, 1 + i % 5 / 3, i, static_cast<double>(i + 1), 0.5 + i, 0.01 * i});
+  for (uint32_t i = 0; i < 10; ++i)
+    run.frames[a.id].push_back({1 + i / 5, 1 + i % 5 / 3, i, static_cast<double>(i + 1), 0.5 + i, 0.01 * i});
   run.calibration = {{1, 1, 0, 2.5, 2.4, 0.0}, {2, 1, 0, 2.75, NAN, NAN}};
   return run;
 }

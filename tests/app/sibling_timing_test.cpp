@@ -47,7 +47,7 @@ TEST(SiblingTiming, TheMedianOfTheWalshAveragesAndNoIntervalUnderSix) {
   append(a, frames(2, {4.0})), append(s, frames(2, {2.0}));
   append(a, frames(3, {8.0})), append(s, frames(3, {2.0}));
   append(a, frames(4, {100.0})), append(s, frames(4, {1.0}));  // not finished
-  append(a, frames(5, {100.0}));                                 // no sibling frames
+  append(a, frames(5, {100.0}));                               // no sibling frames
   const SiblingTiming t = sibling_timing(a, s, SampleClock::Frame, {1, 2, 3, 5});
   EXPECT_EQ(t.processes, 3u);
   EXPECT_NEAR(t.ratio, 2.0, 1e-12);

@@ -23,7 +23,8 @@ TEST(ResolvedScene, ReRendersItsCaseToTheSameInteriorPsnr) {
   const std::string dir = test::temp_dir("resolved");
   for (const std::string scene : {"spheres --triangles 3000 --lights 3", "bunny --lights 2"}) {
     const std::string first = dir + "/first-" + scene.substr(0, 5), again = dir + "/again-" + scene.substr(0, 5);
-    auto r = test::run_shadebench("run --scene " + scene + " --variants pixel --size 96x64 --no-timing --quiet --ref-cache none --out " + first);
+    auto r =
+        test::run_shadebench("run --scene " + scene + " --variants pixel --size 96x64 --no-timing --quiet --ref-cache none --out " + first);
     ASSERT_EQ(r.exit_status, 0) << r.err;
     const RunFolder a = read_run_folder(first);
     ASSERT_EQ(a.cases.size(), 1u);
@@ -50,7 +51,8 @@ TEST(ResolvedScene, ReRendersItsCaseToTheSameInteriorPsnr) {
 TEST(ResolvedScene, AChangedMeshIsRefused) {
   const std::string dir = test::temp_dir("resolved-hash");
   std::ofstream(dir + "/m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  auto r = test::run_shadebench("run --scene " + dir + "/m.obj --variants pixel --size 32x32 --no-timing --quiet --ref-cache none --out " + dir + "/run");
+  auto r = test::run_shadebench("run --scene " + dir + "/m.obj --variants pixel --size 32x32 --no-timing --quiet --ref-cache none --out " +
+                                dir + "/run");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder run = read_run_folder(dir + "/run");
   std::ofstream(dir + "/m.obj", std::ios::app) << "v 0 0 1\n";
@@ -106,8 +108,10 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
     EXPECT_GT(std::stod(rows.at(std::string("offset-1e7-world/") + v).at("ratio")), 1.0) << v;  // the bound sees it
   }
   // Every setting is a scene file that run accepts.
-  r = test::run_shadebench("run --scene " + out + "/scenes/zero-normals.json --variants pixel --size 64x64 --no-timing --quiet "
-                           "--ref-cache none --out " + out + "-rerun");
+  r = test::run_shadebench("run --scene " + out +
+                           "/scenes/zero-normals.json --variants pixel --size 64x64 --no-timing --quiet "
+                           "--ref-cache none --out " +
+                           out + "-rerun");
   EXPECT_EQ(r.exit_status, 0) << r.err;
 }
 
@@ -116,9 +120,12 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
 // and the interpolated distance skip 1024 lights in one line (their varyings).
 TEST(Stress, TheApproximationsStayFiniteThroughTheTraps) {
   const std::string out = test::temp_dir("stress-approx") + "/run";
-  auto r = test::run_shadebench("stress --variants lecture,pixel-interpolated-distance,pixel-phong-matched,vertex-phong-matched --size 128 "
-                                "--triangles 4000 --out " + out + " --only light-on-ground-k1,light-within-dmin,l-opposite-e-directional,"
-                                "directional,opposing-normals,zero-normals,shininess-1e4,lights-1024");
+  auto r = test::run_shadebench(
+      "stress --variants lecture,pixel-interpolated-distance,pixel-phong-matched,vertex-phong-matched --size 128 "
+      "--triangles 4000 --out " +
+      out +
+      " --only light-on-ground-k1,light-within-dmin,l-opposite-e-directional,"
+      "directional,opposing-normals,zero-normals,shininess-1e4,lights-1024");
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const auto rows = rows_by_case(parse_csv(test::read_file(out + "/stress.csv"), "stress.csv"));
   ASSERT_EQ(rows.size(), 8u * 4u);
@@ -141,7 +148,8 @@ TEST(Stress, TheApproximationsStayFiniteThroughTheTraps) {
 // renders a scene at the origin alike (within float rounding); both are recorded.
 TEST(Stress, GuardsAndCameraRelativeSwitchesThroughTheSweep) {
   const std::string dir = test::temp_dir("switches");
-  const std::string base = "run --scene spheres --triangles 3000 --lights 2 --variants pixel,vertex --size 96x54 --no-timing --quiet --ref-cache none";
+  const std::string base =
+      "run --scene spheres --triangles 3000 --lights 2 --variants pixel,vertex --size 96x54 --no-timing --quiet --ref-cache none";
   std::map<std::string, RunFolder> runs;
   for (const std::string mode : {"auto", "all", "world"}) {
     const std::string extra = mode == "all" ? " --guards all" : mode == "world" ? " --no-camera-relative" : "";
@@ -168,7 +176,8 @@ TEST(Stress, RasterAllowanceIsARecordedSwitch) {
   const std::string dir = test::temp_dir("stress-raster");
   std::map<std::string, double> sampling;
   for (const std::string raster : {"float", "snapped"}) {
-    auto r = test::run_shadebench("stress --only ordinary --variants pixel --triangles 4000 --raster " + raster + " --out " + dir + "/" + raster);
+    auto r = test::run_shadebench("stress --only ordinary --variants pixel --triangles 4000 --raster " + raster + " --out " + dir + "/" +
+                                  raster);
     ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
     const auto rows = rows_by_case(parse_csv(test::read_file(dir + "/" + raster + "/stress.csv"), "stress.csv"));
     EXPECT_EQ(rows.at("ordinary/pixel").at("status"), "pass");
@@ -184,11 +193,11 @@ TEST(Stress, RasterAllowanceIsARecordedSwitch) {
 }
 
 TEST(Stress, BadOptionsAreOneLineAndExit2) {
-  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
-           {"--only nosuch", "--only: unknown setting 'nosuch'"},
-           {"--raster fuzzy", "--raster: unknown rasteriser allowance 'fuzzy'"},
-           {"--size 8", "--size: 8 is out of range [16, 4096]"},
-           {"--variants phong", "--variants: unknown variant 'phong'"}}) {
+  for (const auto& [args, expect] :
+       std::vector<std::pair<std::string, std::string>>{{"--only nosuch", "--only: unknown setting 'nosuch'"},
+                                                        {"--raster fuzzy", "--raster: unknown rasteriser allowance 'fuzzy'"},
+                                                        {"--size 8", "--size: 8 is out of range [16, 4096]"},
+                                                        {"--variants phong", "--variants: unknown variant 'phong'"}}) {
     auto r = test::run_shadebench("stress " + args + " --out " + test::temp_dir("stress-bad") + "/x");
     EXPECT_EQ(r.exit_status, 2) << args;
     EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;

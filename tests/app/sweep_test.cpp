@@ -24,8 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // A small, fast sweep: 2 triangle counts x 3 variants at 64x36, 3 frames a case over 2 rounds.
-const std::string kSweep = "run --triangles 1e3,4e3 --lights 1 --size 64x36 --variants simple,pixel,lightmap --frames 3 "
-                           "--min-time 0 --rounds 2 --quiet --ref-cache none ";
+const std::string kSweep =
+    "run --triangles 1e3,4e3 --lights 1 --size 64x36 --variants simple,pixel,lightmap --frames 3 "
+    "--min-time 0 --rounds 2 --quiet --ref-cache none ";
 
 std::set<uint32_t> processes_of(const std::vector<FrameRecord>& frames) {
   std::set<uint32_t> p;
@@ -42,8 +43,8 @@ TEST(Sweep, WritesACompleteRunFolder) {
   const RunFolder run = read_run_folder(out);
   ASSERT_EQ(run.cases.size(), 6u);
   EXPECT_EQ(run.meta["schema"], kRunSchema);
-  for (const char* key : {"date", "host", "cpu", "gl", "mesa_version", "environment", "git", "build", "command_line", "config",
-                          "clock", "calibration", "variants", "processes"})
+  for (const char* key : {"date", "host", "cpu", "gl", "mesa_version", "environment", "git", "build", "command_line", "config", "clock",
+                          "calibration", "variants", "processes"})
     EXPECT_TRUE(run.meta.contains(key)) << key;
   EXPECT_EQ(run.meta["clock"], "wall");  // llvmpipe: timer queries miss rasterisation
   EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1}));
@@ -63,7 +64,7 @@ TEST(Sweep, WritesACompleteRunFolder) {
   EXPECT_EQ(run.cases[0].id, "spheres-t1000-l1-simple-64x36");
   EXPECT_EQ(run.cases[0].triangles, 1008u);
   EXPECT_GT(run.cases[1].error->interior_psnr_db, run.cases[0].error->interior_psnr_db);  // pixel beats simple
-  EXPECT_TRUE(run.cases[2].bake_ms.has_value());  // the lightmap bakes, the others do not
+  EXPECT_TRUE(run.cases[2].bake_ms.has_value());                                          // the lightmap bakes, the others do not
   EXPECT_FALSE(run.cases[0].bake_ms.has_value());
   EXPECT_GT(*run.cases[2].texture_bytes, 0u);
   // The calibration: 3 frames after one warm-up in each round, before the round's cases.
@@ -78,8 +79,9 @@ TEST(Sweep, WritesACompleteRunFolder) {
 // specialised sweep score alike.
 TEST(ProgramCache, CasesWithTheSameSourceCompileOnce) {
   const std::string dir = test::temp_dir("program-cache");
-  const std::string sweep = "run --triangles 1e3,4e3 --lights 3 --size 64x36 --variants pixel --frames 2 --min-time 0 --rounds 1 "
-                            "--quiet --ref-cache none --draw arrays --specialize uniform,constant ";
+  const std::string sweep =
+      "run --triangles 1e3,4e3 --lights 3 --size 64x36 --variants pixel --frames 2 --min-time 0 --rounds 1 "
+      "--quiet --ref-cache none --draw arrays --specialize uniform,constant ";
   auto r = test::run_shadebench(sweep + "--out " + dir + "/cached");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder cached = read_run_folder(dir + "/cached");
@@ -112,7 +114,8 @@ TEST(LightCulling, TheFieldShadesFewLightsPerPixelAndNoCullShadesAll) {
   const std::string dir = test::temp_dir("field");
   std::ofstream(dir + "/small-field.json") << R"({"generator": "field", "params": {"grid": [6, 6]},
     "lights": {"attenuation": [1, 0, 0.5], "ambient": [0, 0, 0], "diffuse": [0.45, 0.42, 0.35], "specular": [0.4, 0.4, 0.4]}})";
-  const std::string sweep = "run --scene " + dir + "/small-field.json --triangles 2e4 --lights 256 --size 96x54 --variants pixel,lightmap "
+  const std::string sweep = "run --scene " + dir +
+                            "/small-field.json --triangles 2e4 --lights 256 --size 96x54 --variants pixel,lightmap "
                             "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays ";
   auto r = test::run_shadebench(sweep + "--out " + dir + "/culled");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -305,8 +308,10 @@ TEST(Backends, TheGpuClockRunsTimerQueriesEvenOnLlvmpipe) {
 // closed: nearly every pixel covered, finite, close to the reference.
 TEST(Scenes, TheRoomRendersThroughEveryVariant) {
   const std::string out = test::temp_dir("room") + "/run";
-  auto r = test::run_shadebench("run --scene room --triangles 3e3 --lights 2 --size 64x36 --variants simple,vertex,pixel,lightmap "
-                                "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays --out " + out);
+  auto r = test::run_shadebench(
+      "run --scene room --triangles 3e3 --lights 2 --size 64x36 --variants simple,vertex,pixel,lightmap "
+      "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays --out " +
+      out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder run = read_run_folder(out);
   ASSERT_EQ(run.cases.size(), 4u);
@@ -323,9 +328,10 @@ TEST(Scenes, TheRoomRendersThroughEveryVariant) {
 TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
   const std::string dir = test::temp_dir("bake-cache");
   auto run = [&](const std::string& name, const std::string& lights) {
-    auto r = test::run_shadebench("run --scene spheres --triangles 2e3 --lights " + lights + " --size 64x36 --variants lightmap "
-                                  "--frames 1 --min-time 0 --rounds 1 --quiet --draw arrays --ref-cache " + dir + "/cache/reference " +
-                                  "--out " + dir + "/" + name);
+    auto r = test::run_shadebench("run --scene spheres --triangles 2e3 --lights " + lights +
+                                  " --size 64x36 --variants lightmap "
+                                  "--frames 1 --min-time 0 --rounds 1 --quiet --draw arrays --ref-cache " +
+                                  dir + "/cache/reference " + "--out " + dir + "/" + name);
     EXPECT_EQ(r.exit_status, 0) << r.err;
     return read_run_folder(dir + "/" + name).cases.at(0);
   };
@@ -347,14 +353,17 @@ TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
   }
   EXPECT_EQ(run("d", "1").bake_cache, "miss");
   // One light moved by 1 unit bakes again; put back, it is a hit.
-  auto room = [&](const std::string& name, double x) {
-    std::ofstream(dir + "/" + name + ".json")
-        << R"({"name": "lit", "generator": "room", "shadows": true, "lights": {"list": [{"position": [)" << x << R"(, 2.5, 0]}]}})";
-    auto r = test::run_shadebench("run --scene " + dir + "/" + name + ".json --triangles 2e3 --size 64x36 --variants lightmap --no-timing "
-                                  "--quiet --ref-cache " + dir + "/cache/reference --out " + dir + "/" + name + "-run");
-    EXPECT_EQ(r.exit_status, 0) << r.err;
-    return read_run_folder(dir + "/" + name + "-run").cases.at(0).bake_cache;
-  };
+  auto room =
+      [&](const std::string& name, double x) {
+        std::ofstream(dir + "/" + name + ".json")
+            << R"({"name": "lit", "generator": "room", "shadows": true, "lights": {"list": [{"position": [)" << x << R"(, 2.5, 0]}]}})";
+        auto r = test::run_shadebench("run --scene " + dir + "/" + name +
+                                      ".json --triangles 2e3 --size 64x36 --variants lightmap --no-timing "
+                                      "--quiet --ref-cache " +
+                                      dir + "/cache/reference --out " + dir + "/" + name + "-run");
+        EXPECT_EQ(r.exit_status, 0) << r.err;
+        return read_run_folder(dir + "/" + name + "-run").cases.at(0).bake_cache;
+      };
   EXPECT_EQ(room("at0", 0.0), "miss");
   EXPECT_EQ(room("at0again", 0.0), "hit");
   EXPECT_EQ(room("at1", 1.0), "miss");
@@ -363,8 +372,10 @@ TEST(BakeCache, ASecondRunLoadsTheBakeAndAMovedLightBakesAgain) {
 TEST(Scenes, AMeshGetsItsOwnChartsAndBakes) {
   const std::string dir = test::temp_dir("meshcharts");
   std::ofstream(dir + "/tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
-  auto r = test::run_shadebench("run --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet --ref-cache none "
-                                "--variants pixel,lightmap --scene " + dir + "/tet.obj --out " + dir + "/run");
+  auto r = test::run_shadebench(
+      "run --lights 1 --size 64x36 --frames 3 --min-time 0 --rounds 1 --quiet --ref-cache none "
+      "--variants pixel,lightmap --scene " +
+      dir + "/tet.obj --out " + dir + "/run");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder run = read_run_folder(dir + "/run");
   ASSERT_EQ(run.cases.size(), 2u);
@@ -380,9 +391,10 @@ TEST(Scenes, AMeshGetsItsOwnChartsAndBakes) {
 // h^2, 12 dB); with shadows on the room, the lightmap beats pixel, which has none.
 TEST(Lightmap, ErrorFallsWithDensityAndShadowsAreWhereTheLightmapWins) {
   const std::string dir = test::temp_dir("lmcurve");
-  auto r = test::run_shadebench("run --scene room-diffuse --triangles 2e5 --lights 8 --size 320x180 --variants lightmap "
-                                "--lightmap-density 2,4,8,16 --lightmap-format rgba32f --no-timing --quiet --ref-cache none --out " +
-                                dir + "/curve");
+  auto r = test::run_shadebench(
+      "run --scene room-diffuse --triangles 2e5 --lights 8 --size 320x180 --variants lightmap "
+      "--lightmap-density 2,4,8,16 --lightmap-format rgba32f --no-timing --quiet --ref-cache none --out " +
+      dir + "/curve");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder curve = read_run_folder(dir + "/curve");
   ASSERT_EQ(curve.cases.size(), 4u);
@@ -393,8 +405,10 @@ TEST(Lightmap, ErrorFallsWithDensityAndShadowsAreWhereTheLightmapWins) {
     EXPECT_GE(gain, 9.0) << curve.cases[i + 1].id;
     EXPECT_LE(gain, 15.0) << curve.cases[i + 1].id;
   }
-  r = test::run_shadebench("run --scene room --triangles 2e5 --lights 8 --size 320x180 --variants lightmap,pixel --no-timing --quiet "
-                           "--ref-cache none --out " + dir + "/shadows");
+  r = test::run_shadebench(
+      "run --scene room --triangles 2e5 --lights 8 --size 320x180 --variants lightmap,pixel --no-timing --quiet "
+      "--ref-cache none --out " +
+      dir + "/shadows");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder shadows = read_run_folder(dir + "/shadows");
   ASSERT_EQ(shadows.cases.size(), 2u);
@@ -406,8 +420,10 @@ TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {
   const std::string dir = test::temp_dir("albedoscene");
   save_png_rgb8(2, 2, std::vector<unsigned char>(12, 200), "test texture", dir + "/tex.png");
   std::ofstream(dir + "/s.json") << R"({"generator": "spheres", "params": {"sphere_material": {"albedo_texture": "tex.png"}}})";
-  auto ok = test::run_shadebench("run --scene " + dir + "/s.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,lightmap "
-                                 "--no-timing --quiet --ref-cache none --out " + dir + "/run");
+  auto ok = test::run_shadebench("run --scene " + dir +
+                                 "/s.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,lightmap "
+                                 "--no-timing --quiet --ref-cache none --out " +
+                                 dir + "/run");
   ASSERT_EQ(ok.exit_status, 0) << ok.err;
   const RunFolder run = read_run_folder(dir + "/run");
   EXPECT_GT(run.cases[0].error->interior_psnr_db, 40.0);
@@ -417,14 +433,17 @@ TEST(Scenes, AnAlbedoTextureResolvesAgainstItsSceneFileAndCounts) {
   std::ofstream(dir + "/room.json") << R"({"generator": "room", "params": {"floor_material": {"albedo_texture": "tex.png"}}})";
   auto bad = test::run_shadebench("run --scene " + dir + "/room.json --lights 1 --size 64x36 --no-timing --quiet --out " + dir + "/bad");
   EXPECT_EQ(bad.exit_status, 2);
-  EXPECT_NE(bad.err.find("field 'params.floor_material.albedo_texture': a 2x2 texture, but the wall_material's is 256x256"), std::string::npos)
+  EXPECT_NE(bad.err.find("field 'params.floor_material.albedo_texture': a 2x2 texture, but the wall_material's is 256x256"),
+            std::string::npos)
       << bad.err;
   EXPECT_FALSE(fs::exists(dir + "/bad"));
   std::ofstream(dir + "/two.json")
       << R"({"generator": "spheres", "params": {"sphere_material": {"albedo_texture": "tex.png"}, "ground_material": {"albedo_texture": "other.png"}}})";
   save_png_rgb8(2, 2, std::vector<unsigned char>{255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255}, "test texture", dir + "/other.png");
-  ok = test::run_shadebench("run --scene " + dir + "/two.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,vertex,lightmap "
-                            "--no-timing --quiet --ref-cache none --out " + dir + "/two");
+  ok = test::run_shadebench("run --scene " + dir +
+                            "/two.json --triangles 1e4 --lights 2 --size 96x54 --variants pixel,vertex,lightmap "
+                            "--no-timing --quiet --ref-cache none --out " +
+                            dir + "/two");
   ASSERT_EQ(ok.exit_status, 0) << ok.err;
   for (const auto& c : read_run_folder(dir + "/two").cases) {
     EXPECT_EQ(*c.texture_bytes - (c.variant == "lightmap" ? *c.lightmap_texels * 8 : 0), 2u * 2 * 2 * 12) << c.id;  // two layers
@@ -443,8 +462,10 @@ namespace {
 // (the seeded lights all on the camera's side) changes nothing there.
 TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   const std::string dir = test::temp_dir("approx");
-  auto r = test::run_shadebench("run --scene spheres --triangles 1e5 --lights 8 --size 320x180 --variants approximations --no-timing "
-                                "--quiet --ref-cache none --out " + dir + "/run");
+  auto r = test::run_shadebench(
+      "run --scene spheres --triangles 1e5 --lights 8 --size 320x180 --variants approximations --no-timing "
+      "--quiet --ref-cache none --out " +
+      dir + "/run");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder run = read_run_folder(dir + "/run");
   std::map<std::string, CaseResult> by;
@@ -470,7 +491,9 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   const size_t section = report.find("<h2>Approximations</h2>");
   ASSERT_NE(section, std::string::npos);
   for (const auto& [name, c] : by)
-    if (find_variant(name)->approximation()) EXPECT_NE(report.find("images/" + c.id + ".sibling.heat.png", section), std::string::npos) << name;
+    if (find_variant(name)->approximation()) {
+      EXPECT_NE(report.find("images/" + c.id + ".sibling.heat.png", section), std::string::npos) << name;
+    }
   // The faults this case shows (docs/design.md, Approximations, names a case for each).
   for (const char* v : {"vertex-phong", "pixel-phong", "vertex-phong-matched", "pixel-phong-matched", "flat", "lecture"})
     EXPECT_GT(*by.at(v).sibling_differ_share, 0.01) << v;
@@ -483,8 +506,9 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   struct Fault {
     std::string scene, triangles, variant;
   };
-  for (const Fault& f : {Fault{"backlit", "1e5", "pixel-ungated-specular"}, Fault{"ground-close", "1e5", "pixel-infinite-viewer"},
-                         Fault{"ground-close", "1e3", "pixel-interpolated-distance"}, Fault{"spheres --lights 8", "1e3", "pixel-no-renormalize"}}) {
+  for (const Fault& f :
+       {Fault{"backlit", "1e5", "pixel-ungated-specular"}, Fault{"ground-close", "1e5", "pixel-infinite-viewer"},
+        Fault{"ground-close", "1e3", "pixel-interpolated-distance"}, Fault{"spheres --lights 8", "1e3", "pixel-no-renormalize"}}) {
     const std::string out = dir + "/" + f.variant;
     r = test::run_shadebench("run --scene " + f.scene + " --triangles " + f.triangles + " --size 320x180 --variants pixel," + f.variant +
                              " --no-timing --quiet --ref-cache none --out " + out);
@@ -495,8 +519,10 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   }
   // Timed in 6 processes (the fewest that give a 95% interval), the approximation listed before its
   // sibling: the time ratio to the sibling and its interval, from the frames of both.
-  r = test::run_shadebench("run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-interpolated-distance,pixel --frames 2 "
-                           "--rounds 1 --warmup 0 --processes 6 --quiet --ref-cache none --out " + dir + "/timed");
+  r = test::run_shadebench(
+      "run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-interpolated-distance,pixel --frames 2 "
+      "--rounds 1 --warmup 0 --processes 6 --quiet --ref-cache none --out " +
+      dir + "/timed");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const CsvTable t = parse_csv(test::read_file(dir + "/timed/results.csv"), "results.csv");
   const auto& row = t.rows.at(0);

@@ -2,8 +2,8 @@
 // and that a run pinned to one CPU runs there and says so in meta.json.
 #include <gtest/gtest.h>
 
-#include "harness/core/input_error.h"
 #include "harness/core/cpu_affinity.h"
+#include "harness/core/input_error.h"
 
 namespace shadebench {
 namespace {

@@ -66,8 +66,7 @@ TEST(Layout, TheCoreKnowsNoGl) {
     if (layer_of(file) == 0)
       for (const auto& inc : s.system)
         for (const char* gl : {"glad/", "EGL/", "GL/", "GLFW/", "OpenImageIO/"})
-          if (inc.rfind(gl, 0) == 0 && file != "harness/core/image_io_oiio.cpp")
-            ADD_FAILURE() << file << " includes <" << inc << ">";
+          if (inc.rfind(gl, 0) == 0 && file != "harness/core/image_io_oiio.cpp") ADD_FAILURE() << file << " includes <" << inc << ">";
 }
 
 TEST(Layout, NoIncludeCycles) {

@@ -31,7 +31,7 @@ TEST(LightCulling, TheInfluenceRadiusKeepsEveryDroppedTailWithinItsShare) {
   EXPECT_NEAR(1.3 / (1.0 + r * r), 1.0 / (255.0 * 4.0), 1e-9);
   Light ranged = point_light({0, 0, 0}, {1, 0, 1}, 1.0f);
   ranged.range = 2.5;
-  EXPECT_EQ(influence_radius(ranged, s, 4), 2.5);  // nothing lies beyond a range
+  EXPECT_EQ(influence_radius(ranged, s, 4), 2.5);                                            // nothing lies beyond a range
   EXPECT_TRUE(std::isinf(influence_radius(point_light({0, 0, 0}, {1, 0, 0}, 1.0f), s, 4)));  // no fall-off
   Light sun;
   sun.type = Light::Type::Directional, sun.position = {0, 1, 0};
@@ -60,8 +60,8 @@ TEST(LightCulling, EachObjectListsTheLightsThatReachIt) {
 
 // A camera at the origin looking down -z with a 90-degree field of view, near 1, far 100.
 TEST(LightCulling, ASphereOutsideTheViewIsNotDrawn) {
-  const glm::dmat4 vp = glm::perspective(glm::radians(90.0), 1.0, 1.0, 100.0) *
-                        glm::lookAt(glm::dvec3(0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+  const glm::dmat4 vp =
+      glm::perspective(glm::radians(90.0), 1.0, 1.0, 100.0) * glm::lookAt(glm::dvec3(0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
   EXPECT_TRUE(sphere_in_view(vp, {0, 0, -10}, 1.0));
   EXPECT_FALSE(sphere_in_view(vp, {0, 0, 10}, 1.0));     // behind the eye
   EXPECT_FALSE(sphere_in_view(vp, {0, 0, -200}, 1.0));   // beyond far

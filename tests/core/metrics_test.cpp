@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/core/metrics/image_metrics.h"
 #include "harness/core/image_io.h"
+#include "harness/core/metrics/image_metrics.h"
 #include "tests/support/scenes.h"
 
 namespace shadebench {
@@ -40,7 +40,7 @@ ImageRgbaF gradient(int w, int h) {
 TEST(Metrics, SiblingDifferenceCountsDifferingAndWorsenedPixels) {
   const ImageRgbaF ref = constant(4, 1, 0.5f, 0.5f, 0.5f);
   ImageRgbaF sib = ref, approx = ref;
-  sib.pixels[2 * 4 + 1] = 0.6f;                                   // green of pixel 2
+  sib.pixels[2 * 4 + 1] = 0.6f;                                       // green of pixel 2
   approx.pixels[1 * 4 + 0] = 0.51f, approx.pixels[3 * 4 + 2] = 0.9f;  // red of pixel 1, blue of pixel 3
   const SiblingDifference d = sibling_difference(approx, sib, ref, {1, 1, 1, 0}, 1.0 / 255.0);
   EXPECT_DOUBLE_EQ(d.differ_share, 2.0 / 3.0);
@@ -133,12 +133,12 @@ TEST_P(FixtureTest, AgreesWithIndependentImplementations) {
   EXPECT_NEAR(e.rmse, expected["rmse"].get<double>(), 1e-6);
   EXPECT_NEAR(e.psnr_db, expected["psnr_db"].get<double>(), 1e-6 * std::max(1.0, std::abs(expected["psnr_db"].get<double>())));
   EXPECT_NEAR(ssim_srgb_luma(tst, ref), expected["ssim_srgb_luma"].get<double>(), 1e-6);
-  EXPECT_NEAR(flip_ldr(ref, tst, expected["flip_ppd"].get<double>()), expected["flip_mean_ldr"].get<double>(), 1e-4);  // as the fixture README allows: FLIP.h computes in float32
+  EXPECT_NEAR(flip_ldr(ref, tst, expected["flip_ppd"].get<double>()), expected["flip_mean_ldr"].get<double>(),
+              1e-4);  // as the fixture README allows: FLIP.h computes in float32
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTest,
-                         ::testing::Values("gradient-noise", "checker-blur", "sphere-posterized", "gray-0.5-vs-0.6",
-                                           "black-vs-white"),
+                         ::testing::Values("gradient-noise", "checker-blur", "sphere-posterized", "gray-0.5-vs-0.6", "black-vs-white"),
                          [](const auto& p) {
                            std::string s = p.param;
                            for (char& c : s) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';

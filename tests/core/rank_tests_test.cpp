@@ -58,7 +58,7 @@ TEST(WilcoxonSignedRank, DropsZerosAndHandlesTiedMagnitudes) {
 }
 
 TEST(SmallestP, IsTheMostExtremeArrangement) {
-  EXPECT_NEAR(smallest_p_paired(13), 2.0 / 8192.0, 1e-15);   // all 13 differences one way
+  EXPECT_NEAR(smallest_p_paired(13), 2.0 / 8192.0, 1e-15);       // all 13 differences one way
   EXPECT_NEAR(smallest_p_unpaired(8, 8), 2.0 / 12870.0, 1e-15);  // 2 / C(16, 8)
   // Holm over 25 tests at 0.01 starts at 4e-4: 13 pairs reach it, 12 do not; 8 a side do, 7 do not.
   EXPECT_LT(smallest_p_paired(13), 0.01 / 25);

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/core/reference/reference_cache.h"
 #include "harness/core/metrics/image_metrics.h"
+#include "harness/core/reference/reference_cache.h"
 #include "harness/core/reference/reference_renderer.h"
-#include "scenes/tessellate.h"
 #include "scenes/generators.h"
 #include "scenes/scene_spec.h"
+#include "scenes/tessellate.h"
 #include "tests/support/scenes.h"
 
 namespace shadebench {
@@ -94,7 +94,7 @@ TEST(Reference, SupersamplingAveragesStratifiedSamples) {
   // Inside a flat-ish region both agree closely; along silhouettes the 4x4 image blends.
   double diff = 0.0;
   for (size_t i = 0; i < one.color.pixels.size(); ++i) diff = std::max(diff, std::abs(double(one.color.pixels[i]) - four.color.pixels[i]));
-  EXPECT_GT(diff, 0.01);                // edges differ
+  EXPECT_GT(diff, 0.01);                 // edges differ
   EXPECT_EQ(one.ids.ids, four.ids.ids);  // ids come from the pixel centre either way
 }
 
@@ -116,8 +116,8 @@ TEST(Reference, MeshesAreCastWithEmbreeAndAgreeWithTheExactSphere) {
   ReferenceImage a = render_reference(exact, lights, 96, 96, 1), b = render_reference(mesh, lights, 96, 96, 1);
   ErrorMetrics e = compare_images(b.color, b.ids, a.color, a.ids);
   EXPECT_GT(e.interior_pixels, 3000u);
-  EXPECT_GT(e.interior_psnr_db, 60.0);           // 128 rings: normals interpolated to ~1e-4
-  EXPECT_LT(e.coverage_mismatch_pixels, 40u);    // only along the polygonal silhouette
+  EXPECT_GT(e.interior_psnr_db, 60.0);         // 128 rings: normals interpolated to ~1e-4
+  EXPECT_LT(e.coverage_mismatch_pixels, 40u);  // only along the polygonal silhouette
 }
 
 TEST(ReferenceCache, RoundTripsAndRejectsTruncatedOrForeignFiles) {

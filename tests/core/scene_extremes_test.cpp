@@ -72,8 +72,8 @@ TEST(SceneFile, ExplicitLightsTakeNoLayoutScaling) {
 }
 
 TEST(SceneFile, MaterialsByObjectName) {
-  const SceneSpec spec = parse_scene_spec(
-      R"({"generator": "spheres", "materials": {"sphere4": {"shininess": 500, "diffuse": [0, 1, 0]}}})", "m.json", ".");
+  const SceneSpec spec =
+      parse_scene_spec(R"({"generator": "spheres", "materials": {"sphere4": {"shininess": 500, "diffuse": [0, 1, 0]}}})", "m.json", ".");
   const Scene s = build_scene(spec, 2000);
   EXPECT_FLOAT_EQ(s.objects[5].material.shininess, 500.0f);  // objects: ground, sphere0..8
   EXPECT_EQ(s.objects[5].material.diffuse, glm::vec3(0, 1, 0));
@@ -113,8 +113,8 @@ TEST(StressReference, AllowanceOfADirectionalDiffusePoint) {
   l.position = glm::dvec3(0, 0, 1);
   l.ambient = glm::dvec3(0.0);
   l.diffuse = l.specular = glm::dvec3(1.0);
-  const glm::dvec3 a = arithmetic_allowance(glm::dvec3(0, 0, -5), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), m, {l}, 0.0,
-                                            LightingTerms::Lambert, 0.0, 0.0);
+  const glm::dvec3 a =
+      arithmetic_allowance(glm::dvec3(0, 0, -5), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), m, {l}, 0.0, LightingTerms::Lambert, 0.0, 0.0);
   for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(a[c], 0.5 * 8.0 * std::ldexp(1.0, -24));
 }
 
@@ -154,7 +154,8 @@ namespace {
 TEST(ResolvedSceneFile, ReadsBackAtTheEdges) {
   const SceneSpec spec = parse_scene_spec(
       R"({"name": "tiny", "generator": "spheres", "triangles": 2000, "placement": {"offset": [1e9, -1e9, 3e8], "scale": 1e-5},
-          "lights": {"count": 3, "seed": 7}, "materials": {"sphere2": {"shininess": 1e4}}})", "tiny.json", ".");
+          "lights": {"count": 3, "seed": 7}, "materials": {"sphere2": {"shininess": 1e4}}})",
+      "tiny.json", ".");
   const Scene a = build_scene(spec, 2000);
   const auto la = scene_lights(spec, 3, a);
   const std::string text = resolved_scene_json(spec, a, 2000, la).dump(2);
@@ -187,14 +188,14 @@ TEST(ResolvedSceneFile, ReadsBackAtTheEdges) {
   // framed by its own camera can push the near plane under 1e-6: refused, naming the placement.
   const std::string dir = test::temp_dir("resolved-edges");
   std::ofstream(dir + "/t.obj") << "v 0 0 0\nv 0.0001 0 0\nv 0 0.0001 0\nf 1 2 3\n";
-  const SceneSpec mesh = parse_scene_spec(R"({"generator": "mesh", "params": {"file": "t.obj"}, "placement": {"scale": 1e-3}})",
-                                          dir + "/m.json", dir);
+  const SceneSpec mesh =
+      parse_scene_spec(R"({"generator": "mesh", "params": {"file": "t.obj"}, "placement": {"scale": 1e-3}})", dir + "/m.json", dir);
   try {
     (void)build_scene(mesh, 0);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("field 'placement': the generator's camera, placed, breaks camera.near's rule"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("field 'placement': the generator's camera, placed, breaks camera.near's rule"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -183,8 +183,7 @@ TEST(SpheresScene, NormalsAreUnitAndTrianglesFaceOutwards) {
 TEST(SphereTessellation, VerticesLieOnTheExactSphere) {
   Mesh m = tessellate_sphere(glm::vec3(1, 2, 3), 2.0f, 16);
   EXPECT_EQ(m.triangle_count(), 4u * 16 * 15);
-  for (size_t i = 0; i < m.positions.size(); ++i)
-    ASSERT_NEAR(glm::length(m.positions[i] - glm::vec3(1, 2, 3)), 2.0f, 1e-5f);
+  for (size_t i = 0; i < m.positions.size(); ++i) ASSERT_NEAR(glm::length(m.positions[i] - glm::vec3(1, 2, 3)), 2.0f, 1e-5f);
 }
 
 TEST(LightLayout, DeterministicForASeedAndStableAcrossCounts) {
@@ -198,7 +197,7 @@ TEST(LightLayout, DeterministicForASeedAndStableAcrossCounts) {
     EXPECT_EQ(a[i].diffuse, b[i].diffuse);
   }
   for (size_t i = 0; i < 8; ++i) {
-    EXPECT_EQ(eight[i].position, a[i].position);                   // light i does not move with N
+    EXPECT_EQ(eight[i].position, a[i].position);                    // light i does not move with N
     EXPECT_NEAR(eight[i].diffuse.x, a[i].diffuse.x * 8.0f, 1e-6f);  // colours scale by 1/N
   }
   LightRig other = spec.light_rig;
@@ -210,7 +209,7 @@ TEST(LightLayout, LightsSitAboveTheGroundOnTheCamerasSide) {
   SceneSpec spec = load_scene_spec("spheres");
   Scene s = build_scene(spec, 1000);
   for (const auto& l : layout_lights(spec.light_rig, 1024, s)) {
-    EXPECT_GT(l.position.y, 1.0f);                                // above the spheres' centres
+    EXPECT_GT(l.position.y, 1.0f);  // above the spheres' centres
     EXPECT_GT(glm::dot(l.position - glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)), -6.0);
     EXPECT_GT(l.attenuation.x + l.attenuation.y + l.attenuation.z, 0.0f);
   }

@@ -33,7 +33,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (!std::isfinite(uv.x) || !std::isfinite(uv.y) || uv.x < box.min.x || uv.x > box.max.x || uv.y < box.min.y || uv.y > box.max.y)
         std::abort();
     }
-  } catch (const shadebench::InputError&) {
-  }
+  } catch (const shadebench::InputError&) {}
   return 0;
 }

@@ -40,7 +40,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)run.cpu_count();
     shadebench::CompareOptions options;
     (void)shadebench::compare_runs(run, run, options).exit_status();
-  } catch (const shadebench::InputError&) {
-  }
+  } catch (const shadebench::InputError&) {}
   return 0;
 }

@@ -11,7 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     shadebench::parse_scene_spec(text, "fuzz.json", "/nonexistent-fuzz-folder");
-  } catch (const shadebench::InputError&) {
-  }
+  } catch (const shadebench::InputError&) {}
   return 0;
 }

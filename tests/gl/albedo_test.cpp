@@ -2,8 +2,8 @@
 // reference.
 #include <gtest/gtest.h>
 
-#include "harness/core/metrics/image_metrics.h"
 #include "harness/core/image_io.h"
+#include "harness/core/metrics/image_metrics.h"
 #include "harness/core/reference/reference_renderer.h"
 #include "scenes/scene_spec.h"
 #include "tests/support/gl.h"
@@ -68,8 +68,7 @@ TEST(Albedo, GlAndTheReferenceSampleTheSameTexels) {
   ReferenceImage mirrored = ref;
   for (int y = 0; y < 129; ++y)
     for (int x = 0; x < 129; ++x)
-      for (int c = 0; c < 4; ++c)
-        mirrored.color.pixels[(y * 129 + x) * 4 + c] = ref.color.pixels[((128 - y) * 129 + x) * 4 + c];
+      for (int c = 0; c < 4; ++c) mirrored.color.pixels[(y * 129 + x) * 4 + c] = ref.color.pixels[((128 - y) * 129 + x) * 4 + c];
   EXPECT_LT(compare_images(mirrored.color, ref.ids, ref.color, ref.ids).interior_psnr_db, 30.0);
 }
 

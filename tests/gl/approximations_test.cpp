@@ -76,8 +76,8 @@ TEST(Approximations, UngatedSpecularLightsTheFaceTurnedAway) {
 TEST(Approximations, AnUnnormalisedNormalIsShort) {
   Scene s = test::quad_scene(16);
   const float a = 0.5f;
-  s.objects[0].mesh.normals = {glm::normalize(glm::vec3(-a, -a, 1)), glm::normalize(glm::vec3(a, -a, 1)), glm::normalize(glm::vec3(a, a, 1)),
-                               glm::normalize(glm::vec3(-a, a, 1))};
+  s.objects[0].mesh.normals = {glm::normalize(glm::vec3(-a, -a, 1)), glm::normalize(glm::vec3(a, -a, 1)),
+                               glm::normalize(glm::vec3(a, a, 1)), glm::normalize(glm::vec3(-a, a, 1))};
   const auto lights = test::quad_lights({0, 0, 2});
   EXPECT_NEAR(at(test::render_variant("pixel-no-renormalize", s, lights, kSize), 32, 32), 0.19087122879805304, kFloat);
   EXPECT_NEAR(at(test::render_variant("pixel", s, lights, kSize), 32, 32), 0.32, kFloat);
@@ -95,7 +95,6 @@ TEST(Approximations, FlatShadesWithTheFacesNormal) {
   EXPECT_NEAR(at(test::render_variant("pixel", s, lights, kSize), 32, 32), 0.21777411037998484, kFloat);
   EXPECT_NEAR(at(test::render_variant("flat", test::quad_scene(16), lights, kSize), 32, 32), 0.32, kFloat);
 }
-
 
 // The matched exponent: the off-axis light of the first test, s = 16, Phong at the searched p (a quarter
 // of s by the rule of thumb): A + S (2 / sqrt 5)^p with A = 0.1812189 and S = att Ls Ms = 0.0890727.

@@ -27,7 +27,7 @@ TEST(Calibration, ItsSphereIsTheSphereOfItsConstants) {
   ASSERT_EQ(v.size(), triangles * 3 * 6);
   for (size_t i = 0; i < v.size(); i += 6) {
     const float r = std::sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]);
-    ASSERT_NEAR(r, 0.8f, 1e-6f);  // on the sphere of radius 0.8
+    ASSERT_NEAR(r, 0.8f, 1e-6f);                                                    // on the sphere of radius 0.8
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(v[i + 3 + k], v[i + k] / 0.8f, 1e-6f);  // the exact normal
   }
 }

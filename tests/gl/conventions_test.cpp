@@ -125,8 +125,8 @@ TEST(Conventions, AFarSceneRendersLikeOneAtTheOrigin) {
 TEST(Conventions, GuardsAreCompiledWhereTheSceneCanReachTheirTrap) {
   test::egl();
   auto guards = [](const Scene& s, const std::vector<Light>& lights, bool all) {
-    RenderSwitches sw;
-    sw.all_guards = all;
+    FrameOptions sw;
+    sw.switches.all_guards = all;
     return render_scored_frame(*find_variant("pixel"), s, lights, kSize, kSize, sw).stats.guards;
   };
   Scene s = bare_quad(16.0f, 0.5f);

@@ -23,8 +23,8 @@ float max_abs_difference(const ImageRgbaF& a, const ImageRgbaF& b) {
 ScoredFrame render(const char* variant, const Scene& s, const std::vector<Light>& lights, int w, int h, bool cull, bool frustum,
                    DrawPath path = DrawPath::Arrays) {
   test::egl();
-  RenderSwitches sw;
-  sw.cull_lights = cull, sw.frustum_cull = frustum, sw.draw_path = path;
+  FrameOptions sw;
+  sw.switches.cull_lights = cull, sw.switches.frustum_cull = frustum, sw.draw_path = path;
   return render_scored_frame(*find_variant(variant), s, lights, w, h, sw);
 }
 

@@ -18,7 +18,8 @@ struct Loop {
   std::vector<FrameTime> out;
   int draws = 0;
   double run(const FrameBudget& b, ClockKind clock = ClockKind::Wall) {
-    return measure_frames(target, [this](int) { ++draws; }, clock, b, next, out, std::chrono::steady_clock::now());
+    return measure_frames(
+        target, [this](int) { ++draws; }, clock, b, next, out, std::chrono::steady_clock::now());
   }
 };
 

@@ -73,7 +73,8 @@ float bilinear_red(const BakedLightmap& m, glm::vec3 c) {
   auto at = [&](int u, int v) {
     return static_cast<double>(texel_at(m, static_cast<int>(c.z), std::clamp(u, 0, m.width - 1), std::clamp(v, 0, m.height - 1))[0]);
   };
-  return static_cast<float>((1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) + a * b * at(i + 1, j + 1));
+  return static_cast<float>((1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) +
+                            a * b * at(i + 1, j + 1));
 }
 
 // Sampled bilinearly along every border of both charts (and just inside), the black chart reads 0 and
@@ -89,16 +90,19 @@ TEST(Lightmap, TwoChartsSampledAlongTheirBordersShowNoColourOfTheOther) {
     for (int o = 0; o < 2; ++o)
       for (int k = 0; k <= 400; ++k) {
         const double t = k / 400.0;
-        for (glm::dvec2 uv : {glm::dvec2(t, 0), glm::dvec2(t, 1), glm::dvec2(0, t), glm::dvec2(1, t), glm::dvec2(t, 1e-3), glm::dvec2(1e-3, t)}) {
+        for (glm::dvec2 uv :
+             {glm::dvec2(t, 0), glm::dvec2(t, 1), glm::dvec2(0, t), glm::dvec2(1, t), glm::dvec2(t, 1e-3), glm::dvec2(1e-3, t)}) {
           const float v = bilinear_red(m, atlas.coordinate(o, 0, uv));
-          if (o == 0) ASSERT_EQ(v, 0.0f) << uv.x << "," << uv.y;
-          else ASSERT_NEAR(v, 1.0f, 1e-6f) << uv.x << "," << uv.y;
+          if (o == 0)
+            ASSERT_EQ(v, 0.0f) << uv.x << "," << uv.y;
+          else
+            ASSERT_NEAR(v, 1.0f, 1e-6f) << uv.x << "," << uv.y;
         }
       }
   }
   test::egl();
-  RenderSwitches sw;
-  sw.lightmap_density = 3.0;  // few, large texels: a bleed would cover whole pixels
+  FrameOptions sw;
+  sw.choices.lightmap_density = 3.0;  // few, large texels: a bleed would cover whole pixels
   const ScoredFrame f = render_scored_frame(*find_variant("lightmap"), s, dark_light(), 96, 96, sw);
   size_t seen[2] = {0, 0};
   for (size_t p = 0; p < f.ids.ids.size(); ++p) {
@@ -106,8 +110,10 @@ TEST(Lightmap, TwoChartsSampledAlongTheirBordersShowNoColourOfTheOther) {
     if (id < 0) continue;
     ++seen[id];
     const float r = f.color.pixels[p * 4];
-    if (id == 0) ASSERT_LE(r, 1e-6f) << p;
-    else ASSERT_NEAR(r, 1.0f, 2e-3f) << p;  // RGBA16F holds 1 within 2^-11
+    if (id == 0)
+      ASSERT_LE(r, 1e-6f) << p;
+    else
+      ASSERT_NEAR(r, 1.0f, 2e-3f) << p;  // RGBA16F holds 1 within 2^-11
   }
   EXPECT_GT(seen[0], 500u);
   EXPECT_GT(seen[1], 500u);
@@ -168,7 +174,9 @@ TEST(Lightmap, TheRingExtendsTheSlopeAndTurnedChartsMapOntoTheirTexels) {
       const glm::ivec2 xy = c.texel(i, j);
       return (static_cast<size_t>(c.page) * m.height + xy.y) * m.width + xy.x;
     };
-    auto covered = [&](int i, int j) { return i >= 0 && j >= 0 && i < c.w && j < c.h && c.triangle[static_cast<size_t>(j) * c.w + i] >= 0; };
+    auto covered = [&](int i, int j) {
+      return i >= 0 && j >= 0 && i < c.w && j < c.h && c.triangle[static_cast<size_t>(j) * c.w + i] >= 0;
+    };
     for (int j = 0; j < c.h; ++j)
       for (int i = 0; i < c.w; ++i)
         if (covered(i, j)) {
@@ -245,7 +253,9 @@ TEST(Lightmap, AShadowedTexelBehindABoxIsExactlyTheAmbientTerm) {
   s.objects.push_back(plane("box-z+", {0, 0.5, 0.5}, {0, 1, 0}, {1, 0, 0}, 0.5, 0.5, ma, md));
   s.objects.push_back(plane("box-z-", {0, 0.5, -0.5}, {1, 0, 0}, {0, 1, 0}, 0.5, 0.5, ma, md));
   for (const SceneObject& o : s.objects)  // each side faces away from the box's centre
-    if (o.name != "floor") ASSERT_GT(glm::dot(std::get<AnalyticRectangle>(o.surface).normal, o.origin - glm::dvec3(0, 0.5, 0)), 0.0) << o.name;
+    if (o.name != "floor") {
+      ASSERT_GT(glm::dot(std::get<AnalyticRectangle>(o.surface).normal, o.origin - glm::dvec3(0, 0.5, 0)), 0.0) << o.name;
+    }
   s.global_ambient = glm::vec3(0.2f);
   s.min_light_distance = 1e-5;
   s.shadows = true;
@@ -341,7 +351,8 @@ TEST(Lightmap, TheBunnysChartsNeitherFlipNorOverlap) {
       for (int k = 0; k < 3; ++k) q[k] = glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]);
       const double area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
       ASSERT_GT(area, 0.0) << "chart " << c << " triangle " << t << " flips";
-      const glm::dvec2 lo = (glm::min(q[0], glm::min(q[1], q[2])) - box.min) / step, hi = (glm::max(q[0], glm::max(q[1], q[2])) - box.min) / step;
+      const glm::dvec2 lo = (glm::min(q[0], glm::min(q[1], q[2])) - box.min) / step,
+                       hi = (glm::max(q[0], glm::max(q[1], q[2])) - box.min) / step;
       for (int j = std::max(0, static_cast<int>(lo.y) - 1); j < std::min(ny, static_cast<int>(hi.y) + 1); ++j)
         for (int i = std::max(0, static_cast<int>(lo.x) - 1); i < std::min(nx, static_cast<int>(hi.x) + 1); ++i) {
           const glm::dvec2 p = box.min + glm::dvec2((i + 0.5) * step, (j + 0.5) * step);

@@ -69,8 +69,8 @@ TEST(VariantLightPaths, CopiesOfALightGiveItsValueThroughBothPaths) {
   const struct {
     const char* variant;
     double expected, tolerance;
-  } cases[] = {{"pixel", 0.32, 4e-6}, {"vertex", 0.170046976458311, 4e-6}, {"simple", 0.15448119830924947, 4e-6},
-               {"lightmap", 0.22, 1.5e-4}};
+  } cases[] = {
+      {"pixel", 0.32, 4e-6}, {"vertex", 0.170046976458311, 4e-6}, {"simple", 0.15448119830924947, 4e-6}, {"lightmap", 0.22, 1.5e-4}};
   for (int n : {8, 12}) {
     Light one = test::quad_lights({0, 0, 2})[0];
     one.ambient /= static_cast<float>(n), one.diffuse /= static_cast<float>(n), one.specular /= static_cast<float>(n);

@@ -18,8 +18,8 @@ ImageRgbaF render_variant(const std::string& name, const Scene& scene, const std
   egl();
   const VariantInfo* info = find_variant(name);
   if (!info) throw std::runtime_error("no variant " + name);
-  RenderSwitches sw;
-  sw.specialization = specialization;
+  FrameOptions sw;
+  sw.choices.specialization = specialization;
   return render_scored_frame(*info, scene, lights, size, size, sw).color;
 }
 

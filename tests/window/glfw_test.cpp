@@ -29,8 +29,10 @@ TEST(GlfwContext, ClearsToAKnownColourAndReadsItBack) {
 
 TEST(GlfwContext, RunsTheSweepInAWindowContext) {
   const std::string out = test::temp_dir("glfw") + "/run";
-  auto r = test::run_shadebench("run --backend glfw --triangles 1e3 --lights 1 --size 64x36 --variants pixel --frames 2 "
-                                "--min-time 0 --rounds 1 --quiet --ref-cache none --out " + out);
+  auto r = test::run_shadebench(
+      "run --backend glfw --triangles 1e3 --lights 1 --size 64x36 --variants pixel --frames 2 "
+      "--min-time 0 --rounds 1 --quiet --ref-cache none --out " +
+      out);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_NE(test::read_file(out + "/results.csv").find(",glfw,"), std::string::npos);
 }

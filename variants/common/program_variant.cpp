@@ -64,6 +64,10 @@ std::string varying_budget_reason(size_t lights, double per_light, size_t fixed)
          std::to_string(vectors) + " (GL_MAX_VARYING_VECTORS)";
 }
 
+std::string ProgramVariant::unsupported_reason(const Scene&, size_t lights) const {
+  return spec_.varyings_per_light > 0 ? varying_budget_reason(lights, spec_.varyings_per_light, spec_.fixed_varyings) : std::string();
+}
+
 ProgramVariant::~ProgramVariant() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (frame_block_) glDeleteBuffers(1, &frame_block_);
@@ -81,12 +85,11 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
   std::vector<int> visible;
   const std::vector<BoundingSphere> bounds = object_bounds(s);
   for (int o = 0; o < objects; ++o)
-    if (!scene.frustum_cull ||
-        sphere_in_view(glm::dmat4(scene.view_projection), bounds[static_cast<size_t>(o)].center - scene.frame_origin,
-                       bounds[static_cast<size_t>(o)].radius))
+    if (!scene.switches.frustum_cull || sphere_in_view(glm::dmat4(scene.view_projection), bounds[static_cast<size_t>(o)].center - scene.frame_origin,
+                                              bounds[static_cast<size_t>(o)].radius))
       visible.push_back(o);
   // Light culling needs the lights in a buffer (uniform) and a program that reads them.
-  const bool can_cull = scene.cull_lights && reads_lights() && scene.specialization == Specialization::Uniform;
+  const bool can_cull = scene.switches.cull_lights && reads_lights() && scene.choices.specialization == Specialization::Uniform;
   const auto lists = light_lists(s, bounds, scene.light_list, can_cull);
   culled_lights_ = false;
   for (int o : visible) culled_lights_ = culled_lights_ || lists[static_cast<size_t>(o)].size() < all;
@@ -95,10 +98,10 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
 
   auto build = [&](const ShaderDefines& d) {
     Batch b;
-    ProgramCache::Lookup timed = build_program(scene.programs, vert_, frag_, d);
+    ProgramCache::Lookup timed = build_program(scene.programs, spec_.vert, spec_.frag, d);
     ShaderDefines scored_defines = d;
     scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
-    ProgramCache::Lookup scored = build_program(scene.programs, vert_, frag_, scored_defines);
+    ProgramCache::Lookup scored = build_program(scene.programs, spec_.vert, spec_.frag, scored_defines);
     b.timed = timed.program, b.scored = scored.program;
     stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
     stats.programs += 2, stats.programs_from_cache += size_t(timed.hit) + size_t(scored.hit);
@@ -149,8 +152,11 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
   for (int o : visible) shaded += stats.lights_per_object[static_cast<size_t>(o)];
   std::snprintf(note, sizeof note, "%zu of %d objects drawn, %.3g lights per object (%s), %zu program%s", visible.size(), objects,
                 visible.empty() ? 0.0 : static_cast<double>(shaded) / static_cast<double>(visible.size()),
-                culled_lights_ ? "culled" : !reads_lights() ? "none read" : can_cull ? "none culled" : "culling off", batches_.size(),
-                batches_.size() == 1 ? "" : "s");
+                culled_lights_    ? "culled"
+                : !reads_lights() ? "none read"
+                : can_cull        ? "none culled"
+                                  : "culling off",
+                batches_.size(), batches_.size() == 1 ? "" : "s");
   stats.draw_note = note;
 }
 
@@ -167,9 +173,9 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &block_bytes);
   const size_t material_bytes = static_cast<size_t>(scene.geometry.object_count()) * 48;  // MaterialBlock, std140
   if (material_bytes > static_cast<size_t>(block_bytes))
-    throw std::runtime_error(std::to_string(scene.geometry.object_count()) + " objects' materials need " +
-                             std::to_string(material_bytes) + " bytes of uniform block, more than this GL's " +
-                             std::to_string(block_bytes) + " (GL_MAX_UNIFORM_BLOCK_SIZE)");
+    throw std::runtime_error(std::to_string(scene.geometry.object_count()) + " objects' materials need " + std::to_string(material_bytes) +
+                             " bytes of uniform block, more than this GL's " + std::to_string(block_bytes) +
+                             " (GL_MAX_UNIFORM_BLOCK_SIZE)");
   cull_ = scene.scene.cull_back_faces;
   // A program that reads no lights gets no light defines: its source, and so its cache key, is the same
   // whatever the lights.
@@ -184,13 +190,13 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   const Scene& s = scene.scene;
   // The margin covers float's error in the GPU's frame (1e-5 of its distance from the scene, and more).
   const Bounds b = scene_bounds(s);
-  const double margin = 2.0 * s.min_light_distance + 1e-5 * (glm::length(scene.frame_origin - b.center()) +
-                                                             glm::length(s.camera.position - b.center()) + b.radius());
-  if (lights && (scene.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin))) {
+  const double margin = 2.0 * s.min_light_distance +
+                        1e-5 * (glm::length(scene.frame_origin - b.center()) + glm::length(s.camera.position - b.center()) + b.radius());
+  if (lights && (scene.switches.all_guards || lights_can_reach_surfaces(s, scene.light_list, margin))) {
     defines.push_back({"GUARD_MIN_LIGHT_DISTANCE", "1"});
     stats.guards += "min-light-distance;";
   }
-  if (scene.all_guards || scene.geometry.normals_can_vanish()) {
+  if (scene.switches.all_guards || scene.geometry.normals_can_vanish()) {
     defines.push_back({"GUARD_VANISHING_NORMALS", "1"});
     stats.guards += "vanishing-normals;";
   }
@@ -198,7 +204,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   // --specialize constant folds every light's and material's value into the program; `uniform` (the
   // default) reads them from the blocks, so that its defines carry counts and feature flags only.
   const std::vector<float> exponents = specular_exponents(s, stats);
-  if (reads_lights() && scene.specialization == Specialization::Constant) {
+  if (reads_lights() && scene.choices.specialization == Specialization::Constant) {
     if (!scene.light_list.empty()) defines.push_back({"LIGHTS_CONSTANT", lights_literal(scene.light_list, scene.frame_origin)});
     defines.push_back({"MATERIALS_CONSTANT", materials_literal(s, exponents)});
   } else if (!exponents.empty()) {
@@ -207,7 +213,7 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
     glBindBuffer(GL_UNIFORM_BUFFER, own_materials_);
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(block.size() * sizeof(float)), block.data(), GL_STATIC_DRAW);
   }
-  defines.insert(defines.end(), fixed_.begin(), fixed_.end());
+  defines.insert(defines.end(), spec_.defines.begin(), spec_.defines.end());
   add_defines(scene, defines);
 
   plan_draws(scene, defines, stats);
@@ -223,10 +229,10 @@ void ProgramVariant::prepare(const SceneGpu& scene, PrepareStats& stats) {
   glGenBuffers(1, &frame_block_);
   glBindBuffer(GL_UNIFORM_BUFFER, frame_block_);
   glBufferData(GL_UNIFORM_BUFFER, sizeof frame, &frame, GL_STATIC_DRAW);
-  if (scene.geometry.has_albedo()) attributes_ |= kUseUv;
+  if (scene.geometry.has_albedo()) spec_.attributes |= kUseUv;
   glGenVertexArrays(1, &vao_);
   // A single-object scene compiles the object index away (variants/common/object_vert.glsl).
-  scene.geometry.bind_attributes(vao_, scene.geometry.object_count() > 1 ? attributes_ : attributes_ & ~kUseObject);
+  scene.geometry.bind_attributes(vao_, scene.geometry.object_count() > 1 ? spec_.attributes : spec_.attributes & ~kUseObject);
   prepare_extra(scene, stats);
 }
 
@@ -238,7 +244,10 @@ void ProgramVariant::draw(Pass pass, int /*frame_index*/) {
   if (own_materials_) glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialsBinding, own_materials_);
   bind_extra();
   glEnable(GL_DEPTH_TEST);
-  if (cull_) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+  if (cull_)
+    glEnable(GL_CULL_FACE);
+  else
+    glDisable(GL_CULL_FACE);
   for (const Batch& b : batches_) {
     glUseProgram(pass == Pass::Timed ? b.timed->id() : b.scored->id());
     if (whole_scene_) {

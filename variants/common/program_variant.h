@@ -16,12 +16,22 @@ namespace shadebench {
 // GL_MAX_VARYING_VECTORS under `lights` lights; else the one line that says it does not.
 std::string varying_budget_reason(size_t lights, double per_light, size_t fixed);
 
+// What a program variant draws with: its shader files, the attributes they read, its own defines (an
+// approximation's one change from its exact sibling) and, for shaders that pass varyings per light, how
+// many (a case past GL_MAX_VARYING_VECTORS is skipped).
+struct ProgramSpec {
+  std::string vert, frag;
+  unsigned attributes = kUsePosition | kUseNormal | kUseObject;
+  ShaderDefines defines = {};
+  double varyings_per_light = 0.0;  // 0: the shaders pass none per light
+  size_t fixed_varyings = 0;
+};
+
 class ProgramVariant : public Variant {
  public:
-  // `fixed`: defines of the variant itself (an approximation's one change: variants/pixel-phong/...).
-  ProgramVariant(std::string vert, std::string frag, unsigned attributes, ShaderDefines fixed = {})
-      : vert_(std::move(vert)), frag_(std::move(frag)), attributes_(attributes), fixed_(std::move(fixed)) {}
+  explicit ProgramVariant(ProgramSpec spec) : spec_(std::move(spec)) {}
   ~ProgramVariant() override;
+  std::string unsupported_reason(const Scene&, size_t lights) const override;
   void prepare(const SceneGpu& scene, PrepareStats& stats) override;
   void draw(Pass pass, int frame_index) override;
 
@@ -54,11 +64,9 @@ class ProgramVariant : public Variant {
   void plan_draws(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats);
   void draw_range(GLint first, GLsizei count) const;
 
-  std::string vert_, frag_;
-  unsigned attributes_;
-  ShaderDefines fixed_;
+  ProgramSpec spec_;
   std::vector<Batch> batches_;
-  bool whole_scene_ = true;    // one draw of everything (nothing culled)
+  bool whole_scene_ = true;     // one draw of everything (nothing culled)
   bool culled_lights_ = false;  // per-object light ranges from culled_lights_buffer_
   // Frustum culling without light culling: one multi-draw of the visible objects.
   std::vector<GLint> visible_first_;

@@ -109,8 +109,7 @@ AtlasChart raster_chart(const SceneObject& o, int object, uint32_t chart, const 
   const Mesh& m = o.mesh;
   for (uint32_t t : triangles) {
     glm::dvec2 q[3];
-    for (int k = 0; k < 3; ++k)
-      q[k] = (glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]) - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasRing);
+    for (int k = 0; k < 3; ++k) q[k] = (glm::dvec2(m.chart_uvs[m.indices[3 * t + k]]) - c.uv_min) * c.uv_scale + glm::dvec2(kAtlasRing);
     rasterise(c, best, static_cast<int32_t>(t), q);
   }
   // The footprint: covered texels grown by the ring (Chebyshev distance).
@@ -155,8 +154,8 @@ Profile turned(const Profile& p, int h) {
 // drops to the lowest place its footprint's column profile allows above what is packed (no footprints
 // overlap), the fewest empty texels under it breaking ties; a chart that would pass the page's top
 // starts a new page. Returns the tallest page's height.
-int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, const std::vector<size_t>& order, int width,
-         int stride, int& pages) {
+int pack(std::vector<AtlasChart>& charts, const std::vector<Profile>& profiles, const std::vector<size_t>& order, int width, int stride,
+         int& pages) {
   std::vector<int> heights(static_cast<size_t>(width), 0);
   int page = 0, tallest = 0, page_height = 0;
   for (size_t idx : order) {
@@ -267,8 +266,8 @@ Atlas build_atlas(const Scene& scene, double requested) {
     atlas.requested_density = requested;
     if (atlas.pages <= kMaxPages) return atlas;
     if (attempt == 4)
-      throw std::runtime_error("the lightmap needs " + std::to_string(atlas.pages) + " pages of " + std::to_string(kMaxAtlasSide) + "^2 at " +
-                               std::to_string(fit) + " texels per unit, more than " + std::to_string(kMaxPages));
+      throw std::runtime_error("the lightmap needs " + std::to_string(atlas.pages) + " pages of " + std::to_string(kMaxAtlasSide) +
+                               "^2 at " + std::to_string(fit) + " texels per unit, more than " + std::to_string(kMaxPages));
     fit *= 0.7;
   }
 }

@@ -25,16 +25,16 @@ constexpr int kAtlasRing = kAtlasPadding / 2;
 // texel bakes, and where its box lies in the atlas.
 struct AtlasChart {
   int object = 0;
-  uint32_t chart = 0;     // the object's chart (Mesh::chart_ids)
-  int w = 0, h = 0;       // the box, its ring included
+  uint32_t chart = 0;  // the object's chart (Mesh::chart_ids)
+  int w = 0, h = 0;    // the box, its ring included
   // chart coordinate -> box texel coordinate (texel (i, j) spans [i, i + 1] x [j, j + 1]):
   // (uv - uv_min) * uv_scale + kAtlasRing.
   glm::dvec2 uv_min{0.0}, uv_scale{1.0};
-  std::vector<int32_t> triangle;  // per box texel: the object's triangle it bakes, -1 where none touches
-  std::vector<glm::vec3> bary;    // the sample's barycentrics (the texel centre, or the nearest point inside)
-  std::vector<uint8_t> footprint; // covered texels and their ring (what packing keeps apart)
-  int x = 0, y = 0, page = 0;     // the box's corner in the atlas
-  bool turned = false;            // placed turned by 180 degrees
+  std::vector<int32_t> triangle;   // per box texel: the object's triangle it bakes, -1 where none touches
+  std::vector<glm::vec3> bary;     // the sample's barycentrics (the texel centre, or the nearest point inside)
+  std::vector<uint8_t> footprint;  // covered texels and their ring (what packing keeps apart)
+  int x = 0, y = 0, page = 0;      // the box's corner in the atlas
+  bool turned = false;             // placed turned by 180 degrees
   size_t covered() const;
   glm::ivec2 texel(int i, int j) const;  // where box texel (i, j) lies on its page
 };

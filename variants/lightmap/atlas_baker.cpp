@@ -92,9 +92,9 @@ class AtlasBaker : public LightmapBaker {
         }
         // The reference's model and trap rules, without specular; the eye only sets the frame.
         const glm::dvec3 p = sp.p - eye;
-        const glm::dvec3 col = shade_model<double>(p, sp.n, glm::normalize(-p), o.material, g, frames[static_cast<size_t>(c.object)],
-                                                   scene.min_light_distance, LightingTerms::Lambert, glm::dvec3(1.0),
-                                                   caster ? lit.data() : nullptr);
+        const glm::dvec3 col =
+            shade_model<double>(p, sp.n, glm::normalize(-p), o.material, g, frames[static_cast<size_t>(c.object)], scene.min_light_distance,
+                                LightingTerms::Lambert, glm::dvec3(1.0), caster ? lit.data() : nullptr);
         const glm::ivec2 xy = c.texel(i, j);
         const size_t at = (static_cast<size_t>(c.page) * atlas.height + xy.y) * atlas.width + xy.x;
         out.rgba[at * 4 + 0] = static_cast<float>(col.x);
@@ -109,7 +109,8 @@ class AtlasBaker : public LightmapBaker {
     for (size_t o = 0; o < scene.objects.size(); ++o) {
       const Mesh& m = scene.objects[o].mesh;
       for (size_t v = 0; v < m.positions.size(); ++v)
-        out.coordinates.push_back(atlas.coordinate(static_cast<int>(o), m.chart_ids.empty() ? 0 : m.chart_ids[v], glm::dvec2(m.chart_uvs[v])));
+        out.coordinates.push_back(
+            atlas.coordinate(static_cast<int>(o), m.chart_ids.empty() ? 0 : m.chart_ids[v], glm::dvec2(m.chart_uvs[v])));
     }
     return out;
   }

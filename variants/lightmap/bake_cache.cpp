@@ -9,7 +9,8 @@
 namespace shadebench {
 namespace {
 constexpr uint32_t kBakeVersion = 6;
-constexpr float kPagePeak = 32768.0f;  // what a page's largest value is stored as (half floats reach 65504)  // bump when the baker's output changes: invalidates cached bakes
+constexpr float kPagePeak = 32768.0f;  // what a page's largest value is stored as (half floats reach 65504)  // bump when the baker's
+                                       // output changes: invalidates cached bakes
 
 struct Hasher {
   uint64_t h = 0xcbf29ce484222325ull;

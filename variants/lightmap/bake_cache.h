@@ -25,8 +25,8 @@ struct LightmapView {
   int width = 0, height = 0, pages = 0;
   double density = 0.0;  // as built
   size_t covered_texels = 0, shadow_rays = 0;
-  const float* scales = nullptr;   // pages
-  const float* rgb = nullptr;      // pages * height * width * 3
+  const float* scales = nullptr;  // pages
+  const float* rgb = nullptr;     // pages * height * width * 3
   const glm::vec3* coordinates = nullptr;
   size_t coordinate_count = 0;
   double utilization() const;

@@ -17,8 +17,8 @@ struct BakedLightmap {
   std::vector<uint8_t> coverage;
   // Per vertex of every object, object after object: its lightmap coordinate (s, t, page).
   std::vector<glm::vec3> coordinates;
-  size_t covered_texels = 0;  // texels some triangle touches
-  size_t shadow_rays = 0;     // cast by the bake (0 without shadows)
+  size_t covered_texels = 0;   // texels some triangle touches
+  size_t shadow_rays = 0;      // cast by the bake (0 without shadows)
   double utilization() const;  // covered texels over the pages' texels (xatlas's definition)
 };
 

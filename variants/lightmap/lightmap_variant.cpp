@@ -18,8 +18,8 @@ namespace {
 class LightmapVariant : public ProgramVariant {
  public:
   explicit LightmapVariant(bool specular)
-      : ProgramVariant("variants/lightmap/lightmap.vert", "variants/lightmap/lightmap.frag",
-                       kUsePosition | kUseObject | (specular ? kUseNormal : 0u)),
+      : ProgramVariant(ProgramSpec{"variants/lightmap/lightmap.vert", "variants/lightmap/lightmap.frag",
+                                   kUsePosition | kUseObject | (specular ? kUseNormal : 0u)}),
         specular_(specular) {}
   ~LightmapVariant() override {
     if (texture_) glDeleteTextures(1, &texture_);
@@ -41,15 +41,15 @@ class LightmapVariant : public ProgramVariant {
     // The bake (or, on a hit, the load), not the copy into the cache that a miss then writes.
     stats.bake_ms = std::chrono::duration<double, std::milli>(t1 - t0).count() - store_ms;
     stats.atlas_utilization = map.utilization();
-    if (map.density < scene.lightmap_density) {
+    if (map.density < scene.choices.lightmap_density) {
       char note[160];
       std::snprintf(note, sizeof note, "density lowered from %g to %.4g texels per unit (4 pages of 4096^2 hold no more)",
-                    scene.lightmap_density, map.density);
+                    scene.choices.lightmap_density, map.density);
       stats.bake_note += std::string(stats.bake_note.empty() ? "" : "; ") + note;
     }
     stats.lightmap_texels = static_cast<size_t>(map.width) * map.height * map.pages;
 
-    const GLenum format = scene.lightmap_float32 ? GL_RGBA32F : GL_RGBA16F;
+    const GLenum format = scene.switches.lightmap_float32 ? GL_RGBA32F : GL_RGBA16F;
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_);
     glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, format, map.width, map.height, map.pages);
@@ -88,7 +88,7 @@ class LightmapVariant : public ProgramVariant {
     glBindVertexArray(0);
     glFinish();
     stats.upload_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-    stats.texture_bytes = stats.lightmap_texels * (scene.lightmap_float32 ? 16 : 8);
+    stats.texture_bytes = stats.lightmap_texels * (scene.switches.lightmap_float32 ? 16 : 8);
     stats.geometry_bytes += coords.size() * sizeof(glm::vec4);
   }
   void bind_extra() const override {
@@ -99,7 +99,7 @@ class LightmapVariant : public ProgramVariant {
  private:
   // From the run's bake cache when it holds this bake, else baked, packed and stored there.
   std::shared_ptr<const Blob> bake_or_load(const SceneGpu& scene, PrepareStats& stats, double& store_ms) const {
-    const auto baker = make_atlas_baker(scene.lightmap_density);
+    const auto baker = make_atlas_baker(scene.choices.lightmap_density);
     auto bake = [&] {
       const auto t0 = std::chrono::steady_clock::now();
       const BakedLightmap map = baker->bake(scene.scene, scene.light_list);
@@ -114,7 +114,7 @@ class LightmapVariant : public ProgramVariant {
       return pack_lightmap(map);
     };
     if (!scene.bakes) return bake();
-    const uint64_t key = bake_key(scene.scene, scene.light_list, scene.lightmap_density);
+    const uint64_t key = bake_key(scene.scene, scene.light_list, scene.choices.lightmap_density);
     if (auto bytes = scene.bakes->load(key, "sblm"))
       if (view_lightmap(*bytes)) {
         stats.bake_cache = "hit";

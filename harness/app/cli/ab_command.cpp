@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "harness/app/cli/compare_command.h"
-#include "harness/app/compare/samples.h"
 #include "harness/app/cli/run_options.h"
+#include "harness/app/compare/samples.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_lock.h"
 #include "harness/app/sweep/processes.h"
@@ -44,7 +44,8 @@ void same_configuration(const std::string& a, const std::string& b) {
     const nlohmann::json& other = side == &ca ? cb : ca;
     for (auto it = side->begin(); it != side->end(); ++it)
       if (!other.contains(it.key()))
-        throw InputError("ab: the two builds record different configurations ('" + it.key() + "' in one only): both must be "
+        throw InputError("ab: the two builds record different configurations ('" + it.key() +
+                         "' in one only): both must be "
                          "versions that measure the same protocol");
   }
   for (auto it = ca.begin(); it != ca.end(); ++it)
@@ -91,8 +92,12 @@ int run_ab(const std::vector<std::string>& args) {
   for (const auto& s : side)
     if (fs::exists(fs::path(out) / s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
 
-  nlohmann::json ab = {{"a", side[0]}, {"b", side[1]}, {"binaries", {{"a", binary[0]}, {"b", binary[1]}}},
-                       {"run_options", run_args}, {"processes", config.processes}, {"date", utc_timestamp_iso()},
+  nlohmann::json ab = {{"a", side[0]},
+                       {"b", side[1]},
+                       {"binaries", {{"a", binary[0]}, {"b", binary[1]}}},
+                       {"run_options", run_args},
+                       {"processes", config.processes},
+                       {"date", utc_timestamp_iso()},
                        {"order", nlohmann::json::array()}};
   const std::string ab_path = (fs::path(out) / kAbFile).string();
   write_file_atomic(ab_path, ab.dump(2) + "\n");

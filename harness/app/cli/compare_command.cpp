@@ -49,15 +49,18 @@ void check_comparable(const RunFolder& base, const RunFolder& fresh, bool allow)
                      fresh.dir + " (--allow-machine-change to compare anyway)");
   if (base.cpu_count() != fresh.cpu_count())
     throw InputError("compare: the runs could use " + std::to_string(base.cpu_count()) + " and " + std::to_string(fresh.cpu_count()) +
-                     " CPUs (" + base.dir + ", " + fresh.dir + "; llvmpipe's threads follow them; --allow-machine-change to compare anyway)");
+                     " CPUs (" + base.dir + ", " + fresh.dir +
+                     "; llvmpipe's threads follow them; --allow-machine-change to compare anyway)");
 }
 
 namespace {
 std::string interval(const Test& t) {
   char buf[64];
   if (!std::isfinite(t.ratio)) return "-";
-  if (!std::isfinite(t.lo) || !std::isfinite(t.hi)) std::snprintf(buf, sizeof buf, "%.4f [unbounded]", t.ratio);
-  else std::snprintf(buf, sizeof buf, "%.4f [%.4f, %.4f]", t.ratio, t.lo, t.hi);
+  if (!std::isfinite(t.lo) || !std::isfinite(t.hi))
+    std::snprintf(buf, sizeof buf, "%.4f [unbounded]", t.ratio);
+  else
+    std::snprintf(buf, sizeof buf, "%.4f [%.4f, %.4f]", t.ratio, t.lo, t.hi);
   return buf;
 }
 
@@ -75,21 +78,21 @@ std::string row(const std::string& name, const Test& t, const std::string& extra
 void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
   char buf[400];
   out << "baseline: " << base.dir << "\nnew:      " << fresh.dir << "\nrenderer: " << fresh.renderer() << "\n";
-  std::snprintf(buf, sizeof buf,
-                "design: %s; samples: the per-process median of %s; threshold %.3g%%, alpha %.3g over %zu tests (Holm), "
-                "which needs %zu %s\n",
-                c.paired ? "paired (the two sides of one ab, process k with process k: Wilcoxon signed-rank)"
-                         : "independent runs (Mann-Whitney U)",
-                column_of(c.clock), o.threshold * 100, o.alpha, c.family, c.min_processes,
-                c.paired ? "pairs" : "processes a side");
+  std::snprintf(
+      buf, sizeof buf,
+      "design: %s; samples: the per-process median of %s; threshold %.3g%%, alpha %.3g over %zu tests (Holm), "
+      "which needs %zu %s\n",
+      c.paired ? "paired (the two sides of one ab, process k with process k: Wilcoxon signed-rank)" : "independent runs (Mann-Whitney U)",
+      column_of(c.clock), o.threshold * 100, o.alpha, c.family, c.min_processes, c.paired ? "pairs" : "processes a side");
   out << buf;
   out << "calibration: " << interval(c.calibration) << " over " << c.calibration.n_base << "/" << c.calibration.n_new << " processes"
       << (c.calibration_note.empty() ? "" : "; " + c.calibration_note) << "\n";
   if (c.paired) {
     out << "pairs: " << c.pairs - c.dropped_pairs.size() << " of " << c.pairs << " kept";
     if (!c.dropped_pairs.empty()) {
-      std::snprintf(buf, sizeof buf, "; left out, the calibration moving past %.0f%% between their two processes (the machine changed state):",
-                    kPairTolerance * 100);
+      std::snprintf(
+          buf, sizeof buf,
+          "; left out, the calibration moving past %.0f%% between their two processes (the machine changed state):", kPairTolerance * 100);
       out << buf;
       for (uint32_t p : c.dropped_pairs) out << " " << p;
     }
@@ -112,26 +115,53 @@ void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& b
   std::snprintf(buf, sizeof buf,
                 "\n%zu cases: %zu regression(s), %zu quality regression(s), %zu improvement(s), %zu inconclusive; suite %s => %s\n",
                 c.cases.size(), c.regressions, c.quality_regressions, c.improvements, c.inconclusive, to_string(c.suite.verdict).c_str(),
-                status == 1 ? "REGRESSION (exit 1)" : status == 3 ? "INCONCLUSIVE (exit 3)" : "nothing regressed (exit 0)");
+                status == 1   ? "REGRESSION (exit 1)"
+                : status == 3 ? "INCONCLUSIVE (exit 3)"
+                              : "nothing regressed (exit 0)");
   out << buf;
 }
 
 nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
   auto test = [](const Test& t) {
     auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-    return nlohmann::json{{"n_baseline", t.n_base}, {"n_new", t.n_new}, {"ratio", num(t.ratio)}, {"ratio_lo", num(t.lo)},
-                          {"ratio_hi", num(t.hi)}, {"p", t.p}, {"p_exact", t.exact}, {"level", t.level},
-                          {"significant", t.significant}, {"can_judge", t.can_judge}, {"verdict", to_string(t.verdict)}, {"note", t.note}};
+    return nlohmann::json{{"n_baseline", t.n_base},
+                          {"n_new", t.n_new},
+                          {"ratio", num(t.ratio)},
+                          {"ratio_lo", num(t.lo)},
+                          {"ratio_hi", num(t.hi)},
+                          {"p", t.p},
+                          {"p_exact", t.exact},
+                          {"level", t.level},
+                          {"significant", t.significant},
+                          {"can_judge", t.can_judge},
+                          {"verdict", to_string(t.verdict)},
+                          {"note", t.note}};
   };
-  nlohmann::json j = {{"baseline", base.dir}, {"new", fresh.dir}, {"renderer", fresh.renderer()}, {"paired", c.paired},
-                      {"samples", column_of(c.clock)}, {"threshold", o.threshold}, {"alpha", o.alpha}, {"family", c.family},
-                      {"min_processes", c.min_processes}, {"calibration", test(c.calibration)},
-                      {"calibration_moved", c.calibration_moved}, {"calibration_note", c.calibration_note},
-                      {"calibration_tolerance", c.calibration_tolerance}, {"suite", test(c.suite)},
-                      {"pairs", c.pairs}, {"dropped_pairs", c.dropped_pairs}, {"pair_tolerance", kPairTolerance},
-                      {"regressions", c.regressions}, {"quality_regressions", c.quality_regressions},
-                      {"improvements", c.improvements}, {"inconclusive", c.inconclusive}, {"exit_status", c.exit_status()},
-                      {"only_in_baseline", c.only_in_baseline}, {"only_in_new", c.only_in_new}, {"not_compared", c.not_compared}};
+  nlohmann::json j = {{"baseline", base.dir},
+                      {"new", fresh.dir},
+                      {"renderer", fresh.renderer()},
+                      {"paired", c.paired},
+                      {"samples", column_of(c.clock)},
+                      {"threshold", o.threshold},
+                      {"alpha", o.alpha},
+                      {"family", c.family},
+                      {"min_processes", c.min_processes},
+                      {"calibration", test(c.calibration)},
+                      {"calibration_moved", c.calibration_moved},
+                      {"calibration_note", c.calibration_note},
+                      {"calibration_tolerance", c.calibration_tolerance},
+                      {"suite", test(c.suite)},
+                      {"pairs", c.pairs},
+                      {"dropped_pairs", c.dropped_pairs},
+                      {"pair_tolerance", kPairTolerance},
+                      {"regressions", c.regressions},
+                      {"quality_regressions", c.quality_regressions},
+                      {"improvements", c.improvements},
+                      {"inconclusive", c.inconclusive},
+                      {"exit_status", c.exit_status()},
+                      {"only_in_baseline", c.only_in_baseline},
+                      {"only_in_new", c.only_in_new},
+                      {"not_compared", c.not_compared}};
   j["cases"] = nlohmann::json::array();
   for (const auto& k : c.cases) {
     nlohmann::json e = test(k);
@@ -159,24 +189,35 @@ int run_compare(const std::vector<std::string>& args) {
     };
     auto percent = [&](double lo, double hi) {
       const double v = parse_number(a, value());
-      if (!(v >= lo && v <= hi)) throw InputError(a + ": " + args[i] + " is out of range [" + format_number(lo) + ", " + format_number(hi) + "]");
+      if (!(v >= lo && v <= hi))
+        throw InputError(a + ": " + args[i] + " is out of range [" + format_number(lo) + ", " + format_number(hi) + "]");
       return v / 100.0;
     };
-    if (a == "--threshold") o.threshold = percent(0, 100);
-    else if (a == "--calibration-tolerance") o.calibration_tolerance = percent(0, 100);
+    if (a == "--threshold")
+      o.threshold = percent(0, 100);
+    else if (a == "--calibration-tolerance")
+      o.calibration_tolerance = percent(0, 100);
     else if (a == "--alpha") {
       o.alpha = parse_number(a, value());
       if (!(o.alpha > 0 && o.alpha < 1)) throw InputError("--alpha: " + args[i] + " must lie in (0, 1)");
     } else if (a == "--samples") {
       const std::string& v = value();
-      if (v == "auto") o.samples = SampleChoice::Auto;
-      else if (v == "cpu") o.samples = SampleChoice::Cpu;
-      else if (v == "frame") o.samples = SampleChoice::Frame;
-      else throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
-    } else if (a == "--allow-machine-change") allow = true;
-    else if (a == "--json") json_path = value();
-    else if (!a.empty() && a[0] == '-') throw InputError("compare: unknown option '" + a + "' (see shadebench compare --help)");
-    else dirs.push_back(a);
+      if (v == "auto")
+        o.samples = SampleChoice::Auto;
+      else if (v == "cpu")
+        o.samples = SampleChoice::Cpu;
+      else if (v == "frame")
+        o.samples = SampleChoice::Frame;
+      else
+        throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
+    } else if (a == "--allow-machine-change")
+      allow = true;
+    else if (a == "--json")
+      json_path = value();
+    else if (!a.empty() && a[0] == '-')
+      throw InputError("compare: unknown option '" + a + "' (see shadebench compare --help)");
+    else
+      dirs.push_back(a);
   }
   if (dirs.size() != 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
   const RunFolder base = read_run_folder(dirs[0]), fresh = read_run_folder(dirs[1]);

@@ -16,8 +16,7 @@ int run_compare(const std::vector<std::string>& args);
 // The runs must come from one renderer and CPU count unless `allow` (throws InputError otherwise).
 void check_comparable(const RunFolder& base, const RunFolder& fresh, bool allow);
 // The human-readable verdict, and the same as JSON (shared with `shadebench ab`).
-void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& base, const RunFolder& fresh,
-                      const CompareOptions& o);
+void print_comparison(std::ostream& out, const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o);
 nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const RunFolder& fresh, const CompareOptions& o);
 
 }  // namespace shadebench

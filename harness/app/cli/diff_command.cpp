@@ -5,11 +5,11 @@
 #include <filesystem>
 
 #include "harness/app/cli/parse.h"
+#include "harness/core/image.h"
+#include "harness/core/image_io.h"
 #include "harness/core/input_error.h"
 #include "harness/core/input_file.h"
 #include "harness/core/metrics/image_metrics.h"
-#include "harness/core/image_io.h"
-#include "harness/core/image.h"
 
 namespace shadebench {
 namespace {
@@ -54,8 +54,8 @@ int run_diff(const std::vector<std::string>& args) {
     }
   }
   if (img[0].width != img[1].width || img[0].height != img[1].height)
-    throw InputError("diff: " + files[0] + " is " + std::to_string(img[0].width) + "x" + std::to_string(img[0].height) +
-                     " but " + files[1] + " is " + std::to_string(img[1].width) + "x" + std::to_string(img[1].height));
+    throw InputError("diff: " + files[0] + " is " + std::to_string(img[0].width) + "x" + std::to_string(img[0].height) + " but " +
+                     files[1] + " is " + std::to_string(img[1].width) + "x" + std::to_string(img[1].height));
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
   NonFiniteCount nf = count_non_finite(img[1]);

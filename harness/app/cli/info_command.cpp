@@ -2,10 +2,11 @@
 
 #include <iostream>
 
-#include "harness/gl/context.h"
-#include "harness/gl/gl_info.h"
+#include "harness/core/cpu_affinity.h"
 #include "harness/core/input_error.h"
+#include "harness/gl/context.h"
 #include "harness/gl/frame_clock.h"
+#include "harness/gl/gl_info.h"
 
 namespace shadebench {
 
@@ -24,19 +25,22 @@ int run_info(const std::vector<std::string>& args) {
   auto context = create_context(backend);
   GlInfo info = query_gl_info();
   ClockKind clock = resolve_clock(ClockMode::Auto, info.software_rasteriser);
-  std::cout << "backend:                 " << to_string(backend) << " (GL " << context->major_version() << "."
-            << context->minor_version() << " core)\n"
+  std::cout << "backend:                 " << to_string(backend) << " (GL " << context->major_version() << "." << context->minor_version()
+            << " core)\n"
             << "vendor:                  " << info.vendor << "\n"
             << "renderer:                " << info.renderer << "\n"
             << "version:                 " << info.version << "\n"
             << "GLSL version:            " << info.glsl_version << "\n"
             << "max texture size:        " << info.max_texture_size << "\n"
             << "max renderbuffer size:   " << info.max_renderbuffer_size << "\n"
-            << "max array texture layers:" << " " << info.max_array_texture_layers << "\n"
+            << "max array texture layers:"
+            << " " << info.max_array_texture_layers << "\n"
             << "max SSBO block size:     " << info.max_ssbo_block_bytes << " bytes\n"
             << "max UBO block size:      " << info.max_ubo_block_bytes << " bytes\n"
             << "timer query bits:        " << info.timer_query_bits << "\n"
             << "software rasteriser:     " << (info.software_rasteriser ? "yes" : "no") << "\n"
+            << "CPUs this process may use: " << format_cpu_list(allowed_cpus()) << " (" << worker_count()
+            << " worker threads for the reference, bakes and metrics)\n"
             << "frame clock (--clock auto): " << to_string(clock)
             << (clock == ClockKind::Wall ? " (wall clock around glFinish: timer queries on a software rasteriser do "
                                            "not cover rasterisation)\n"

@@ -90,8 +90,9 @@ int run_merge(const std::vector<std::string>& args) {
   fs::create_directories(target.parent_path(), ec);
   std::string stage = (target.parent_path() / ("." + target.filename().string() + ".merge-XXXXXX")).string();
   if (!mkdtemp(stage.data())) throw InputError("merge: cannot create a folder beside '" + out + "': " + std::strerror(errno));
-  fs::permissions(stage, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
-                             fs::perms::others_exec, ec);  // mkdtemp makes 0700; a run folder reads like any other
+  fs::permissions(stage,
+                  fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec,
+                  ec);  // mkdtemp makes 0700; a run folder reads like any other
   try {
     merged.dir = stage;
     for (const char* sub : {kImagesDir, kScenesDir}) {
@@ -113,8 +114,8 @@ int run_merge(const std::vector<std::string>& args) {
     fs::remove_all(stage, ec);
     throw;
   }
-  std::cout << "merged " << runs.size() << " runs, " << merged.cases.size() << " cases\nrun folder: "
-            << fs::absolute(out).lexically_normal().string() << "\n";
+  std::cout << "merged " << runs.size() << " runs, " << merged.cases.size()
+            << " cases\nrun folder: " << fs::absolute(out).lexically_normal().string() << "\n";
   return 0;
 }
 

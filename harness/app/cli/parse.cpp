@@ -21,6 +21,20 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 }  // namespace
 
+std::vector<std::string> split_option_values(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    const size_t eq = a.find('=');
+    if (a.rfind("--", 0) == 0 && eq != std::string::npos && eq > 2) {
+      out.push_back(a.substr(0, eq));
+      out.push_back(a.substr(eq + 1));
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
 double parse_number(const std::string& option, const std::string& text) {
   if (text.empty()) bad(option, text, "expected a number");
   char* end = nullptr;
@@ -60,8 +74,8 @@ std::vector<size_t> parse_count_list(const std::string& option, const std::strin
     // Counted before it is expanded: 2..1e15x1.000001 would be 35 million values.
     const double steps = std::floor(std::log(static_cast<double>(to) / static_cast<double>(from)) / std::log(factor) + 1e-9) + 1.0;
     if (steps > static_cast<double>(kMaxListValues))
-      bad(option, item, "the range gives " + std::to_string(static_cast<long long>(steps)) + " values, more than " +
-                            std::to_string(kMaxListValues));
+      bad(option, item,
+          "the range gives " + std::to_string(static_cast<long long>(steps)) + " values, more than " + std::to_string(kMaxListValues));
     double v = static_cast<double>(from);
     for (int k = 0; k < static_cast<int>(steps); ++k, v *= factor) out.push_back(static_cast<size_t>(std::llround(v)));
     if (out.size() > kMaxListValues) bad(option, text.substr(0, 40) + "...", "more than " + std::to_string(kMaxListValues) + " values");

@@ -9,9 +9,13 @@
 
 namespace shadebench {
 
-constexpr size_t kMaxListValues = 1000;           // values in one list option, ranges expanded
-constexpr size_t kMaxSide = 16384;                // --size, a side
+constexpr size_t kMaxListValues = 1000;             // values in one list option, ranges expanded
+constexpr size_t kMaxSide = 16384;                  // --size, a side
 constexpr size_t kMaxPixels = size_t{7680} * 4320;  // --size, pixels: 8K UHD (about 2 GiB of targets and reference)
+
+// `--option=value` as the two arguments `--option` `value`, so that every command's parser takes both
+// spellings; anything else is kept as it is.
+std::vector<std::string> split_option_values(const std::vector<std::string>& args);
 
 // A non-negative integer, written plainly or in scientific notation ("1e6", "2.5e3").
 size_t parse_count(const std::string& option, const std::string& text);

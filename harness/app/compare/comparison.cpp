@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <iterator>
 #include <map>
 
 #include "harness/core/input_error.h"
 #include "harness/core/rank_tests.h"
+#include "harness/core/render_switches.h"
 #include "harness/core/stats.h"
 
 namespace shadebench {
@@ -76,8 +77,10 @@ void judge(Test& t, const CompareOptions& o, const std::string& blocked, size_t 
     t.verdict = Verdict::Inconclusive, t.note = blocked;
   } else if (!t.can_judge) {
     t.verdict = Verdict::Inconclusive;
-    if (paired) std::snprintf(buf, sizeof buf, "%zu pairs: the test needs %zu to be able to judge", t.n_base, needed);
-    else std::snprintf(buf, sizeof buf, "%zu and %zu processes: the test needs %zu a side to be able to judge", t.n_base, t.n_new, needed);
+    if (paired)
+      std::snprintf(buf, sizeof buf, "%zu pairs: the test needs %zu to be able to judge", t.n_base, needed);
+    else
+      std::snprintf(buf, sizeof buf, "%zu and %zu processes: the test needs %zu a side to be able to judge", t.n_base, t.n_new, needed);
     t.note = buf;
   } else if (t.significant && t.ratio > up) {
     t.verdict = Verdict::Regression;
@@ -118,7 +121,7 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   const nlohmann::json none;
   const auto& cb = base.meta.contains("config") ? base.meta["config"] : none;
   const auto& cn = fresh.meta.contains("config") ? fresh.meta["config"] : none;
-  for (const char* key : {"guards", "light_culling", "frustum_culling", "camera_relative", "lightmap_format"}) {
+  for (const std::string& key : render_switch_identity_keys()) {
     const nlohmann::json a = cb.is_object() && cb.contains(key) ? cb[key] : none, b = cn.is_object() && cn.contains(key) ? cn[key] : none;
     if (a != b)
       throw InputError("compare: the runs differ in config." + std::string(key) + " (" + a.dump() + " in " + base.dir + ", " + b.dump() +
@@ -143,8 +146,10 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
         ++cmp.pairs;
         auto ib = cal_b.find(p), in = cal_n.find(p);
         const bool checkable = version_b == version_n && ib != cal_b.end() && in != cal_n.end();
-        if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance)) cmp.dropped_pairs.push_back(p);
-        else kept.insert(p);
+        if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance))
+          cmp.dropped_pairs.push_back(p);
+        else
+          kept.insert(p);
       }
   const std::set<uint32_t>& use_b = cmp.paired ? kept : done_b;
   const std::set<uint32_t>& use_n = cmp.paired ? kept : done_n;
@@ -165,8 +170,8 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   cmp.calibration_tolerance = tolerance;
   char buf[200];
   if (version_b != version_n) {
-    cmp.calibration_note = "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " +
-                           std::to_string(version_n) + ")";
+    cmp.calibration_note =
+        "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " + std::to_string(version_n) + ")";
     cmp.calibration_moved = !cmp.paired;
   } else if (!std::isfinite(cmp.calibration.ratio) && !none_kept) {
     cmp.calibration_note = "no calibration frames in a finished process";
@@ -242,8 +247,10 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
         for (size_t k = 0; k < compared.size(); ++k) {
           const Values& v = fresh_side ? *compared[k].second : *compared[k].first;
           auto it = v.find(p);
-          if (it == v.end()) every = false;
-          else sum += std::log(it->second / reference[k]);
+          if (it == v.end())
+            every = false;
+          else
+            sum += std::log(it->second / reference[k]);
         }
         if (every) out[p] = std::exp(sum / static_cast<double>(compared.size()));
       }
@@ -281,12 +288,13 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
   }
   for (size_t n = 1; n <= 1000 && cmp.min_processes == 0; ++n)
     if ((cmp.paired ? smallest_p_paired(n) : smallest_p_unpaired(n, n)) <= first_level) cmp.min_processes = n;
-  const std::string blocked = !cmp.calibration_moved ? ""
-                              : cmp.paired ? cmp.calibration_note + ": the builds do not measure the calibration alike, so it cannot vouch for the pairs"
-                                           : cmp.calibration_note + ": the machine may have changed between the runs; compare interleaved runs (shadebench ab)";
+  const std::string blocked =
+      !cmp.calibration_moved ? ""
+      : cmp.paired           ? cmp.calibration_note + ": the builds do not measure the calibration alike, so it cannot vouch for the pairs"
+                   : cmp.calibration_note + ": the machine may have changed between the runs; compare interleaved runs (shadebench ab)";
   const bool no_pairs = cmp.paired && cmp.pairs > 0 && cmp.dropped_pairs.size() == cmp.pairs;
-  const std::string missing = no_pairs ? "every pair was left out: the machine changed state within each"
-                                       : "no finished process measured it on one side";
+  const std::string missing =
+      no_pairs ? "every pair was left out: the machine changed state within each" : "no finished process measured it on one side";
   for (auto& c : cmp.cases) {
     if (c.n_base == 0 || c.n_new == 0) {
       c.verdict = Verdict::Inconclusive;
@@ -299,8 +307,10 @@ Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const Com
     cmp.inconclusive += c.verdict == Verdict::Inconclusive && !c.quality_regression;
     cmp.quality_regressions += c.quality_regression;
   }
-  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0) judge(cmp.suite, o, blocked, cmp.min_processes, cmp.paired);
-  else cmp.suite.note = cmp.cases.empty() ? "no case to compare" : no_pairs ? missing : "no process measured every case";
+  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0)
+    judge(cmp.suite, o, blocked, cmp.min_processes, cmp.paired);
+  else
+    cmp.suite.note = cmp.cases.empty() ? "no case to compare" : no_pairs ? missing : "no process measured every case";
   return cmp;
 }
 

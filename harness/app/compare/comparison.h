@@ -34,13 +34,13 @@ enum class Verdict { Unchanged, Regression, Improvement, Inconclusive };
 std::string to_string(Verdict v);
 
 struct Test {
-  size_t n_base = 0, n_new = 0;  // processes compared (paired: both are the pairs)
+  size_t n_base = 0, n_new = 0;            // processes compared (paired: both are the pairs)
   double ratio = NAN, lo = NAN, hi = NAN;  // new / baseline and its 95% interval
   double p = 1;
   bool exact = false;
-  double level = 0;           // the level Holm tested it at
+  double level = 0;  // the level Holm tested it at
   bool significant = false;
-  bool can_judge = false;     // its best case can reach the first Holm level
+  bool can_judge = false;  // its best case can reach the first Holm level
   Verdict verdict = Verdict::Inconclusive;
   std::string note;
 };
@@ -58,14 +58,14 @@ struct Comparison {
   std::vector<CaseComparison> cases;
   std::vector<std::string> only_in_baseline, only_in_new, not_compared;
   Test suite;
-  Test calibration;             // its ratio and interval (no verdict of its own)
+  Test calibration;  // its ratio and interval (no verdict of its own)
   bool calibration_moved = false;
   double calibration_tolerance = 0;  // what applied: the option's for independent runs, kPairTolerance / 2 under ab
   std::string calibration_note;
-  size_t pairs = 0;                      // paired: the processes both runs finished
-  std::vector<uint32_t> dropped_pairs;   // paired: left out, the machine changed state within them
-  size_t family = 0;            // tests under Holm's correction
-  size_t min_processes = 0;     // processes a side (pairs) the tests need to be able to judge
+  size_t pairs = 0;                     // paired: the processes both runs finished
+  std::vector<uint32_t> dropped_pairs;  // paired: left out, the machine changed state within them
+  size_t family = 0;                    // tests under Holm's correction
+  size_t min_processes = 0;             // processes a side (pairs) the tests need to be able to judge
   size_t regressions = 0, improvements = 0, inconclusive = 0, quality_regressions = 0;
   // 0 nothing regressed; 1 a regression (time or quality, or a case ok in the baseline that is skipped
   // or failed in the new run); 3 inconclusive (also: a case of the baseline missing from the new run).

@@ -52,8 +52,8 @@ std::map<uint32_t, double> process_medians(const std::vector<FrameRecord>& frame
 
 std::string case_key(const CaseResult& c) {
   return c.scene + "|" + std::to_string(c.triangles) + "|" + std::to_string(c.lights) + "|" + c.variant + "|" + c.specialization + "|" +
-         (c.lightmap_density ? format_number(*c.lightmap_density) : std::string()) + "|" +
-         std::to_string(c.width) + "x" + std::to_string(c.height) + "|" + c.backend + "|" + c.color_format;
+         (c.lightmap_density ? format_number(*c.lightmap_density) : std::string()) + "|" + std::to_string(c.width) + "x" +
+         std::to_string(c.height) + "|" + c.backend + "|" + c.color_format;
 }
 
 bool interleaved_pair(const RunFolder& base, const RunFolder& fresh) {

@@ -21,8 +21,7 @@ const char* column_of(SampleClock clock);
 SampleClock choose_clock(const RunFolder& base, const RunFolder& fresh, SampleChoice choice);
 
 // Per finished process, the median of `frames` on `clock`.
-std::map<uint32_t, double> process_medians(const std::vector<FrameRecord>& frames, SampleClock clock,
-                                           const std::set<uint32_t>& finished);
+std::map<uint32_t, double> process_medians(const std::vector<FrameRecord>& frames, SampleClock clock, const std::set<uint32_t>& finished);
 
 // The configuration that identifies a case across runs.
 std::string case_key(const CaseResult& c);

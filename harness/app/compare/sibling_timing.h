@@ -11,9 +11,9 @@
 namespace shadebench {
 
 struct SiblingTiming {
-  double ratio = NAN;           // approximation / sibling: exp of the Hodges-Lehmann estimate of the log ratios
-  double lo = NAN, hi = NAN;    // its 95% interval; NaN where the processes are too few for one
-  size_t processes = 0;         // the processes that measured both
+  double ratio = NAN;         // approximation / sibling: exp of the Hodges-Lehmann estimate of the log ratios
+  double lo = NAN, hi = NAN;  // its 95% interval; NaN where the processes are too few for one
+  size_t processes = 0;       // the processes that measured both
 };
 SiblingTiming sibling_timing(const std::vector<FrameRecord>& approximation, const std::vector<FrameRecord>& sibling, SampleClock clock,
                              const std::set<uint32_t>& finished);

@@ -39,7 +39,7 @@ struct CaseResult {
   std::optional<double> atlas_utilization;  // covered texels over the atlas's texels
   std::optional<size_t> lightmap_texels;    // the atlas's texels, all pages
   std::optional<double> lights_shaded_avg;
-  std::string guards;  // the trap guards compiled in, ';'-separated (docs/design.md, Conventions)
+  std::string guards;          // the trap guards compiled in, ';'-separated (docs/design.md, Conventions)
   std::string specialization;  // uniform, constant or n/a (docs/design.md, Specialisation)
   // The scored frame: its census (before any clamp) and its error against the reference.
   std::optional<double> coverage;

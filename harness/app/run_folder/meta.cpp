@@ -1,5 +1,6 @@
 #include "harness/app/run_folder/meta.h"
 
+#include <unistd.h>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -9,8 +10,8 @@
 #include <random>
 #include <regex>
 #include <thread>
-#include <unistd.h>
 
+#include "harness/core/build_info.h"
 #include "harness/core/cpu_affinity.h"
 
 namespace shadebench {
@@ -88,29 +89,32 @@ nlohmann::json environment_json(const GlInfo& gl) {
   std::string mesa = "none";
   if (std::regex_search(gl.version, m, std::regex("Mesa ([0-9][0-9.]*[0-9a-z-]*)"))) mesa = m[1];
   nlohmann::json env = nlohmann::json::object();
-  for (const char* var : {"LP_NUM_THREADS", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE", "MESA_GL_VERSION_OVERRIDE",
-                          "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "__GLX_VENDOR_LIBRARY_NAME",
-                          "__EGL_VENDOR_LIBRARY_FILENAMES", "DISPLAY", "OMP_NUM_THREADS"})
+  for (const char* var :
+       {"LP_NUM_THREADS", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE", "MESA_GL_VERSION_OVERRIDE", "MESA_LOADER_DRIVER_OVERRIDE",
+        "EGL_PLATFORM", "__GLX_VENDOR_LIBRARY_NAME", "__EGL_VENDOR_LIBRARY_FILENAMES", "DISPLAY", "OMP_NUM_THREADS"})
     if (const char* v = std::getenv(var)) env[var] = v;
-  bool git_ok = false;
-  const std::string src = SHADEBENCH_SOURCE_DIR;
-  std::string commit = run_command("git -C '" + src + "' rev-parse HEAD", &git_ok);
-  nlohmann::json git = {{"commit", git_ok ? commit : "unknown"}};
-  if (git_ok) git["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no").empty();
+  const BuildInfo& built = build_info();  // the commit the binary was built from, not today's source tree
+  const nlohmann::json git = {{"commit", built.commit}, {"date", built.commit_date}, {"dirty", built.dirty}};
   return {
       {"host", host},
       {"cpu", {{"model", cpu_model()}, {"cores", std::thread::hardware_concurrency()}, {"affinity", format_cpu_list(allowed_cpus())}}},
       {"memory_bytes", mem_total_bytes()},
       {"os", run_command("uname -srm")},
       {"gl",
-       {{"vendor", gl.vendor}, {"renderer", gl.renderer}, {"version", gl.version}, {"glsl", gl.glsl_version},
-        {"software_rasteriser", gl.software_rasteriser}, {"max_texture_size", gl.max_texture_size},
-        {"max_ssbo_block_bytes", gl.max_ssbo_block_bytes}, {"max_ubo_block_bytes", gl.max_ubo_block_bytes},
+       {{"vendor", gl.vendor},
+        {"renderer", gl.renderer},
+        {"version", gl.version},
+        {"glsl", gl.glsl_version},
+        {"software_rasteriser", gl.software_rasteriser},
+        {"max_texture_size", gl.max_texture_size},
+        {"max_ssbo_block_bytes", gl.max_ssbo_block_bytes},
+        {"max_ubo_block_bytes", gl.max_ubo_block_bytes},
         {"timer_query_bits", gl.timer_query_bits}}},
       {"mesa_version", mesa},
       {"environment", env},
       {"git", git},
-      {"build", {{"type", SHADEBENCH_BUILD_TYPE}, {"version", SHADEBENCH_VERSION}, {"compiler", __VERSION__}, {"binary_hash", binary_hash()}}},
+      {"build",
+       {{"type", built.build_type}, {"version", built.version}, {"compiler", __VERSION__}, {"binary_hash", binary_hash()}}},
   };
 }
 

@@ -6,7 +6,7 @@
 #include "harness/gl/gl_info.h"
 
 namespace shadebench {
-nlohmann::json environment_json(const GlInfo& gl);  // host, CPU, GL, Mesa, env vars, git, build
+nlohmann::json environment_json(const GlInfo& gl);    // host, CPU, GL, Mesa, env vars, git, build
 std::string utc_timestamp_iso();                      // 2026-12-12T20:15:03Z
 std::string utc_timestamp_compact();                  // 20261212T201503Z
 std::string new_run_name(const std::string& prefix);  // results/<prefix><UTC time>-<random id>

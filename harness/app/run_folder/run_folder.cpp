@@ -28,9 +28,12 @@ std::string num(double v) { return format_number(v); }
 template <class T>
 std::string opt(const std::optional<T>& v) {
   if (!v) return "";
-  if constexpr (std::is_floating_point_v<T>) return format_number(*v);
-  else if constexpr (std::is_same_v<T, bool>) return *v ? "1" : "0";
-  else return std::to_string(*v);
+  if constexpr (std::is_floating_point_v<T>)
+    return format_number(*v);
+  else if constexpr (std::is_same_v<T, bool>)
+    return *v ? "1" : "0";
+  else
+    return std::to_string(*v);
 }
 
 // A cell being read, for messages that name the file, row and column.
@@ -236,7 +239,8 @@ void validate_meta(const nlohmann::json& meta, const std::string& path) {
   if (meta.contains("build")) check(meta["build"], "build.", "binary_hash", is_string, "a string");
   if (meta.contains("config")) {
     check(meta["config"], "config.", "time", is_bool, "true or false");
-    check(meta["config"], "config.", "processes", [](const nlohmann::json& v) { return v.is_number_unsigned(); }, "a count");
+    check(
+        meta["config"], "config.", "processes", [](const nlohmann::json& v) { return v.is_number_unsigned(); }, "a count");
   }
   if (!meta.contains("processes")) return;
   if (!meta["processes"].is_array()) bad("processes", "an array", meta["processes"]);
@@ -282,7 +286,8 @@ FrameRecord read_frame(const std::vector<std::string>& row, size_t offset, const
   f.ms = cell(3).number();
   if (!(f.ms >= 0 && std::isfinite(f.ms)) && !std::isnan(f.ms)) cell(3).bad("is not a frame time (a finite number of ms, 0 or more)");
   f.cpu_ms = cell(4).opt_number().value_or(NAN);
-  if (!cell(4).text.empty() && !(f.cpu_ms >= 0 && std::isfinite(f.cpu_ms))) cell(4).bad("is not a CPU time (a finite number of ms, 0 or more)");
+  if (!cell(4).text.empty() && !(f.cpu_ms >= 0 && std::isfinite(f.cpu_ms)))
+    cell(4).bad("is not a CPU time (a finite number of ms, 0 or more)");
   f.t_s = cell(5).opt_number().value_or(NAN);
   if (!cell(5).text.empty() && !std::isfinite(f.t_s)) cell(5).bad("is not a finite time");
   return f;
@@ -371,11 +376,13 @@ RunFolder read_run_folder(const std::string& dir) {
   const int schema = run.meta["schema"].get<int>();
   if (schema != kRunSchema)
     throw InputError(dir + ": run folder schema " + std::to_string(schema) + ", but this shadebench reads schema " +
-                     std::to_string(kRunSchema) + (schema < 4 ? " (schema 4 added the specialization column: which path each case's program read)"
-                                   : schema == 4 ? " (schema 5 added the bake_cache column)"
-                                   : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)"
-                                   : schema == 6 ? " (schema 7 added the sibling_differ_share and sibling_error_grew_share columns)"
-                                   : schema == 7 ? " (schema 8 added sibling_case and the sibling_time_ratio columns)" : "") +
+                     std::to_string(kRunSchema) +
+                     (schema < 4    ? " (schema 4 added the specialization column: which path each case's program read)"
+                      : schema == 4 ? " (schema 5 added the bake_cache column)"
+                      : schema == 5 ? " (schema 6 added the lightmap_density, lightmap_texels and atlas_utilization columns)"
+                      : schema == 6 ? " (schema 7 added the sibling_differ_share and sibling_error_grew_share columns)"
+                      : schema == 7 ? " (schema 8 added sibling_case and the sibling_time_ratio columns)"
+                                    : "") +
                      ": use the version that wrote it, or run it again");
   validate_meta(run.meta, meta_path);
 
@@ -410,10 +417,12 @@ void write_tables(const RunFolder& run) {
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
     FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
-    if (!r.sibling_case.empty() && std::any_of(run.cases.begin(), run.cases.end(), [&](const CaseResult& c) { return c.id == r.sibling_case; })) {
+    if (!r.sibling_case.empty() &&
+        std::any_of(run.cases.begin(), run.cases.end(), [&](const CaseResult& c) { return c.id == r.sibling_case; })) {
       stats.sibling_id = r.sibling_case;
       auto sib_frames = run.frames.find(r.sibling_case);
-      if (it != run.frames.end() && sib_frames != run.frames.end()) stats.sibling = sibling_timing(it->second, sib_frames->second, clock, finished);
+      if (it != run.frames.end() && sib_frames != run.frames.end())
+        stats.sibling = sibling_timing(it->second, sib_frames->second, clock, finished);
     }
     std::vector<std::string> row;
     for (const auto& c : columns()) row.push_back(c.write(r, stats));

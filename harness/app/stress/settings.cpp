@@ -9,7 +9,7 @@ namespace {
 using nlohmann::json;
 
 json point_light(const json& position, const json& k, double intensity) {
-  return {{"type", "point"}, {"position", position}, {"attenuation", k}, {"ambient", 0.05 * intensity},
+  return {{"type", "point"},      {"position", position}, {"attenuation", k}, {"ambient", 0.05 * intensity},
           {"diffuse", intensity}, {"specular", intensity}};
 }
 
@@ -18,8 +18,8 @@ json ordinary(size_t triangles) {
   return {{"generator", "spheres"},
           {"triangles", triangles},
           {"global_ambient", 0.02},
-          {"camera", {{"position", {0.0, 7.5, 10.0}}, {"target", {0.0, 0.0, 0.4}}, {"up", {0, 1, 0}},
-                      {"fov_y", 45}, {"near", 1.0}, {"far", 40.0}}},
+          {"camera",
+           {{"position", {0.0, 7.5, 10.0}}, {"target", {0.0, 0.0, 0.4}}, {"up", {0, 1, 0}}, {"fov_y", 45}, {"near", 1.0}, {"far", 40.0}}},
           {"lights", {{"list", json::array({point_light({2.5, 5.0, 4.5}, {1.0, 0.05, 0.01}, 1.6)})}}},
           {"params", {{"sphere_material", {{"specular", 0.5}, {"shininess", 32}}}}}};
 }
@@ -50,8 +50,10 @@ json placed(json s, double offset, double scale) {
 std::string number_text(double v) {
   char buf[32];
   const double e = v > 0 ? std::round(std::log10(v)) : 0.0;
-  if (v > 0 && std::abs(e) >= 3 && v == std::pow(10.0, e)) std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(e));
-  else std::snprintf(buf, sizeof buf, "%g", v);
+  if (v > 0 && std::abs(e) >= 3 && v == std::pow(10.0, e))
+    std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(e));
+  else
+    std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
@@ -67,8 +69,10 @@ std::string zero_normals_obj() {
       const double x = -3.0 + 6.0 * i / n, z = -3.0 + 6.0 * j / n;
       o << "v " << x << " " << 0.3 * std::sin(x) * std::cos(z) << " " << z << "\n";
       const int k = j * (n + 1) + i;
-      if (k % 5 == 0) o << "vn 0 0 0\n";
-      else o << "vn " << -0.3 * std::cos(x) * std::cos(z) << " 1 " << 0.3 * std::sin(x) * std::sin(z) << "\n";
+      if (k % 5 == 0)
+        o << "vn 0 0 0\n";
+      else
+        o << "vn " << -0.3 * std::cos(x) * std::cos(z) << " 1 " << 0.3 * std::sin(x) * std::sin(z) << "\n";
     }
   auto corner = [&](int v) { return std::to_string(v) + "//" + std::to_string(v); };
   for (int j = 0; j < n; ++j)
@@ -116,8 +120,8 @@ std::string n_dot_h_zero_obj() {
 }
 
 json mesh_scene(const std::string& obj, const json& material, const json& lights, const json& camera) {
-  json s = {{"generator", "mesh"}, {"global_ambient", 0.02}, {"lights", {{"list", lights}}},
-            {"params", {{"file", obj}, {"material", material}}}};
+  json s = {
+      {"generator", "mesh"}, {"global_ambient", 0.02}, {"lights", {{"list", lights}}}, {"params", {{"file", obj}, {"material", material}}}};
   if (!camera.is_null()) s["camera"] = camera;
   return s;
 }
@@ -159,7 +163,8 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
   for (const auto& k : {json{0.0, 1.0, 0.0}, json{0.0, 0.0, 1.0}}) {
     json x = base;
     first_light(x) = point_light({4.5, 0.0, 4.5}, k, 1.0);  // on the ground, clear of the spheres
-    add(std::string("light-on-ground-") + (k[1] == 1.0 ? "k1" : "k2"), "light on the surface, k0 = 0", k[1] == 1.0 ? "k1 = 1" : "k2 = 1", x);
+    add(std::string("light-on-ground-") + (k[1] == 1.0 ? "k1" : "k2"), "light on the surface, k0 = 0", k[1] == 1.0 ? "k1 = 1" : "k2 = 1",
+        x);
   }
   {
     json x = base;
@@ -188,7 +193,8 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
       att[which] = k;
       first_light(x)["attenuation"] = att;
       x["global_ambient"] = 0;
-      add("k" + std::to_string(which) + "-" + number_text(k), "attenuation constant", "k" + std::to_string(which) + " = " + number_text(k), x);
+      add("k" + std::to_string(which) + "-" + number_text(k), "attenuation constant", "k" + std::to_string(which) + " = " + number_text(k),
+          x);
     }
 
   // L exactly opposite E: a point light behind the middle sphere on the eye's ray through its centre,
@@ -206,11 +212,11 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
     // The ray through pixel (128, 128)'s centre at 256 x 256 from (0, 0, 4), fov 40: the light points
     // along it, so L = -E exactly there, and shininess 0 makes any half vector count in full.
     const double t = std::tan(20.0 * 3.14159265358979323846 / 180.0), ndc = 2.0 * 128.5 / 256.0 - 1.0;
-    StressSetting* st = add("l-opposite-e-tilted", "L = -E", "N.L > 0 (tilted normals), shininess 0",
-                            mesh_scene("tilted-quad.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
-                                       json::array({{{"type", "directional"}, {"direction", {ndc * t, -ndc * t, -1.0}},
-                                                     {"diffuse", 1}, {"specular", 1}}}),
-                                       {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
+    StressSetting* st =
+        add("l-opposite-e-tilted", "L = -E", "N.L > 0 (tilted normals), shininess 0",
+            mesh_scene("tilted-quad.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
+                       json::array({{{"type", "directional"}, {"direction", {ndc * t, -ndc * t, -1.0}}, {"diffuse", 1}, {"specular", 1}}}),
+                       {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
     st->obj_name = "tilted-quad.obj", st->obj_text = tilted_quad_obj();
   }
 
@@ -234,8 +240,8 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
   // The whole scene far from the origin and scaled; each far setting also without camera-relative positions.
   for (double d : {1e3, 1e5, 1e7}) {
     add("offset-" + number_text(d), "distance from the origin", number_text(d), placed(base, d, 1.0));
-    StressSetting* twin = add("offset-" + number_text(d) + "-world", "distance from the origin (--no-camera-relative)",
-                              number_text(d), placed(base, d, 1.0));
+    StressSetting* twin =
+        add("offset-" + number_text(d) + "-world", "distance from the origin (--no-camera-relative)", number_text(d), placed(base, d, 1.0));
     twin->camera_relative = false;
   }
   for (double s : {1e-4, 1e4}) add("scale-" + number_text(s), "scene scale", number_text(s), placed(base, 0.0, s));

@@ -64,8 +64,10 @@ StressOptions parse_options(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw InputError(a + ": missing value");
       return args[++i];
     };
-    if (a == "--variants") o.variants = parse_name_list(a, value());
-    else if (a == "--out") o.out = value();
+    if (a == "--variants")
+      o.variants = parse_name_list(a, value());
+    else if (a == "--out")
+      o.out = value();
     else if (a == "--size") {
       const size_t n = parse_count(a, value());
       if (n < 16 || n > 4096) throw InputError("--size: " + std::to_string(n) + " is out of range [16, 4096]");
@@ -74,14 +76,16 @@ StressOptions parse_options(const std::vector<std::string>& args) {
       o.triangles = parse_count(a, value());
       if (o.triangles < 100 || o.triangles > 2000000)
         throw InputError("--triangles: " + std::to_string(o.triangles) + " is out of range [100, 2000000]");
-    } else if (a == "--only") o.only = parse_name_list(a, value());
-    else if (a == "--list") o.list = true;
+    } else if (a == "--only")
+      o.only = parse_name_list(a, value());
+    else if (a == "--list")
+      o.list = true;
     else if (a == "--raster") {
       o.raster = value();
       if (o.raster != "auto" && o.raster != "float" && o.raster != "snapped")
         throw InputError("--raster: unknown rasteriser allowance '" + o.raster + "' (known: auto, snapped, float)");
-    }
-    else throw InputError("stress: unknown option '" + a + "' (see shadebench stress --help)");
+    } else
+      throw InputError("stress: unknown option '" + a + "' (see shadebench stress --help)");
   }
   for (const auto& v : o.variants)
     if (!find_variant(v)) throw InputError("--variants: unknown variant '" + v + "'");
@@ -111,8 +115,8 @@ const char* model_name(VariantModel m) {
 }
 
 struct Score {
-  size_t mismatch = 0, scored = 0, over = 0;  // over: pixels beyond their own per-pixel bound
-  bool black = false;                          // the model is 0 on every scored pixel, and so is the GPU
+  size_t mismatch = 0, scored = 0, over = 0;               // over: pixels beyond their own per-pixel bound
+  bool black = false;                                      // the model is 0 on every scored pixel, and so is the GPU
   double error = 0, f32 = 0, allowance = 0, sampling = 0;  // relative to the reference's RMS over the scored pixels
 };
 
@@ -200,9 +204,32 @@ int run_stress(const std::vector<std::string>& args) {
   precision.subpixel_bits = std::max(4, static_cast<int>(subpixel_bits));  // GL requires 4; fewer would be a driver bug
 
   CsvTable table;
-  table.header = {"setting", "parameter", "value", "variant", "model", "camera_relative", "gated", "width", "height",
-                  "triangles", "lights", "nan_pixels", "inf_pixels", "reference_non_finite", "coverage_mismatch_pixels",
-                  "scored_pixels", "pixels_over_bound", "rel_error", "rel_float32", "rel_allowance", "rel_sampling", "bound", "ratio", "status", "scene_file", "note"};
+  table.header = {"setting",
+                  "parameter",
+                  "value",
+                  "variant",
+                  "model",
+                  "camera_relative",
+                  "gated",
+                  "width",
+                  "height",
+                  "triangles",
+                  "lights",
+                  "nan_pixels",
+                  "inf_pixels",
+                  "reference_non_finite",
+                  "coverage_mismatch_pixels",
+                  "scored_pixels",
+                  "pixels_over_bound",
+                  "rel_error",
+                  "rel_float32",
+                  "rel_allowance",
+                  "rel_sampling",
+                  "bound",
+                  "ratio",
+                  "status",
+                  "scene_file",
+                  "note"};
   const auto t0 = std::chrono::steady_clock::now();
   size_t failures = 0;
   std::map<std::string, double> pixel_error;  // setting -> the pixel variant's error, for the camera-relative summary
@@ -220,9 +247,17 @@ int run_stress(const std::vector<std::string>& args) {
     const std::vector<Light> lights = scene_lights(spec, static_cast<int>(spec.lights.value_or(1)), scene);
     std::map<int, StressReference> references;  // by model
     for (const VariantInfo* v : variants) {
-      std::vector<std::string> row = {st.name, st.parameter, st.value, v->name, model_name(v->model), st.camera_relative ? "1" : "0",
-                                      st.camera_relative ? "1" : "0", std::to_string(opt.size), std::to_string(opt.size),
-                                      std::to_string(scene.triangle_count()), std::to_string(lights.size())};
+      std::vector<std::string> row = {st.name,
+                                      st.parameter,
+                                      st.value,
+                                      v->name,
+                                      model_name(v->model),
+                                      st.camera_relative ? "1" : "0",
+                                      st.camera_relative ? "1" : "0",
+                                      std::to_string(opt.size),
+                                      std::to_string(opt.size),
+                                      std::to_string(scene.triangle_count()),
+                                      std::to_string(lights.size())};
       const std::string why = v->make()->unsupported_reason(scene, lights.size());
       if (!why.empty()) {
         row.resize(table.header.size());
@@ -232,12 +267,14 @@ int run_stress(const std::vector<std::string>& args) {
       }
       auto ref = references.find(static_cast<int>(v->model));
       if (ref == references.end())
-        ref = references.emplace(static_cast<int>(v->model),
-                                 render_stress_reference(scene, lights, opt.size, opt.size, model_options(v->model), precision)).first;
-      RenderSwitches sw;
-      sw.camera_relative = st.camera_relative;
+        ref = references
+                  .emplace(static_cast<int>(v->model),
+                           render_stress_reference(scene, lights, opt.size, opt.size, model_options(v->model), precision))
+                  .first;
+      FrameOptions sw;
+      sw.switches.camera_relative = st.camera_relative;
       // Culling drops what is below 1/255 in absolute terms; the suite measures relative error.
-      sw.cull_lights = false;
+      sw.switches.cull_lights = false;
       const ScoredFrame gpu = render_scored_frame(*v, scene, lights, opt.size, opt.size, sw);
       save_png_srgb(gpu.color, path_inside((fs::path(out) / "images").string(), st.name + "-" + v->name + ".png"));
       const Score s = score(gpu, ref->second);
@@ -248,13 +285,19 @@ int run_stress(const std::vector<std::string>& args) {
       const double ratio = bound > 0 ? s.error / bound : (s.error == 0 ? 0.0 : INFINITY);
       std::string status, note;
       const bool finite = nan == 0 && inf == 0 && ref->second.non_finite == 0;
-      if (s.scored == 0) status = "fail", note = "no pixel where both show the same object: nothing to judge";
-      else if (!finite) status = "fail", note = "non-finite pixels";
+      if (s.scored == 0)
+        status = "fail", note = "no pixel where both show the same object: nothing to judge";
+      else if (!finite)
+        status = "fail", note = "non-finite pixels";
       else if (!bounded)
-        status = "census", note = v->approximation() ? "an approximation of " + v->exact_sibling + ": NaN/Inf census only (its error is its simplification)"
-                                                     : "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
-      else if (s.black) status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
-      else status = ratio <= 1.0 ? "pass" : "fail";
+        status = "census",
+        note = v->approximation()
+                   ? "an approximation of " + v->exact_sibling + ": NaN/Inf census only (its error is its simplification)"
+                   : "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
+      else if (s.black)
+        status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
+      else
+        status = ratio <= 1.0 ? "pass" : "fail";
       // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
       if (!st.camera_relative && finite) {
         if (status == "fail") status = "info";
@@ -263,14 +306,14 @@ int run_stress(const std::vector<std::string>& args) {
       if (status == "fail") ++failures;
       if (v->model == VariantModel::PerPixelBlinnPhong) pixel_error[st.name] = s.error;
       row.insert(row.end(), {std::to_string(nan), std::to_string(inf), std::to_string(ref->second.non_finite), std::to_string(s.mismatch),
-                             std::to_string(s.scored), std::to_string(s.over), format_number(s.error), format_number(s.f32), format_number(s.allowance), format_number(s.sampling),
-                             bounded ? format_number(bound) : "", bounded ? format_number(ratio) : "", status,
-                             "scenes/" + st.name + ".json", note});
+                             std::to_string(s.scored), std::to_string(s.over), format_number(s.error), format_number(s.f32),
+                             format_number(s.allowance), format_number(s.sampling), bounded ? format_number(bound) : "",
+                             bounded ? format_number(ratio) : "", status, "scenes/" + st.name + ".json", note});
       table.rows.push_back(row);
       char bound_text[32] = "-", ratio_text[32] = "-";
       if (bounded) std::snprintf(bound_text, sizeof bound_text, "%.3g", bound), std::snprintf(ratio_text, sizeof ratio_text, "%.3g", ratio);
-      std::printf("%-28s %-9s %5zu %5zu %10.3g %10s %7s  %s\n", st.name.c_str(), v->name.c_str(), nan, inf, s.error, bound_text,
-                  ratio_text, status.c_str());
+      std::printf("%-28s %-9s %5zu %5zu %10.3g %10s %7s  %s\n", st.name.c_str(), v->name.c_str(), nan, inf, s.error, bound_text, ratio_text,
+                  status.c_str());
       std::fflush(stdout);
     }
   }
@@ -280,8 +323,10 @@ int run_stress(const std::vector<std::string>& args) {
   meta["date"] = utc_timestamp_iso();
   meta["command"] = "stress";
   meta["options"] = {{"size", opt.size}, {"triangles", opt.triangles}, {"variants", opt.variants}, {"only", opt.only}};
-  meta["precision"] = {{"subpixel_bits", precision.subpixel_bits}, {"varying_ulps", precision.varying_ulps},
-                       {"raster", float_raster ? "float" : "snapped"}, {"raster_option", opt.raster},
+  meta["precision"] = {{"subpixel_bits", precision.subpixel_bits},
+                       {"varying_ulps", precision.varying_ulps},
+                       {"raster", float_raster ? "float" : "snapped"},
+                       {"raster_option", opt.raster},
                        {"sample_shift_px", precision.sample_shift_px(opt.size, opt.size)}};
   meta["seconds"] = seconds;
   write_file_atomic(path_inside(out, "meta.json"), meta.dump(2) + "\n");

@@ -26,17 +26,14 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   auto owned = std::make_unique<PreparedCase>();
   PreparedCase& p = *owned;
   p.lights = scene_lights(plan_.scenes[c.scene], static_cast<int>(c.lights), scene);
-  const glm::dvec3 origin = frame_origin(scene, plan_.camera_relative);
-  p.gpu_lights = std::make_unique<GpuLights>(p.lights, origin);
   p.geometry = &geometry_.upload(c, path);
-  p.scene_gpu = std::make_unique<SceneGpu>(SceneGpu{scene, p.lights, *p.geometry, *p.gpu_lights,
-                                                    view_projection(scene.camera, c.size.width, c.size.height, origin), origin,
-                                                    plan_.all_guards,
-                                                    c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform,
-                                                    plan_.program_cache ? &programs_ : nullptr, plan_.cull_lights,
-                                                    plan_.frustum_cull, &bakes_,
-                                                    c.lightmap_density > 0 ? c.lightmap_density : kDefaultLightmapDensity,
-                                                    plan_.lightmap_float32});
+  p.gpu_lights = std::make_unique<GpuLights>(p.lights, p.geometry->frame_origin());
+  CaseChoices choices;
+  choices.specialization = c.specialization == "constant" ? Specialization::Constant : Specialization::Uniform;
+  if (c.lightmap_density > 0) choices.lightmap_density = c.lightmap_density;
+  p.scene_gpu = std::make_unique<SceneGpu>(scene, p.lights, *p.geometry, *p.gpu_lights, c.size, plan_.switches, choices);
+  p.scene_gpu->programs = plan_.switches.program_cache ? &programs_ : nullptr;
+  p.scene_gpu->bakes = &bakes_;
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
@@ -57,8 +54,10 @@ DrawPath CaseSetup::probe(const PlannedCase& c, const PreparedCase& a, const Pre
   const auto epoch = std::chrono::steady_clock::now();
   for (uint32_t k = 1; k <= kMaxPairs; ++k) {
     const FrameBudget b{k == 1 ? 2u : 0u, 2, 0.0, 2, 1e18};
-    ms_a += measure_frames(target, [&](int f) { a.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fa, ta, epoch);
-    ms_e += measure_frames(target, [&](int f) { e.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fe, te, epoch);
+    ms_a += measure_frames(
+        target, [&](int f) { a.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fa, ta, epoch);
+    ms_e += measure_frames(
+        target, [&](int f) { e.variant->draw(Pass::Timed, f); }, ClockKind::Wall, b, fe, te, epoch);
     if (k >= kMinPairs && std::max(ms_a, ms_e) > kProbeMs) break;
   }
   auto median = [](std::vector<FrameTime> t) {
@@ -94,8 +93,10 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare(const PlannedCase& c, DrawChoic
   if (!owned->stats.bake_note.empty()) add_note(owned->stats.bake_note);
   if (!owned->stats.variant_note.empty()) add_note(owned->stats.variant_note);
   if (!owned->stats.draw_note.empty()) add_note(owned->stats.draw_note);
-  if (programs > 0 && from_cache == programs) add_note("programs from the program cache");
-  else if (from_cache > 0) add_note(std::to_string(from_cache) + " of " + std::to_string(programs) + " programs from the program cache");
+  if (programs > 0 && from_cache == programs)
+    add_note("programs from the program cache");
+  else if (from_cache > 0)
+    add_note(std::to_string(from_cache) + " of " + std::to_string(programs) + " programs from the program cache");
   const PreparedCase& p = *owned;
   result.draw_path = to_string(p.geometry->path());
   result.compile_ms = compile_ms;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/core/image.h"
+#include "harness/core/render_switches.h"
 #include "harness/gl/context.h"
 #include "harness/gl/frame_clock.h"
 #include "harness/gl/gpu_scene.h"
@@ -33,31 +34,28 @@ struct SweepConfig {
   double min_time_s = 0.5, max_time_s = 10.0;
   // Fresh processes that each measure every case in its rounds: the unit compare tests (docs/ci.md).
   size_t processes = 1;
+  bool processes_given = false;  // --processes on the command line (a preset's count is dropped by --no-timing)
   ClockMode clock = ClockMode::Auto;
   ColorFormat color_format = ColorFormat::Rgba8;
   Backend backend = Backend::Egl;
   DrawChoice draw = DrawChoice::Auto;
-  bool score = true, time = true;          // --no-error, --no-timing
+  bool score = true, time = true;           // --no-error, --no-timing
   size_t shard_index = 1, shard_count = 1;  // --shard I/N: the cases with index % N == I - 1
   std::string cpus = "all";
-  std::vector<int> pinned_cpus;            // what `cpus` resolved to here (empty: the mask is left alone)
-  size_t ref_spp = 1;                      // N x N stratified samples per reference pixel
-  bool camera_relative = true;             // positions reach the GPU relative to the eye (--no-camera-relative)
-  bool all_guards = false;                 // --guards all: every trap guard compiled in (default auto: those the scene can reach)
+  std::vector<int> pinned_cpus;  // what `cpus` resolved to here (empty: the mask is left alone)
+  size_t ref_spp = 1;            // N x N stratified samples per reference pixel
+  RenderSwitches switches;       // harness/core/render_switches.h: every case drawn under them
   // --specialize: a sweep axis (docs/design.md, Specialisation); uniform alone by default.
   std::vector<Specialization> specializations = {Specialization::Uniform};
   // --lightmap-density: a sweep axis of the lightmap variants (texels per world unit).
   std::vector<double> lightmap_densities = {kDefaultLightmapDensity};
-  bool lightmap_float32 = false;           // --lightmap-format rgba32f (default rgba16f)
-  bool program_cache = true;               // --no-program-cache: every case compiles its own programs
-  bool cull_lights = true;                 // --no-cull: every light evaluated everywhere
-  bool frustum_cull = true;                // --no-frustum-cull: every object drawn
   std::string ref_cache_dir = "results/.cache/reference";  // empty: no disk cache
 
   // Where and how this invocation works on the run folder.
-  std::string out_dir;     // empty: results/<UTC time>-<id>
-  bool resume = false;     // continue the run in out_dir: every process it lacks
-  size_t only_process = 0; // measure only this process (1..processes) into out_dir
+  std::string out_dir;      // empty: results/<UTC time>-<id>
+  bool resume = false;      // continue the run in out_dir: every process it lacks
+  size_t only_process = 0;  // measure only this process (1..processes) into out_dir
+  bool only_process_given = false;
   bool quiet = false;
   std::vector<std::string> command_line;
 

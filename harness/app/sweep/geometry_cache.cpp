@@ -16,7 +16,7 @@ const Scene& GeometryCache::scene(const PlannedCase& c) { return entry(c).scene;
 const GpuGeometry& GeometryCache::upload(const PlannedCase& c, DrawPath path) {
   Entry& e = entry(c);
   auto& slot = path == DrawPath::Arrays ? e.arrays : e.elements;
-  if (!slot) slot = std::make_unique<GpuGeometry>(e.scene, path, frame_origin(e.scene, plan_.camera_relative));
+  if (!slot) slot = std::make_unique<GpuGeometry>(e.scene, path, frame_origin(e.scene, plan_.switches.camera_relative));
   return *slot;
 }
 

@@ -38,18 +38,12 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
   std::string density;
   if (lightmap_density > 0 && lightmap_density != kDefaultLightmapDensity) density = "-d" + format_number(lightmap_density);
   return scene + "-t" + std::to_string(triangles) + "-l" + std::to_string(lights) + "-" + variant + (shown ? "-" + specialization : "") +
-         density +
-         "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
+         density + "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
-  plan.camera_relative = c.camera_relative;
-  plan.all_guards = c.all_guards;
-  plan.program_cache = c.program_cache;
-  plan.cull_lights = c.cull_lights;
-  plan.frustum_cull = c.frustum_cull;
-  plan.lightmap_float32 = c.lightmap_float32;
+  plan.switches = c.switches;
   if (!c.ref_cache_dir.empty())
     plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
   for (const auto& name : c.scenes) {
@@ -65,8 +59,10 @@ SweepPlan plan_sweep(const SweepConfig& c) {
     const Generator* gen = find_generator(spec.generator);
     // The command line's lists, else the scene file's own values, else a mesh's own count, else the preset's.
     std::vector<size_t> requests = c.triangles;
-    if (!c.triangles_given && spec.triangles) requests = {*spec.triangles};
-    else if (!c.triangles_given && gen->own_triangle_count) requests = {0};
+    if (!c.triangles_given && spec.triangles)
+      requests = {*spec.triangles};
+    else if (!c.triangles_given && gen->own_triangle_count)
+      requests = {0};
     std::vector<size_t> lights = c.lights;
     if (spec.light_list && c.lights_given)
       throw InputError("--lights: scene '" + spec.name + "' (" + spec.source +
@@ -77,8 +73,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
     for (size_t t : requests) total += static_cast<double>(gen->estimate_bytes(spec, t));
     if (available > 0 && total > 0.8 * static_cast<double>(available)) {
       char msg[200];
-      std::snprintf(msg, sizeof msg, " needs about %.1f GiB for scene '%s', but only %.1f GiB of memory is available",
-                    total / 1073741824.0, spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
+      std::snprintf(msg, sizeof msg, " needs about %.1f GiB for scene '%s', but only %.1f GiB of memory is available", total / 1073741824.0,
+                    spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
       throw InputError("--triangles: " + list_text(requests) + msg);
     }
     std::vector<size_t> exact_seen;
@@ -112,8 +108,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   const double records = static_cast<double>(plan.cases.size()) * static_cast<double>(c.processes) * static_cast<double>(c.frames);
   if (c.time && records > kMaxFrameRecords)
     throw InputError("--frames: " + std::to_string(c.frames) + " frames x " + std::to_string(c.processes) + " processes x " +
-                     std::to_string(plan.cases.size()) + " cases would record more than " + std::to_string(static_cast<long>(kMaxFrameRecords)) +
-                     " frames (frames.csv is held in memory)");
+                     std::to_string(plan.cases.size()) + " cases would record more than " +
+                     std::to_string(static_cast<long>(kMaxFrameRecords)) + " frames (frames.csv is held in memory)");
   for (const auto& pc : plan.cases)
     if (!is_plain_name(pc.id))  // names are checked where they are read; this is the last guard
       throw InputError("case id '" + pc.id + "' " + plain_name_problem(pc.id) + " (it names the case's image files)");

@@ -19,19 +19,15 @@ struct PlannedCase {
   size_t lights = 0;
   Size size;
   std::string variant;
-  std::string specialization;  // uniform, constant, or n/a (a variant whose program reads no lights)
+  std::string specialization;     // uniform, constant, or n/a (a variant whose program reads no lights)
   double lightmap_density = 0.0;  // texels per world unit; 0: the variant bakes no lightmap
-  std::string id;  // stable, from the configuration
+  std::string id;                 // stable, from the configuration
 };
 
 struct SweepPlan {
   std::vector<SceneSpec> scenes;
   std::vector<PlannedCase> cases;
-  bool camera_relative = true;
-  bool all_guards = false;
-  bool program_cache = true;
-  bool cull_lights = true, frustum_cull = true;
-  bool lightmap_float32 = false;
+  RenderSwitches switches;
   std::string bake_cache_dir;  // beside the reference cache (results/.cache/lightmap); empty: memory only
 };
 

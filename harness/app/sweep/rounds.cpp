@@ -32,8 +32,8 @@ FrameBudget round_budget(const SweepConfig& c, size_t round, const Progress& don
 }
 }  // namespace
 
-void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, const RenderTargets& targets,
-                const Calibration& calibration, std::vector<TimedCase>& cases, std::vector<FrameRecord>& calibration_frames,
+void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, const RenderTargets& targets, const Calibration& calibration,
+                std::vector<TimedCase>& cases, std::vector<FrameRecord>& calibration_frames,
                 const std::function<void(const std::string&)>& progress) {
   const auto epoch = std::chrono::steady_clock::now();
   std::vector<Progress> done(cases.size());
@@ -42,7 +42,8 @@ void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, co
   for (size_t round = 1; round <= config.rounds; ++round) {
     times.clear();
     const FrameBudget burst{1, kCalibrationFrames, 0.0, kCalibrationFrames, 1e18};
-    measure_frames(targets.any_timed(), [&](int) { calibration.draw(); }, clock, burst, calibration_next, times, epoch);
+    measure_frames(
+        targets.any_timed(), [&](int) { calibration.draw(); }, clock, burst, calibration_next, times, epoch);
     for (const FrameTime& t : times)
       calibration_frames.push_back({process, static_cast<uint32_t>(round), calibration_measured++, t.ms, t.cpu_ms, t.start_s});
     for (size_t i = 0; i < cases.size(); ++i) {
@@ -53,8 +54,8 @@ void run_rounds(uint32_t process, const SweepConfig& config, ClockKind clock, co
         times.clear();
         const FrameBudget b = round_budget(config, round, done[i]);
         Variant* v = tc.prepared->variant.get();
-        done[i].ms += measure_frames(targets.timed(tc.plan->size), [v](int f) { v->draw(Pass::Timed, f); }, clock, b,
-                                     done[i].next_frame, times, epoch);
+        done[i].ms += measure_frames(
+            targets.timed(tc.plan->size), [v](int f) { v->draw(Pass::Timed, f); }, clock, b, done[i].next_frame, times, epoch);
         for (const FrameTime& t : times)
           tc.frames->push_back({process, static_cast<uint32_t>(round), static_cast<uint32_t>(done[i].frames++), t.ms, t.cpu_ms, t.start_s});
         const std::string err = gl_errors();

@@ -18,11 +18,11 @@
 #include "harness/app/sweep/scoring.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
+#include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/calibration.h"
 #include "harness/gl/context.h"
 #include "harness/gl/gl_info.h"
-#include "harness/core/file_names.h"
 #include "scenes/generators.h"
 #include "scenes/resolved_scene.h"
 #include "variants/variant.h"
@@ -85,8 +85,11 @@ size_t cpu_count(const nlohmann::json& affinity) {
 // may use (llvmpipe's threads follow them), and the binary itself.
 nlohmann::json identity(const nlohmann::json& meta) {
   auto at = [&](const char* a, const char* b) { return meta.contains(a) && meta[a].contains(b) ? meta[a][b] : nlohmann::json(); };
-  return {{"host", meta.value("host", "")}, {"renderer", at("gl", "renderer")}, {"gl version", at("gl", "version")},
-          {"CPU count", cpu_count(at("cpu", "affinity"))}, {"binary", at("build", "binary_hash")}};
+  return {{"host", meta.value("host", "")},
+          {"renderer", at("gl", "renderer")},
+          {"gl version", at("gl", "version")},
+          {"CPU count", cpu_count(at("cpu", "affinity"))},
+          {"binary", at("build", "binary_hash")}};
 }
 
 nlohmann::json new_meta(const SweepConfig& config, const GlInfo& info, ClockKind clock) {
@@ -138,8 +141,8 @@ std::string summary_line(const RunFolder& run) {
     failed += c.status == CaseStatus::Failed;
   }
   return std::to_string(run.cases.size()) + " cases (" + std::to_string(ok) + " ok, " + std::to_string(skipped) + " skipped, " +
-         std::to_string(failed) + " failed) on " + run.meta.value("gl", nlohmann::json::object()).value("renderer", "?") +
-         ", clock " + run.meta.value("clock", "?");
+         std::to_string(failed) + " failed) on " + run.meta.value("gl", nlohmann::json::object()).value("renderer", "?") + ", clock " +
+         run.meta.value("clock", "?");
 }
 
 // 1 when a case failed or rendered NaN/Inf pixels (said on stderr), else 0.
@@ -155,7 +158,7 @@ int exit_status(const RunFolder& run, bool say) {
 }  // namespace
 
 int run_process(const SweepConfig& config, uint32_t process) {
-  const SweepPlan plan = plan_sweep(config);  // every scene file and option checked before any GL or output
+  const SweepPlan plan = plan_sweep(config);                            // every scene file and option checked before any GL or output
   std::unique_ptr<GlContext> context = create_context(config.backend);  // ContextError: exit 2, nothing written
   const GlInfo info = query_gl_info();
   const int max_size = info.max_framebuffer_size();
@@ -281,7 +284,9 @@ int run_sweep(const SweepConfig& input) {
   if (config.out_dir.empty()) config.out_dir = new_run_name("");
   if (config.only_process > 0) {
     const int status = run_process(config, static_cast<uint32_t>(config.only_process));
-    if (!config.quiet) std::cerr << "shadebench: process " << config.only_process << " of " << config.processes << " measured into " << config.out_dir << "\n";
+    if (!config.quiet)
+      std::cerr << "shadebench: process " << config.only_process << " of " << config.processes << " measured into " << config.out_dir
+                << "\n";
     return status;
   }
   (void)plan_sweep(config);  // bad input is reported once, before any process starts
@@ -314,16 +319,18 @@ int run_sweep(const SweepConfig& input) {
     const std::set<uint32_t> done = run.finished_processes();
     for (uint32_t k = 1; k <= config.processes; ++k)
       if (!done.count(k)) missing.push_back(k);
-    std::cerr << "shadebench: resuming " << config.out_dir << ": " << done.size() << " of " << config.processes
-              << " processes measured, " << run.cases.size() << " cases set up\n";
+    std::cerr << "shadebench: resuming " << config.out_dir << ": " << done.size() << " of " << config.processes << " processes measured, "
+              << run.cases.size() << " cases set up\n";
   } else {
     if (holds_run(config.out_dir))
       throw InputError("--out: '" + config.out_dir + "' already holds a run (--resume continues it; or choose another --out)");
     for (uint32_t k = 1; k <= config.processes; ++k) missing.push_back(k);
   }
   int status = 0;
-  if (config.processes == 1 && !missing.empty()) status = run_process(config, 1);
-  else if (!missing.empty()) status = run_processes(config.command_line, config.out_dir, missing);
+  if (config.processes == 1 && !missing.empty())
+    status = run_process(config, 1);
+  else if (!missing.empty())
+    status = run_processes(config.command_line, config.out_dir, missing);
   if (status == 2) return 2;
   const RunFolder run = read_run_folder(config.out_dir);
   std::cout << "shadebench: " << summary_line(run) << "\n"

@@ -75,8 +75,8 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   // An approximation beside its exact sibling, when the sibling's frame is already in the run's images.
   const VariantInfo* info = find_variant(c.variant);
   if (!info || !info->approximation()) return;
-  const std::string sibling_id =
-      case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights, info->exact_sibling, c.size, c.specialization);
+  const std::string sibling_id = case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights,
+                                         info->exact_sibling, c.size, c.specialization);
   const std::string sibling = path_inside(images_dir, sibling_id + ".exr");
   if (!std::filesystem::exists(sibling)) return;
   const ImageRgbaF other = load_image_rgba(sibling);

@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "harness/core/metrics/image_metrics.h"
 #include "harness/core/image.h"
+#include "harness/core/metrics/image_metrics.h"
 
 namespace shadebench {
 namespace {
@@ -13,14 +13,12 @@ float clamp01(float x) { return std::isnan(x) ? 0.0f : std::min(1.0f, std::max(0
 
 void require_same_size(const ImageRgbaF& a, const ImageRgbaF& b) {
   if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size())
-    throw std::invalid_argument("image sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                                " against " + std::to_string(b.width) + "x" + std::to_string(b.height));
+    throw std::invalid_argument("image sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " against " +
+                                std::to_string(b.width) + "x" + std::to_string(b.height));
 }
 }  // namespace
 
-double psnr_from_rmse(double rmse) {
-  return rmse > 0.0 ? -20.0 * std::log10(rmse) : std::numeric_limits<double>::infinity();
-}
+double psnr_from_rmse(double rmse) { return rmse > 0.0 ? -20.0 * std::log10(rmse) : std::numeric_limits<double>::infinity(); }
 
 BasicError basic_error(const ImageRgbaF& a, const ImageRgbaF& b, const std::vector<unsigned char>* mask) {
   require_same_size(a, b);

@@ -20,11 +20,11 @@ constexpr double kRgbToXyz[3][3] = {{10135552.0 / 24577794.0, 8788810.0 / 245777
 constexpr double kWhite[3] = {0.950428545, 1.0, 1.088900371};  // D65 (docs/metrics.md)
 // Contrast sensitivity filters per channel (a1, b1, a2, b2), paper section 4.1 (Yy, Cx, Cz).
 constexpr double kCsf[3][4] = {{1.0, 0.0047, 0.0, 1e-5}, {1.0, 0.0053, 0.0, 1e-5}, {34.1, 0.04, 13.5, 0.025}};
-constexpr double kCsfBMax = 0.04;   // widest Gaussian: sets the filter radius
-constexpr double kQc = 0.7;         // colour-difference exponent
+constexpr double kCsfBMax = 0.04;        // widest Gaussian: sets the filter radius
+constexpr double kQc = 0.7;              // colour-difference exponent
 constexpr double kPc = 0.4, kPt = 0.95;  // colour-error remapping
 constexpr double kFeatureWidth = 0.082;  // w, in degrees
-constexpr double kQf = 0.5;         // feature-difference exponent
+constexpr double kQf = 0.5;              // feature-difference exponent
 
 struct Vec3 {
   double v[3];
@@ -69,7 +69,6 @@ double hyab(const Vec3& p, const Vec3& q) {
   return std::abs(p.v[0] - q.v[0]) + std::sqrt(da * da + db * db);
 }
 
-
 // Separable convolution with clamp-to-edge borders: rows with kx, then columns with ky. Loops run along
 // rows (contiguous, so the compiler vectorises them); only the r border columns clamp.
 void convolve_row(const double* in, double* out, int w, const std::vector<double>& k) {
@@ -84,8 +83,7 @@ void convolve_row(const double* in, double* out, int w, const std::vector<double
   }
 }
 
-std::vector<double> convolve(const std::vector<double>& in, int w, int h, const std::vector<double>& kx,
-                             const std::vector<double>& ky) {
+std::vector<double> convolve(const std::vector<double>& in, int w, int h, const std::vector<double>& kx, const std::vector<double>& ky) {
   const int ry = static_cast<int>(ky.size() / 2);
   std::vector<double> tmp(in.size()), out(in.size(), 0.0);
   parallel_rows(h, [&](int y) { convolve_row(&in[static_cast<size_t>(y) * w], &tmp[static_cast<size_t>(y) * w], w, kx); });
@@ -113,15 +111,14 @@ Prepared prepare(const ImageRgbaF& img, double ppd) {
   Prepared p;
   p.luminance.resize(n);
   parallel_rows(h, [&](int row) {
-  for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
-    Vec3 rgb{{std::clamp<double>(img.pixels[i * 4], 0.0, 1.0), std::clamp<double>(img.pixels[i * 4 + 1], 0.0, 1.0),
-              std::clamp<double>(img.pixels[i * 4 + 2], 0.0, 1.0)}};
-    if (std::isnan(img.pixels[i * 4]) || std::isnan(img.pixels[i * 4 + 1]) || std::isnan(img.pixels[i * 4 + 2]))
-      rgb = {{0, 0, 0}};
-    Vec3 c = xyz_to_ycxcz(mul(kRgbToXyz, rgb));
-    for (int k = 0; k < 3; ++k) ch[k][i] = c.v[k];
-    p.luminance[i] = (c.v[0] + 16.0) / 116.0;
-  }
+    for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
+      Vec3 rgb{{std::clamp<double>(img.pixels[i * 4], 0.0, 1.0), std::clamp<double>(img.pixels[i * 4 + 1], 0.0, 1.0),
+                std::clamp<double>(img.pixels[i * 4 + 2], 0.0, 1.0)}};
+      if (std::isnan(img.pixels[i * 4]) || std::isnan(img.pixels[i * 4 + 1]) || std::isnan(img.pixels[i * 4 + 2])) rgb = {{0, 0, 0}};
+      Vec3 c = xyz_to_ycxcz(mul(kRgbToXyz, rgb));
+      for (int k = 0; k < 3; ++k) ch[k][i] = c.v[k];
+      p.luminance[i] = (c.v[0] + 16.0) / 116.0;
+    }
   });
   // CSF: S(r) = a1 sqrt(pi/b1) exp(-pi^2 r^2 / b1) + a2 sqrt(pi/b2) exp(-pi^2 r^2 / b2), r in degrees,
   // taps 1/ppd apart. Each Gaussian term is separable; the 2-D kernel is normalised to sum 1.
@@ -185,8 +182,7 @@ FeatureKernels feature_kernels(double ppd) {
 }  // namespace
 
 double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double ppd, std::vector<float>* error_map) {
-  if (reference.width != test.width || reference.height != test.height)
-    throw std::invalid_argument("FLIP: image sizes differ");
+  if (reference.width != test.width || reference.height != test.height) throw std::invalid_argument("FLIP: image sizes differ");
   if (!(ppd > 0.0)) throw std::invalid_argument("FLIP: pixels per degree must be positive");
   const int w = reference.width, h = reference.height;
   const size_t n = static_cast<size_t>(w) * h;
@@ -209,18 +205,18 @@ double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double ppd,
   if (error_map) error_map->assign(n, 0.0f);
   std::vector<double> row_sum(h, 0.0);
   parallel_rows(h, [&](int row) {
-  double sum = 0.0;
-  for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
-    double e = std::pow(hyab(ref.hunt_lab[i], tst.hunt_lab[i]), kQc);
-    double dec = e < pccmax ? (kPt / pccmax) * e : kPt + ((e - pccmax) / (cmax - pccmax)) * (1.0 - kPt);
-    double edge_r = std::hypot(edge[0][0][i], edge[0][1][i]), edge_t = std::hypot(edge[1][0][i], edge[1][1][i]);
-    double point_r = std::hypot(point[0][0][i], point[0][1][i]), point_t = std::hypot(point[1][0][i], point[1][1][i]);
-    double def = std::pow(std::max(std::abs(edge_r - edge_t), std::abs(point_r - point_t)) / std::sqrt(2.0), kQf);
-    double flip = std::pow(dec, 1.0 - def);
-    sum += flip;
-    if (error_map) (*error_map)[i] = static_cast<float>(flip);
-  }
-  row_sum[row] = sum;
+    double sum = 0.0;
+    for (size_t i = static_cast<size_t>(row) * w; i < static_cast<size_t>(row + 1) * w; ++i) {
+      double e = std::pow(hyab(ref.hunt_lab[i], tst.hunt_lab[i]), kQc);
+      double dec = e < pccmax ? (kPt / pccmax) * e : kPt + ((e - pccmax) / (cmax - pccmax)) * (1.0 - kPt);
+      double edge_r = std::hypot(edge[0][0][i], edge[0][1][i]), edge_t = std::hypot(edge[1][0][i], edge[1][1][i]);
+      double point_r = std::hypot(point[0][0][i], point[0][1][i]), point_t = std::hypot(point[1][0][i], point[1][1][i]);
+      double def = std::pow(std::max(std::abs(edge_r - edge_t), std::abs(point_r - point_t)) / std::sqrt(2.0), kQf);
+      double flip = std::pow(dec, 1.0 - def);
+      sum += flip;
+      if (error_map) (*error_map)[i] = static_cast<float>(flip);
+    }
+    row_sum[row] = sum;
   });
   double sum = 0.0;
   for (double v : row_sum) sum += v;

@@ -48,7 +48,6 @@ double ssim_srgb_luma(const ImageRgbaF& a, const ImageRgbaF& b);
 // LDR FLIP (Andersson et al. 2020) mean at `pixels_per_degree`; `error_map` (optional) receives the
 // per-pixel values. Throws std::invalid_argument.
 constexpr double kFlipDefaultPixelsPerDegree = 67.0206;  // 0.7 m from a 0.7 m wide 3840-pixel monitor
-double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double pixels_per_degree,
-                std::vector<float>* error_map = nullptr);
+double flip_ldr(const ImageRgbaF& reference, const ImageRgbaF& test, double pixels_per_degree, std::vector<float>* error_map = nullptr);
 
 }  // namespace shadebench

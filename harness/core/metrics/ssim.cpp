@@ -6,16 +6,17 @@
 #include <thread>
 #include <vector>
 
+#include "harness/core/image.h"
+#include "harness/core/cpu_affinity.h"
 #include "harness/core/metrics/image_metrics.h"
 #include "harness/core/parallel.h"
-#include "harness/core/image.h"
 
 namespace shadebench {
 namespace {
-constexpr double kK1 = 0.01, kK2 = 0.03;  // Wang et al. 2004, section III-C
+constexpr double kK1 = 0.01, kK2 = 0.03;                                            // Wang et al. 2004, section III-C
 constexpr double kC1 = (kK1 * 1.0) * (kK1 * 1.0), kC2 = (kK2 * 1.0) * (kK2 * 1.0);  // dynamic range L = 1
-constexpr int kRadius = 5;                 // 11x11 window
-constexpr double kSigma = 1.5;             // circular-symmetric Gaussian, sigma 1.5 samples
+constexpr int kRadius = 5;                                                          // 11x11 window
+constexpr double kSigma = 1.5;                                                      // circular-symmetric Gaussian, sigma 1.5 samples
 
 // Rec. 709 luma weights on the sRGB-encoded channels (docs/metrics.md).
 
@@ -46,11 +47,12 @@ double ssim_srgb_luma(const ImageRgbaF& a, const ImageRgbaF& b) {
   const int vw = w - 2 * kRadius, vh = h - 2 * kRadius;
   constexpr int kTaps = 2 * kRadius + 1;
   std::vector<double> row_sums(vh, 0.0);
-  const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+  const unsigned threads = std::min(worker_count(), 8u);
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      const int r0 = static_cast<int>(static_cast<long>(vh) * t / threads), r1 = static_cast<int>(static_cast<long>(vh) * (t + 1) / threads);
+      const int r0 = static_cast<int>(static_cast<long>(vh) * t / threads),
+                r1 = static_cast<int>(static_cast<long>(vh) * (t + 1) / threads);
       std::vector<double> ring(static_cast<size_t>(kTaps) * 5 * vw), s(static_cast<size_t>(5) * vw);
       auto horizontal = [&](int r) {  // moments of input row r into its ring slot
         double* out = &ring[static_cast<size_t>(r % kTaps) * 5 * vw];

@@ -54,14 +54,14 @@ MeshCaster::MeshCaster(const Scene& scene, const glm::dvec3& frame_origin, bool 
     const Mesh& m = obj.mesh;
     const glm::dvec3 shift = obj.origin - frame_origin;
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.positions.size()));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
     for (size_t i = 0; i < m.positions.size(); ++i) {
       const glm::vec3 p(shift + glm::dvec3(m.positions[i]));
       v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), m.triangle_count()));
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangle_count()));
     std::copy(m.indices.begin(), m.indices.end(), idx);
     impl_->geometries.push_back({&obj, static_cast<int>(o), scene.cull_back_faces});
     rtcSetGeometryUserData(geom, &impl_->geometries.back());
@@ -120,8 +120,7 @@ MeshHit MeshCaster::cast(const glm::dvec3& world_origin, const glm::dvec3& d, do
     glm::dvec3 f = glm::normalize(glm::cross(p1 - p0, p2 - p0));
     hit.n = glm::dot(f, d) > 0.0 ? -f : f;
   }
-  if (!m.uvs.empty())
-    hit.uv = w * glm::dvec2(m.uvs[tri[0]]) + u * glm::dvec2(m.uvs[tri[1]]) + v * glm::dvec2(m.uvs[tri[2]]);
+  if (!m.uvs.empty()) hit.uv = w * glm::dvec2(m.uvs[tri[0]]) + u * glm::dvec2(m.uvs[tri[1]]) + v * glm::dvec2(m.uvs[tri[2]]);
   return hit;
 }
 

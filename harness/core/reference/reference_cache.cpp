@@ -41,8 +41,8 @@ std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int 
   if (!in) return std::nullopt;
   Header h{};
   if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return std::nullopt;
-  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.version != kFormatVersion || h.key != key ||
-      h.width != width || h.height != height)
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.version != kFormatVersion || h.key != key || h.width != width ||
+      h.height != height)
     return std::nullopt;
   ReferenceImage img;
   img.color.width = img.ids.width = width;
@@ -52,7 +52,7 @@ std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int 
   const size_t color_bytes = img.color.pixels.size() * sizeof(float), id_bytes = img.ids.ids.size() * sizeof(int32_t);
   if (!in.read(reinterpret_cast<char*>(img.color.pixels.data()), static_cast<std::streamsize>(color_bytes)) ||
       !in.read(reinterpret_cast<char*>(img.ids.ids.data()), static_cast<std::streamsize>(id_bytes)))
-    return std::nullopt;  // truncated
+    return std::nullopt;                                                // truncated
   if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;  // trailing bytes: not ours
   uint64_t sum = fnv1a(img.ids.ids.data(), id_bytes, fnv1a(img.color.pixels.data(), color_bytes));
   if (sum != h.checksum) return std::nullopt;

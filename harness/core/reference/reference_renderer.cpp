@@ -24,18 +24,16 @@ void hash_value(uint64_t& h, const T& v) {
 }
 }  // namespace
 
-glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m,
-                       const glm::dvec3& global_ambient, const std::vector<Light>& lights, const glm::dvec3& albedo,
-                       double min_light_distance) {
+glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m, const glm::dvec3& global_ambient,
+                       const std::vector<Light>& lights, const glm::dvec3& albedo, double min_light_distance) {
   // In the eye's frame, as everything else is evaluated.
   const glm::dvec3 pf = p - eye;
-  return shade_model<double>(pf, n, glm::normalize(-pf), m, global_ambient, frame_lights<double>(lights, eye),
-                             min_light_distance, LightingTerms::BlinnPhong, albedo);
+  return shade_model<double>(pf, n, glm::normalize(-pf), m, global_ambient, frame_lights<double>(lights, eye), min_light_distance,
+                             LightingTerms::BlinnPhong, albedo);
 }
 
-glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye,
-                           const std::vector<FrameLight<double>>& lights, const ReferenceOptions& options,
-                           const unsigned char* lit) {
+glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye, const std::vector<FrameLight<double>>& lights,
+                           const ReferenceOptions& options, const unsigned char* lit) {
   const SceneObject& o = scene.objects[hit.object];
   const Material& m = o.material;
   const glm::dvec3 g(scene.global_ambient);
@@ -52,7 +50,8 @@ glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm:
     return c;
   }
   glm::dvec3 albedo(1.0);
-  if (const int layer = scene.albedo_layer(m); layer >= 0) albedo = scene.albedo[static_cast<size_t>(layer)]->sample_linear(hit.uv.x, hit.uv.y);
+  if (const int layer = scene.albedo_layer(m); layer >= 0)
+    albedo = scene.albedo[static_cast<size_t>(layer)]->sample_linear(hit.uv.x, hit.uv.y);
   const glm::dvec3 pf = hit.p - eye;
   return shade_model<double>(pf, hit.n, glm::normalize(-pf), m, g, lights, scene.min_light_distance, options.terms, albedo, lit);
 }
@@ -69,29 +68,29 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
   const auto frame = frame_lights<double>(lights, rays.origin);
   if (scene.shadows && options.per_vertex) throw std::logic_error("per-vertex reference with shadows");
   parallel_rows(height, [&](int j) {
-        std::vector<unsigned char> lit(lights.size(), 1);
-        for (int i = 0; i < width; ++i) {
-          glm::dvec3 sum(0.0);
-          int centre_object = -1;
-          for (int sy = 0; sy < spp; ++sy)
-            for (int sx = 0; sx < spp; ++sx) {
-              glm::dvec3 d = rays.direction(i + (sx + 0.5) / spp, j + (sy + 0.5) / spp);
-              SurfaceHit hit = caster.cast(rays.origin, d);
-              if (spp == 1) centre_object = hit.object;
-              if (hit.object < 0) continue;
-              if (scene.shadows) shadow_rays(caster, scene, lights, hit.p, hit.n, lit.data());
-              sum += reference_color(scene, hit, rays.origin, frame, options, scene.shadows ? lit.data() : nullptr);
-            }
-          sum /= static_cast<double>(spp * spp);
-          float* px = &out.color.pixels[(static_cast<size_t>(j) * width + i) * 4];
-          px[0] = static_cast<float>(sum.x);
-          px[1] = static_cast<float>(sum.y);
-          px[2] = static_cast<float>(sum.z);
-          px[3] = 1.0f;
-          // The id map samples the pixel centre, as the GL id attachment does.
-          if (spp != 1) centre_object = caster.cast(rays.origin, rays.direction(i + 0.5, j + 0.5)).object;
-          out.ids.ids[static_cast<size_t>(j) * width + i] = centre_object + 1;
+    std::vector<unsigned char> lit(lights.size(), 1);
+    for (int i = 0; i < width; ++i) {
+      glm::dvec3 sum(0.0);
+      int centre_object = -1;
+      for (int sy = 0; sy < spp; ++sy)
+        for (int sx = 0; sx < spp; ++sx) {
+          glm::dvec3 d = rays.direction(i + (sx + 0.5) / spp, j + (sy + 0.5) / spp);
+          SurfaceHit hit = caster.cast(rays.origin, d);
+          if (spp == 1) centre_object = hit.object;
+          if (hit.object < 0) continue;
+          if (scene.shadows) shadow_rays(caster, scene, lights, hit.p, hit.n, lit.data());
+          sum += reference_color(scene, hit, rays.origin, frame, options, scene.shadows ? lit.data() : nullptr);
         }
+      sum /= static_cast<double>(spp * spp);
+      float* px = &out.color.pixels[(static_cast<size_t>(j) * width + i) * 4];
+      px[0] = static_cast<float>(sum.x);
+      px[1] = static_cast<float>(sum.y);
+      px[2] = static_cast<float>(sum.z);
+      px[3] = 1.0f;
+      // The id map samples the pixel centre, as the GL id attachment does.
+      if (spp != 1) centre_object = caster.cast(rays.origin, rays.direction(i + 0.5, j + 0.5)).object;
+      out.ids.ids[static_cast<size_t>(j) * width + i] = centre_object + 1;
+    }
   });
   return out;
 }

@@ -34,15 +34,13 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
 
 // The lit colour at a surface point (world coordinates): shared by the ray caster and its closed-form
 // tests. `albedo` multiplies Ma and Md (the albedo texture's value at the point; 1 without one).
-glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m,
-                       const glm::dvec3& global_ambient, const std::vector<Light>& lights,
-                       const glm::dvec3& albedo = glm::dvec3(1.0), double min_light_distance = 0.0);
+glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m, const glm::dvec3& global_ambient,
+                       const std::vector<Light>& lights, const glm::dvec3& albedo = glm::dvec3(1.0), double min_light_distance = 0.0);
 
 // The reference's colour at a hit (lights in the frame of `eye`), under `options`' model; `lit`, where
 // given, the lights that reach the hit (shadow_rays).
-glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye,
-                           const std::vector<FrameLight<double>>& lights, const ReferenceOptions& options,
-                           const unsigned char* lit = nullptr);
+glm::dvec3 reference_color(const Scene& scene, const SurfaceHit& hit, const glm::dvec3& eye, const std::vector<FrameLight<double>>& lights,
+                           const ReferenceOptions& options, const unsigned char* lit = nullptr);
 
 // Content hash of everything the reference depends on (surfaces or mesh, materials, lights, camera,
 // size, spp, options, and the renderer's version), for the on-disk cache.

@@ -25,8 +25,7 @@ void intersect_sphere(const AnalyticSphere& s, const glm::dvec3& o, const glm::d
   hit.uv = glm::dvec2((phi < 0 ? phi + 2 * pi : phi) / (2 * pi), std::acos(std::clamp(hit.n.y, -1.0, 1.0)) / pi);
 }
 
-void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3& o, const glm::dvec3& d, int object,
-                         SurfaceHit& hit) {
+void intersect_rectangle(const AnalyticRectangle& r, bool cull, const glm::dvec3& o, const glm::dvec3& d, int object, SurfaceHit& hit) {
   double denom = glm::dot(d, r.normal);
   if (denom == 0.0 || (cull && denom > 0.0)) return;  // seen from behind: culled, as in GL
   double t = glm::dot(r.center - o, r.normal) / denom;
@@ -88,7 +87,8 @@ SurfaceHit SceneCaster::cast(const glm::dvec3& o, const glm::dvec3& d) const {
   if (!mesh_surfaces_)
     for (size_t i = 0; i < scene_.objects.size(); ++i) {
       const auto& s = scene_.objects[i].surface;
-      if (const auto* sphere = std::get_if<AnalyticSphere>(&s)) intersect_sphere(*sphere, o, d, static_cast<int>(i), hit);
+      if (const auto* sphere = std::get_if<AnalyticSphere>(&s))
+        intersect_sphere(*sphere, o, d, static_cast<int>(i), hit);
       else if (const auto* rect = std::get_if<AnalyticRectangle>(&s))
         intersect_rectangle(*rect, scene_.cull_back_faces, o, d, static_cast<int>(i), hit);
     }
@@ -119,8 +119,8 @@ bool SceneCaster::occluded(const glm::dvec3& o, const glm::dvec3& d, double t_mi
   return meshes_ && t_max > t_min && meshes_->cast(o + t_min * d, d, t_max - t_min).object >= 0;
 }
 
-void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p,
-                 const glm::dvec3& n, unsigned char* lit) {
+void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p, const glm::dvec3& n,
+                 unsigned char* lit) {
   const double bias = kShadowBiasFraction / kMinLightDistanceFraction * scene.min_light_distance;
   const glm::dvec3 from = p + bias * n;
   for (size_t k = 0; k < lights.size(); ++k) {

@@ -35,8 +35,8 @@ struct SurfaceHit {
 // by kShadowBiasFraction times the scene's size so that a surface never shadows itself. lit[k] = 1: reached.
 constexpr double kShadowBiasFraction = 1e-4;  // of the scene's bounding radius: above float's error where Embree casts
 class SceneCaster;
-void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p,
-                 const glm::dvec3& n, unsigned char* lit);
+void shadow_rays(const SceneCaster& caster, const Scene& scene, const std::vector<Light>& lights, const glm::dvec3& p, const glm::dvec3& n,
+                 unsigned char* lit);
 
 class SceneCaster {
  public:

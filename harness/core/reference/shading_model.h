@@ -64,9 +64,8 @@ T specular_power(T n_dot_h, T s) {
 // `lit`, where given, says per light whether it reaches p: a shadowed light keeps its ambient term only.
 template <class T>
 glm::tvec3<T> shade_model(const glm::tvec3<T>& p, const glm::tvec3<T>& n, const glm::tvec3<T>& e, const Material& m,
-                          const glm::tvec3<T>& global_ambient, const std::vector<FrameLight<T>>& lights, T d_min,
-                          LightingTerms terms, const glm::tvec3<T>& albedo = glm::tvec3<T>(1),
-                          const unsigned char* lit = nullptr) {
+                          const glm::tvec3<T>& global_ambient, const std::vector<FrameLight<T>>& lights, T d_min, LightingTerms terms,
+                          const glm::tvec3<T>& albedo = glm::tvec3<T>(1), const unsigned char* lit = nullptr) {
   const glm::tvec3<T> ma = glm::tvec3<T>(m.ambient) * albedo, md = glm::tvec3<T>(m.diffuse) * albedo, ms(m.specular);
   const T s = static_cast<T>(m.shininess);
   glm::tvec3<T> c = global_ambient * ma;

@@ -29,8 +29,8 @@ double specular_allowance(double x, double s, double err) {
 }  // namespace
 
 glm::dvec3 arithmetic_allowance(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& e, const Material& m,
-                                const std::vector<FrameLight<double>>& lights, double d_min, LightingTerms terms,
-                                double position_error, double normal_error) {
+                                const std::vector<FrameLight<double>>& lights, double d_min, LightingTerms terms, double position_error,
+                                double normal_error) {
   const glm::dvec3 ma(m.ambient), md(m.diffuse), ms(m.specular);
   const double s = m.shininess, inv_sqrt = kInverseSqrtUlps * kUlp;
   const double err_n = inv_sqrt + normal_error;
@@ -111,8 +111,8 @@ PointValue evaluate(const Scene& scene, const SurfaceHit& hit, const glm::dvec3&
   const glm::vec3 pf(p), nf(hit.n);
   out.f32 = glm::dvec3(shade_model<float>(pf, nf, glm::normalize(-pf), m, glm::vec3(g), lf, static_cast<float>(d_min), options.terms));
   const double position_error = precision.varying_ulps * kUlp * glm::length(p);
-  out.allowance = arithmetic_allowance(p, hit.n, glm::normalize(-p), m, ld, d_min, options.terms, position_error,
-                                       precision.varying_ulps * kUlp);
+  out.allowance =
+      arithmetic_allowance(p, hit.n, glm::normalize(-p), m, ld, d_min, options.terms, position_error, precision.varying_ulps * kUlp);
   return out;
 }
 }  // namespace

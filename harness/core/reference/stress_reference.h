@@ -12,8 +12,8 @@
 namespace shadebench {
 
 struct PrecisionModel {
-  int subpixel_bits = 4;     // GL_SUBPIXEL_BITS of the context (GL requires at least 4)
-  double varying_ulps = 4;   // interpolated varyings: within this many ULPs of their magnitude (GL states no bound)
+  int subpixel_bits = 4;    // GL_SUBPIXEL_BITS of the context (GL requires at least 4)
+  double varying_ulps = 4;  // interpolated varyings: within this many ULPs of their magnitude (GL states no bound)
   // Where the rasteriser may sample a pixel: Float, within varying_ulps ULPs of its window coordinates
   // (interpolation evaluated in float, as llvmpipe does); Snapped, within half a sub-pixel step (vertices
   // snapped to the 2^-subpixel_bits grid before interpolation, which GL allows and hardware does).

@@ -1,8 +1,0 @@
-#include "variants/common/program_variant.h"
-
-namespace shadebench {
-std::unique_ptr<Variant> make_simple_variant() {
-  return std::make_unique<ProgramVariant>("variants/simple/simple.vert", "variants/common/interpolated_color.frag",
-                                          kUsePosition | kUseNormal | kUseObject);
-}
-}  // namespace shadebench
