@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "harness/core/input_error.h"
+#include "harness/core/content_hash.h"
 #include "harness/core/input_file.h"
 #include "scenes/generators.h"
 
@@ -44,10 +45,8 @@ std::string resolved_scene_file_name(const std::string& scene_name, size_t trian
 
 std::string file_content_hash(const std::string& path, uintmax_t max_bytes) {
   const std::string bytes = read_regular_file(path, max_bytes, "file");
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
   char hex[32];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(ContentHash().add_bytes(bytes.data(), bytes.size()).value()));
   return std::string("fnv1a64:") + hex;
 }
 

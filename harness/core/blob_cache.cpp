@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "harness/core/atomic_file.h"
+#include "harness/core/content_hash.h"
 
 namespace shadebench {
 namespace {
@@ -16,27 +17,9 @@ struct Header {
   char magic[8];
   uint64_t key;
   uint64_t size;
-  uint64_t checksum;  // fnv1a64_words of the payload
+  uint64_t checksum;  // ContentHash::add_words of the payload
 };
 }  // namespace
-
-uint64_t fnv1a64(const void* data, size_t n, uint64_t h) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-  return h;
-}
-
-uint64_t fnv1a64_words(const void* data, size_t n, uint64_t h) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    uint64_t w;
-    std::memcpy(&w, p + i, sizeof w);
-    h = (h ^ w) * 0x100000001b3ull;
-  }
-  for (; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-  return h;
-}
 
 std::string BlobCache::path_for(uint64_t key, const std::string& kind) const {
   char name[32];
@@ -59,7 +42,7 @@ std::shared_ptr<const Blob> BlobCache::load(uint64_t key, const std::string& kin
   if (ec || on_disk != sizeof h + h.size) return nullptr;  // truncated, or trailing bytes
   auto bytes = std::make_shared<Blob>(static_cast<size_t>(h.size));
   if (!in.read(bytes->data(), static_cast<std::streamsize>(bytes->size()))) return nullptr;
-  if (fnv1a64_words(bytes->data(), bytes->size()) != h.checksum) return nullptr;
+  if (ContentHash().add_words(bytes->data(), bytes->size()).value() != h.checksum) return nullptr;
   remember(key, kind, bytes);
   return bytes;
 }
@@ -84,7 +67,7 @@ void BlobCache::store(uint64_t key, const std::string& kind, std::shared_ptr<con
   if (ec) throw std::runtime_error("cache '" + dir_ + "': " + ec.message());
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
-  h.key = key, h.size = shared->size(), h.checksum = fnv1a64_words(shared->data(), shared->size());
+  h.key = key, h.size = shared->size(), h.checksum = ContentHash().add_words(shared->data(), shared->size()).value();
   const std::string path = path_for(key, kind);
   write_via_temporary(path, [&](const std::string& tmp) {  // the header, then the payload: no copy of it
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -45,10 +45,4 @@ class BlobCache {
   size_t memory_bytes_ = 0;
 };
 
-// FNV-1a 64 over bytes, chained through `h`.
-uint64_t fnv1a64(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull);
-// The same mixing a 64-bit word at a time (the tail byte by byte): the payloads' checksum, 8 times
-// fewer steps than fnv1a64.
-uint64_t fnv1a64_words(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull);
-
 }  // namespace shadebench

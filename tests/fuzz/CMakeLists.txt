@@ -25,12 +25,12 @@ add_custom_command(
 
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/core/*.cpp ${ROOT}/scenes/*.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${ROOT}/harness/core/image_io_oiio.cpp)
-add_library(readers STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${ROOT}/harness/app/run_folder/run_folder.cpp
-            ${ROOT}/harness/app/compare/comparison.cpp ${ROOT}/harness/app/compare/samples.cpp
-            ${ROOT}/harness/app/compare/sibling_timing.cpp)
+# The run folder's reader and compare, which judges what it read (neither knows GL).
+file(GLOB COMPARE_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/app/compare/*.cpp)
+add_library(readers STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${ROOT}/harness/app/run_folder/run_folder.cpp ${COMPARE_SOURCES})
 target_include_directories(readers PUBLIC ${ROOT})
 target_link_libraries(readers PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(readers PUBLIC GLM_FORCE_CXX17 SHADEBENCH_SOURCE_DIR="${ROOT}" PRIVATE SHADEBENCH_MODULE_DIR="${CMAKE_BINARY_DIR}")
+target_compile_definitions(readers PUBLIC GLM_FORCE_CXX17)
 target_compile_options(readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(readers PUBLIC ${SANITIZE})
 

@@ -1,5 +1,6 @@
 #include "variants/lightmap/bake_cache.h"
 
+#include "scenes/scene_key.h"
 #include "variants/lightmap/atlas.h"
 
 #include <algorithm>
@@ -8,21 +9,8 @@
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kBakeVersion = 6;
-constexpr float kPagePeak = 32768.0f;  // what a page's largest value is stored as (half floats reach 65504)  // bump when the baker's
-                                       // output changes: invalidates cached bakes
-
-struct Hasher {
-  uint64_t h = 0xcbf29ce484222325ull;
-  template <class T>
-  void operator()(const T& v) {
-    h = fnv1a64(&v, sizeof v, h);
-  }
-  template <class T>
-  void all(const std::vector<T>& v) {  // a mesh's arrays: a word at a time (a cache hit hashes them all)
-    h = fnv1a64_words(v.data(), v.size() * sizeof(T), h);
-  }
-};
+constexpr uint32_t kBakeVersion = 7;   // bump when the baker's output or its key changes: invalidates cached bakes
+constexpr float kPagePeak = 32768.0f;  // what a page's largest value is stored as (half floats reach 65504)
 
 struct Header {
   int32_t width, height, pages, reserved;
@@ -32,20 +20,12 @@ struct Header {
 }  // namespace
 
 uint64_t bake_key(const Scene& scene, const std::vector<Light>& lights, double density) {
-  Hasher h;
-  h(kBakeVersion), h(density), h(scene.shadows);
-  h(scene.global_ambient), h(scene.min_light_distance), h(scene.camera.position), h(scene.cull_back_faces);
-  for (const SceneObject& o : scene.objects) {
-    h(o.chart), h(o.origin), h(o.material.ambient), h(o.material.diffuse), h(o.surface.index());
-    if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) h(s->center), h(s->radius);
-    if (const auto* r = std::get_if<AnalyticRectangle>(&o.surface))
-      h(r->center), h(r->normal), h(r->axis_u), h(r->axis_v), h(r->half_u), h(r->half_v);
-    h.all(o.mesh.indices), h.all(o.mesh.chart_uvs), h.all(o.mesh.chart_ids);
-    for (const auto& c : o.mesh_charts) h(c.min), h(c.max);
-    if (std::holds_alternative<NoAnalyticSurface>(o.surface) || scene.shadows) h.all(o.mesh.positions), h.all(o.mesh.normals);
-  }
-  for (const Light& l : lights) h(l.type), h(l.position), h(l.attenuation), h(l.range), h(l.ambient), h(l.diffuse);
-  return h.h;
+  ContentHash h;
+  h.add(kBakeVersion).add(density);
+  SceneKeyParts parts;  // its texels hold no specular and no albedo, and shadows are cast on the meshes
+  parts.view = false, parts.specular = false, parts.albedo = false, parts.charts = true, parts.meshes = scene.shadows;
+  add_scene(h, scene, lights, parts);
+  return h.value();
 }
 
 double LightmapView::utilization() const {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <set>
 
+#include "harness/app/compare/sibling_timing.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/atomic_file.h"
@@ -107,6 +108,7 @@ int run_merge(const std::vector<std::string>& args) {
         }
       }
     }
+    fill_sibling_timings(merged);  // over the merged processes
     write_tables(merged);
     write_meta(merged);
     fs::rename(stage, target);  // replaces an empty OUT

@@ -19,4 +19,20 @@ SiblingTiming sibling_timing(const std::vector<FrameRecord>& approximation, cons
   return t;
 }
 
+void fill_sibling_timings(RunFolder& run) {
+  const SampleClock clock = choose_clock(run, run, SampleChoice::Auto);
+  const std::set<uint32_t> finished = run.finished_processes();
+  for (CaseResult& r : run.cases) {
+    r.sibling_time_ratio = r.sibling_time_ratio_lo = r.sibling_time_ratio_hi = std::nullopt;
+    r.sibling_time_processes = std::nullopt;
+    auto own = run.frames.find(r.id), sibling = run.frames.find(r.sibling_case);
+    if (r.sibling_case.empty() || own == run.frames.end() || sibling == run.frames.end()) continue;
+    const SiblingTiming t = sibling_timing(own->second, sibling->second, clock, finished);
+    if (t.processes == 0) continue;
+    r.sibling_time_processes = t.processes;
+    if (std::isfinite(t.ratio)) r.sibling_time_ratio = t.ratio;
+    if (std::isfinite(t.lo) && std::isfinite(t.hi)) r.sibling_time_ratio_lo = t.lo, r.sibling_time_ratio_hi = t.hi;
+  }
+}
+
 }  // namespace shadebench

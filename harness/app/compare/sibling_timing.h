@@ -15,6 +15,10 @@ struct SiblingTiming {
   double lo = NAN, hi = NAN;  // its 95% interval; NaN where the processes are too few for one
   size_t processes = 0;       // the processes that measured both
 };
+// Every approximation's timing against its sibling (CaseResult::sibling_case), on the gate's clock for
+// this run (choose_clock), over its finished processes: what the runner and merge store in results.csv.
+void fill_sibling_timings(RunFolder& run);
+
 SiblingTiming sibling_timing(const std::vector<FrameRecord>& approximation, const std::vector<FrameRecord>& sibling, SampleClock clock,
                              const std::set<uint32_t>& finished);
 

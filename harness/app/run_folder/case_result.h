@@ -49,6 +49,10 @@ struct CaseResult {
   // Approximations): interior shares that differ from it, and whose error grew, by more than 1/255.
   std::optional<double> sibling_differ_share, sibling_error_grew_share;
   std::string sibling_case;  // an approximation's exact sibling's case id, when the run has that case
+  // Its frame time against the sibling's (compare/sibling_timing.h): the ratio, its 95% interval (empty
+  // where the processes are too few for one) and the processes that measured both.
+  std::optional<double> sibling_time_ratio, sibling_time_ratio_lo, sibling_time_ratio_hi;
+  std::optional<size_t> sibling_time_processes;
   size_t ref_spp = 0;
   std::optional<double> reference_ms;
   std::optional<bool> reference_cached;

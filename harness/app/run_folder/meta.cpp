@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "harness/core/build_info.h"
+#include "harness/core/content_hash.h"
 #include "harness/core/cpu_affinity.h"
 
 namespace shadebench {
@@ -59,15 +60,10 @@ std::string format_time(const char* fmt) {
   return buf;
 }
 
-// FNV-1a of the running executable: which binary measured a run.
+// The running executable's content hash: which binary measured a run.
 std::string binary_hash() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  uint64_t h = 0xcbf29ce484222325ull;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0)
-    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 0x100000001b3ull;
   char hex[20];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash_file("/proc/self/exe")));
   return hex;
 }
 }  // namespace
@@ -113,8 +109,7 @@ nlohmann::json environment_json(const GlInfo& gl) {
       {"mesa_version", mesa},
       {"environment", env},
       {"git", git},
-      {"build",
-       {{"type", built.build_type}, {"version", built.version}, {"compiler", __VERSION__}, {"binary_hash", binary_hash()}}},
+      {"build", {{"type", built.build_type}, {"version", built.version}, {"compiler", __VERSION__}, {"binary_hash", binary_hash()}}},
   };
 }
 

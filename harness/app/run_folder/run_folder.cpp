@@ -7,7 +7,6 @@
 #include <functional>
 #include <sstream>
 
-#include "harness/app/compare/sibling_timing.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/csv.h"
@@ -70,8 +69,6 @@ struct FrameStats {
   size_t processes = 0;
   double process_spread = NAN;  // sd of log(per-process median)
   double gpu_median = NAN;
-  std::string sibling_id;  // an approximation's exact sibling in the run, and its time against it (write_tables fills them)
-  SiblingTiming sibling;
 };
 
 FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string& clock) {
@@ -152,11 +149,15 @@ const std::vector<Column>& columns() {
       {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
       {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_number(); }},
       {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_number(); }},
-      {"sibling_case", [](const R&, const S& s) { return s.sibling_id; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
-      {"sibling_time_ratio", [](const R&, const S& s) { return std::isfinite(s.sibling.ratio) ? num(s.sibling.ratio) : ""; }, nullptr},
-      {"sibling_time_ratio_lo", [](const R&, const S& s) { return std::isfinite(s.sibling.lo) ? num(s.sibling.lo) : ""; }, nullptr},
-      {"sibling_time_ratio_hi", [](const R&, const S& s) { return std::isfinite(s.sibling.hi) ? num(s.sibling.hi) : ""; }, nullptr},
-      {"sibling_time_processes", [](const R&, const S& s) { return s.sibling.processes ? std::to_string(s.sibling.processes) : ""; }, nullptr},
+      {"sibling_case", [](const R& r, const S&) { return r.sibling_case; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
+      {"sibling_time_ratio", [](const R& r, const S&) { return opt(r.sibling_time_ratio); },
+       [](R& r, const C& c) { r.sibling_time_ratio = c.opt_number(); }},
+      {"sibling_time_ratio_lo", [](const R& r, const S&) { return opt(r.sibling_time_ratio_lo); },
+       [](R& r, const C& c) { r.sibling_time_ratio_lo = c.opt_number(); }},
+      {"sibling_time_ratio_hi", [](const R& r, const S&) { return opt(r.sibling_time_ratio_hi); },
+       [](R& r, const C& c) { r.sibling_time_ratio_hi = c.opt_number(); }},
+      {"sibling_time_processes", [](const R& r, const S&) { return opt(r.sibling_time_processes); },
+       [](R& r, const C& c) { r.sibling_time_processes = c.opt_count(); }},
       {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
       {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
@@ -412,18 +413,9 @@ RunFolder read_run_folder(const std::string& dir) {
 void write_tables(const RunFolder& run) {
   CsvTable results;
   results.header = results_columns();
-  const SampleClock clock = choose_clock(run, run, SampleChoice::Auto);  // the gate's clock for this run
-  const std::set<uint32_t> finished = run.finished_processes();
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
-    FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
-    if (!r.sibling_case.empty() &&
-        std::any_of(run.cases.begin(), run.cases.end(), [&](const CaseResult& c) { return c.id == r.sibling_case; })) {
-      stats.sibling_id = r.sibling_case;
-      auto sib_frames = run.frames.find(r.sibling_case);
-      if (it != run.frames.end() && sib_frames != run.frames.end())
-        stats.sibling = sibling_timing(it->second, sib_frames->second, clock, finished);
-    }
+    const FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
     std::vector<std::string> row;
     for (const auto& c : columns()) row.push_back(c.write(r, stats));
     results.rows.push_back(std::move(row));

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <tuple>
 
 #include "harness/core/csv.h"
 #include "harness/core/file_names.h"
@@ -25,12 +27,39 @@ size_t available_memory_bytes() {
   return 0;
 }
 
+// A deterministic slice, the same on every machine: case i goes to shard i % count, an approximation to
+// its exact sibling's, so that each shard measures the pairs its ratios need.
+std::vector<PlannedCase> shard_of(const std::vector<PlannedCase>& cases, size_t index, size_t count) {
+  const std::vector<std::optional<size_t>> siblings = exact_siblings(cases);
+  std::vector<PlannedCase> kept;
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (siblings[i].value_or(i) % count == index - 1) kept.push_back(cases[i]);
+  return kept;
+}
+
 std::string list_text(const std::vector<size_t>& v) {
   std::string s;
   for (size_t x : v) s += (s.empty() ? "" : ",") + std::to_string(x);
   return s;
 }
 }  // namespace
+
+std::vector<std::optional<size_t>> exact_siblings(const std::vector<PlannedCase>& cases) {
+  using Key =
+      std::tuple<size_t, size_t, size_t, Size, std::string, std::string>;  // scene, triangles, lights, size, specialisation, variant
+  auto key = [](const PlannedCase& c, const std::string& variant) {
+    return Key{c.scene, c.requested_triangles, c.lights, c.size, c.specialization, variant};
+  };
+  std::map<Key, size_t> index;
+  for (size_t i = 0; i < cases.size(); ++i) index.emplace(key(cases[i], cases[i].variant), i);
+  std::vector<std::optional<size_t>> out(cases.size());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const VariantInfo* v = find_variant(cases[i].variant);
+    if (!v || !v->approximation()) continue;
+    if (auto it = index.find(key(cases[i], v->exact_sibling)); it != index.end()) out[i] = it->second;
+  }
+  return out;
+}
 
 std::string case_id(const std::string& scene, size_t triangles, size_t lights, const std::string& variant, Size size,
                     const std::string& specialization, double lightmap_density) {
@@ -113,12 +142,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   for (const auto& pc : plan.cases)
     if (!is_plain_name(pc.id))  // names are checked where they are read; this is the last guard
       throw InputError("case id '" + pc.id + "' " + plain_name_problem(pc.id) + " (it names the case's image files)");
-  if (c.shard_count > 1) {  // a deterministic slice by case index, the same on every machine
-    std::vector<PlannedCase> kept;
-    for (size_t i = 0; i < plan.cases.size(); ++i)
-      if (i % c.shard_count == c.shard_index - 1) kept.push_back(plan.cases[i]);
-    plan.cases = std::move(kept);
-  }
+  if (c.shard_count > 1) plan.cases = shard_of(plan.cases, c.shard_index, c.shard_count);
+  plan.siblings = exact_siblings(plan.cases);
   return plan;
 }
 

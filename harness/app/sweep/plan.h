@@ -1,6 +1,7 @@
 #pragma once
 // The cases of a sweep, in the order every round runs them, with every scene file and option checked
 // before anything is written.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,17 @@ struct PlannedCase {
 struct SweepPlan {
   std::vector<SceneSpec> scenes;
   std::vector<PlannedCase> cases;
+  // Per case, its exact sibling's index in `cases` where it is an approximation whose sibling the plan
+  // holds (exact_siblings); the runner, the scorer and the writer read it from here.
+  std::vector<std::optional<size_t>> siblings;
   RenderSwitches switches;
   std::string bake_cache_dir;  // beside the reference cache (results/.cache/lightmap); empty: memory only
 };
+
+// Each approximation's exact sibling among `cases`: the case of its sibling variant with the same scene,
+// triangles, lights, size and specialisation (docs/design.md, Approximations). The one rule for which
+// case an approximation is measured and scored against.
+std::vector<std::optional<size_t>> exact_siblings(const std::vector<PlannedCase>& cases);
 
 // Throws InputError naming the option or the scene file's field.
 SweepPlan plan_sweep(const SweepConfig& config);

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 
+#include "harness/app/compare/sibling_timing.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/app/run_folder/run_lock.h"
@@ -19,6 +21,7 @@
 #include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/file_names.h"
+#include "harness/core/image_io.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/calibration.h"
 #include "harness/gl/context.h"
@@ -31,7 +34,8 @@ namespace shadebench {
 namespace fs = std::filesystem;
 
 namespace {
-CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepConfig& config, const GlInfo& info, ClockKind clock) {
+CaseResult base_result(size_t index, const SweepPlan& plan, const SweepConfig& config, const GlInfo& info, ClockKind clock) {
+  const PlannedCase& c = plan.cases[index];
   CaseResult r;
   r.id = c.id;
   r.scene = plan.scenes[c.scene].name;
@@ -49,11 +53,7 @@ CaseResult base_result(const PlannedCase& c, const SweepPlan& plan, const SweepC
   r.width = c.size.width;
   r.height = c.size.height;
   // An approximation's exact sibling, when the plan has it (in whatever order --variants gave them).
-  if (const VariantInfo* v = find_variant(c.variant); v && v->approximation())
-    for (const PlannedCase& s : plan.cases)
-      if (s.variant == v->exact_sibling && s.scene == c.scene && s.requested_triangles == c.requested_triangles && s.lights == c.lights &&
-          s.size == c.size && s.specialization == c.specialization)
-        r.sibling_case = s.id;
+  if (const auto& sibling = plan.siblings[index]) r.sibling_case = plan.cases[*sibling].id;
   return r;
 }
 
@@ -157,125 +157,238 @@ int exit_status(const RunFolder& run, bool say) {
 }
 }  // namespace
 
-int run_process(const SweepConfig& config, uint32_t process) {
-  const SweepPlan plan = plan_sweep(config);                            // every scene file and option checked before any GL or output
-  std::unique_ptr<GlContext> context = create_context(config.backend);  // ContextError: exit 2, nothing written
-  const GlInfo info = query_gl_info();
-  const int max_size = info.max_framebuffer_size();
-  for (const Size& s : config.sizes)
-    if (s.width > max_size || s.height > max_size)
-      throw InputError("--size: " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                       " exceeds this context's maximum framebuffer size of " + std::to_string(max_size));
-  const ClockKind clock = resolve_clock(config.clock, info.software_rasteriser);
+namespace {
+// One process of a run, phase by phase: the run folder opened (created, or continued and checked),
+// every case set up and scored, the timed rounds, and the folder written.
+class ProcessRun {
+ public:
+  ProcessRun(const SweepConfig& config, uint32_t process)
+      : config_(config),
+        process_(process),
+        plan_(plan_sweep(config)),                 // every scene file and option checked before any GL or output
+        context_(create_context(config.backend)),  // ContextError: exit 2, nothing written
+        info_(query_gl_info()),
+        clock_(resolve_clock(config.clock, info_.software_rasteriser)) {}
 
-  RunFolder run;
-  if (fs::is_directory(config.out_dir)) lock_run_folder(config.out_dir);  // held already when this run started the process
-  if (holds_run(config.out_dir)) {
-    run = read_run_folder(config.out_dir);
-    check_same_run(run, config, environment_json(info));
-    if (run.finished_processes().count(process))
-      throw InputError("--process: " + std::to_string(process) + " of '" + config.out_dir + "' is already measured");
-    run.drop_process(process);  // what an interrupted attempt left
-  } else {
-    if (process != 1)
-      throw InputError("--process: " + std::to_string(process) + ": '" + config.out_dir + "' holds no run yet (process 1 creates it)");
-    std::error_code ec;
-    fs::create_directories(fs::path(config.out_dir) / kImagesDir, ec);
-    if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
-    lock_run_folder(config.out_dir);
-    if (!holds_only_run_leftovers(config.out_dir))
-      throw InputError("--out: '" + config.out_dir + "' is not empty and holds no run (choose an empty or new folder)");
-    run.dir = config.out_dir;
-    run.meta = new_meta(config, info, clock);
-    write_tables(run);  // empty, before meta.json: a folder with a meta.json can always be read
+  int run() {
+    check_sizes();
+    open_folder();
+    set_up_cases();
+    if (config_.time) time_rounds();
+    progress_->finish();
+    finish();
+    return exit_status(run_, false);
   }
-  {
-    nlohmann::json& record = process_record(run, process);
+
+ private:
+  void check_sizes() const {
+    const int max_size = info_.max_framebuffer_size();
+    for (const Size& s : config_.sizes)
+      if (s.width > max_size || s.height > max_size)
+        throw InputError("--size: " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                         " exceeds this context's maximum framebuffer size of " + std::to_string(max_size));
+  }
+
+  // Process 1 creates the folder; a later process (or a resumed one) continues it, as the same run.
+  void open_folder() {
+    if (fs::is_directory(config_.out_dir)) lock_run_folder(config_.out_dir);  // held already when this run started the process
+    if (holds_run(config_.out_dir)) {
+      run_ = read_run_folder(config_.out_dir);
+      check_same_run(run_, config_, environment_json(info_));
+      if (run_.finished_processes().count(process_))
+        throw InputError("--process: " + std::to_string(process_) + " of '" + config_.out_dir + "' is already measured");
+      run_.drop_process(process_);  // what an interrupted attempt left
+    } else {
+      create_folder();
+    }
+    nlohmann::json& record = process_record(run_, process_);
     record["start"] = utc_timestamp_iso();
     record["pid"] = getpid();
     record["cpus"] = format_cpu_list(allowed_cpus());
+    write_meta(run_);
   }
-  write_meta(run);
 
-  const RenderTargets targets(config.sizes, config.color_format);
-  const Calibration calibration;
-  GeometryCache geometry(plan);
-  CaseSetup setup(plan, geometry, targets);
-  ReferenceProvider references(config.ref_cache_dir, static_cast<int>(config.ref_spp));
-  const std::string images = (fs::path(run.dir) / kImagesDir).string();
+  void create_folder() {
+    if (process_ != 1)
+      throw InputError("--process: " + std::to_string(process_) + ": '" + config_.out_dir + "' holds no run yet (process 1 creates it)");
+    std::error_code ec;
+    fs::create_directories(fs::path(config_.out_dir) / kImagesDir, ec);
+    if (ec) throw InputError("--out: cannot create '" + config_.out_dir + "': " + ec.message());
+    lock_run_folder(config_.out_dir);
+    if (!holds_only_run_leftovers(config_.out_dir))
+      throw InputError("--out: '" + config_.out_dir + "' is not empty and holds no run (choose an empty or new folder)");
+    run_.dir = config_.out_dir;
+    run_.meta = new_meta(config_, info_, clock_);
+    write_tables(run_);  // empty, before meta.json: a folder with a meta.json can always be read
+  }
 
   // Every case is set up (or restored) before the first timed round, so that the rounds run back to
   // back with nothing heavy between a case's frames. A new row is written at once, so that an
   // interruption keeps its scores; what this process changes in a kept row (a case that no longer
   // prepares) is written when the process ends, as its frames are.
-  std::vector<std::optional<CaseResult>> rows(plan.cases.size()), on_disk(plan.cases.size());
-  for (size_t i = 0; i < plan.cases.size(); ++i)
-    if (const CaseResult* kept = run.find(plan.cases[i].id)) rows[i] = on_disk[i] = *kept;
-  auto collect = [](const std::vector<std::optional<CaseResult>>& from) {
-    std::vector<CaseResult> out;
-    for (const auto& r : from)
-      if (r) out.push_back(*r);
-    return out;
-  };
-  Progress progress(plan.cases.size() * (1 + (config.time ? config.rounds : 0)), !config.quiet);
-  size_t step = 0;
-  std::vector<std::unique_ptr<PreparedCase>> prepared(plan.cases.size());
-  for (size_t i = 0; i < plan.cases.size(); ++i) {
-    const PlannedCase& c = plan.cases[i];
-    progress.step(step++, "set up " + c.id);
-    const bool kept = rows[i].has_value();
-    CaseResult& r = kept ? *rows[i] : rows[i].emplace(base_result(c, plan, config, info, clock));
+  void set_up_cases() {
+    targets_ = std::make_unique<RenderTargets>(config_.sizes, config_.color_format);
+    geometry_ = std::make_unique<GeometryCache>(plan_);
+    setup_ = std::make_unique<CaseSetup>(plan_, *geometry_, *targets_);
+    references_ = std::make_unique<ReferenceProvider>(config_.ref_cache_dir, static_cast<int>(config_.ref_spp));
+    const size_t n = plan_.cases.size();
+    rows_.assign(n, std::nullopt), on_disk_.assign(n, std::nullopt), prepared_.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      if (const CaseResult* kept = run_.find(plan_.cases[i].id)) rows_[i] = on_disk_[i] = *kept;
+    for (size_t i = 0; i < n; ++i)
+      if (plan_.siblings[i] && !rows_[i]) ++waited_for_[*plan_.siblings[i]];
+    progress_ = std::make_unique<Progress>(n * (1 + (config_.time ? config_.rounds : 0)), !config_.quiet);
+    for (size_t i = 0; i < n; ++i) set_up_case(i);
+    for (auto& [i, images] : waiting_) written(i);  // their siblings never scored: no share to give
+    waiting_.clear();
+    run_.cases = collect(rows_);  // every planned case has its row now, in plan order
+  }
+
+  void set_up_case(size_t i) {
+    const PlannedCase& c = plan_.cases[i];
+    progress_->step(step_++, "set up " + c.id);
+    const bool kept = rows_[i].has_value();
+    CaseResult& r = kept ? *rows_[i] : rows_[i].emplace(base_result(i, plan_, config_, info_, clock_));
+    std::optional<ScoredImages> scored;
     try {
       if (kept) {
-        if (r.status == CaseStatus::Ok && config.time) prepared[i] = setup.restore(c, r);
+        if (r.status == CaseStatus::Ok && config_.time) prepared_[i] = setup_->restore(c, r);
       } else {
-        r.scene_file = write_resolved_scene(c, plan, geometry.scene(c), run.dir);
-        if (std::string why = setup.unsupported_reason(c); !why.empty()) {
-          r.status = CaseStatus::Skipped;
-          r.note = why;
-        } else {
-          // Without timed frames there is nothing for the draw-path probe to choose for.
-          prepared[i] = setup.prepare(c, config.time ? config.draw : DrawChoice::Arrays, r);
-          score_case(c, *prepared[i], targets.scored(c.size), geometry.scene(c), config.score ? &references : nullptr, images, r);
-        }
+        scored = prepare_and_score(c, r, prepared_[i]);
       }
     } catch (const WriteError&) {
       throw;  // the run folder cannot take more: exit 2, and --resume continues once there is room
     } catch (const std::bad_alloc&) {
       r.status = CaseStatus::Failed, r.note = "out of memory";
-      prepared[i].reset();
+      prepared_[i].reset();
     } catch (const std::exception& e) {
       r.status = CaseStatus::Failed, r.note = e.what();
-      prepared[i].reset();
+      prepared_[i].reset();
     }
-    if (!kept && r.status != CaseStatus::Failed) {  // a failure is written with the process's end, and retried if it never comes
-      on_disk[i] = r;
-      run.cases = collect(on_disk);
-      write_tables(run);
-    }
+    if (!kept) after_scoring(i, std::move(scored));
   }
-  run.cases = collect(rows);  // every planned case has its row now, in plan order
 
-  if (config.time) {
-    std::vector<TimedCase> timed;
-    for (size_t i = 0; i < plan.cases.size(); ++i)
-      if (prepared[i] && run.cases[i].status == CaseStatus::Ok)
-        timed.push_back(TimedCase{&plan.cases[i], prepared[i].get(), &run.cases[i], &run.frames[plan.cases[i].id]});
-    // Nothing is written until the process ends: an interrupted process is measured again from its start.
-    run_rounds(process, config, clock, targets, calibration, timed, run.calibration,
-               [&](const std::string& what) { progress.step(step++, what); });
-  }
-  progress.finish();
-  process_record(run, process)["end"] = utc_timestamp_iso();
-  if (run.finished_processes().size() == config.processes)  // the last process notes the caps
-    for (auto& c : run.cases) {
-      const std::string capped = c.status == CaseStatus::Ok ? capped_note(run.frames[c.id], config) : "";
-      if (!capped.empty() && c.note.find(capped) == std::string::npos) c.note += (c.note.empty() ? "" : "; ") + capped;
+  std::optional<ScoredImages> prepare_and_score(const PlannedCase& c, CaseResult& r, std::unique_ptr<PreparedCase>& prepared) {
+    r.scene_file = write_resolved_scene(c, plan_, geometry_->scene(c), run_.dir);
+    if (std::string why = setup_->unsupported_reason(c); !why.empty()) {
+      r.status = CaseStatus::Skipped;
+      r.note = why;
+      return std::nullopt;
     }
-  write_meta(run);  // the end record first: until the frames land too, the process counts as interrupted
-  write_tables(run);
-  return exit_status(run, false);
-}
+    // Without timed frames there is nothing for the draw-path probe to choose for.
+    prepared = setup_->prepare(c, config_.time ? config_.draw : DrawChoice::Arrays, r);
+    return score_case(c, *prepared, targets_->scored(c.size), geometry_->scene(c), config_.score ? references_.get() : nullptr,
+                      images_dir(), r);
+  }
+
+  // An approximation waits for its sibling's frame (in whatever order --variants gave them), and a
+  // sibling's frame is kept only while an approximation still waits for it.
+  void after_scoring(size_t i, std::optional<ScoredImages> scored) {
+    const std::optional<size_t> sibling = plan_.siblings[i];
+    if (scored && sibling) {
+      waiting_.emplace(i, std::move(*scored));
+      if (rows_[*sibling]) sibling_ready(i);
+    } else {
+      if (sibling) release(*sibling);
+      if (scored && waited_for_[i] > 0) sibling_frames_.emplace(i, std::move(scored->color));
+      written(i);
+    }
+    std::vector<size_t> ready;
+    for (const auto& [waiter, images] : waiting_)
+      if (plan_.siblings[waiter] == i) ready.push_back(waiter);
+    for (size_t waiter : ready) sibling_ready(waiter);
+  }
+
+  // The waiting approximation `i` against its sibling, which has its row now.
+  void sibling_ready(size_t i) {
+    const size_t sibling = *plan_.siblings[i];
+    auto images = waiting_.find(i);
+    if (rows_[sibling]->status == CaseStatus::Ok && rows_[i]->status == CaseStatus::Ok) compare_with_sibling(i, sibling, images->second);
+    waiting_.erase(images);
+    release(sibling);
+    written(i);
+  }
+
+  // The sibling's frame from memory, or from the run folder where an earlier process scored it.
+  void compare_with_sibling(size_t i, size_t sibling, const ScoredImages& images) {
+    try {
+      auto frame = sibling_frames_.find(sibling);
+      const ImageRgbaF color =
+          frame != sibling_frames_.end() ? frame->second : load_image_rgba(path_inside(images_dir(), plan_.cases[sibling].id + ".exr"));
+      score_against_sibling(plan_.cases[i].id, images, color, images_dir(), *rows_[i]);
+    } catch (const WriteError&) {
+      throw;
+    } catch (const std::exception& e) {
+      rows_[i]->note += (rows_[i]->note.empty() ? "" : "; ") + std::string("no sibling comparison: ") + e.what();
+    }
+  }
+
+  void release(size_t sibling) {
+    if (waited_for_[sibling] > 0 && --waited_for_[sibling] == 0) sibling_frames_.erase(sibling);
+  }
+
+  // A new row lands on disk at once; a failure is written with the process's end, and retried if it
+  // never comes.
+  void written(size_t i) {
+    if (rows_[i]->status == CaseStatus::Failed) return;
+    on_disk_[i] = rows_[i];
+    run_.cases = collect(on_disk_);
+    write_tables(run_);
+  }
+
+  void time_rounds() {
+    std::vector<TimedCase> timed;
+    for (size_t i = 0; i < plan_.cases.size(); ++i)
+      if (prepared_[i] && run_.cases[i].status == CaseStatus::Ok)
+        timed.push_back(TimedCase{&plan_.cases[i], prepared_[i].get(), &run_.cases[i], &run_.frames[plan_.cases[i].id]});
+    // Nothing is written until the process ends: an interrupted process is measured again from its start.
+    run_rounds(process_, config_, clock_, *targets_, calibration_, timed, run_.calibration,
+               [&](const std::string& what) { progress_->step(step_++, what); });
+  }
+
+  void finish() {
+    process_record(run_, process_)["end"] = utc_timestamp_iso();
+    if (run_.finished_processes().size() == config_.processes)  // the last process notes the caps
+      for (auto& c : run_.cases) {
+        const std::string capped = c.status == CaseStatus::Ok ? capped_note(run_.frames[c.id], config_) : "";
+        if (!capped.empty() && c.note.find(capped) == std::string::npos) c.note += (c.note.empty() ? "" : "; ") + capped;
+      }
+    fill_sibling_timings(run_);
+    write_meta(run_);  // the end record first: until the frames land too, the process counts as interrupted
+    write_tables(run_);
+  }
+
+  std::string images_dir() const { return (fs::path(run_.dir) / kImagesDir).string(); }
+  static std::vector<CaseResult> collect(const std::vector<std::optional<CaseResult>>& from) {
+    std::vector<CaseResult> out;
+    for (const auto& r : from)
+      if (r) out.push_back(*r);
+    return out;
+  }
+
+  const SweepConfig& config_;
+  const uint32_t process_;
+  const SweepPlan plan_;
+  std::unique_ptr<GlContext> context_;
+  const GlInfo info_;
+  const ClockKind clock_;
+  RunFolder run_;
+  const Calibration calibration_;
+  std::unique_ptr<RenderTargets> targets_;
+  std::unique_ptr<GeometryCache> geometry_;
+  std::unique_ptr<CaseSetup> setup_;
+  std::unique_ptr<ReferenceProvider> references_;
+  std::unique_ptr<Progress> progress_;
+  size_t step_ = 0;
+  std::vector<std::optional<CaseResult>> rows_, on_disk_;
+  std::vector<std::unique_ptr<PreparedCase>> prepared_;
+  std::map<size_t, ScoredImages> waiting_;       // approximations scored before their sibling
+  std::map<size_t, ImageRgbaF> sibling_frames_;  // siblings' frames that an approximation still needs
+  std::map<size_t, size_t> waited_for_;          // per sibling, the approximations still to compare against it
+};
+}  // namespace
+
+int run_process(const SweepConfig& config, uint32_t process) { return ProcessRun(config, process).run(); }
 
 int run_sweep(const SweepConfig& input) {
   SweepConfig config = input;

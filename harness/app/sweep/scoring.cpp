@@ -5,12 +5,10 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "harness/app/sweep/plan.h"
 #include "harness/core/file_names.h"
 #include "harness/core/heatmap.h"
 #include "harness/core/image_io.h"
 #include "harness/gl/gl_info.h"
-#include "variants/variant.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -36,8 +34,8 @@ ReferenceProvider::Reference ReferenceProvider::get(const Scene& scene, const st
   return {shared, cached, ms};
 }
 
-void score_case(const PlannedCase& c, const PreparedCase& prepared, const RenderTarget& target, const Scene& scene,
-                ReferenceProvider* references, const std::string& images_dir, CaseResult& result) {
+ScoredImages score_case(const PlannedCase& c, const PreparedCase& prepared, const RenderTarget& target, const Scene& scene,
+                        ReferenceProvider* references, const std::string& images_dir, CaseResult& result) {
   const float background[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   target.bind();
   target.clear(background);
@@ -45,8 +43,9 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   glFinish();
   const std::string err = gl_errors();
   if (!err.empty()) throw std::runtime_error("GL error in the scored frame: " + err);
-  const ImageRgbaF color = target.read_color();
-  const ImageIds ids = target.read_ids();
+  ScoredImages out{target.read_color(), target.read_ids(), nullptr};
+  const ImageRgbaF& color = out.color;
+  const ImageIds& ids = out.ids;
   const NonFiniteCount nf = count_non_finite(color);
   result.nan_pixels = nf.nan_pixels;
   result.inf_pixels = nf.inf_pixels;
@@ -62,7 +61,7 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   save_png_srgb(color, base + ".png");
   save_exr(color, base + ".exr");
   save_ids_exr(ids, base + ".ids.exr");
-  if (!references) return;
+  if (!references) return out;
   const ReferenceProvider::Reference ref = references->get(scene, prepared.lights, c.size);
   result.error = compare_images(color, ids, ref.image->color, ref.image->ids);
   result.reference_ms = ref.ms;
@@ -72,19 +71,19 @@ void score_case(const PlannedCase& c, const PreparedCase& prepared, const Render
   save_exr(ref.image->color, base + ".ref.exr");
   save_ids_exr(ref.image->ids, base + ".ref.ids.exr");
   save_error_heatmap(color, ref.image->color, base + ".heat.png");
-  // An approximation beside its exact sibling, when the sibling's frame is already in the run's images.
-  const VariantInfo* info = find_variant(c.variant);
-  if (!info || !info->approximation()) return;
-  const std::string sibling_id = case_id(result.scene, c.requested_triangles ? c.requested_triangles : c.triangles, c.lights,
-                                         info->exact_sibling, c.size, c.specialization);
-  const std::string sibling = path_inside(images_dir, sibling_id + ".exr");
-  if (!std::filesystem::exists(sibling)) return;
-  const ImageRgbaF other = load_image_rgba(sibling);
-  if (other.width != color.width || other.height != color.height) return;
-  const SiblingDifference d = sibling_difference(color, other, ref.image->color, interior_mask(ids, ref.image->ids), 1.0 / 255.0);
+  out.reference = ref.image;
+  return out;
+}
+
+void score_against_sibling(const std::string& id, const ScoredImages& approximation, const ImageRgbaF& sibling,
+                           const std::string& images_dir, CaseResult& result) {
+  const ImageRgbaF& color = approximation.color;
+  if (!approximation.reference || sibling.width != color.width || sibling.height != color.height) return;
+  const ReferenceImage& ref = *approximation.reference;
+  const SiblingDifference d = sibling_difference(color, sibling, ref.color, interior_mask(approximation.ids, ref.ids), 1.0 / 255.0);
   result.sibling_differ_share = d.differ_share;
   result.sibling_error_grew_share = d.error_grew_share;
-  save_error_heatmap(color, other, base + ".sibling.heat.png");
+  save_error_heatmap(color, sibling, path_inside(images_dir, id) + ".sibling.heat.png");
 }
 
 }  // namespace shadebench

@@ -30,9 +30,22 @@ class ReferenceProvider {
   std::map<uint64_t, std::shared_ptr<const ReferenceImage>> memory_;
 };
 
+// What a scored case leaves for an approximation's comparison with its exact sibling.
+struct ScoredImages {
+  ImageRgbaF color;
+  ImageIds ids;
+  std::shared_ptr<const ReferenceImage> reference;  // null without references (--no-error)
+};
+
 // Renders and saves the scored frame into `images_dir` and fills result's census (and, with a
 // reference provider, its error). Throws std::runtime_error.
-void score_case(const PlannedCase& c, const PreparedCase& prepared, const RenderTarget& target, const Scene& scene,
-                ReferenceProvider* references, const std::string& images_dir, CaseResult& result);
+ScoredImages score_case(const PlannedCase& c, const PreparedCase& prepared, const RenderTarget& target, const Scene& scene,
+                        ReferenceProvider* references, const std::string& images_dir, CaseResult& result);
+
+// An approximation against its exact sibling's scored frame (docs/design.md, Approximations): fills
+// result's sibling shares and writes images/ID.sibling.heat.png. Nothing without a reference, or where
+// the frames' sizes differ.
+void score_against_sibling(const std::string& id, const ScoredImages& approximation, const ImageRgbaF& sibling,
+                           const std::string& images_dir, CaseResult& result);
 
 }  // namespace shadebench

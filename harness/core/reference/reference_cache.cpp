@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "harness/core/atomic_file.h"
-#include "harness/core/blob_cache.h"
+#include "harness/core/content_hash.h"
 
 namespace shadebench {
 namespace {
@@ -19,10 +19,15 @@ struct Header {
   uint32_t version;
   int32_t width, height;
   uint64_t key;
-  uint64_t checksum;  // FNV-1a of the payload
+  uint64_t checksum;  // ContentHash of the payload
 };
 
-uint64_t fnv1a(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) { return fnv1a64(data, n, h); }
+uint64_t checksum(const ReferenceImage& img) {
+  return ContentHash()
+      .add_bytes(img.color.pixels.data(), img.color.pixels.size() * sizeof(float))
+      .add_bytes(img.ids.ids.data(), img.ids.ids.size() * sizeof(int32_t))
+      .value();
+}
 }  // namespace
 
 std::string ReferenceCache::path_for(uint64_t key) const {
@@ -54,8 +59,7 @@ std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int 
       !in.read(reinterpret_cast<char*>(img.ids.ids.data()), static_cast<std::streamsize>(id_bytes)))
     return std::nullopt;                                                // truncated
   if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;  // trailing bytes: not ours
-  uint64_t sum = fnv1a(img.ids.ids.data(), id_bytes, fnv1a(img.color.pixels.data(), color_bytes));
-  if (sum != h.checksum) return std::nullopt;
+  if (checksum(img) != h.checksum) return std::nullopt;
   return img;
 }
 
@@ -71,7 +75,7 @@ void ReferenceCache::store(uint64_t key, const ReferenceImage& img) const {
   h.height = img.color.height;
   h.key = key;
   const size_t color_bytes = img.color.pixels.size() * sizeof(float), id_bytes = img.ids.ids.size() * sizeof(int32_t);
-  h.checksum = fnv1a(img.ids.ids.data(), id_bytes, fnv1a(img.color.pixels.data(), color_bytes));
+  h.checksum = checksum(img);
   std::string blob(sizeof h + color_bytes + id_bytes, '\0');
   std::memcpy(blob.data(), &h, sizeof h);
   std::memcpy(blob.data() + sizeof h, img.color.pixels.data(), color_bytes);

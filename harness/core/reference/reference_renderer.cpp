@@ -9,19 +9,12 @@
 
 #include "harness/core/parallel.h"
 #include "harness/core/reference/scene_caster.h"
+#include "scenes/scene_key.h"
 
 namespace shadebench {
 namespace {
-constexpr uint32_t kReferenceVersion = 4;  // bump when the reference's output changes: invalidates caches
+constexpr uint32_t kReferenceVersion = 5;  // bump when the reference's output changes: invalidates caches
 
-void hash_bytes(uint64_t& h, const void* data, size_t n) {  // FNV-1a, 64 bit
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-}
-template <class T>
-void hash_value(uint64_t& h, const T& v) {
-  hash_bytes(h, &v, sizeof v);
-}
 }  // namespace
 
 glm::dvec3 shade_exact(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye, const Material& m, const glm::dvec3& global_ambient,
@@ -97,56 +90,12 @@ ReferenceImage render_reference(const Scene& scene, const std::vector<Light>& li
 
 uint64_t reference_key(const Scene& scene, const std::vector<Light>& lights, int width, int height, int spp,
                        const ReferenceOptions& options) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  hash_value(h, kReferenceVersion);
-  hash_value(h, options.terms);
-  hash_value(h, options.per_vertex);
-  hash_value(h, options.mesh_surfaces);
-  hash_value(h, scene.min_light_distance);
-  hash_value(h, width);
-  hash_value(h, height);
-  hash_value(h, spp);
-  hash_value(h, scene.cull_back_faces);
-  hash_value(h, scene.shadows);
-  hash_value(h, scene.global_ambient);
-  const Camera& c = scene.camera;
-  for (const auto& v : {c.position, c.target, c.up}) hash_value(h, v);
-  hash_value(h, c.fov_y_degrees);
-  for (const auto& a : scene.albedo) {
-    hash_value(h, a->width), hash_value(h, a->height);
-    hash_bytes(h, a->srgb8.data(), a->srgb8.size());
-  }
-  for (const Light& l : lights) {
-    hash_value(h, l.type);
-    hash_value(h, l.position);
-    for (const auto& v : {l.attenuation, l.ambient, l.diffuse, l.specular}) hash_value(h, v);
-    hash_value(h, l.range);
-  }
-  for (const auto& o : scene.objects) {
-    hash_value(h, o.origin);
-    const Material& m = o.material;
-    for (const auto& v : {m.ambient, m.diffuse, m.specular}) hash_value(h, v);
-    hash_value(h, m.shininess);
-    hash_bytes(h, m.albedo_path.data(), m.albedo_path.size());
-    hash_value(h, o.surface.index());
-    if (const auto* s = std::get_if<AnalyticSphere>(&o.surface)) {
-      hash_value(h, s->center);
-      hash_value(h, s->radius);
-    } else if (const auto* r = std::get_if<AnalyticRectangle>(&o.surface)) {
-      for (const auto& v : {r->center, r->normal, r->axis_u, r->axis_v}) hash_value(h, v);
-      hash_value(h, r->half_u);
-      hash_value(h, r->half_v);
-      hash_value(h, r->albedo_scale);
-    }
-    if (std::holds_alternative<NoAnalyticSurface>(o.surface) || options.mesh_surfaces || options.per_vertex) {
-      // the mesh itself is the surface
-      hash_bytes(h, o.mesh.positions.data(), o.mesh.positions.size() * sizeof(glm::vec3));
-      hash_bytes(h, o.mesh.normals.data(), o.mesh.normals.size() * sizeof(glm::vec3));
-      hash_bytes(h, o.mesh.indices.data(), o.mesh.indices.size() * sizeof(uint32_t));
-      if (scene.albedo_layer(m) >= 0) hash_bytes(h, o.mesh.uvs.data(), o.mesh.uvs.size() * sizeof(glm::vec2));
-    }
-  }
-  return h;
+  ContentHash h;
+  h.add(kReferenceVersion).add(options.terms).add(options.per_vertex).add(options.mesh_surfaces).add(width).add(height).add(spp);
+  SceneKeyParts parts;  // everything it shades; the meshes where it casts them
+  parts.meshes = options.mesh_surfaces || options.per_vertex;
+  add_scene(h, scene, lights, parts);
+  return h.value();
 }
 
 }  // namespace shadebench
