@@ -41,6 +41,89 @@ void check_extent(const Mesh& mesh, const std::string& path) {
   }
   throw InputError(path + ": every face has zero area (nothing to draw)");
 }
+
+// The statements of an OBJ file, one line at a time, into an indexed mesh (a corner's vertex, uv and
+// normal become one vertex).
+struct ObjReader {
+  explicit ObjReader(const std::string& file) : path(file) {}
+  const std::string& path;
+  std::vector<glm::vec3> vs, vns;
+  std::vector<glm::vec2> vts;
+  Mesh mesh;
+  std::map<std::tuple<int, int, int>, uint32_t> merged;
+  bool any_missing_normal = false;
+  size_t line_no = 0;
+
+  void statement(const std::string& text) {
+    ++line_no;
+    std::istringstream ls(text);
+    std::string tag;
+    if (!(ls >> tag) || tag[0] == '#') return;
+    auto read_floats = [&](int count, float* out) {
+      for (int i = 0; i < count; ++i)
+        if (!(ls >> out[i]) || !std::isfinite(out[i])) fail(path, line_no, "malformed or non-finite '" + tag + "' statement");
+    };
+    if (tag == "v") {
+      read_floats(3, &vs.emplace_back().x);
+    } else if (tag == "vn") {
+      read_floats(3, &vns.emplace_back().x);
+    } else if (tag == "vt") {
+      read_floats(2, &vts.emplace_back().x);
+    } else if (tag == "f") {
+      std::vector<uint32_t> poly;
+      for (std::string c; ls >> c;) poly.push_back(corner(c));
+      if (poly.size() < 3) fail(path, line_no, "face with fewer than 3 corners");
+      for (size_t k = 1; k + 1 < poly.size(); ++k) mesh.indices.insert(mesh.indices.end(), {poly[0], poly[k], poly[k + 1]});
+    }
+    // Other statements (o, g, s, usemtl, mtllib, l) do not change the geometry.
+  }
+
+  // "v", "v/t", "v//n" or "v/t/n": the mesh's vertex for that combination.
+  uint32_t corner(const std::string& text) {
+    long vi = 0, ti = 0, ni = 0;
+    char* end = nullptr;
+    const char* s = text.c_str();
+    vi = std::strtol(s, &end, 10);
+    if (end == s) fail(path, line_no, "malformed face corner '" + text + "'");
+    if (*end == '/') {
+      s = end + 1;
+      if (*s != '/')
+        ti = std::strtol(s, &end, 10);
+      else
+        end = const_cast<char*>(s);
+      if (*end == '/') ni = std::strtol(end + 1, &end, 10);
+    }
+    const int v = resolve(vi, vs.size(), path, line_no, "vertex");
+    const int t = ti ? resolve(ti, vts.size(), path, line_no, "texture coordinate") : -1;
+    const int n = ni ? resolve(ni, vns.size(), path, line_no, "normal") : -1;
+    any_missing_normal = any_missing_normal || n < 0;
+    auto [it, fresh] = merged.emplace(std::make_tuple(v, t, n), static_cast<uint32_t>(mesh.positions.size()));
+    if (fresh) {
+      mesh.positions.push_back(vs[v]);
+      mesh.uvs.push_back(t >= 0 ? vts[t] : glm::vec2(0.0f));
+      mesh.normals.push_back(n >= 0 ? vns[n] : glm::vec3(0.0f));
+    }
+    return it->second;
+  }
+};
+
+// Trap rule (docs/design.md, Conventions): a given normal of zero length is no direction; the
+// area-weighted normal of the faces around the vertex stands in (its own face's, on a lone triangle).
+void make_normals_unit(Mesh& mesh) {
+  std::vector<size_t> repair;
+  for (size_t i = 0; i < mesh.normals.size(); ++i) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
+    const glm::dvec3 d(mesh.normals[i]);
+    const double len = glm::length(d);
+    if (len > 0.0 && std::isfinite(len))
+      mesh.normals[i] = glm::vec3(d / len);
+    else
+      repair.push_back(i);
+  }
+  if (repair.empty()) return;
+  Mesh smooth = mesh;
+  compute_smooth_normals(smooth);
+  for (size_t i : repair) mesh.normals[i] = smooth.normals[i];
+}
 }  // namespace
 
 Mesh load_obj(const std::string& path) {
@@ -51,94 +134,17 @@ Mesh load_obj(const std::string& path) {
 }
 
 Mesh parse_obj(std::istream& in, const std::string& path) {
-  std::vector<glm::vec3> vs, vns;
-  std::vector<glm::vec2> vts;
-  Mesh mesh;
-  std::map<std::tuple<int, int, int>, uint32_t> merged;
-  bool any_missing_normal = false;
-  std::string text;
-  size_t line_no = 0;
-  while (std::getline(in, text)) {
-    ++line_no;
-    std::istringstream ls(text);
-    std::string tag;
-    if (!(ls >> tag) || tag[0] == '#') continue;
-    auto read_floats = [&](int count, float* out) {
-      for (int i = 0; i < count; ++i)
-        if (!(ls >> out[i]) || !std::isfinite(out[i])) fail(path, line_no, "malformed or non-finite '" + tag + "' statement");
-    };
-    if (tag == "v") {
-      glm::vec3 p;
-      read_floats(3, &p.x);
-      vs.push_back(p);
-    } else if (tag == "vn") {
-      glm::vec3 n;
-      read_floats(3, &n.x);
-      vns.push_back(n);
-    } else if (tag == "vt") {
-      glm::vec2 t;
-      read_floats(2, &t.x);
-      vts.push_back(t);
-    } else if (tag == "f") {
-      std::vector<uint32_t> poly;
-      std::string corner;
-      while (ls >> corner) {
-        long vi = 0, ti = 0, ni = 0;
-        char* end = nullptr;
-        const char* s = corner.c_str();
-        vi = std::strtol(s, &end, 10);
-        if (end == s) fail(path, line_no, "malformed face corner '" + corner + "'");
-        if (*end == '/') {
-          s = end + 1;
-          if (*s != '/')
-            ti = std::strtol(s, &end, 10);
-          else
-            end = const_cast<char*>(s);
-          if (*end == '/') ni = std::strtol(end + 1, &end, 10);
-        }
-        int v = resolve(vi, vs.size(), path, line_no, "vertex");
-        int t = ti ? resolve(ti, vts.size(), path, line_no, "texture coordinate") : -1;
-        int n = ni ? resolve(ni, vns.size(), path, line_no, "normal") : -1;
-        any_missing_normal = any_missing_normal || n < 0;
-        auto key = std::make_tuple(v, t, n);
-        auto it = merged.find(key);
-        if (it == merged.end()) {
-          uint32_t id = static_cast<uint32_t>(mesh.positions.size());
-          mesh.positions.push_back(vs[v]);
-          mesh.uvs.push_back(t >= 0 ? vts[t] : glm::vec2(0.0f));
-          mesh.normals.push_back(n >= 0 ? vns[n] : glm::vec3(0.0f));
-          it = merged.emplace(key, id).first;
-        }
-        poly.push_back(it->second);
-      }
-      if (poly.size() < 3) fail(path, line_no, "face with fewer than 3 corners");
-      for (size_t k = 1; k + 1 < poly.size(); ++k) mesh.indices.insert(mesh.indices.end(), {poly[0], poly[k], poly[k + 1]});
-    }
-    // Other statements (o, g, s, usemtl, mtllib, l) do not change the geometry.
-  }
+  ObjReader reader(path);
+  for (std::string text; std::getline(in, text);) reader.statement(text);
+  Mesh& mesh = reader.mesh;
   if (mesh.indices.empty()) throw InputError(path + ": OBJ file has no faces");
   if (mesh.indices.size() / 3 > kMaxObjTriangles)
     throw InputError(path + ": OBJ file has " + std::to_string(mesh.indices.size() / 3) + " triangles, more than " +
                      std::to_string(kMaxObjTriangles));
   check_extent(mesh, path);
-  if (any_missing_normal) compute_smooth_normals(mesh);
-  // Trap rule (docs/design.md, Conventions): a given normal of zero length is no direction; the
-  // area-weighted normal of the faces around the vertex stands in (its own face's, on a lone triangle).
-  std::vector<size_t> repair;
-  for (size_t i = 0; i < mesh.normals.size(); ++i) {  // in double: a float's x*x overflows past 1.8e19 and underflows below 1e-19
-    const glm::dvec3 d(mesh.normals[i]);
-    const double len = glm::length(d);
-    if (len > 0.0 && std::isfinite(len))
-      mesh.normals[i] = glm::vec3(d / len);
-    else
-      repair.push_back(i);
-  }
-  if (!repair.empty()) {
-    Mesh smooth = mesh;
-    compute_smooth_normals(smooth);
-    for (size_t i : repair) mesh.normals[i] = smooth.normals[i];
-  }
-  return mesh;
+  if (reader.any_missing_normal) compute_smooth_normals(mesh);
+  make_normals_unit(mesh);
+  return std::move(mesh);
 }
 
 void compute_smooth_normals(Mesh& mesh) {

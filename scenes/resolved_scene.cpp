@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "harness/core/input_error.h"
 #include "harness/core/content_hash.h"
+#include "harness/core/input_error.h"
 #include "harness/core/input_file.h"
 #include "scenes/generators.h"
 

@@ -61,6 +61,76 @@ void check_albedo_textures(json& params, const std::string& source, const std::s
     }
   }
 }
+
+// The name (a plain name, never a path: it makes case ids and so file names) and the generator.
+const Generator& read_identity(const json& j, SceneSpec& spec) {
+  using namespace json_fields;
+  const std::string& source = spec.source;
+  spec.name = j.contains("name") ? string(j, "name", source) : to_plain_name(fs::path(source).stem().string());
+  if (const std::string why = plain_name_problem(spec.name); !why.empty())
+    throw InputError(source + ": field 'name': '" + spec.name + "' " + why);
+  if (!j.contains("generator")) throw InputError(source + ": field 'generator': missing");
+  spec.generator = string(j, "generator", source);
+  const Generator* gen = find_generator(spec.generator);
+  if (gen) return *gen;
+  std::string known;
+  for (const auto& g : generator_names()) known += " " + g;
+  throw InputError(source + ": field 'generator': unknown generator '" + spec.generator + "' (known:" + known + ")");
+}
+
+// Explicit lights are used as given: the seeded layout's fields would say nothing beside them.
+void read_light_list(const json& l, SceneSpec& spec) {
+  const std::string& source = spec.source;
+  for (const char* f : {"count", "seed", "attenuation", "ambient", "diffuse", "specular"})
+    if (l.contains(f))
+      throw InputError(source + ": field 'lights." + f + "': not allowed beside lights.list (explicit lights are used as given)");
+  const json& list = l.at("list");
+  if (!list.is_array() || list.empty() || list.size() > static_cast<size_t>(kMaxLights))
+    throw InputError(source + ": field 'lights.list': expected an array of 1 to " + std::to_string(kMaxLights) + " lights");
+  std::vector<Light> lights;
+  for (size_t i = 0; i < list.size(); ++i) lights.push_back(json_fields::light(list[i], source, "lights.list[" + std::to_string(i) + "]"));
+  spec.light_list = std::move(lights);
+  spec.lights = spec.light_list->size();
+}
+
+void read_lights(const json& l, SceneSpec& spec) {
+  using namespace json_fields;
+  const std::string& source = spec.source;
+  require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular", "list"});
+  if (l.contains("list")) read_light_list(l, spec);
+  auto prefixed = [&](auto read) {
+    try {
+      return read();
+    } catch (const InputError& e) {
+      rethrow_under(e, "lights.");
+    }
+  };
+  if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
+  if (l.contains("seed")) spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
+  if (l.contains("attenuation")) {
+    glm::vec3 k = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
+    if (k.x == 0.0f && k.y == 0.0f && k.z == 0.0f)
+      throw InputError(source + ": field 'lights.attenuation': k0 = k1 = k2 = 0 (the light would be infinitely bright)");
+    spec.light_rig.attenuation = k;
+  }
+  if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return vec3(l, "ambient", source, 0.0f, 1e4f); });
+  if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return vec3(l, "diffuse", source, 0.0f, 1e4f); });
+  if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
+}
+
+void read_params_and_materials(const json& j, SceneSpec& spec) {
+  const std::string& source = spec.source;
+  if (j.contains("params")) {
+    spec.generator_params = j.at("params");
+    if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");
+  }
+  if (!j.contains("materials")) return;
+  spec.material_overrides = j.at("materials");
+  if (!spec.material_overrides.is_object())
+    throw InputError(source + ": field 'materials': expected an object of object names, got " + spec.material_overrides.dump());
+  for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it)
+    (void)json_fields::material(it.value(), source, "materials." + it.key(), Material{});
+}
 }  // namespace
 
 SceneSpec parse_scene_spec(const std::string& text, const std::string& source, const std::string& base_dir) {
@@ -72,18 +142,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
       {"name", "generator", "triangles", "lights", "global_ambient", "shadows", "camera", "placement", "materials", "params"});
   SceneSpec spec;
   spec.source = source;
-  // The name makes case ids and so file names: a plain name, never a path.
-  spec.name = j.contains("name") ? string(j, "name", source) : to_plain_name(fs::path(source).stem().string());
-  if (const std::string why = plain_name_problem(spec.name); !why.empty())
-    throw InputError(source + ": field 'name': '" + spec.name + "' " + why);
-  if (!j.contains("generator")) throw InputError(source + ": field 'generator': missing");
-  spec.generator = string(j, "generator", source);
-  const Generator* gen = find_generator(spec.generator);
-  if (!gen) {
-    std::string known;
-    for (const auto& g : generator_names()) known += " " + g;
-    throw InputError(source + ": field 'generator': unknown generator '" + spec.generator + "' (known:" + known + ")");
-  }
+  const Generator& gen = read_identity(j, spec);
   if (j.contains("triangles")) spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
   if (j.contains("shadows")) {
@@ -91,60 +150,15 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
       throw InputError(source + ": field 'shadows': expected true or false, got " + j.at("shadows").dump());
     spec.shadows = j.at("shadows").get<bool>();
   }
-  if (j.contains("lights")) {
-    const json& l = j.at("lights");
-    require_known_fields(l, source, "lights", {"count", "seed", "attenuation", "ambient", "diffuse", "specular", "list"});
-    if (l.contains("list")) {
-      // Explicit lights are used as given: the seeded layout's fields would say nothing.
-      for (const char* f : {"count", "seed", "attenuation", "ambient", "diffuse", "specular"})
-        if (l.contains(f))
-          throw InputError(source + ": field 'lights." + f + "': not allowed beside lights.list (explicit lights are used as given)");
-      const json& list = l.at("list");
-      if (!list.is_array() || list.empty() || list.size() > static_cast<size_t>(kMaxLights))
-        throw InputError(source + ": field 'lights.list': expected an array of 1 to " + std::to_string(kMaxLights) + " lights");
-      std::vector<Light> lights;
-      for (size_t i = 0; i < list.size(); ++i) lights.push_back(light(list[i], source, "lights.list[" + std::to_string(i) + "]"));
-      spec.light_list = std::move(lights);
-      spec.lights = spec.light_list->size();
-    }
-    auto prefixed = [&](auto read) {
-      try {
-        return read();
-      } catch (const InputError& e) {
-        rethrow_under(e, "lights.");
-      }
-    };
-    if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
-    if (l.contains("seed"))
-      spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
-    if (l.contains("attenuation")) {
-      glm::vec3 k = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
-      if (k.x == 0.0f && k.y == 0.0f && k.z == 0.0f)
-        throw InputError(source + ": field 'lights.attenuation': k0 = k1 = k2 = 0 (the light would be infinitely bright)");
-      spec.light_rig.attenuation = k;
-    }
-    if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return vec3(l, "ambient", source, 0.0f, 1e4f); });
-    if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return vec3(l, "diffuse", source, 0.0f, 1e4f); });
-    if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
-  }
+  if (j.contains("lights")) read_lights(j.at("lights"), spec);
   if (j.contains("camera")) spec.camera = camera(j.at("camera"), source);
   if (j.contains("placement")) spec.placement = placement(j.at("placement"), source);
-  if (j.contains("params")) {
-    spec.generator_params = j.at("params");
-    if (!spec.generator_params.is_object()) throw InputError(source + ": field 'params': expected an object");
-  }
-  if (j.contains("materials")) {
-    spec.material_overrides = j.at("materials");
-    if (!spec.material_overrides.is_object())
-      throw InputError(source + ": field 'materials': expected an object of object names, got " + spec.material_overrides.dump());
-    for (auto it = spec.material_overrides.begin(); it != spec.material_overrides.end(); ++it)
-      (void)material(it.value(), source, "materials." + it.key(), Material{});
-  }
+  read_params_and_materials(j, spec);
   // Albedo textures first: resolved and readable before the generator's own checks read them.
   FirstTexture albedo;
   check_albedo_textures(spec.generator_params, spec.source, base_dir, "params", albedo);
   check_albedo_textures(spec.material_overrides, spec.source, base_dir, "materials", albedo);
-  gen->validate(spec, base_dir);
+  gen.validate(spec, base_dir);
   return spec;
 }
 

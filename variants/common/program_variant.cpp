@@ -78,75 +78,92 @@ ProgramVariant::~ProgramVariant() {
 // Which objects are drawn (frustum culling), by which lights (light culling), with which programs:
 // one program per distinct light count, each compiled once through the cache.
 void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats) {
-  const Scene& s = scene.scene;
-  const GpuGeometry& g = scene.geometry;
-  const int objects = g.object_count();
+  const int objects = scene.geometry.object_count();
   const size_t all = scene.light_list.size();
+  const std::vector<BoundingSphere> bounds = object_bounds(scene.scene);
   std::vector<int> visible;
-  const std::vector<BoundingSphere> bounds = object_bounds(s);
-  for (int o = 0; o < objects; ++o)
-    if (!scene.switches.frustum_cull || sphere_in_view(glm::dmat4(scene.view_projection), bounds[static_cast<size_t>(o)].center - scene.frame_origin,
-                                              bounds[static_cast<size_t>(o)].radius))
+  for (int o = 0; o < objects; ++o) {
+    const BoundingSphere& b = bounds[static_cast<size_t>(o)];
+    if (!scene.switches.frustum_cull || sphere_in_view(glm::dmat4(scene.view_projection), b.center - scene.frame_origin, b.radius))
       visible.push_back(o);
+  }
   // Light culling needs the lights in a buffer (uniform) and a program that reads them.
   const bool can_cull = scene.switches.cull_lights && reads_lights() && scene.choices.specialization == Specialization::Uniform;
-  const auto lists = light_lists(s, bounds, scene.light_list, can_cull);
+  const auto lists = light_lists(scene.scene, bounds, scene.light_list, can_cull);
   culled_lights_ = false;
   for (int o : visible) culled_lights_ = culled_lights_ || lists[static_cast<size_t>(o)].size() < all;
   whole_scene_ = !culled_lights_ && visible.size() == static_cast<size_t>(objects);
   stats.lights_per_object.assign(static_cast<size_t>(objects), reads_lights() ? static_cast<uint32_t>(all) : 0u);
-
-  auto build = [&](const ShaderDefines& d) {
-    Batch b;
-    ProgramCache::Lookup timed = build_program(scene.programs, spec_.vert, spec_.frag, d);
-    ShaderDefines scored_defines = d;
-    scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
-    ProgramCache::Lookup scored = build_program(scene.programs, spec_.vert, spec_.frag, scored_defines);
-    b.timed = timed.program, b.scored = scored.program;
-    stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
-    stats.programs += 2, stats.programs_from_cache += size_t(timed.hit) + size_t(scored.hit);
-    return b;
-  };
   batches_.clear();
-  if (!culled_lights_) {
-    batches_.push_back(build(defines));
-    visible_first_.clear(), visible_count_.clear(), visible_offsets_.clear();
-    for (int o : visible) {
-      visible_first_.push_back(g.object_first(o)), visible_count_.push_back(g.object_size(o));
-      visible_offsets_.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(g.object_first(o)) * 4u));
-    }
-  } else {
-    GLint align = 256;
-    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
-    const size_t step = static_cast<size_t>(std::max(align, 1));
-    std::map<size_t, std::vector<int>> by_count;  // light count -> objects
-    for (int o : visible) by_count[lists[static_cast<size_t>(o)].size()].push_back(o);
-    std::vector<unsigned char> packed;  // each object's lights from an offset the driver accepts
-    for (const auto& [n, members] : by_count) {
-      ShaderDefines d = defines;
-      d[0].second = std::to_string(n);  // NUM_LIGHTS: what this batch's objects are reached by
-      Batch b = build(d);
-      for (int o : members) {
-        ObjectDraw od;
-        od.first = g.object_first(o), od.count = g.object_size(o);
-        const size_t offset = (packed.size() + step - 1) / step * step;
-        packed.resize(offset + n * sizeof(GpuLight));
-        for (size_t k = 0; k < n; ++k) {
-          const GpuLight l = gpu_light(scene.light_list[lists[static_cast<size_t>(o)][k]], scene.frame_origin);
-          std::memcpy(packed.data() + offset + k * sizeof(GpuLight), &l, sizeof l);
-        }
-        od.light_offset = static_cast<GLintptr>(offset);
-        od.light_bytes = static_cast<GLsizeiptr>(n * sizeof(GpuLight));
-        stats.lights_per_object[static_cast<size_t>(o)] = static_cast<uint32_t>(n);
-        b.objects.push_back(od);
-      }
-      batches_.push_back(std::move(b));
-    }
-    glGenBuffers(1, &culled_lights_buffer_);
-    glBindBuffer(GL_UNIFORM_BUFFER, culled_lights_buffer_);
-    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(sizeof(GpuLight), packed.size())),
-                 packed.empty() ? nullptr : packed.data(), GL_STATIC_DRAW);
+  if (culled_lights_)
+    plan_culled_batches(scene, visible, lists, defines, stats);
+  else
+    plan_one_batch(scene, visible, defines, stats);
+  note_draws(visible, objects, can_cull, stats);
+}
+
+ProgramVariant::Batch ProgramVariant::build_batch(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats) const {
+  Batch b;
+  ProgramCache::Lookup timed = build_program(scene.programs, spec_.vert, spec_.frag, defines);
+  ShaderDefines scored_defines = defines;
+  scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
+  ProgramCache::Lookup scored = build_program(scene.programs, spec_.vert, spec_.frag, scored_defines);
+  b.timed = timed.program, b.scored = scored.program;
+  stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
+  stats.programs += 2, stats.programs_from_cache += size_t(timed.hit) + size_t(scored.hit);
+  return b;
+}
+
+// Every light for every drawn object: one program, one (multi-)draw.
+void ProgramVariant::plan_one_batch(const SceneGpu& scene, const std::vector<int>& visible, const ShaderDefines& defines,
+                                    PrepareStats& stats) {
+  const GpuGeometry& g = scene.geometry;
+  batches_.push_back(build_batch(scene, defines, stats));
+  visible_first_.clear(), visible_count_.clear(), visible_offsets_.clear();
+  for (int o : visible) {
+    visible_first_.push_back(g.object_first(o)), visible_count_.push_back(g.object_size(o));
+    visible_offsets_.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(g.object_first(o)) * 4u));
   }
+}
+
+// A batch per light count; each object's lights packed from an offset the driver accepts.
+void ProgramVariant::plan_culled_batches(const SceneGpu& scene, const std::vector<int>& visible,
+                                         const std::vector<std::vector<uint32_t>>& lists, const ShaderDefines& defines,
+                                         PrepareStats& stats) {
+  const GpuGeometry& g = scene.geometry;
+  GLint align = 256;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
+  const size_t step = static_cast<size_t>(std::max(align, 1));
+  std::map<size_t, std::vector<int>> by_count;  // light count -> objects
+  for (int o : visible) by_count[lists[static_cast<size_t>(o)].size()].push_back(o);
+  std::vector<unsigned char> packed;
+  for (const auto& [n, members] : by_count) {
+    ShaderDefines d = defines;
+    d[0].second = std::to_string(n);  // NUM_LIGHTS: what this batch's objects are reached by
+    Batch b = build_batch(scene, d, stats);
+    for (int o : members) {
+      ObjectDraw od;
+      od.first = g.object_first(o), od.count = g.object_size(o);
+      const size_t offset = (packed.size() + step - 1) / step * step;
+      packed.resize(offset + n * sizeof(GpuLight));
+      for (size_t k = 0; k < n; ++k) {
+        const GpuLight l = gpu_light(scene.light_list[lists[static_cast<size_t>(o)][k]], scene.frame_origin);
+        std::memcpy(packed.data() + offset + k * sizeof(GpuLight), &l, sizeof l);
+      }
+      od.light_offset = static_cast<GLintptr>(offset);
+      od.light_bytes = static_cast<GLsizeiptr>(n * sizeof(GpuLight));
+      stats.lights_per_object[static_cast<size_t>(o)] = static_cast<uint32_t>(n);
+      b.objects.push_back(od);
+    }
+    batches_.push_back(std::move(b));
+  }
+  glGenBuffers(1, &culled_lights_buffer_);
+  glBindBuffer(GL_UNIFORM_BUFFER, culled_lights_buffer_);
+  glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(sizeof(GpuLight), packed.size())),
+               packed.empty() ? nullptr : packed.data(), GL_STATIC_DRAW);
+}
+
+void ProgramVariant::note_draws(const std::vector<int>& visible, int objects, bool can_cull, PrepareStats& stats) const {
   char note[200];
   size_t shaded = 0;
   for (int o : visible) shaded += stats.lights_per_object[static_cast<size_t>(o)];

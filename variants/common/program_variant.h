@@ -62,6 +62,11 @@ class ProgramVariant : public Variant {
     std::vector<ObjectDraw> objects;
   };
   void plan_draws(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats);
+  Batch build_batch(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats) const;
+  void plan_one_batch(const SceneGpu& scene, const std::vector<int>& visible, const ShaderDefines& defines, PrepareStats& stats);
+  void plan_culled_batches(const SceneGpu& scene, const std::vector<int>& visible, const std::vector<std::vector<uint32_t>>& lists,
+                           const ShaderDefines& defines, PrepareStats& stats);
+  void note_draws(const std::vector<int>& visible, int objects, bool can_cull, PrepareStats& stats) const;
   void draw_range(GLint first, GLsizei count) const;
 
   ProgramSpec spec_;

@@ -24,19 +24,18 @@ std::string merge_usage() {
          "  every process stays one sample.\n";
 }
 
-int run_merge(const std::vector<std::string>& args) {
-  if (args.size() < 2) throw InputError("merge: needs OUT_DIR and at least one RUN_DIR (see shadebench merge --help)");
-  const std::string out = args[0];
-  if (fs::exists(out) && !fs::is_empty(out)) throw InputError("merge: '" + out + "' exists and is not empty");
-  std::vector<RunFolder> runs;
-  for (size_t i = 1; i < args.size(); ++i) runs.push_back(read_run_folder(args[i]));
-  auto config_of = [](const RunFolder& r) {
-    nlohmann::json c = r.meta.value("config", nlohmann::json::object());
-    c.erase("shard");
-    return c;
-  };
+namespace {
+nlohmann::json config_of(const RunFolder& r) {
+  nlohmann::json c = r.meta.value("config", nlohmann::json::object());
+  c.erase("shard");
+  return c;
+}
+
+// Every run of the same configuration (but its shard), renderer and calibration, finished, given once,
+// and no case in two.
+void check_mergeable(const std::vector<RunFolder>& runs) {
   const nlohmann::json config = config_of(runs[0]);
-  const uint32_t per_run = static_cast<uint32_t>(runs[0].planned_processes());
+  const size_t per_run = runs[0].planned_processes();
   for (const auto& r : runs) {
     const nlohmann::json c = config_of(r);
     for (auto it = config.begin(); it != config.end(); ++it)
@@ -50,8 +49,6 @@ int run_merge(const std::vector<std::string>& args) {
       throw InputError("merge: " + r.dir + " finished " + std::to_string(r.finished_processes().size()) + " of its " +
                        std::to_string(per_run) + " processes (run --resume --out " + r.dir + " first)");
   }
-  // Everything is checked before anything is written; then the folder is built beside OUT and renamed
-  // into place, so that a refusal or a crash leaves no half-merged OUT.
   std::set<std::string> seen, dirs;
   for (const auto& r : runs) {
     if (!dirs.insert(fs::weakly_canonical(r.dir).string()).second) throw InputError("merge: '" + r.dir + "' is given twice");
@@ -59,6 +56,11 @@ int run_merge(const std::vector<std::string>& args) {
     for (const auto& c : r.cases)
       if (!seen.insert(c.id).second) throw InputError("merge: case '" + c.id + "' appears in more than one run (" + r.dir + ")");
   }
+}
+
+// Shard j's processes renumbered (j - 1) P + k, so that every process stays one sample.
+RunFolder merged_run(const std::vector<RunFolder>& runs) {
+  const uint32_t per_run = static_cast<uint32_t>(runs[0].planned_processes());
   RunFolder merged;
   merged.meta = runs[0].meta;
   merged.meta["config"]["shard"] = "merged";
@@ -84,7 +86,12 @@ int run_merge(const std::vector<std::string>& args) {
     merged.meta["merged_from"].push_back({{"dir", r.dir}, {"shard", shard}, {"date", r.meta.value("date", "?")}});
   }
   merged.meta["config"]["processes"] = per_run * runs.size();
+  fill_sibling_timings(merged);  // over the merged processes
+  return merged;
+}
 
+// Built beside OUT and renamed into place, so that a refusal or a crash leaves no half-merged OUT.
+void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const std::string& out) {
   fs::path target = fs::absolute(out).lexically_normal();
   if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
   std::error_code ec;
@@ -108,7 +115,6 @@ int run_merge(const std::vector<std::string>& args) {
         }
       }
     }
-    fill_sibling_timings(merged);  // over the merged processes
     write_tables(merged);
     write_meta(merged);
     fs::rename(stage, target);  // replaces an empty OUT
@@ -116,6 +122,18 @@ int run_merge(const std::vector<std::string>& args) {
     fs::remove_all(stage, ec);
     throw;
   }
+}
+}  // namespace
+
+int run_merge(const std::vector<std::string>& args) {
+  if (args.size() < 2) throw InputError("merge: needs OUT_DIR and at least one RUN_DIR (see shadebench merge --help)");
+  const std::string out = args[0];
+  if (fs::exists(out) && !fs::is_empty(out)) throw InputError("merge: '" + out + "' exists and is not empty");
+  std::vector<RunFolder> runs;
+  for (size_t i = 1; i < args.size(); ++i) runs.push_back(read_run_folder(args[i]));
+  check_mergeable(runs);  // everything before anything is written
+  RunFolder merged = merged_run(runs);
+  write_merged(merged, runs, out);
   std::cout << "merged " << runs.size() << " runs, " << merged.cases.size()
             << " cases\nrun folder: " << fs::absolute(out).lexically_normal().string() << "\n";
   return 0;

@@ -113,205 +113,246 @@ void check_quality(const CaseResult& b, const CaseResult& n, const CompareOption
   if (n.inf_pixels.value_or(0) > b.inf_pixels.value_or(0))
     add("inf_pixels " + std::to_string(b.inf_pixels.value_or(0)) + " -> " + std::to_string(*n.inf_pixels));
 }
-}  // namespace
-
-Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
-  // Switches that change what every case does, though not its id: runs that differ in one are not
-  // the same work, case for case.
+// Switches that change what every case does, though not its id: runs that differ in one are not the
+// same work, case for case.
+void check_same_work(const RunFolder& base, const RunFolder& fresh) {
   const nlohmann::json none;
   const auto& cb = base.meta.contains("config") ? base.meta["config"] : none;
   const auto& cn = fresh.meta.contains("config") ? fresh.meta["config"] : none;
   for (const std::string& key : render_switch_identity_keys()) {
     const nlohmann::json a = cb.is_object() && cb.contains(key) ? cb[key] : none, b = cn.is_object() && cn.contains(key) ? cn[key] : none;
     if (a != b)
-      throw InputError("compare: the runs differ in config." + std::string(key) + " (" + a.dump() + " in " + base.dir + ", " + b.dump() +
-                       " in " + fresh.dir + "): their cases are not the same work");
+      throw InputError("compare: the runs differ in config." + key + " (" + a.dump() + " in " + base.dir + ", " + b.dump() + " in " +
+                       fresh.dir + "): their cases are not the same work");
   }
-  Comparison cmp;
-  cmp.paired = interleaved_pair(base, fresh);
-  cmp.clock = choose_clock(base, fresh, o.samples);
-  const std::set<uint32_t> done_b = base.finished_processes(), done_n = fresh.finished_processes();
+}
 
-  // The calibration: a diagnostic of the machine between runs of different times, and between the two
-  // processes of each pair.
-  const Values cal_b = process_medians(base.calibration, cmp.clock, done_b), cal_n = process_medians(fresh.calibration, cmp.clock, done_n);
-  const int version_b = base.meta.value("calibration", nlohmann::json::object()).value("version", 0);
-  const int version_n = fresh.meta.value("calibration", nlohmann::json::object()).value("version", 0);
+Values restrict_to(const Values& v, const std::set<uint32_t>& to) {
+  Values out;
+  for (const auto& [p, x] : v)
+    if (to.count(p)) out[p] = x;
+  return out;
+}
+
+int calibration_version(const RunFolder& run) { return run.meta.value("calibration", nlohmann::json::object()).value("version", 0); }
+
+// compare_runs, phase by phase.
+class Judgement {
+ public:
+  Judgement(const RunFolder& base, const RunFolder& fresh, const CompareOptions& o)
+      : base_(base), fresh_(fresh), o_(o), done_b_(base.finished_processes()), done_n_(fresh.finished_processes()) {
+    cmp_.paired = interleaved_pair(base, fresh);
+    cmp_.clock = choose_clock(base, fresh, o.samples);
+  }
+
+  Comparison run() {
+    pair_processes();
+    test_calibration();
+    compare_cases();
+    test_suite();
+    correct_for_multiplicity();
+    give_verdicts();
+    return cmp_;
+  }
+
+ private:
   // Paired: the processes both finished, less the pairs whose calibration moved between their two
   // processes (where the calibration cannot tell, every pair stays).
-  std::set<uint32_t> kept;
-  if (cmp.paired)
-    for (uint32_t p : done_b)
-      if (done_n.count(p)) {
-        ++cmp.pairs;
-        auto ib = cal_b.find(p), in = cal_n.find(p);
-        const bool checkable = version_b == version_n && ib != cal_b.end() && in != cal_n.end();
-        if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance))
-          cmp.dropped_pairs.push_back(p);
-        else
-          kept.insert(p);
-      }
-  const std::set<uint32_t>& use_b = cmp.paired ? kept : done_b;
-  const std::set<uint32_t>& use_n = cmp.paired ? kept : done_n;
-  auto restrict = [](const Values& v, const std::set<uint32_t>& to) {
-    Values out;
-    for (const auto& [p, x] : v)
-      if (to.count(p)) out[p] = x;
-    return out;
-  };
-  // Over the pairs kept; were all left out, over every pair, which then says whether the builds moved it.
-  const bool none_kept = cmp.paired && kept.empty() && cmp.pairs > 0;
-  cmp.calibration = none_kept ? test_values(restrict(cal_b, done_n), restrict(cal_n, done_b), true)
-                              : test_values(restrict(cal_b, use_b), restrict(cal_n, use_n), cmp.paired);
-  // Between runs of different times a calibration beyond its tolerance means the machine moved; between
-  // the sides of one ab (over the pairs kept) it means the builds measure the frozen workload differently,
-  // and then it cannot vouch for the pairs either.
-  const double tolerance = cmp.paired ? kPairTolerance / 2 : o.calibration_tolerance;
-  cmp.calibration_tolerance = tolerance;
-  char buf[200];
-  if (version_b != version_n) {
-    cmp.calibration_note =
-        "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " + std::to_string(version_n) + ")";
-    cmp.calibration_moved = !cmp.paired;
-  } else if (!std::isfinite(cmp.calibration.ratio) && !none_kept) {
-    cmp.calibration_note = "no calibration frames in a finished process";
-    cmp.calibration_moved = !cmp.paired;
-  } else if (std::fabs(std::log(cmp.calibration.ratio)) > std::log1p(tolerance)) {
-    std::snprintf(buf, sizeof buf, "the calibration moved by %+.1f%% (tolerance %.1f%%)%s", (cmp.calibration.ratio - 1.0) * 100.0,
-                  tolerance * 100.0, cmp.paired ? " between the builds, over the pairs kept" : "");
-    cmp.calibration_note = buf;
-    cmp.calibration_moved = true;
+  void pair_processes() {
+    cal_b_ = process_medians(base_.calibration, cmp_.clock, done_b_);
+    cal_n_ = process_medians(fresh_.calibration, cmp_.clock, done_n_);
+    if (!cmp_.paired) return;
+    const bool same_version = calibration_version(base_) == calibration_version(fresh_);
+    for (uint32_t p : done_b_) {
+      if (!done_n_.count(p)) continue;
+      ++cmp_.pairs;
+      auto ib = cal_b_.find(p), in = cal_n_.find(p);
+      const bool checkable = same_version && ib != cal_b_.end() && in != cal_n_.end();
+      if (checkable && std::fabs(std::log(in->second / ib->second)) > std::log1p(kPairTolerance))
+        cmp_.dropped_pairs.push_back(p);
+      else
+        kept_.insert(p);
+    }
   }
-  if (cmp.paired && !cmp.calibration_note.empty() && !cmp.calibration_moved)
-    cmp.calibration_note += " (shown, not gating: the runs are interleaved)";
+  const std::set<uint32_t>& used_base() const { return cmp_.paired ? kept_ : done_b_; }
+  const std::set<uint32_t>& used_new() const { return cmp_.paired ? kept_ : done_n_; }
+
+  // The calibration: a diagnostic of the machine between runs of different times, and between the two
+  // processes of each pair. Over the pairs kept; were all left out, over every pair, which then says
+  // whether the builds moved it.
+  void test_calibration() {
+    const bool none_kept = cmp_.paired && kept_.empty() && cmp_.pairs > 0;
+    cmp_.calibration = none_kept ? test_values(restrict_to(cal_b_, done_n_), restrict_to(cal_n_, done_b_), true)
+                                 : test_values(restrict_to(cal_b_, used_base()), restrict_to(cal_n_, used_new()), cmp_.paired);
+    // Between runs of different times a calibration beyond its tolerance means the machine moved;
+    // between the sides of one ab (over the pairs kept) it means the builds measure the frozen workload
+    // differently, and then it cannot vouch for the pairs either.
+    const double tolerance = cmp_.paired ? kPairTolerance / 2 : o_.calibration_tolerance;
+    cmp_.calibration_tolerance = tolerance;
+    const int version_b = calibration_version(base_), version_n = calibration_version(fresh_);
+    char buf[200];
+    if (version_b != version_n) {
+      cmp_.calibration_note =
+          "the runs measured different calibrations (versions " + std::to_string(version_b) + " and " + std::to_string(version_n) + ")";
+      cmp_.calibration_moved = !cmp_.paired;
+    } else if (!std::isfinite(cmp_.calibration.ratio) && !none_kept) {
+      cmp_.calibration_note = "no calibration frames in a finished process";
+      cmp_.calibration_moved = !cmp_.paired;
+    } else if (std::fabs(std::log(cmp_.calibration.ratio)) > std::log1p(tolerance)) {
+      std::snprintf(buf, sizeof buf, "the calibration moved by %+.1f%% (tolerance %.1f%%)%s", (cmp_.calibration.ratio - 1.0) * 100.0,
+                    tolerance * 100.0, cmp_.paired ? " between the builds, over the pairs kept" : "");
+      cmp_.calibration_note = buf;
+      cmp_.calibration_moved = true;
+    }
+    if (cmp_.paired && !cmp_.calibration_note.empty() && !cmp_.calibration_moved)
+      cmp_.calibration_note += " (shown, not gating: the runs are interleaved)";
+  }
 
   // Match the cases by configuration, in the baseline's order.
-  std::map<std::string, const CaseResult*> in_base, in_new;
-  for (const auto& c : base.cases) in_base[case_key(c)] = &c;
-  for (const auto& c : fresh.cases) in_new[case_key(c)] = &c;
-  for (const auto& c : base.cases)
-    if (!in_new.count(case_key(c))) cmp.only_in_baseline.push_back(c.id);
-  for (const auto& c : fresh.cases)
-    if (!in_base.count(case_key(c))) cmp.only_in_new.push_back(c.id);
-  std::vector<std::pair<Values, Values>> values;  // of the compared cases, in order
-  for (const CaseResult& base_case : base.cases) {
-    const CaseResult* b = &base_case;
-    const std::string key = case_key(base_case);
-    auto it = in_new.find(key);
-    if (it == in_new.end()) continue;
-    const CaseResult& n = *it->second;
+  void compare_cases() {
+    std::map<std::string, const CaseResult*> in_base, in_new;
+    for (const auto& c : base_.cases) in_base[case_key(c)] = &c;
+    for (const auto& c : fresh_.cases) in_new[case_key(c)] = &c;
+    for (const auto& c : base_.cases)
+      if (!in_new.count(case_key(c))) cmp_.only_in_baseline.push_back(c.id);
+    for (const auto& c : fresh_.cases)
+      if (!in_base.count(case_key(c))) cmp_.only_in_new.push_back(c.id);
+    for (const CaseResult& b : base_.cases)
+      if (auto it = in_new.find(case_key(b)); it != in_new.end()) compare_case(b, *it->second);
+  }
+
+  void compare_case(const CaseResult& b, const CaseResult& n) {
     CaseComparison c;
-    c.id = b->id, c.key = key;
-    check_quality(*b, n, o, c);
-    if (b->status != CaseStatus::Ok || n.status != CaseStatus::Ok) {
-      if (b->status == CaseStatus::Ok) {  // the new build lost the case
-        c.quality_regression = true;
-        c.quality_note += std::string(c.quality_note.empty() ? "" : "; ") + "ok -> " + to_string(n.status) + ": " + n.note;
-        cmp.cases.push_back(c);
-        values.emplace_back();
-      } else {
-        cmp.not_compared.push_back(b->id + " (" + to_string(b->status) + " / " + to_string(n.status) + ")");
+    c.id = b.id, c.key = case_key(b);
+    check_quality(b, n, o_, c);
+    if (b.status != CaseStatus::Ok || n.status != CaseStatus::Ok) {
+      if (b.status != CaseStatus::Ok) {
+        cmp_.not_compared.push_back(b.id + " (" + to_string(b.status) + " / " + to_string(n.status) + ")");
+        return;
       }
-      continue;
+      c.quality_regression = true;  // the new build lost the case
+      c.quality_note += std::string(c.quality_note.empty() ? "" : "; ") + "ok -> " + to_string(n.status) + ": " + n.note;
+      cmp_.cases.push_back(c);
+      values_.emplace_back();
+      return;
     }
-    if (b->draw_path != n.draw_path) c.remark = "draw path " + b->draw_path + " -> " + n.draw_path;
-    auto fb = base.frames.find(b->id), fn = fresh.frames.find(n.id);
-    Values vb = fb == base.frames.end() ? Values{} : process_medians(fb->second, cmp.clock, use_b);
-    Values vn = fn == fresh.frames.end() ? Values{} : process_medians(fn->second, cmp.clock, use_n);
-    static_cast<Test&>(c) = test_values(vb, vn, cmp.paired);
+    if (b.draw_path != n.draw_path) c.remark = "draw path " + b.draw_path + " -> " + n.draw_path;
+    auto fb = base_.frames.find(b.id), fn = fresh_.frames.find(n.id);
+    Values vb = fb == base_.frames.end() ? Values{} : process_medians(fb->second, cmp_.clock, used_base());
+    Values vn = fn == fresh_.frames.end() ? Values{} : process_medians(fn->second, cmp_.clock, used_new());
+    static_cast<Test&>(c) = test_values(vb, vn, cmp_.paired);
     c.spread_base = log_sd(vb), c.spread_new = log_sd(vn);
-    cmp.cases.push_back(c);
-    values.emplace_back(std::move(vb), std::move(vn));
+    cmp_.cases.push_back(c);
+    values_.emplace_back(std::move(vb), std::move(vn));
   }
 
   // The suite: per process, the mean over the cases of their log values, each relative to its baseline
-  // median so that every case weighs the same. Paired, process k of each side; independent runs, the
-  // i-th process of every case (so that shards merged into one folder, whose cases were measured by
-  // processes of their own, still make one sample per i).
-  std::vector<std::pair<const Values*, const Values*>> compared;
-  std::vector<double> reference;
-  for (const auto& [vb, vn] : values)
-    if (!vb.empty() && !vn.empty()) {
-      std::vector<double> x;
-      for (const auto& [p, v] : vb) x.push_back(v);
-      reference.push_back(summarize(x).median);
-      compared.emplace_back(&vb, &vn);
-    }
-  auto suite_of = [&](bool fresh_side) {
+  // median so that every case weighs the same.
+  void test_suite() {
+    for (const auto& [vb, vn] : values_)
+      if (!vb.empty() && !vn.empty()) {
+        std::vector<double> x;
+        for (const auto& [p, v] : vb) x.push_back(v);
+        reference_.push_back(summarize(x).median);
+        compared_.emplace_back(&vb, &vn);
+      }
+    cmp_.suite = test_values(suite_values(false), suite_values(true), cmp_.paired);
+  }
+
+  // Paired, process k of each side; independent runs, the i-th process of every case (so that shards
+  // merged into one folder, whose cases were measured by processes of their own, still make one sample
+  // per i).
+  Values suite_values(bool fresh_side) const {
     Values out;
-    if (compared.empty()) return out;
-    if (cmp.paired) {
-      for (uint32_t p : kept) {
+    if (compared_.empty()) return out;
+    auto side = [&](size_t k) -> const Values& { return fresh_side ? *compared_[k].second : *compared_[k].first; };
+    const double cases = static_cast<double>(compared_.size());
+    if (cmp_.paired) {
+      for (uint32_t p : kept_) {
         double sum = 0;
         bool every = true;
-        for (size_t k = 0; k < compared.size(); ++k) {
-          const Values& v = fresh_side ? *compared[k].second : *compared[k].first;
-          auto it = v.find(p);
-          if (it == v.end())
-            every = false;
-          else
-            sum += std::log(it->second / reference[k]);
+        for (size_t k = 0; k < compared_.size(); ++k) {
+          auto it = side(k).find(p);
+          every = every && it != side(k).end();
+          if (it != side(k).end()) sum += std::log(it->second / reference_[k]);
         }
-        if (every) out[p] = std::exp(sum / static_cast<double>(compared.size()));
+        if (every) out[p] = std::exp(sum / cases);
       }
       return out;
     }
     size_t slots = SIZE_MAX;
-    for (const auto& [vb, vn] : compared) slots = std::min(slots, (fresh_side ? vn : vb)->size());
+    for (size_t k = 0; k < compared_.size(); ++k) slots = std::min(slots, side(k).size());
     for (size_t i = 0; i < slots; ++i) {
       double sum = 0;
-      for (size_t k = 0; k < compared.size(); ++k) {
-        const Values& v = fresh_side ? *compared[k].second : *compared[k].first;
-        sum += std::log(std::next(v.begin(), static_cast<long>(i))->second / reference[k]);
-      }
-      out[static_cast<uint32_t>(i + 1)] = std::exp(sum / static_cast<double>(compared.size()));
+      for (size_t k = 0; k < compared_.size(); ++k)
+        sum += std::log(std::next(side(k).begin(), static_cast<long>(i))->second / reference_[k]);
+      out[static_cast<uint32_t>(i + 1)] = std::exp(sum / cases);
     }
     return out;
-  };
-  const Values suite_b = suite_of(false), suite_n = suite_of(true);
-  cmp.suite = test_values(suite_b, suite_n, cmp.paired);
+  }
 
   // Holm over every case with samples on both sides and the suite.
-  std::vector<Test*> family;
-  for (auto& c : cmp.cases)
-    if (c.n_base > 0 && c.n_new > 0) family.push_back(&c);
-  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0) family.push_back(&cmp.suite);
-  cmp.family = family.size();
-  std::vector<double> p, levels;
-  for (const Test* t : family) p.push_back(t->p);
-  const std::vector<bool> reject = holm(p, o.alpha, &levels);
-  const double first_level = o.alpha / static_cast<double>(std::max<size_t>(1, family.size()));
-  for (size_t i = 0; i < family.size(); ++i) {
-    family[i]->level = levels[i];
-    family[i]->significant = reject[i];
-    family[i]->can_judge = smallest_p(*family[i], cmp.paired) <= first_level;
-  }
-  for (size_t n = 1; n <= 1000 && cmp.min_processes == 0; ++n)
-    if ((cmp.paired ? smallest_p_paired(n) : smallest_p_unpaired(n, n)) <= first_level) cmp.min_processes = n;
-  const std::string blocked =
-      !cmp.calibration_moved ? ""
-      : cmp.paired           ? cmp.calibration_note + ": the builds do not measure the calibration alike, so it cannot vouch for the pairs"
-                   : cmp.calibration_note + ": the machine may have changed between the runs; compare interleaved runs (shadebench ab)";
-  const bool no_pairs = cmp.paired && cmp.pairs > 0 && cmp.dropped_pairs.size() == cmp.pairs;
-  const std::string missing =
-      no_pairs ? "every pair was left out: the machine changed state within each" : "no finished process measured it on one side";
-  for (auto& c : cmp.cases) {
-    if (c.n_base == 0 || c.n_new == 0) {
-      c.verdict = Verdict::Inconclusive;
-      if (c.note.empty() && !c.quality_regression) c.note = missing;
-    } else {
-      judge(c, o, blocked, cmp.min_processes, cmp.paired);
+  void correct_for_multiplicity() {
+    std::vector<Test*> family;
+    for (auto& c : cmp_.cases)
+      if (c.n_base > 0 && c.n_new > 0) family.push_back(&c);
+    if (cmp_.suite.n_base > 0 && cmp_.suite.n_new > 0) family.push_back(&cmp_.suite);
+    cmp_.family = family.size();
+    std::vector<double> p, levels;
+    for (const Test* t : family) p.push_back(t->p);
+    const std::vector<bool> reject = holm(p, o_.alpha, &levels);
+    const double first_level = o_.alpha / static_cast<double>(std::max<size_t>(1, family.size()));
+    for (size_t i = 0; i < family.size(); ++i) {
+      family[i]->level = levels[i];
+      family[i]->significant = reject[i];
+      family[i]->can_judge = smallest_p(*family[i], cmp_.paired) <= first_level;
     }
-    cmp.regressions += c.verdict == Verdict::Regression;
-    cmp.improvements += c.verdict == Verdict::Improvement;
-    cmp.inconclusive += c.verdict == Verdict::Inconclusive && !c.quality_regression;
-    cmp.quality_regressions += c.quality_regression;
+    for (size_t n = 1; n <= 1000 && cmp_.min_processes == 0; ++n)
+      if ((cmp_.paired ? smallest_p_paired(n) : smallest_p_unpaired(n, n)) <= first_level) cmp_.min_processes = n;
   }
-  if (cmp.suite.n_base > 0 && cmp.suite.n_new > 0)
-    judge(cmp.suite, o, blocked, cmp.min_processes, cmp.paired);
-  else
-    cmp.suite.note = cmp.cases.empty() ? "no case to compare" : no_pairs ? missing : "no process measured every case";
-  return cmp;
+
+  void give_verdicts() {
+    const std::string blocked =
+        !cmp_.calibration_moved ? ""
+        : cmp_.paired ? cmp_.calibration_note + ": the builds do not measure the calibration alike, so it cannot vouch for the pairs"
+                      : cmp_.calibration_note + ": the machine may have changed between the runs; compare interleaved runs (shadebench ab)";
+    const bool no_pairs = cmp_.paired && cmp_.pairs > 0 && cmp_.dropped_pairs.size() == cmp_.pairs;
+    const std::string missing =
+        no_pairs ? "every pair was left out: the machine changed state within each" : "no finished process measured it on one side";
+    for (auto& c : cmp_.cases) {
+      if (c.n_base == 0 || c.n_new == 0) {
+        c.verdict = Verdict::Inconclusive;
+        if (c.note.empty() && !c.quality_regression) c.note = missing;
+      } else {
+        judge(c, o_, blocked, cmp_.min_processes, cmp_.paired);
+      }
+      cmp_.regressions += c.verdict == Verdict::Regression;
+      cmp_.improvements += c.verdict == Verdict::Improvement;
+      cmp_.inconclusive += c.verdict == Verdict::Inconclusive && !c.quality_regression;
+      cmp_.quality_regressions += c.quality_regression;
+    }
+    if (cmp_.suite.n_base > 0 && cmp_.suite.n_new > 0)
+      judge(cmp_.suite, o_, blocked, cmp_.min_processes, cmp_.paired);
+    else
+      cmp_.suite.note = cmp_.cases.empty() ? "no case to compare" : no_pairs ? missing : "no process measured every case";
+  }
+
+  const RunFolder& base_;
+  const RunFolder& fresh_;
+  const CompareOptions& o_;
+  const std::set<uint32_t> done_b_, done_n_;
+  Comparison cmp_;
+  Values cal_b_, cal_n_;
+  std::set<uint32_t> kept_;                                        // paired: the pairs compared
+  std::vector<std::pair<Values, Values>> values_;                  // of the compared cases, in order
+  std::vector<std::pair<const Values*, const Values*>> compared_;  // those with samples on both sides
+  std::vector<double> reference_;                                  // each compared case's baseline median
+};
+}  // namespace
+
+Comparison compare_runs(const RunFolder& base, const RunFolder& fresh, const CompareOptions& o) {
+  check_same_work(base, fresh);
+  return Judgement(base, fresh, o).run();
 }
 
 }  // namespace shadebench

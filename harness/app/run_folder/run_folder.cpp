@@ -91,9 +91,7 @@ FrameStats frame_stats(const std::vector<FrameRecord>* frames, const std::string
 
 // One column of results.csv: how a row shows it, and how a read row takes it back (null: derived from
 // the frames, not read).
-struct Column {
-  const char* name;
-  std::function<std::string(const CaseResult&, const FrameStats&)> write;
+struct Column : CsvColumn<CaseResult, FrameStats> {
   std::function<void(CaseResult&, const Cell&)> read;
 };
 
@@ -106,7 +104,8 @@ std::function<std::string(const CaseResult&, const FrameStats&)> scored(F f) {  
   return [f](const CaseResult& r, const FrameStats&) { return r.error ? f(*r.error) : std::string(); };
 }
 
-const std::vector<Column>& columns() {
+// The columns of results.csv, in order (docs/results.md): a data table.
+const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
   using R = CaseResult;
   using S = FrameStats;
   using C = Cell;
@@ -301,11 +300,7 @@ std::vector<std::string> frame_cells(const FrameRecord& f) {
 }  // namespace
 
 const std::vector<std::string>& results_columns() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& c : columns()) n.push_back(c.name);
-    return n;
-  }();
+  static const std::vector<std::string> names = csv_header(columns());
   return names;
 }
 
@@ -416,9 +411,7 @@ void write_tables(const RunFolder& run) {
   for (const auto& r : run.cases) {
     auto it = run.frames.find(r.id);
     const FrameStats stats = frame_stats(it == run.frames.end() ? nullptr : &it->second, r.clock);
-    std::vector<std::string> row;
-    for (const auto& c : columns()) row.push_back(c.write(r, stats));
-    results.rows.push_back(std::move(row));
+    results.rows.push_back(csv_row(columns(), r, stats));
   }
   CsvTable frames;
   frames.header = kFrameColumns;

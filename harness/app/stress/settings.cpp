@@ -125,66 +125,70 @@ json mesh_scene(const std::string& obj, const json& material, const json& lights
   if (!camera.is_null()) s["camera"] = camera;
   return s;
 }
-}  // namespace
-
-std::vector<StressSetting> stress_settings(size_t triangles) {
-  std::vector<StressSetting> out;
-  auto add = [&](std::string name, std::string parameter, std::string value, json scene) {
+// The settings in the report's order, each named "stress-NAME" as a scene.
+struct SettingList {
+  std::vector<StressSetting> list;
+  StressSetting* add(std::string name, std::string parameter, std::string value, json scene) {
     scene["name"] = "stress-" + name;
-    out.push_back(StressSetting{std::move(name), std::move(parameter), std::move(value), std::move(scene), "", "", true});
-    return &out.back();
-  };
-  const json base = ordinary(triangles);
-  add("ordinary", "ordinary", "-", base);
+    list.push_back(StressSetting{std::move(name), std::move(parameter), std::move(value), std::move(scene), "", "", true});
+    return &list.back();
+  }
+};
 
+// Shininess from 0 to 1e4, with diffuse light and alone, and N.H = 0 at shininess 0.
+void add_shininess(SettingList& settings, const json& base) {
   // Shininess, on the spheres and (with a specular ground) on the ground too.
   for (double s : {0.0, 1e-3, 1.0, 128.0, 1024.0, 1e4}) {
     json x = base;
     x["params"]["sphere_material"]["shininess"] = s;
     x["params"]["ground_material"] = {{"specular", 0.5}, {"shininess", s}};
-    add("shininess-" + number_text(s), "shininess", number_text(s), x);
+    settings.add("shininess-" + number_text(s), "shininess", number_text(s), x);
   }
   for (double s : {1e-3, 1e4}) {  // specular alone, so that diffuse light does not dilute its error
     json x = base;
     x["params"]["sphere_material"] = {{"ambient", 0}, {"diffuse", 0}, {"specular", 1}, {"shininess", s}};
     x["params"]["ground_material"] = {{"ambient", 0}, {"diffuse", 0}, {"specular", 1}, {"shininess", s}};
     x["global_ambient"] = 0;
-    add("specular-only-shininess-" + number_text(s), "shininess (specular only)", number_text(s), x);
+    settings.add("specular-only-shininess-" + number_text(s), "shininess (specular only)", number_text(s), x);
   }
   {
-    StressSetting* st = add("n-dot-h-zero-shininess-0", "N.H = 0, shininess 0", "0",
-                            mesh_scene("n-dot-h-zero.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
-                                       json::array({{{"type", "directional"}, {"direction", {0, 1, 0}}, {"diffuse", 1}, {"specular", 1}}}),
-                                       {{"position", {6, 0.2, 0.1}}, {"target", {0, 0, 0}}, {"fov_y", 30}, {"near", 0.5}, {"far", 20}}));
+    StressSetting* st =
+        settings.add("n-dot-h-zero-shininess-0", "N.H = 0, shininess 0", "0",
+                     mesh_scene("n-dot-h-zero.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
+                                json::array({{{"type", "directional"}, {"direction", {0, 1, 0}}, {"diffuse", 1}, {"specular", 1}}}),
+                                {{"position", {6, 0.2, 0.1}}, {"target", {0, 0, 0}}, {"fov_y", 30}, {"near", 0.5}, {"far", 20}}));
     st->obj_name = "n-dot-h-zero.obj", st->obj_text = n_dot_h_zero_obj();
   }
+}
 
+// Lights on, near and far from the surfaces, and at extreme intensities and attenuation constants.
+void add_light_positions(SettingList& settings, const json& base) {
   // A light on the surface (d = 0) with k0 = 0, just off it, and exactly at d_min's scale.
   for (const auto& k : {json{0.0, 1.0, 0.0}, json{0.0, 0.0, 1.0}}) {
     json x = base;
     first_light(x) = point_light({4.5, 0.0, 4.5}, k, 1.0);  // on the ground, clear of the spheres
-    add(std::string("light-on-ground-") + (k[1] == 1.0 ? "k1" : "k2"), "light on the surface, k0 = 0", k[1] == 1.0 ? "k1 = 1" : "k2 = 1",
-        x);
+    settings.add(std::string("light-on-ground-") + (k[1] == 1.0 ? "k1" : "k2"), "light on the surface, k0 = 0",
+                 k[1] == 1.0 ? "k1 = 1" : "k2 = 1", x);
   }
   {
     json x = base;
     first_light(x) = point_light({0.0, 2.0, 0.0}, {0.0, 1.0, 0.0}, 1.0);  // the top of the middle sphere
-    add("light-on-sphere-k1", "light on the surface, k0 = 0", "on a sphere, k1 = 1", x);
+    settings.add("light-on-sphere-k1", "light on the surface, k0 = 0", "on a sphere, k1 = 1", x);
     x = base;
     first_light(x) = point_light({4.5, 1e-6, 4.5}, {0.0, 1.0, 0.0}, 1.0);  // within d_min of the ground
-    add("light-within-dmin", "light on the surface, k0 = 0", "1e-6 above", x);
+    settings.add("light-within-dmin", "light on the surface, k0 = 0", "1e-6 above", x);
   }
   {
     json x = base;
     const double d = 1e6;
     first_light(x) = point_light({0.3 * d, 0.8 * d, 0.52 * d}, {1.0, 0.0, 0.0}, 1.0);
-    add("light-1e6-away", "light distance", "1e6", x);
+    settings.add("light-1e6-away", "light distance", "1e6", x);
   }
   for (double intensity : {1e-6, 1e6}) {
     json x = base;
     first_light(x) = point_light({2.5, 5.0, 4.5}, {1.0, 0.05, 0.01}, intensity);
     x["global_ambient"] = 0;
-    add("intensity-" + number_text(intensity), "light intensity", number_text(intensity), x);
+    settings.add("intensity-" + number_text(intensity), "light intensity", number_text(intensity), x);
   }
   for (int which = 0; which < 3; ++which)
     for (double k : {1e-30, 1e30}) {
@@ -193,89 +197,118 @@ std::vector<StressSetting> stress_settings(size_t triangles) {
       att[which] = k;
       first_light(x)["attenuation"] = att;
       x["global_ambient"] = 0;
-      add("k" + std::to_string(which) + "-" + number_text(k), "attenuation constant", "k" + std::to_string(which) + " = " + number_text(k),
-          x);
+      settings.add("k" + std::to_string(which) + "-" + number_text(k), "attenuation constant",
+                   "k" + std::to_string(which) + " = " + number_text(k), x);
     }
+}
 
+// L exactly opposite E, and an ordinary directional light.
+void add_light_against_view(SettingList& settings, const json& base) {
   // L exactly opposite E: a point light behind the middle sphere on the eye's ray through its centre,
   // and a directional light pointing along the view.
   {
     json x = base;
     first_light(x) = point_light({0.0, 1.0 - 6.5 * 1.0, 0.0 - 10.0 * 1.0}, {1.0, 0.0, 0.0}, 1.0);
-    add("l-opposite-e-point", "L = -E", "point light behind a sphere", x);
+    settings.add("l-opposite-e-point", "L = -E", "point light behind a sphere", x);
     x = base;
     first_light(x) = {{"type", "directional"}, {"direction", {0.0, -7.1, -9.6}}, {"diffuse", 1.0}, {"specular", 1.0}};
-    add("l-opposite-e-directional", "L = -E", "directional, along the view", x);
+    settings.add("l-opposite-e-directional", "L = -E", "directional, along the view", x);
     x = base;
     first_light(x) = {{"type", "directional"}, {"direction", {0.3, 1.0, 0.4}}, {"diffuse", 1.0}, {"specular", 1.0}};
-    add("directional", "ordinary", "directional light", x);
+    settings.add("directional", "ordinary", "directional light", x);
     // The ray through pixel (128, 128)'s centre at 256 x 256 from (0, 0, 4), fov 40: the light points
     // along it, so L = -E exactly there, and shininess 0 makes any half vector count in full.
     const double t = std::tan(20.0 * 3.14159265358979323846 / 180.0), ndc = 2.0 * 128.5 / 256.0 - 1.0;
-    StressSetting* st =
-        add("l-opposite-e-tilted", "L = -E", "N.L > 0 (tilted normals), shininess 0",
-            mesh_scene("tilted-quad.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
-                       json::array({{{"type", "directional"}, {"direction", {ndc * t, -ndc * t, -1.0}}, {"diffuse", 1}, {"specular", 1}}}),
-                       {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
+    StressSetting* st = settings.add(
+        "l-opposite-e-tilted", "L = -E", "N.L > 0 (tilted normals), shininess 0",
+        mesh_scene("tilted-quad.obj", {{"ambient", 0.1}, {"diffuse", 0.5}, {"specular", 1}, {"shininess", 0}},
+                   json::array({{{"type", "directional"}, {"direction", {ndc * t, -ndc * t, -1.0}}, {"diffuse", 1}, {"specular", 1}}}),
+                   {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
     st->obj_name = "tilted-quad.obj", st->obj_text = tilted_quad_obj();
   }
+}
 
+// Zero-length, degenerate and opposing normals, and back faces.
+void add_normals(SettingList& settings, const json& base) {
   // Normals: zero-length ones from the file, degenerate and zero-area triangles, opposing ones.
   {
     const json lights = json::array({point_light({1.0, 4.0, 2.0}, {1.0, 0.05, 0.01}, 1.6)});
-    StressSetting* st = add("zero-normals", "normals", "zero-length, degenerate and zero-area triangles",
-                            mesh_scene("zero-normals.obj", {{"specular", 0.5}, {"shininess", 32}}, lights, nullptr));
+    StressSetting* st = settings.add("zero-normals", "normals", "zero-length, degenerate and zero-area triangles",
+                                     mesh_scene("zero-normals.obj", {{"specular", 0.5}, {"shininess", 32}}, lights, nullptr));
     st->obj_name = "zero-normals.obj", st->obj_text = zero_normals_obj();
-    st = add("opposing-normals", "normals", "opposing, interpolating to zero length",
-             mesh_scene("opposing-normals.obj", {{"specular", 0.5}, {"shininess", 32}},
-                        json::array({point_light({0.0, 0.0, 3.0}, {1.0, 0.0, 0.0}, 1.0)}),
-                        {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
+    st = settings.add("opposing-normals", "normals", "opposing, interpolating to zero length",
+                      mesh_scene("opposing-normals.obj", {{"specular", 0.5}, {"shininess", 32}},
+                                 json::array({point_light({0.0, 0.0, 3.0}, {1.0, 0.0, 0.0}, 1.0)}),
+                                 {{"position", {0, 0, 4}}, {"target", {0, 0, 0}}, {"fov_y", 40}, {"near", 0.5}, {"far", 20}}));
     st->obj_name = "opposing-normals.obj", st->obj_text = opposing_normals_obj();
     json x = base;
     x["camera"]["position"] = {0.0, -4.0, 9.0};  // below the ground: its back face is culled
     x["camera"]["target"] = {0.0, 1.0, 0.0};
-    add("back-faces", "normals", "camera below the ground", x);
+    settings.add("back-faces", "normals", "camera below the ground", x);
   }
+}
 
+// The scene far from the origin and scaled.
+void add_placement(SettingList& settings, const json& base) {
   // The whole scene far from the origin and scaled; each far setting also without camera-relative positions.
   for (double d : {1e3, 1e5, 1e7}) {
-    add("offset-" + number_text(d), "distance from the origin", number_text(d), placed(base, d, 1.0));
-    StressSetting* twin =
-        add("offset-" + number_text(d) + "-world", "distance from the origin (--no-camera-relative)", number_text(d), placed(base, d, 1.0));
+    settings.add("offset-" + number_text(d), "distance from the origin", number_text(d), placed(base, d, 1.0));
+    StressSetting* twin = settings.add("offset-" + number_text(d) + "-world", "distance from the origin (--no-camera-relative)",
+                                       number_text(d), placed(base, d, 1.0));
     twin->camera_relative = false;
   }
-  for (double s : {1e-4, 1e4}) add("scale-" + number_text(s), "scene scale", number_text(s), placed(base, 0.0, s));
-  add("offset-1e7-scale-1e-4", "distance from the origin", "1e7, scaled 1e-4", placed(base, 1e7, 1e-4));
+  for (double s : {1e-4, 1e4}) settings.add("scale-" + number_text(s), "scene scale", number_text(s), placed(base, 0.0, s));
+  settings.add("offset-1e7-scale-1e-4", "distance from the origin", "1e7, scaled 1e-4", placed(base, 1e7, 1e-4));
+}
 
+// The camera grazing the ground, and near and far planes at their edges.
+void add_camera(SettingList& settings, const json& base) {
   // The camera: grazing (89.9 degrees from the ground's normal), near and far planes at their edges.
   {
     json x = base;
     const double a = 0.1 * 3.14159265358979323846 / 180.0;
     x["camera"]["position"] = {0.0, 12.0 * std::sin(a), 12.0 * std::cos(a)};
     x["camera"]["target"] = {0.0, 0.0, 0.0};
-    add("grazing-camera", "camera", "89.9 degrees", x);
+    settings.add("grazing-camera", "camera", "89.9 degrees", x);
     x = base;
     x["camera"]["near"] = 1e-4;
-    add("near-1e-4", "camera", "near 1e-4", x);
+    settings.add("near-1e-4", "camera", "near 1e-4", x);
     x = base;
     x["camera"]["far"] = 1e6;
-    add("far-1e6", "camera", "far 1e6", x);
+    settings.add("far-1e6", "camera", "far 1e6", x);
     x["camera"]["near"] = 1e-4;
-    add("near-1e-4-far-1e6", "camera", "near 1e-4, far 1e6", x);
+    settings.add("near-1e-4-far-1e6", "camera", "near 1e-4, far 1e6", x);
   }
+}
 
+// 1024 small lights.
+void add_light_count(SettingList& settings, const json& base) {
   // Many small lights: 1024 of the seeded layout (each 1/1024), and 1024 copies of the ordinary light at 1/1024.
   {
     json x = base;
     x["lights"] = {{"count", 1024}, {"seed", 1}};
-    add("lights-1024", "light count", "1024 seeded, 1/1024 each", x);
+    settings.add("lights-1024", "light count", "1024 seeded, 1/1024 each", x);
     x = base;
     json copy = point_light({2.5, 5.0, 4.5}, {1.0, 0.05, 0.01}, 1.6 / 1024);
     x["lights"]["list"] = json::array();
     for (int i = 0; i < 1024; ++i) x["lights"]["list"].push_back(copy);
-    add("lights-1024-coincident", "light count", "1024 copies of one, 1/1024 each", x);
+    settings.add("lights-1024-coincident", "light count", "1024 copies of one, 1/1024 each", x);
   }
-  return out;
+}
+}  // namespace
+
+std::vector<StressSetting> stress_settings(size_t triangles) {
+  SettingList settings;
+  const json base = ordinary(triangles);
+  settings.add("ordinary", "ordinary", "-", base);
+  add_shininess(settings, base);
+  add_light_positions(settings, base);
+  add_light_against_view(settings, base);
+  add_normals(settings, base);
+  add_placement(settings, base);
+  add_camera(settings, base);
+  add_light_count(settings, base);
+  return settings.list;
 }
 
 }  // namespace shadebench

@@ -166,179 +166,232 @@ void prepare_out_dir(const std::string& dir) {
   if (ec) throw InputError("--out: cannot create '" + dir + "': " + ec.message());
   lock_run_folder(dir);
 }
-}  // namespace
 
-int run_stress(const std::vector<std::string>& args) {
-  const StressOptions opt = parse_options(args);
-  std::vector<StressSetting> settings = stress_settings(opt.triangles);
-  if (opt.list) {
-    for (const auto& s : settings) std::cout << s.name << "\t" << s.parameter << "\t" << s.value << "\n";
-    return 0;
+// One row of stress.csv: a setting through one variant.
+struct StressRow {
+  const StressSetting* setting = nullptr;
+  const VariantInfo* variant = nullptr;
+  int size = 0;
+  size_t triangles = 0, lights = 0;
+  size_t nan = 0, inf = 0, reference_non_finite = 0;
+  Score score;
+  bool bounded = false, skipped = false;
+  double bound = 0, ratio = 0;
+  std::string status, note;
+};
+
+// stress.csv's columns, in order (docs/robustness.md): a data table.
+const std::vector<CsvColumn<StressRow>>& stress_columns() {  // NOLINT(readability-function-size)
+  using R = StressRow;
+  auto scored = [](auto f) {  // empty for a skipped row
+    return [f](const R& r) { return r.skipped ? std::string() : f(r); };
+  };
+  auto count = [](size_t v) { return std::to_string(v); };
+  static const std::vector<CsvColumn<StressRow>> columns = {
+      {"setting", [](const R& r) { return r.setting->name; }},
+      {"parameter", [](const R& r) { return r.setting->parameter; }},
+      {"value", [](const R& r) { return r.setting->value; }},
+      {"variant", [](const R& r) { return r.variant->name; }},
+      {"model", [](const R& r) { return std::string(model_name(r.variant->model)); }},
+      {"camera_relative", [](const R& r) { return std::string(r.setting->camera_relative ? "1" : "0"); }},
+      {"gated", [](const R& r) { return std::string(r.setting->camera_relative ? "1" : "0"); }},
+      {"width", [](const R& r) { return std::to_string(r.size); }},
+      {"height", [](const R& r) { return std::to_string(r.size); }},
+      {"triangles", [](const R& r) { return std::to_string(r.triangles); }},
+      {"lights", [](const R& r) { return std::to_string(r.lights); }},
+      {"nan_pixels", scored([=](const R& r) { return count(r.nan); })},
+      {"inf_pixels", scored([=](const R& r) { return count(r.inf); })},
+      {"reference_non_finite", scored([=](const R& r) { return count(r.reference_non_finite); })},
+      {"coverage_mismatch_pixels", scored([=](const R& r) { return count(r.score.mismatch); })},
+      {"scored_pixels", scored([=](const R& r) { return count(r.score.scored); })},
+      {"pixels_over_bound", scored([=](const R& r) { return count(r.score.over); })},
+      {"rel_error", scored([](const R& r) { return format_number(r.score.error); })},
+      {"rel_float32", scored([](const R& r) { return format_number(r.score.f32); })},
+      {"rel_allowance", scored([](const R& r) { return format_number(r.score.allowance); })},
+      {"rel_sampling", scored([](const R& r) { return format_number(r.score.sampling); })},
+      {"bound", [](const R& r) { return r.bounded ? format_number(r.bound) : std::string(); }},
+      {"ratio", [](const R& r) { return r.bounded ? format_number(r.ratio) : std::string(); }},
+      {"status", [](const R& r) { return r.status; }},
+      {"scene_file", [](const R& r) { return "scenes/" + r.setting->name + ".json"; }},
+      {"note", [](const R& r) { return r.note; }},
+  };
+  return columns;
+}
+
+// The status a scored row gets, and why.
+void judge_row(StressRow& r) {
+  const Score& s = r.score;
+  const bool finite = r.nan == 0 && r.inf == 0 && r.reference_non_finite == 0;
+  if (s.scored == 0) {
+    r.status = "fail", r.note = "no pixel where both show the same object: nothing to judge";
+  } else if (!finite) {
+    r.status = "fail", r.note = "non-finite pixels";
+  } else if (!r.bounded) {
+    r.status = "census";
+    r.note = r.variant->approximation()
+                 ? "an approximation of " + r.variant->exact_sibling + ": NaN/Inf census only (its error is its simplification)"
+                 : "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
+  } else if (s.black) {
+    r.status = "skipped", r.note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
+  } else {
+    r.status = r.ratio <= 1.0 ? "pass" : "fail";
   }
-  if (!opt.only.empty()) {
-    std::vector<StressSetting> chosen;
-    for (const auto& name : opt.only) {
-      auto it = std::find_if(settings.begin(), settings.end(), [&](const StressSetting& s) { return s.name == name; });
-      if (it == settings.end()) throw InputError("--only: unknown setting '" + name + "' (shadebench stress --list names them)");
-      chosen.push_back(*it);
+  // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
+  if (!r.setting->camera_relative && finite) {
+    if (r.status == "fail") r.status = "info";
+    r.note = "not gated: the world-space path, for comparison";
+  }
+}
+
+// The suite, phase by phase: the settings and variants chosen, each setting written as a scene file and
+// loaded back, each variant rendered and scored against its model's reference, and the folder written.
+class StressRun {
+ public:
+  explicit StressRun(StressOptions opt) : opt_(std::move(opt)) {}
+
+  int run() {
+    choose();
+    if (opt_.list) {
+      for (const auto& s : settings_) std::cout << s.name << "\t" << s.parameter << "\t" << s.value << "\n";
+      return 0;
     }
-    settings = chosen;
+    context_ = create_context(Backend::Egl);  // ContextError: exit 2, nothing written
+    info_ = query_gl_info();
+    prepare_out_dir(out_);
+    set_precision();
+    const auto t0 = std::chrono::steady_clock::now();
+    std::printf("%-28s %-9s %5s %5s %10s %10s %7s  %s\n", "setting", "variant", "nan", "inf", "rel_error", "bound", "ratio", "status");
+    for (StressSetting& st : settings_) run_setting(st);
+    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_folder();
+    summarize();
+    return failures_ ? 1 : 0;
   }
-  std::vector<const VariantInfo*> variants;
-  for (const auto& v : variant_registry())
-    // By default every variant but the approximations, whose error is their simplification, not arithmetic.
-    if (opt.variants.empty() ? !v.approximation() : std::find(opt.variants.begin(), opt.variants.end(), v.name) != opt.variants.end())
-      variants.push_back(&v);
-  const std::string out = opt.out.empty() ? "results/stress-" + utc_timestamp_compact() : opt.out;
 
-  auto context = create_context(Backend::Egl);  // ContextError: exit 2, nothing written
-  const GlInfo info = query_gl_info();
-  prepare_out_dir(out);
-  PrecisionModel precision;
-  // auto: float on a software rasteriser (llvmpipe interpolates from unsnapped positions: docs/robustness.md),
-  // snapped elsewhere.
-  const bool float_raster = opt.raster == "float" || (opt.raster == "auto" && info.software_rasteriser);
-  precision.raster = float_raster ? PrecisionModel::Raster::Float : PrecisionModel::Raster::Snapped;
-  GLint subpixel_bits = 0;
-  glGetIntegerv(GL_SUBPIXEL_BITS, &subpixel_bits);
-  precision.subpixel_bits = std::max(4, static_cast<int>(subpixel_bits));  // GL requires 4; fewer would be a driver bug
+ private:
+  void choose() {
+    std::vector<StressSetting> all = stress_settings(opt_.triangles);
+    for (const auto& name : opt_.only) {
+      auto it = std::find_if(all.begin(), all.end(), [&](const StressSetting& s) { return s.name == name; });
+      if (it == all.end()) throw InputError("--only: unknown setting '" + name + "' (shadebench stress --list names them)");
+      settings_.push_back(*it);
+    }
+    if (opt_.only.empty() || opt_.list) settings_ = all;
+    for (const auto& v : variant_registry())
+      // By default every variant but the approximations, whose error is their simplification, not arithmetic.
+      if (opt_.variants.empty() ? !v.approximation() : std::find(opt_.variants.begin(), opt_.variants.end(), v.name) != opt_.variants.end())
+        variants_.push_back(&v);
+    out_ = opt_.out.empty() ? "results/stress-" + utc_timestamp_compact() : opt_.out;
+  }
 
-  CsvTable table;
-  table.header = {"setting",
-                  "parameter",
-                  "value",
-                  "variant",
-                  "model",
-                  "camera_relative",
-                  "gated",
-                  "width",
-                  "height",
-                  "triangles",
-                  "lights",
-                  "nan_pixels",
-                  "inf_pixels",
-                  "reference_non_finite",
-                  "coverage_mismatch_pixels",
-                  "scored_pixels",
-                  "pixels_over_bound",
-                  "rel_error",
-                  "rel_float32",
-                  "rel_allowance",
-                  "rel_sampling",
-                  "bound",
-                  "ratio",
-                  "status",
-                  "scene_file",
-                  "note"};
-  const auto t0 = std::chrono::steady_clock::now();
-  size_t failures = 0;
-  std::map<std::string, double> pixel_error;  // setting -> the pixel variant's error, for the camera-relative summary
-  std::printf("%-28s %-9s %5s %5s %10s %10s %7s  %s\n", "setting", "variant", "nan", "inf", "rel_error", "bound", "ratio", "status");
-  for (StressSetting& st : settings) {
-    const std::string scene_file = (fs::path(out) / "scenes" / (st.name + ".json")).string();
+  // auto: float on a software rasteriser (llvmpipe interpolates from unsnapped positions:
+  // docs/robustness.md), snapped elsewhere.
+  void set_precision() {
+    float_raster_ = opt_.raster == "float" || (opt_.raster == "auto" && info_.software_rasteriser);
+    precision_.raster = float_raster_ ? PrecisionModel::Raster::Float : PrecisionModel::Raster::Snapped;
+    GLint subpixel_bits = 0;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixel_bits);
+    precision_.subpixel_bits = std::max(4, static_cast<int>(subpixel_bits));  // GL requires 4; fewer would be a driver bug
+  }
+
+  // Through the loader, as a user's file would go.
+  void run_setting(StressSetting& st) {
+    const std::string scene_file = (fs::path(out_) / "scenes" / (st.name + ".json")).string();
     if (!st.obj_name.empty()) {
-      const std::string obj = path_inside((fs::path(out) / "meshes").string(), st.obj_name);
-      write_file_atomic(obj, st.obj_text);
+      write_file_atomic(path_inside((fs::path(out_) / "meshes").string(), st.obj_name), st.obj_text);
       st.scene["params"]["file"] = "../meshes/" + st.obj_name;  // relative to the scene file: the folder can move
     }
-    write_file_atomic(path_inside((fs::path(out) / "scenes").string(), st.name + ".json"), st.scene.dump(2) + "\n");
-    const SceneSpec spec = load_scene_spec(scene_file);  // through the loader, as a user's file would go
+    write_file_atomic(path_inside((fs::path(out_) / "scenes").string(), st.name + ".json"), st.scene.dump(2) + "\n");
+    const SceneSpec spec = load_scene_spec(scene_file);
     const Scene scene = build_scene(spec, spec.triangles.value_or(0));
     const std::vector<Light> lights = scene_lights(spec, static_cast<int>(spec.lights.value_or(1)), scene);
     std::map<int, StressReference> references;  // by model
-    for (const VariantInfo* v : variants) {
-      std::vector<std::string> row = {st.name,
-                                      st.parameter,
-                                      st.value,
-                                      v->name,
-                                      model_name(v->model),
-                                      st.camera_relative ? "1" : "0",
-                                      st.camera_relative ? "1" : "0",
-                                      std::to_string(opt.size),
-                                      std::to_string(opt.size),
-                                      std::to_string(scene.triangle_count()),
-                                      std::to_string(lights.size())};
+    for (const VariantInfo* v : variants_) {
+      StressRow row;
+      row.setting = &st, row.variant = v, row.size = opt_.size, row.triangles = scene.triangle_count(), row.lights = lights.size();
       const std::string why = v->make()->unsupported_reason(scene, lights.size());
-      if (!why.empty()) {
-        row.resize(table.header.size());
-        row[23] = "skipped", row[24] = "scenes/" + st.name + ".json", row[25] = why;
-        table.rows.push_back(row);
-        continue;
-      }
-      auto ref = references.find(static_cast<int>(v->model));
-      if (ref == references.end())
-        ref = references
-                  .emplace(static_cast<int>(v->model),
-                           render_stress_reference(scene, lights, opt.size, opt.size, model_options(v->model), precision))
-                  .first;
-      FrameOptions sw;
-      sw.switches.camera_relative = st.camera_relative;
-      // Culling drops what is below 1/255 in absolute terms; the suite measures relative error.
-      sw.switches.cull_lights = false;
-      const ScoredFrame gpu = render_scored_frame(*v, scene, lights, opt.size, opt.size, sw);
-      save_png_srgb(gpu.color, path_inside((fs::path(out) / "images").string(), st.name + "-" + v->name + ".png"));
-      const Score s = score(gpu, ref->second);
-      const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
-      const size_t nan = census.nan_pixels, inf = census.inf_pixels;
-      const bool bounded = !v->bakes() && !v->approximation();
-      const double bound = 2.0 * s.f32 + s.allowance + s.sampling;
-      const double ratio = bound > 0 ? s.error / bound : (s.error == 0 ? 0.0 : INFINITY);
-      std::string status, note;
-      const bool finite = nan == 0 && inf == 0 && ref->second.non_finite == 0;
-      if (s.scored == 0)
-        status = "fail", note = "no pixel where both show the same object: nothing to judge";
-      else if (!finite)
-        status = "fail", note = "non-finite pixels";
-      else if (!bounded)
-        status = "census",
-        note = v->approximation()
-                   ? "an approximation of " + v->exact_sibling + ": NaN/Inf census only (its error is its simplification)"
-                   : "baked in double on the CPU: NaN/Inf census only (error against its model per pixel, unbounded: its resolution)";
-      else if (s.black)
-        status = "skipped", note = "the model is 0 on every pixel here (no term of it is lit): no error to judge";
+      if (!why.empty())
+        row.skipped = true, row.status = "skipped", row.note = why;
       else
-        status = ratio <= 1.0 ? "pass" : "fail";
-      // A world-space twin's error is reported, not gated; its NaN and Inf still fail the run.
-      if (!st.camera_relative && finite) {
-        if (status == "fail") status = "info";
-        note = "not gated: the world-space path, for comparison";
-      }
-      if (status == "fail") ++failures;
-      if (v->model == VariantModel::PerPixelBlinnPhong) pixel_error[st.name] = s.error;
-      row.insert(row.end(), {std::to_string(nan), std::to_string(inf), std::to_string(ref->second.non_finite), std::to_string(s.mismatch),
-                             std::to_string(s.scored), std::to_string(s.over), format_number(s.error), format_number(s.f32),
-                             format_number(s.allowance), format_number(s.sampling), bounded ? format_number(bound) : "",
-                             bounded ? format_number(ratio) : "", status, "scenes/" + st.name + ".json", note});
-      table.rows.push_back(row);
-      char bound_text[32] = "-", ratio_text[32] = "-";
-      if (bounded) std::snprintf(bound_text, sizeof bound_text, "%.3g", bound), std::snprintf(ratio_text, sizeof ratio_text, "%.3g", ratio);
-      std::printf("%-28s %-9s %5zu %5zu %10.3g %10s %7s  %s\n", st.name.c_str(), v->name.c_str(), nan, inf, s.error, bound_text, ratio_text,
-                  status.c_str());
-      std::fflush(stdout);
+        score_variant(row, scene, lights, references);
+      rows_.push_back(row);
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomic(path_inside(out, "stress.csv"), to_csv(table));
-  nlohmann::json meta = environment_json(info);
-  meta["date"] = utc_timestamp_iso();
-  meta["command"] = "stress";
-  meta["options"] = {{"size", opt.size}, {"triangles", opt.triangles}, {"variants", opt.variants}, {"only", opt.only}};
-  meta["precision"] = {{"subpixel_bits", precision.subpixel_bits},
-                       {"varying_ulps", precision.varying_ulps},
-                       {"raster", float_raster ? "float" : "snapped"},
-                       {"raster_option", opt.raster},
-                       {"sample_shift_px", precision.sample_shift_px(opt.size, opt.size)}};
-  meta["seconds"] = seconds;
-  write_file_atomic(path_inside(out, "meta.json"), meta.dump(2) + "\n");
-  for (const char* d : {"1e3", "1e5", "1e7"}) {
-    const std::string rel = std::string("offset-") + d, world = rel + "-world";
-    if (pixel_error.count(rel) && pixel_error.count(world) && pixel_error[rel] > 0)
-      std::printf("camera-relative positions, offset %s: pixel error %.3g with, %.3g without (%.3gx)\n", d, pixel_error[rel],
-                  pixel_error[world], pixel_error[world] / pixel_error[rel]);
+
+  void score_variant(StressRow& row, const Scene& scene, const std::vector<Light>& lights, std::map<int, StressReference>& references) {
+    const VariantInfo& v = *row.variant;
+    auto ref = references.find(static_cast<int>(v.model));
+    if (ref == references.end())
+      ref = references
+                .emplace(static_cast<int>(v.model),
+                         render_stress_reference(scene, lights, opt_.size, opt_.size, model_options(v.model), precision_))
+                .first;
+    FrameOptions options;
+    options.switches.camera_relative = row.setting->camera_relative;
+    options.switches.cull_lights = false;  // culling drops what is below 1/255 in absolute terms; the suite measures relative error
+    const ScoredFrame gpu = render_scored_frame(v, scene, lights, opt_.size, opt_.size, options);
+    save_png_srgb(gpu.color, path_inside((fs::path(out_) / "images").string(), row.setting->name + "-" + v.name + ".png"));
+    row.score = score(gpu, ref->second);
+    const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
+    row.nan = census.nan_pixels, row.inf = census.inf_pixels, row.reference_non_finite = ref->second.non_finite;
+    row.bounded = !v.bakes() && !v.approximation();
+    row.bound = 2.0 * row.score.f32 + row.score.allowance + row.score.sampling;
+    row.ratio = row.bound > 0 ? row.score.error / row.bound : (row.score.error == 0 ? 0.0 : INFINITY);
+    judge_row(row);
+    failures_ += row.status == "fail";
+    if (v.model == VariantModel::PerPixelBlinnPhong) pixel_error_[row.setting->name] = row.score.error;
+    char bound_text[32] = "-", ratio_text[32] = "-";
+    if (row.bounded)
+      std::snprintf(bound_text, sizeof bound_text, "%.3g", row.bound), std::snprintf(ratio_text, sizeof ratio_text, "%.3g", row.ratio);
+    std::printf("%-28s %-9s %5zu %5zu %10.3g %10s %7s  %s\n", row.setting->name.c_str(), v.name.c_str(), row.nan, row.inf, row.score.error,
+                bound_text, ratio_text, row.status.c_str());
+    std::fflush(stdout);
   }
-  std::printf("%zu cases, %zu failed, in %.1f s\nstress folder: %s\n", table.rows.size(), failures, seconds,
-              fs::absolute(out).lexically_normal().string().c_str());
-  return failures ? 1 : 0;
-}
+
+  void write_folder() const {
+    CsvTable table;
+    table.header = csv_header(stress_columns());
+    for (const StressRow& r : rows_) table.rows.push_back(csv_row(stress_columns(), r));
+    write_file_atomic(path_inside(out_, "stress.csv"), to_csv(table));
+    nlohmann::json meta = environment_json(info_);
+    meta["date"] = utc_timestamp_iso();
+    meta["command"] = "stress";
+    meta["options"] = {{"size", opt_.size}, {"triangles", opt_.triangles}, {"variants", opt_.variants}, {"only", opt_.only}};
+    meta["precision"] = {{"subpixel_bits", precision_.subpixel_bits},
+                         {"varying_ulps", precision_.varying_ulps},
+                         {"raster", float_raster_ ? "float" : "snapped"},
+                         {"raster_option", opt_.raster},
+                         {"sample_shift_px", precision_.sample_shift_px(opt_.size, opt_.size)}};
+    meta["seconds"] = seconds_;
+    write_file_atomic(path_inside(out_, "meta.json"), meta.dump(2) + "\n");
+  }
+
+  void summarize() {
+    for (const char* d : {"1e3", "1e5", "1e7"}) {
+      const std::string rel = std::string("offset-") + d, world = rel + "-world";
+      if (pixel_error_.count(rel) && pixel_error_.count(world) && pixel_error_[rel] > 0)
+        std::printf("camera-relative positions, offset %s: pixel error %.3g with, %.3g without (%.3gx)\n", d, pixel_error_[rel],
+                    pixel_error_[world], pixel_error_[world] / pixel_error_[rel]);
+    }
+    std::printf("%zu cases, %zu failed, in %.1f s\nstress folder: %s\n", rows_.size(), failures_, seconds_,
+                fs::absolute(out_).lexically_normal().string().c_str());
+  }
+
+  const StressOptions opt_;
+  std::vector<StressSetting> settings_;
+  std::vector<const VariantInfo*> variants_;
+  std::string out_;
+  std::unique_ptr<GlContext> context_;
+  GlInfo info_;
+  PrecisionModel precision_;
+  bool float_raster_ = false;
+  std::vector<StressRow> rows_;
+  size_t failures_ = 0;
+  std::map<std::string, double> pixel_error_;  // setting -> the pixel variant's error, for the camera-relative summary
+  double seconds_ = 0;
+};
+}  // namespace
+
+int run_stress(const std::vector<std::string>& args) { return StressRun(parse_options(args)).run(); }
 
 }  // namespace shadebench

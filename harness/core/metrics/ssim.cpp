@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "harness/core/image.h"
 #include "harness/core/cpu_affinity.h"
+#include "harness/core/image.h"
 #include "harness/core/metrics/image_metrics.h"
 #include "harness/core/parallel.h"
 
