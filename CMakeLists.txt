@@ -18,6 +18,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
 # OpenImageIO's CMake config names /usr/include/opencv4, absent without libopencv-dev: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The writers of PNG and EXR: a few milliseconds to load where OpenImageIO takes 0.3 s (image_io_module.h).
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
@@ -71,7 +74,8 @@ list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/harness/core/image_io_oiio.cpp
 add_library(shadebench_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${BUILD_INFO_CPP})
 add_dependencies(shadebench_core build_info)
 target_include_directories(shadebench_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(shadebench_core PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(shadebench_core PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS}
+                      PRIVATE PkgConfig::OPENEXR PkgConfig::PNG)
 target_compile_definitions(shadebench_core PUBLIC GLM_FORCE_CXX17)
 target_compile_options(shadebench_core PRIVATE ${WARNINGS})
 # OpenImageIO, loaded by harness/core/image_io.cpp on first use: linking it costs every process its
@@ -128,16 +132,44 @@ if(BUILD_TESTING)
   # Cross-checks against OpenImageIO linked directly (the harness itself loads it as a module).
   shadebench_test_binary(oiio_tests oiio core ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp)
   target_link_libraries(oiio_tests PRIVATE PkgConfig::OIIO)
-  foreach(t core_tests gl_tests app_tests oiio_tests)
+  # One CTest entry per test of the core and the application (ctest -j spreads them); one per source file
+  # of the GL and OpenImageIO tests, whose every process pays a start-up the file's tests share (a GL
+  # context and llvmpipe: about 0.1 s; OpenImageIO's libraries: 0.4 s). A last entry per binary runs
+  # whatever no file's entry names, so that no test is left out.
+  foreach(t core_tests app_tests)
     gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
   endforeach()
+  function(shadebench_tests_per_file target folder)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${folder}/*.cpp)
+    set(every "")
+    foreach(src ${sources})
+      file(STRINGS ${src} lines REGEX "^TEST(_F|_P)?\\(")
+      set(suites "")
+      foreach(line ${lines})
+        string(REGEX REPLACE "^TEST(_F|_P)?\\(([A-Za-z0-9_]+),.*" "\\2" suite "${line}")
+        list(APPEND suites ${suite})
+      endforeach()
+      list(REMOVE_DUPLICATES suites)
+      set(filter "")
+      foreach(suite ${suites})
+        string(APPEND filter "${suite}.*:*/${suite}.*:")
+      endforeach()
+      get_filename_component(name ${src} NAME_WE)
+      add_test(NAME ${folder}/${name} COMMAND ${target} --gtest_filter=${filter})
+      set_tests_properties(${folder}/${name} PROPERTIES TIMEOUT 300)
+      string(APPEND every "${filter}")
+    endforeach()
+    add_test(NAME ${folder}/unlisted COMMAND ${target} --gtest_filter=-${every})
+  endfunction()
+  shadebench_tests_per_file(gl_tests gl)
+  shadebench_tests_per_file(oiio_tests oiio)
   # The GLFW window needs an X display: these run (and are listed) under xvfb-run, and fail, never skip,
   # without it.
   add_executable(glfw_tests ${CMAKE_SOURCE_DIR}/tests/window/glfw_test.cpp ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp
                             ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
   target_include_directories(glfw_tests PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(glfw_tests PRIVATE shadebench_gl GTest::gtest GTest::gtest_main)
-  target_compile_definitions(glfw_tests PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>")
+  target_compile_definitions(glfw_tests PRIVATE SHADEBENCH_BINARY="$<TARGET_FILE:shadebench>" SHADEBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}")
   target_compile_options(glfw_tests PRIVATE ${WARNINGS})
   add_dependencies(glfw_tests shadebench)
   find_program(XVFB_RUN xvfb-run)

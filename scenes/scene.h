@@ -109,7 +109,7 @@ struct SceneObject {
 // that one tessellation serves every light count.
 struct Scene {
   std::string name;       // scene name (built-in name or file stem)
-  std::string generator;  // "spheres", "mesh"
+  std::string generator;  // one of generator_names() (scenes/generators.cpp)
   std::vector<SceneObject> objects;
   glm::vec3 global_ambient{0.0f};  // G
   // The scene's albedo textures, one per distinct albedo_path, all of one size (GL's texture array).

@@ -32,7 +32,7 @@ struct Placement {
 struct SceneSpec {
   std::string name;       // built-in name or the file's stem
   std::string source;     // where it came from (file path or "built-in NAME"), for error messages
-  std::string generator;  // "spheres" or "mesh"
+  std::string generator;  // one of generator_names() (scenes/generators.cpp)
   // The file's own `triangles` and `lights.count`: the sweep's defaults for this scene where the
   // command line gives none (absent: the preset's lists, or a mesh's own count).
   std::optional<size_t> triangles;

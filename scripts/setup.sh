@@ -5,13 +5,13 @@ set -euo pipefail
 
 packages=(
   # build
-  build-essential cmake pkg-config python3-glad
+  build-essential cmake pkg-config python3-glad clang-format clang-tidy
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer, ASan and UBSan
   clang-14 libfuzzer-14-dev
   # GL: EGL surfaceless, OSMesa and GLFW on Mesa's llvmpipe
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev libglfw3-dev
   # libraries
-  libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev libembree-dev libtbb-dev libgtest-dev
+  libglm-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev nlohmann-json3-dev libembree-dev libtbb-dev libgtest-dev
   # tests of the window path, report and plots, speed scripts
   xvfb xauth python3-matplotlib python3-numpy glmark2-x11 glmark2-data hyperfine
 )

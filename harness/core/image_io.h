@@ -1,7 +1,8 @@
 #pragma once
 // Image files: PNG for eyes (sRGB-encoded, clamped), EXR for numbers (linear floats), object ids as a
-// one-channel EXR, and reading any format OpenImageIO knows. OpenImageIO itself is loaded on the first
-// call (image_io_module.h). Every writer goes through a temporary file that is renamed into place.
+// one-channel EXR, written through libpng and OpenEXR; and reading any format OpenImageIO knows,
+// loaded on the first read (image_io_module.h). Every writer goes through a temporary file that is
+// renamed into place.
 #include <string>
 #include <vector>
 

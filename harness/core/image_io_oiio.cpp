@@ -13,21 +13,6 @@ int fail(char* error, size_t size, const std::string& why) {
   return 1;
 }
 
-int write_image(const char* path, int width, int height, int channels, int is_float, const void* data, const char* const* channel_names,
-                const ShadebenchImageAttribute* attributes, int attribute_count, char* error, size_t error_size) {
-  const OIIO::TypeDesc type = is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-  OIIO::ImageSpec spec(width, height, channels, type);
-  if (channel_names) {
-    spec.channelnames.clear();
-    for (int c = 0; c < channels; ++c) spec.channelnames.push_back(channel_names[c]);
-  }
-  for (int a = 0; a < attribute_count; ++a) spec.attribute(attributes[a].name, attributes[a].value);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) return fail(error, error_size, "no image writer for this file name");
-  if (!out->open(path, spec) || !out->write_image(type, data) || !out->close()) return fail(error, error_size, out->geterror());
-  return 0;
-}
-
 int read_spec(const char* path, int* width, int* height, int* channels, char* error, size_t error_size) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) return fail(error, error_size, OIIO::geterror());
@@ -49,7 +34,7 @@ int read_pixels(const char* path, int is_float, void* data, size_t bytes, char* 
   return 0;
 }
 
-const ShadebenchImageIo kApi = {kShadebenchImageIoVersion, write_image, read_spec, read_pixels};
+const ShadebenchImageIo kApi = {kShadebenchImageIoVersion, read_spec, read_pixels};
 }  // namespace
 
 extern "C" const ShadebenchImageIo* shadebench_image_io() { return &kApi; }

@@ -307,13 +307,12 @@ TEST(Hostile, AWriteThroughAPlantedSymlinkReplacesTheLinkNotItsTarget) {
   for (const auto& e : fs::directory_iterator(d)) EXPECT_FALSE(is_temporary_name(e.path().filename().string())) << e.path();
 }
 
-// A small real run, and copies of it with one file damaged.
+// A small real run (the shared one), and copies of it with one file damaged.
 class BadRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(test::temp_dir("badrun"));
-    auto r = test::run_shadebench("run " + kSmall + "--variants simple,vertex --no-error --out " + *dir_ + "/good");
-    ASSERT_EQ(r.exit_status, 0) << r.err;
+    fs::copy(test::shared_sweep_run(), *dir_ + "/good", fs::copy_options::recursive);
   }
   static void TearDownTestSuite() { delete dir_; }
   // A copy of the good run with `file` rewritten by `edit`; returns its folder.

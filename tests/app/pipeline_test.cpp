@@ -32,13 +32,14 @@ TEST(Reference, PixelVariantOnTheBunnyMatchesTheMeshReference) {
   EXPECT_EQ(run.cases[0].nan_pixels, 0u);
 }
 
-// The accuracy targets on the pinned spheres scene, 640x360, 8 lights, through the whole pipeline.
+// The accuracy targets on the pinned spheres scene, 8 lights, through the whole pipeline (at 320x180: the
+// error is the tessellation's, and the same within 1.3 dB at 640x360).
 class Convergence : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     std::string out = test::temp_dir("convergence") + "/run";
     auto r = test::run_shadebench(
-        "run --variants simple,vertex,pixel --triangles 1e4,4e4,1.6e5,6.4e5,1e6 --lights 8 --size 640x360 "
+        "run --variants simple,vertex,pixel --triangles 1e4,4e4,1.6e5,6.4e5,1e6 --lights 8 --size 320x180 "
         "--no-timing --quiet --ref-cache none --out " +
         out);
     ASSERT_EQ(r.exit_status, 0) << r.err;

@@ -121,7 +121,7 @@ TEST(Stress, TrapsStayFiniteAndWithinBoundsAndCameraRelativePositionsMatter) {
 TEST(Stress, TheApproximationsStayFiniteThroughTheTraps) {
   const std::string out = test::temp_dir("stress-approx") + "/run";
   auto r = test::run_shadebench(
-      "stress --variants lecture,pixel-interpolated-distance,pixel-phong-matched,vertex-phong-matched --size 128 "
+      "stress --variants lecture,pixel-interpolated-distance,pixel-phong-matched,vertex-phong-matched --size 64 "
       "--triangles 4000 --out " +
       out +
       " --only light-on-ground-k1,light-within-dmin,l-opposite-e-directional,"

@@ -23,10 +23,7 @@ namespace shadebench {
 namespace {
 namespace fs = std::filesystem;
 
-// A small, fast sweep: 2 triangle counts x 3 variants at 64x36, 3 frames a case over 2 rounds.
-const std::string kSweep =
-    "run --triangles 1e3,4e3 --lights 1 --size 64x36 --variants simple,pixel,lightmap --frames 3 "
-    "--min-time 0 --rounds 2 --quiet --ref-cache none ";
+using test::kSweep;
 
 std::set<uint32_t> processes_of(const std::vector<FrameRecord>& frames) {
   std::set<uint32_t> p;
@@ -35,11 +32,10 @@ std::set<uint32_t> processes_of(const std::vector<FrameRecord>& frames) {
 }
 
 TEST(Sweep, WritesACompleteRunFolder) {
-  const std::string out = test::temp_dir("sweep") + "/run";
-  auto r = test::run_shadebench(kSweep + "--out " + out);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_NE(r.out.find("6 cases (6 ok, 0 skipped, 0 failed)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("run folder: "), std::string::npos);
+  const std::string out = test::shared_sweep_run();
+  const std::string said = test::read_file(out + ".out");
+  EXPECT_NE(said.find("6 cases (6 ok, 0 skipped, 0 failed)"), std::string::npos) << said;
+  EXPECT_NE(said.find("run folder: "), std::string::npos);
   const RunFolder run = read_run_folder(out);
   ASSERT_EQ(run.cases.size(), 6u);
   EXPECT_EQ(run.meta["schema"], kRunSchema);
@@ -197,12 +193,18 @@ TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
 TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
   // Killed a little later each time, from before its first file into its set-up and rounds: the folder
   // either holds no run yet or one that --resume completes.
-  for (const char* after : {"0.15", "0.35", "0.6"}) {
+  for (const char* after : {"0.05", "0.2", "0.38"}) {
     const std::string out = test::temp_dir(std::string("kill-") + after) + "/run";
     test::run_shadebench(kSweep + "--out " + out, std::string("timeout -s KILL ") + after);
-    // timeout returns when it has sent the signal; the killed process (and its lock) may live a moment longer.
+    // timeout returns when it has sent the signal; the killed process (and its lock) may live a moment
+    // longer. A zombie holds no lock: timeout kills itself too, and the orphan may wait long to be reaped.
     const long pid = fs::exists(out + "/.lock") ? std::atol(test::read_file(out + "/.lock").c_str()) : 0;
-    for (int i = 0; i < 200 && pid > 0 && kill(static_cast<pid_t>(pid), 0) == 0; ++i) usleep(10000);
+    auto alive = [&] {
+      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+      std::string line;
+      return std::getline(stat, line) && line.find(") Z ") == std::string::npos;
+    };
+    for (int i = 0; i < 200 && pid > 0 && alive(); ++i) usleep(10000);
     const bool holds = fs::exists(out + "/meta.json");
     auto r = test::run_shadebench(kSweep + (holds ? "--resume " : "") + "--out " + out);
     ASSERT_EQ(r.exit_status, 0) << "killed after " << after << " s: " << r.err;
@@ -214,7 +216,7 @@ TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
 
 TEST(Shard, SlicesAreDisjointAndMergeIntoTheWholeSweep) {
   const std::string d = test::temp_dir("shards");
-  ASSERT_EQ(test::run_shadebench(kSweep + "--out " + d + "/all").exit_status, 0);
+  fs::copy(test::shared_sweep_run(), d + "/all", fs::copy_options::recursive);
   ASSERT_EQ(test::run_shadebench(kSweep + "--processes 2 --shard 1/2 --out " + d + "/s1").exit_status, 0);
   ASSERT_EQ(test::run_shadebench(kSweep + "--processes 2 --shard 2/2 --out " + d + "/s2").exit_status, 0);
   const RunFolder all = read_run_folder(d + "/all"), s1 = read_run_folder(d + "/s1"), s2 = read_run_folder(d + "/s2");
@@ -385,14 +387,14 @@ TEST(Scenes, AMeshGetsItsOwnChartsAndBakes) {
   EXPECT_GT(run.cases[1].error->interior_psnr_db, 20.0);
 }
 
-// The lightmap's quality against its density (docs/benchmarks.md, Lightmaps): on room-diffuse (no
+// The lightmap's quality against its density (docs/benchmarks.md, Lightmaps; here at 160x90): on room-diffuse (no
 // shadows, no specular: the reference holds what a lightmap can) stored in RGBA32F, interior PSNR
 // grows by 9 to 15 dB per doubling from 2 to 16 (the default) texels per unit (bilinear error falls as
 // h^2, 12 dB); with shadows on the room, the lightmap beats pixel, which has none.
 TEST(Lightmap, ErrorFallsWithDensityAndShadowsAreWhereTheLightmapWins) {
   const std::string dir = test::temp_dir("lmcurve");
   auto r = test::run_shadebench(
-      "run --scene room-diffuse --triangles 2e5 --lights 8 --size 320x180 --variants lightmap "
+      "run --scene room-diffuse --triangles 2e5 --lights 8 --size 160x90 --variants lightmap "
       "--lightmap-density 2,4,8,16 --lightmap-format rgba32f --no-timing --quiet --ref-cache none --out " +
       dir + "/curve");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -406,7 +408,7 @@ TEST(Lightmap, ErrorFallsWithDensityAndShadowsAreWhereTheLightmapWins) {
     EXPECT_LE(gain, 15.0) << curve.cases[i + 1].id;
   }
   r = test::run_shadebench(
-      "run --scene room --triangles 2e5 --lights 8 --size 320x180 --variants lightmap,pixel --no-timing --quiet "
+      "run --scene room --triangles 2e5 --lights 8 --size 160x90 --variants lightmap,pixel --no-timing --quiet "
       "--ref-cache none --out " +
       dir + "/shadows");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -463,7 +465,7 @@ namespace {
 TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   const std::string dir = test::temp_dir("approx");
   auto r = test::run_shadebench(
-      "run --scene spheres --triangles 1e5 --lights 8 --size 320x180 --variants approximations --no-timing "
+      "run --scene spheres --triangles 1e5 --lights 8 --size 160x90 --variants approximations --no-timing "
       "--quiet --ref-cache none --out " +
       dir + "/run");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -510,7 +512,7 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
        {Fault{"backlit", "1e5", "pixel-ungated-specular"}, Fault{"ground-close", "1e5", "pixel-infinite-viewer"},
         Fault{"ground-close", "1e3", "pixel-interpolated-distance"}, Fault{"spheres --lights 8", "1e3", "pixel-no-renormalize"}}) {
     const std::string out = dir + "/" + f.variant;
-    r = test::run_shadebench("run --scene " + f.scene + " --triangles " + f.triangles + " --size 320x180 --variants pixel," + f.variant +
+    r = test::run_shadebench("run --scene " + f.scene + " --triangles " + f.triangles + " --size 160x90 --variants pixel," + f.variant +
                              " --no-timing --quiet --ref-cache none --out " + out);
     ASSERT_EQ(r.exit_status, 0) << r.err;
     const CaseResult c = read_run_folder(out).cases.at(1);
@@ -518,20 +520,24 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
     EXPECT_GT(*c.sibling_differ_share, 0.01) << f.scene << " " << f.variant;
   }
   // Timed in 6 processes (the fewest that give a 95% interval), the approximation listed before its
-  // sibling: the time ratio to the sibling and its interval, from the frames of both.
+  // sibling: it waits for the sibling's frame to be scored against it, and the time ratio to the
+  // sibling and its interval come from the frames of both.
   r = test::run_shadebench(
-      "run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-interpolated-distance,pixel --frames 2 "
-      "--rounds 1 --warmup 0 --processes 6 --quiet --ref-cache none --out " +
+      "run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-phong,pixel --frames 2 "
+      "--rounds 1 --warmup 0 --min-time 0 --processes 6 --quiet --ref-cache none --out " +
       dir + "/timed");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const CsvTable t = parse_csv(test::read_file(dir + "/timed/results.csv"), "results.csv");
   const auto& row = t.rows.at(0);
-  ASSERT_EQ(row[static_cast<size_t>(t.column("variant"))], "pixel-interpolated-distance");
-  EXPECT_EQ(row[static_cast<size_t>(t.column("sibling_case"))], t.rows.at(1)[static_cast<size_t>(t.column("case"))]);
-  EXPECT_EQ(row[static_cast<size_t>(t.column("sibling_time_processes"))], "6");
-  const double ratio = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio"))]);
-  const double lo = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_lo"))]);
-  const double hi = std::stod(row[static_cast<size_t>(t.column("sibling_time_ratio_hi"))]);
+  auto cell = [&](const std::vector<std::string>& of, const char* column) { return of[static_cast<size_t>(t.column(column))]; };
+  ASSERT_EQ(cell(row, "variant"), "pixel-phong");
+  EXPECT_EQ(cell(row, "sibling_case"), cell(t.rows.at(1), "case"));
+  EXPECT_GT(std::stod(cell(row, "sibling_differ_share")), 0.01);
+  EXPECT_NE(cell(row, "sibling_error_grew_share"), "");
+  EXPECT_TRUE(fs::exists(dir + "/timed/images/" + cell(row, "case") + ".sibling.heat.png"));
+  EXPECT_EQ(cell(row, "sibling_time_processes"), "6");
+  const double ratio = std::stod(cell(row, "sibling_time_ratio"));
+  const double lo = std::stod(cell(row, "sibling_time_ratio_lo")), hi = std::stod(cell(row, "sibling_time_ratio_hi"));
   EXPECT_GT(ratio, 0.0);
   EXPECT_LE(lo, ratio);
   EXPECT_LE(ratio, hi);
