@@ -161,6 +161,9 @@ if(BUILD_TESTING)
     endforeach()
     add_test(NAME ${folder}/unlisted COMMAND ${target} --gtest_filter=-${every})
   endfunction()
+  # cmake --install gives a relocatable binary (tests/install/install_test.sh).
+  add_test(NAME install COMMAND ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install PROPERTIES TIMEOUT 120)
   shadebench_tests_per_file(gl_tests gl)
   shadebench_tests_per_file(oiio_tests oiio)
   # The GLFW window needs an X display: these run (and are listed) under xvfb-run, and fail, never skip,

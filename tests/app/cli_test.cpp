@@ -42,6 +42,41 @@ TEST(Cli, EveryCommandHasHelpAndAnUnknownOneIsRefused) {
   EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
 }
 
+// Every command takes --opt=value as --opt value, says its version and the commit it was built from
+// (what meta.json records), and a bare `shadebench` is a usage error: the usage on stderr, exit 2.
+TEST(Cli, OptionsTakeEitherSpellingAndEveryCommandSaysItsVersion) {
+  const std::string out = test::temp_dir("equals") + "/run";
+  auto r = test::run_shadebench(
+      "run --triangles=1e3 --lights=1 --size=64x36 --variants=simple --frames=1 --min-time=0 --rounds=1 "
+      "--quiet --ref-cache=none --out=" +
+      out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string meta = test::read_file(out + "/meta.json");
+  EXPECT_NE(meta.find("\"64x36\""), std::string::npos);
+  auto version = test::run_shadebench("--version");
+  ASSERT_EQ(version.exit_status, 0);
+  const size_t at = version.out.find("(commit ");
+  ASSERT_NE(at, std::string::npos) << version.out;
+  const std::string commit = version.out.substr(at + 8, version.out.find_first_of(" ,", at + 8) - at - 8);
+  EXPECT_NE(meta.find("\"commit\": \"" + commit + "\""), std::string::npos) << commit << " not in meta.json";
+  for (const char* c : {"info", "run", "ab", "compare", "merge", "diff", "stress", "phong-match"}) {
+    auto v = test::run_shadebench(std::string(c) + " --version");
+    EXPECT_EQ(v.exit_status, 0) << c << ": " << v.err;
+    EXPECT_EQ(v.out, version.out) << c;
+  }
+  auto bare = test::run_shadebench("");
+  EXPECT_EQ(bare.exit_status, 2);
+  EXPECT_TRUE(bare.out.empty()) << bare.out;
+  EXPECT_NE(bare.err.find("usage: shadebench COMMAND"), std::string::npos) << bare.err;
+}
+
+// A process pinned to one CPU sizes its pools by it (tests/core/cpu_affinity_test.cpp checks the pool).
+TEST(Cli, InfoCountsTheCpusThisProcessMayUse) {
+  auto r = test::run_shadebench("info", "taskset -c 0");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("CPUs this process may use: 0 (1 worker thread for"), std::string::npos) << r.out;
+}
+
 // The matched Phong exponents as docs/design.md states them (tests/core/phong_match_test.cpp checks them
 // against an independent implementation); bad values exit 2.
 TEST(Cli, PhongMatchPrintsTheExponentsTheDocsState) {

@@ -10,6 +10,7 @@
 
 #include "harness/app/compare/comparison.h"
 #include "harness/core/input_error.h"
+#include "harness/core/render_switches.h"
 #include "tests/support/process.h"
 
 namespace shadebench {
@@ -42,6 +43,7 @@ RunFolder make_run(const std::string& dir, size_t processes, const std::function
               {"calibration", {{"version", 2}}},
               {"config", {{"processes", processes}}},
               {"processes", nlohmann::json::array()}};
+  run.meta["config"].update(to_json(RenderSwitches{}));
   Jitter jitter{seed};
   for (int c = 0; c < kCases; ++c) {
     CaseResult r;
@@ -264,18 +266,29 @@ TEST(Compare, CasesMatchOnTheirSpecialisation) {
   EXPECT_EQ(c.cases.size(), 23u);
 }
 
-// Runs whose switches change every case's work (culling, guards) do not compare, in one line.
+// Runs whose switches change every case's work (culling, guards, ...) do not compare, in one line;
+// a switch that changes only what set-up costs (the program cache) does not stop them. Every switch of
+// harness/core/render_switches.h, from its row.
 TEST(Compare, RunsThatDifferInASwitchAreRefused) {
   const std::string d = test::temp_dir("switches");
-  RunFolder a = make_run(d + "/a", 5, same), b = make_run(d + "/b", 5, same, {}, 2);
-  a.meta["config"]["light_culling"] = true;
-  b.meta["config"]["light_culling"] = false;
-  try {
-    compare(a, b);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("differ in config.light_culling (true in"), std::string::npos) << e.what();
+  const RunFolder a = make_run(d + "/a", 5, same), b0 = make_run(d + "/b", 5, same, {}, 2);
+  size_t identity = 0;
+  for (const RenderSwitchInfo& s : render_switch_table()) {
+    RunFolder b = b0;
+    b.meta["config"][s.json_key] = s.json_value(!s.on_by_default);
+    identity += s.identity;
+    if (!s.identity) {
+      EXPECT_NO_THROW(compare(a, b)) << s.json_key;
+      continue;
+    }
+    try {
+      compare(a, b);
+      ADD_FAILURE() << s.json_key << " differs, yet the runs compared";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("differ in config.") + s.json_key + " ("), std::string::npos) << e.what();
+    }
   }
+  EXPECT_GE(identity, 5u);
 }
 
 TEST(CompareCli, ExitStatusesZeroOneTwoThree) {

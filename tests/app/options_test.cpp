@@ -4,13 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 
 #include "harness/app/cli/parse.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/sweep/plan.h"
 #include "harness/core/input_error.h"
+#include "harness/core/render_switches.h"
+#include "scenes/scene_spec.h"
 #include "tests/support/scenes.h"
+#include "variants/variant.h"
 
 namespace shadebench {
 namespace {
@@ -94,6 +98,80 @@ TEST(RunOptions, ASceneFilesTrianglesAndLightsAreItsDefaults) {
   EXPECT_EQ(given.cases.size(), 2u);  // the command line overrides the file
   EXPECT_EQ(given.cases[1].lights, 2u);
   EXPECT_EQ(given.cases[1].requested_triangles, 4000u);
+}
+
+// Each render switch is one row of harness/core/render_switches.h, and its option, its help line and its
+// meta.json key all come from that row: a flag turned off by --no-OPTION (and on by --OPTION), a choice
+// by --OPTION VALUE, in either spelling --OPTION=VALUE.
+std::string words(const std::string& text) {  // runs of white space as one space
+  std::string out;
+  for (char c : text)
+    if (!std::isspace(static_cast<unsigned char>(c)))
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  return out;
+}
+
+TEST(RunOptions, EveryRenderSwitchIsParsedRecordedAndDescribedFromItsRow) {
+  const std::string help = run_usage();
+  const nlohmann::json defaults = parse_run_options({}).to_json();
+  for (const RenderSwitchInfo& s : render_switch_table()) {
+    EXPECT_EQ(defaults.at(s.json_key), s.json_value(s.on_by_default)) << s.json_key;
+    std::vector<std::string> flipped, spelled;
+    if (s.flag()) {
+      flipped = {std::string("--no-") + s.option};
+      spelled = {std::string("--") + s.option};
+      EXPECT_NE(help.find(std::string("  --no-") + s.option + " "), std::string::npos) << s.option;
+    } else {
+      flipped = {std::string("--") + s.option + "=" + (s.on_by_default ? s.off_value : s.on_value)};
+      spelled = {std::string("--") + s.option, s.on_by_default ? s.on_value : s.off_value};
+      EXPECT_NE(help.find(std::string("  --") + s.option + " " + s.off_value + "|" + s.on_value), std::string::npos) << s.option;
+    }
+    EXPECT_EQ(parse_run_options(split_option_values(flipped)).to_json().at(s.json_key), s.json_value(!s.on_by_default)) << s.option;
+    EXPECT_EQ(parse_run_options(spelled).to_json().at(s.json_key), s.json_value(s.on_by_default)) << s.option;
+    EXPECT_NE(words(help).find(words(s.help)), std::string::npos) << s.option;  // wrapped in the help
+  }
+  try {
+    parse_run_options({"--guards", "some"});
+    ADD_FAILURE() << "--guards some accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--guards: unknown value 'some' (known: auto, all)"), std::string::npos) << e.what();
+  }
+}
+
+// The help names every built-in scene and every variant (from the embedded files and the registry).
+TEST(RunOptions, TheHelpNamesEveryBuiltInSceneAndVariant) {
+  const std::string help = run_usage();
+  for (const auto& name : builtin_scene_names()) EXPECT_NE(help.find(name), std::string::npos) << name;
+  for (const auto& v : variant_registry()) EXPECT_NE(help.find(v.name), std::string::npos) << v.name;
+  EXPECT_GE(builtin_scene_names().size(), 7u);
+}
+
+// An approximation and its exact sibling are one unit of --shard: whatever the slice, every
+// approximation lands beside its sibling, and the slices still partition the cases.
+TEST(RunOptions, AShardKeepsAnApproximationWithItsSibling) {
+  const std::vector<std::string> base = {"--triangles", "1e3,1e4", "--lights",   "1,8",
+                                         "--size",      "64x36",   "--variants", "approximations,simple"};
+  const SweepPlan whole = plan_sweep(parse_run_options(base));
+  for (size_t i = 0; i < whole.cases.size(); ++i)
+    if (find_variant(whole.cases[i].variant)->approximation()) {
+      EXPECT_TRUE(whole.siblings[i].has_value()) << whole.cases[i].id;
+    }
+  for (size_t n : {2u, 3u, 5u, 7u}) {
+    size_t total = 0;
+    for (size_t k = 1; k <= n; ++k) {
+      std::vector<std::string> args = base;
+      args.insert(args.end(), {"--shard", std::to_string(k) + "/" + std::to_string(n)});
+      const SweepPlan shard = plan_sweep(parse_run_options(args));
+      total += shard.cases.size();
+      for (size_t i = 0; i < shard.cases.size(); ++i)
+        if (find_variant(shard.cases[i].variant)->approximation()) {
+          EXPECT_TRUE(shard.siblings[i].has_value()) << shard.cases[i].id << " in shard " << k << "/" << n;
+        }
+    }
+    EXPECT_EQ(total, whole.cases.size()) << n;
+  }
 }
 
 struct BadInput {

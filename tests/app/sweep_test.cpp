@@ -16,6 +16,7 @@
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/csv.h"
 #include "harness/core/image_io.h"
+#include "harness/core/render_switches.h"
 #include "tests/support/process.h"
 #include "variants/variant.h"
 
@@ -42,6 +43,7 @@ TEST(Sweep, WritesACompleteRunFolder) {
   for (const char* key : {"date", "host", "cpu", "gl", "mesa_version", "environment", "git", "build", "command_line", "config", "clock",
                           "calibration", "variants", "processes"})
     EXPECT_TRUE(run.meta.contains(key)) << key;
+  for (const RenderSwitchInfo& s : render_switch_table()) EXPECT_TRUE(run.meta["config"].contains(s.json_key)) << s.json_key;
   EXPECT_EQ(run.meta["clock"], "wall");  // llvmpipe: timer queries miss rasterisation
   EXPECT_EQ(run.finished_processes(), (std::set<uint32_t>{1}));
   for (const auto& c : run.cases) {

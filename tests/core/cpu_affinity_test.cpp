@@ -2,11 +2,37 @@
 // and that a run pinned to one CPU runs there and says so in meta.json.
 #include <gtest/gtest.h>
 
+#include <mutex>
+#include <set>
+#include <thread>
+
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/input_error.h"
+#include "harness/core/parallel.h"
 
 namespace shadebench {
 namespace {
+
+// The pools of CPU work (the reference, bakes, metrics) start one thread per CPU the process may use,
+// whatever the machine has: pinned to one CPU (as taskset -c 0 or the ci preset's --cpus last pins),
+// rows run on one worker.
+TEST(CpuAffinity, ThreadsFollowTheCpusAProcessMayUse) {
+  const std::vector<int> allowed = allowed_cpus();
+  ASSERT_FALSE(allowed.empty());
+  EXPECT_EQ(worker_count(), allowed.size());
+  std::thread pinned([&] {  // a thread of its own: the mask is per thread, and stays with this one
+    pin_to_cpus({allowed.front()});
+    EXPECT_EQ(worker_count(), 1u);
+    std::mutex m;
+    std::set<std::thread::id> workers;
+    parallel_rows(64, [&](int) {
+      std::lock_guard<std::mutex> lock(m);
+      workers.insert(std::this_thread::get_id());
+    });
+    EXPECT_EQ(workers.size(), 1u);
+  });
+  pinned.join();
+}
 
 TEST(CpuAffinity, ResolvesAllLastAndLists) {
   const std::vector<int> allowed = {0, 1, 2, 3, 6, 7};

@@ -93,5 +93,35 @@ TEST(Layout, NoIncludeCycles) {
     if (state[f] == 0) visit(f);
 }
 
+// A module is a folder (harness/app/compare, variants/common, ...): the folders, too, depend one way, so
+// that no two modules need each other (file by file, such a cycle can pass the test above unseen).
+TEST(Layout, NoModuleCycles) {
+  std::map<std::string, std::set<std::string>> needs;  // module -> the other modules it includes from
+  auto module_of = [](const std::string& path) { return fs::path(path).parent_path().generic_string(); };
+  for (const auto& [file, s] : sources())
+    for (const auto& inc : s.project)
+      if (module_of(inc) != module_of(file)) needs[module_of(file)].insert(module_of(inc));
+  ASSERT_GT(needs.size(), 8u);
+  std::map<std::string, int> state;  // 1 on the path, 2 done
+  std::vector<std::string> path;
+  std::function<void(const std::string&)> visit = [&](const std::string& m) {
+    state[m] = 1;
+    path.push_back(m);
+    for (const auto& next : needs[m]) {
+      if (state[next] == 1) {
+        std::string cycle;
+        for (auto it = std::find(path.begin(), path.end(), next); it != path.end(); ++it) cycle += *it + " -> ";
+        ADD_FAILURE() << "module cycle: " << cycle << next;
+      } else if (state[next] == 0) {
+        visit(next);
+      }
+    }
+    path.pop_back();
+    state[m] = 2;
+  };
+  for (const auto& [m, s] : needs)
+    if (state[m] == 0) visit(m);
+}
+
 }  // namespace
 }  // namespace shadebench

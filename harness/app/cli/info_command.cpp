@@ -40,7 +40,7 @@ int run_info(const std::vector<std::string>& args) {
             << "timer query bits:        " << info.timer_query_bits << "\n"
             << "software rasteriser:     " << (info.software_rasteriser ? "yes" : "no") << "\n"
             << "CPUs this process may use: " << format_cpu_list(allowed_cpus()) << " (" << worker_count()
-            << " worker threads for the reference, bakes and metrics)\n"
+            << (worker_count() == 1 ? " worker thread" : " worker threads") << " for the reference, bakes and metrics)\n"
             << "frame clock (--clock auto): " << to_string(clock)
             << (clock == ClockKind::Wall ? " (wall clock around glFinish: timer queries on a software rasteriser do "
                                            "not cover rasterisation)\n"
