@@ -49,7 +49,7 @@ vec3 light_vector(Light light, vec3 p, vec3 n, out float att) {
 }
 
 #ifdef INTERPOLATED_DISTANCE
-// An approximation (variants/pixel-interpolated-distance): d is the vertices' distances interpolated
+// An approximation (pixel-interpolated-distance, variants/registry/registry.cpp): d is the vertices' distances interpolated
 // (INTERPOLATED_LIGHT_DISTANCE(i), declared by the fragment stage), the attenuation is per fragment from
 // it, and L stays exact.
 vec3 light_vector_at_distance(Light light, float d, vec3 p, vec3 n, out float att) {

@@ -21,11 +21,11 @@ in vec2 v_uv;
 // outside the branch, where they are defined.
 vec3 surface_normal(vec3 interpolated, vec3 e) {
 #if defined(FLAT_NORMALS)
-  // An approximation (variants/flat): one normal per face, the triangle's own, towards the eye.
+  // An approximation (flat, variants/registry/registry.cpp): one normal per face, the triangle's own, towards the eye.
   vec3 f = normalize(cross(dFdx(v_position), dFdy(v_position)));
   return dot(f, e) < 0.0 ? -f : f;
 #elif defined(NO_RENORMALIZE)
-  return interpolated;  // an approximation (variants/pixel-no-renormalize): shorter than 1 inside a face
+  return interpolated;  // an approximation (pixel-no-renormalize): shorter than 1 inside a face
 #elif defined(GUARD_VANISHING_NORMALS)
   vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
   float len2 = dot(interpolated, interpolated);

@@ -8,7 +8,7 @@ layout(location = 1) in vec3 a_normal;
 out vec3 v_position;
 out vec3 v_normal;
 #if defined(INTERPOLATED_DISTANCE) && NUM_LIGHTS > 0
-// An approximation (variants/pixel-interpolated-distance): each light's distance, four to a slot.
+// An approximation (pixel-interpolated-distance, variants/registry/registry.cpp): each light's distance, four to a slot.
 out vec4 v_light_distance[(NUM_LIGHTS + 3) / 4];
 #endif
 void main() {
