@@ -90,7 +90,9 @@ add_dependencies(shadebench_core shadebench_oiio)
 # Layer 1, GL: contexts, render targets, frame timing, the calibration workload, the variants.
 file(GLOB_RECURSE GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/gl/*.cpp ${CMAKE_SOURCE_DIR}/variants/*.cpp)
 add_library(shadebench_gl STATIC ${GL_SOURCES})
-target_link_libraries(shadebench_gl PUBLIC shadebench_core glad PkgConfig::EGL PkgConfig::OSMESA glfw)
+# libOSMesa is loaded when an OSMesa context is asked for (harness/gl/context_osmesa.cpp): its header only.
+target_link_libraries(shadebench_gl PUBLIC shadebench_core glad PkgConfig::EGL glfw)
+target_include_directories(shadebench_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_options(shadebench_gl PRIVATE ${WARNINGS})
 
 # Layer 2, the application: the sweep, run folders, compare and ab, the command line.
@@ -132,16 +134,15 @@ if(BUILD_TESTING)
   # Cross-checks against OpenImageIO linked directly (the harness itself loads it as a module).
   shadebench_test_binary(oiio_tests oiio core ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp)
   target_link_libraries(oiio_tests PRIVATE PkgConfig::OIIO)
-  # One CTest entry per test of the core and the application (ctest -j spreads them); one per source file
-  # of the GL and OpenImageIO tests, whose every process pays a start-up the file's tests share (a GL
-  # context and llvmpipe: about 0.1 s; OpenImageIO's libraries: 0.4 s). A last entry per binary runs
-  # whatever no file's entry names, so that no test is left out.
-  foreach(t core_tests app_tests)
-    gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
-  endforeach()
-  function(shadebench_tests_per_file target folder)
+  # CTest entries: one per source file, whose tests share one process and its start-up (a GL context and
+  # llvmpipe: about 0.17 s; OpenImageIO's libraries: 0.4 s; the application's libraries: 0.07 s), except
+  # the files named after EACH, whose tests are heavy enough to deserve an entry each (ctest -j spreads
+  # them). A last entry per binary runs whatever no file's entry names, so that no test is left out.
+  function(shadebench_tests target folder)
+    cmake_parse_arguments(ARG "" "" "EACH" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${folder}/*.cpp)
     set(every "")
+    set(each "")
     foreach(src ${sources})
       file(STRINGS ${src} lines REGEX "^TEST(_F|_P)?\\(")
       set(suites "")
@@ -154,18 +155,28 @@ if(BUILD_TESTING)
       foreach(suite ${suites})
         string(APPEND filter "${suite}.*:*/${suite}.*:")
       endforeach()
-      get_filename_component(name ${src} NAME_WE)
-      add_test(NAME ${folder}/${name} COMMAND ${target} --gtest_filter=${filter})
-      set_tests_properties(${folder}/${name} PROPERTIES TIMEOUT 300)
       string(APPEND every "${filter}")
+      get_filename_component(name ${src} NAME)
+      if(name IN_LIST ARG_EACH)
+        string(APPEND each "${filter}")
+        continue()
+      endif()
+      get_filename_component(stem ${src} NAME_WE)
+      add_test(NAME ${folder}/${stem} COMMAND ${target} --gtest_filter=${filter})
+      set_tests_properties(${folder}/${stem} PROPERTIES TIMEOUT 300)
     endforeach()
+    if(NOT each STREQUAL "")
+      gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_FILTER "${each}" PROPERTIES TIMEOUT 300)
+    endif()
     add_test(NAME ${folder}/unlisted COMMAND ${target} --gtest_filter=-${every})
   endfunction()
+  gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)  # 0.01 s a process: one each
+  shadebench_tests(app_tests app EACH sweep_test.cpp stress_test.cpp pipeline_test.cpp)
   # cmake --install gives a relocatable binary (tests/install/install_test.sh).
   add_test(NAME install COMMAND ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(install PROPERTIES TIMEOUT 120)
-  shadebench_tests_per_file(gl_tests gl)
-  shadebench_tests_per_file(oiio_tests oiio)
+  shadebench_tests(gl_tests gl)
+  shadebench_tests(oiio_tests oiio)
   # The GLFW window needs an X display: these run (and are listed) under xvfb-run, and fail, never skip,
   # without it.
   add_executable(glfw_tests ${CMAKE_SOURCE_DIR}/tests/window/glfw_test.cpp ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp

@@ -19,9 +19,10 @@ echo "check_code: formatting checked, ${#cxx[@]} files"
 mapfile -t sources < <(git ls-files 'harness/*.cpp' 'scenes/*.cpp' 'variants/*.cpp' | grep -v image_io_oiio.cpp)
 config='{Checks: "-*,readability-function-size", WarningsAsErrors: "readability-function-size",
          CheckOptions: [{key: readability-function-size.LineThreshold, value: 80}]}'
+# The build's own warnings are gcc's business (-Werror in the ci preset): clang-tidy judges sizes alone.
 if ! printf '%s\n' "${sources[@]}" | xargs -P"$(nproc)" -n4 clang-tidy -p build --quiet --config="$config" \
-       >/tmp/check_code_tidy.$$ 2>/dev/null; then
-  grep -A1 'readability-function-size' /tmp/check_code_tidy.$$ | grep -E 'error|note: [0-9]+ lines' >&2 || true
+       --extra-arg=-Wno-everything >/tmp/check_code_tidy.$$ 2>&1; then
+  grep -E 'error:|note: [0-9]+ lines' /tmp/check_code_tidy.$$ | head -40 >&2 || true
   echo "check_code: functions longer than 80 lines (split them into named phases)" >&2
   status=1
 fi

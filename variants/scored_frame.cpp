@@ -11,7 +11,8 @@ ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, con
                                 const FrameOptions& options) {
   GpuGeometry geometry(scene, options.draw_path, frame_origin(scene, options.switches.camera_relative));
   GpuLights gpu_lights(lights, geometry.frame_origin());
-  const SceneGpu gpu(scene, lights, geometry, gpu_lights, Size{width, height}, options.switches, options.choices);
+  SceneGpu gpu(scene, lights, geometry, gpu_lights, Size{width, height}, options.switches, options.choices);
+  gpu.timed_pass = false;  // the scored frame alone: no timed program to compile
   auto variant = info.make();
   ScoredFrame out;
   variant->prepare(gpu, out.stats);

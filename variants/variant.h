@@ -41,7 +41,8 @@ class Variant {
   // Builds programs and resources. Throws std::runtime_error (the case becomes a `failed` row).
   virtual void prepare(const SceneGpu& scene, PrepareStats& stats) = 0;
   // Issues this frame's draws; the harness has bound and cleared the target. The hot path: no
-  // allocation, no GL queries, no state the frame does not need.
+  // allocation, no GL queries, no state the frame does not need. Never Pass::Timed for a scene whose
+  // timed_pass is false.
   virtual void draw(Pass pass, int frame_index) = 0;
 };
 

@@ -139,6 +139,7 @@ struct SceneGpu {
   RenderSwitches switches;
   CaseChoices choices;
   ProgramCache* programs = nullptr;  // programs shared across cases (null: each case compiles its own)
+  bool timed_pass = true;            // false: only the scored pass is drawn (its programs alone are built)
   BlobCache* bakes = nullptr;        // the run's cache of baked lightmaps (null: every case bakes)
 };
 

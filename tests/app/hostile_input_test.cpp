@@ -246,7 +246,7 @@ pid_t spawn(const std::string& command) {
 TEST(Hostile, ARunFolderIsOwnedByOneRunAtATime) {
   const std::string d = test::temp_dir("lock"), out = d + "/run";
   const pid_t first = spawn(std::string("exec ") + SHADEBENCH_BINARY + " run " + kSmall +
-                            "--variants simple --min-time 1.5 --no-error --out " + out + " >" + d + "/first.txt 2>&1");
+                            "--variants simple --min-time 1 --no-error --out " + out + " >" + d + "/first.txt 2>&1");
   for (int i = 0; i < 100 && !fs::exists(out + "/meta.json"); ++i) usleep(50000);
   ASSERT_TRUE(fs::exists(out + "/meta.json"));
   auto second = test::run_shadebench("run " + kSmall + "--variants simple --no-error --out " + out);
@@ -318,7 +318,8 @@ class BadRun : public ::testing::Test {
   // A copy of the good run with `file` rewritten by `edit`; returns its folder.
   std::string damaged(const std::string& name, const std::string& file, const std::function<std::string(std::string)>& edit) {
     const std::string d = *dir_ + "/" + name;
-    fs::copy(*dir_ + "/good", d, fs::copy_options::recursive);
+    fs::create_directory(d);
+    for (const char* f : {"meta.json", "results.csv", "frames.csv", "calibration.csv"}) fs::copy(*dir_ + "/good/" + f, d + "/" + f);
     write(d + "/" + file, edit(test::read_file(d + "/" + file)));
     return d;
   }

@@ -2,7 +2,8 @@
 // merge, the other backends and clocks, and ab.
 #include <gtest/gtest.h>
 
-#include <signal.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -113,21 +114,21 @@ TEST(LightCulling, TheFieldShadesFewLightsPerPixelAndNoCullShadesAll) {
   std::ofstream(dir + "/small-field.json") << R"({"generator": "field", "params": {"grid": [6, 6]},
     "lights": {"attenuation": [1, 0, 0.5], "ambient": [0, 0, 0], "diffuse": [0.45, 0.42, 0.35], "specular": [0.4, 0.4, 0.4]}})";
   const std::string sweep = "run --scene " + dir +
-                            "/small-field.json --triangles 2e4 --lights 256 --size 96x54 --variants pixel,lightmap "
+                            "/small-field.json --triangles 2e4 --lights 64 --size 96x54 --variants pixel,lightmap "
                             "--frames 1 --min-time 0 --rounds 1 --quiet --ref-cache none --draw arrays ";
   auto r = test::run_shadebench(sweep + "--out " + dir + "/culled");
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  r = test::run_shadebench(sweep + "--no-cull --out " + dir + "/all");
+  r = test::run_shadebench(sweep + "--no-cull --variants pixel --out " + dir + "/all");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const RunFolder culled = read_run_folder(dir + "/culled"), all = read_run_folder(dir + "/all");
   ASSERT_EQ(culled.cases.size(), 2u);
   const CaseResult& pixel = culled.cases[0];
   EXPECT_EQ(pixel.variant, "pixel");
   EXPECT_GT(*pixel.lights_shaded_avg, 0.5);
-  EXPECT_LT(*pixel.lights_shaded_avg, 128.0) << pixel.note;  // 256 lights over 6 x 6 cells: about 40 reach each object
+  EXPECT_LT(*pixel.lights_shaded_avg, 32.0) << pixel.note;  // 64 lights over 6 x 6 cells: about 8 reach each object
   EXPECT_NE(pixel.note.find("(culled)"), std::string::npos) << pixel.note;
   EXPECT_EQ(*culled.cases[1].lights_shaded_avg, 0.0);  // the lightmap evaluates no light per pixel
-  EXPECT_EQ(*all.cases[0].lights_shaded_avg, 256.0);
+  EXPECT_EQ(*all.cases[0].lights_shaded_avg, 64.0);
   EXPECT_NEAR(all.cases[0].error->interior_psnr_db, pixel.error->interior_psnr_db, 1e-3);
   EXPECT_EQ(all.meta["config"]["light_culling"], false);
 }
@@ -198,15 +199,11 @@ TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
   for (const char* after : {"0.05", "0.2", "0.38"}) {
     const std::string out = test::temp_dir(std::string("kill-") + after) + "/run";
     test::run_shadebench(kSweep + "--out " + out, std::string("timeout -s KILL ") + after);
-    // timeout returns when it has sent the signal; the killed process (and its lock) may live a moment
-    // longer. A zombie holds no lock: timeout kills itself too, and the orphan may wait long to be reaped.
-    const long pid = fs::exists(out + "/.lock") ? std::atol(test::read_file(out + "/.lock").c_str()) : 0;
-    auto alive = [&] {
-      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-      std::string line;
-      return std::getline(stat, line) && line.find(") Z ") == std::string::npos;
-    };
-    for (int i = 0; i < 200 && pid > 0 && alive(); ++i) usleep(10000);
+    // timeout returns when it has sent the signal; the killed process may hold its lock a moment longer,
+    // while it exits (and then lingers as a zombie, holding none): wait for the lock itself.
+    const int lock = ::open((out + "/.lock").c_str(), O_RDONLY);
+    for (int i = 0; i < 500 && lock >= 0 && flock(lock, LOCK_EX | LOCK_NB) != 0; ++i) usleep(10000);
+    if (lock >= 0) ::close(lock);
     const bool holds = fs::exists(out + "/meta.json");
     auto r = test::run_shadebench(kSweep + (holds ? "--resume " : "") + "--out " + out);
     ASSERT_EQ(r.exit_status, 0) << "killed after " << after << " s: " << r.err;
@@ -526,7 +523,7 @@ TEST(Approximations, TheGroupRunsBesideItsSiblingsAndIsScoredAgainstThem) {
   // sibling and its interval come from the frames of both.
   r = test::run_shadebench(
       "run --scene ground-close --triangles 1e3 --size 160x90 --variants pixel-phong,pixel --frames 2 "
-      "--rounds 1 --warmup 0 --min-time 0 --processes 6 --quiet --ref-cache none --out " +
+      "--rounds 1 --warmup 0 --min-time 0 --processes 6 --draw arrays --quiet --ref-cache none --out " +
       dir + "/timed");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const CsvTable t = parse_csv(test::read_file(dir + "/timed/results.csv"), "results.csv");

@@ -28,14 +28,14 @@ ScoredFrame render(const char* variant, const Scene& s, const std::vector<Light>
   return render_scored_frame(*find_variant(variant), s, lights, w, h, sw);
 }
 
-// A 6 x 6 field under 96 ranged lights: each object evaluates a few of them, and the culled frame is
+// A 6 x 6 field under 32 ranged lights: each object evaluates a few of them, and the culled frame is
 // the unculled one (a range's window is 0 beyond it: only float rounding could differ), on both draw
 // paths (per-object draws of vertices and of indices).
 TEST(LightCulling, RangedLightsCulledRenderTheUnculledImage) {
   SceneSpec spec = load_scene_spec("field");
   spec.generator_params["grid"] = {6, 6};
   const Scene s = build_scene(spec, 20000);
-  const std::vector<Light> lights = scene_lights(spec, 96, s);
+  const std::vector<Light> lights = scene_lights(spec, 32, s);
   for (const char* variant : {"simple", "vertex", "pixel"}) {
     SCOPED_TRACE(variant);
     const ScoredFrame all = render(variant, s, lights, 160, 90, false, true);
@@ -44,7 +44,7 @@ TEST(LightCulling, RangedLightsCulledRenderTheUnculledImage) {
       EXPECT_LE(max_abs_difference(culled.color, all.color), 1e-6f) << to_string(path);
       const auto& per = culled.stats.lights_per_object;
       ASSERT_EQ(per.size(), s.objects.size());
-      EXPECT_LT(*std::max_element(per.begin(), per.end()), 40u);  // each object sees a few of the 96
+      EXPECT_LT(*std::max_element(per.begin(), per.end()), 16u);  // each object sees a few of the 32
       EXPECT_GT(*std::max_element(per.begin(), per.end()), 0u);
       EXPECT_NE(culled.stats.draw_note.find("(culled)"), std::string::npos) << culled.stats.draw_note;
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "harness/core/image_io.h"
 #include "scenes/scene_spec.h"
@@ -105,39 +106,45 @@ Scene three_quads() {
 
 // uniform and constant render the same image to 1e-5 for every feature the programs switch on: one
 // and many lights, one and many objects, an albedo or none, point lights with and without a
-// directional one.
+// directional one, in every variant that reads lights. Each of those pairs of settings (a variant with
+// a light set, objects with an albedo, ...) meets in some row: a pairwise design, 9 rows of the 36
+// combinations (each row compiles its programs afresh on a new machine: about 0.15 s each here).
 TEST(Specialization, UniformAndConstantRenderTheSameImage) {
   const std::string png = test::temp_dir("specialization") + "/checker.png";
   std::vector<unsigned char> rgb(8 * 8 * 3);
   for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<unsigned char>((i / 3 + i / 24) % 2 ? 220 : 40 + i % 3 * 30);
   save_png_rgb8(8, 8, rgb, "test texture", png);
   const std::vector<Light> all = twelve_lights();
-  const std::vector<Light> points(all.begin(), all.begin() + 8), with_directional(all.end() - 8, all.end());
-  int renders = 0;
-  for (const char* variant : {"simple", "vertex", "pixel"})
-    for (bool many_objects : {false, true})
-      for (bool albedo : {false, true})
-        for (const std::vector<Light>* lights : {&points, &with_directional}) {
-          for (size_t n : {size_t(1), size_t(8)}) {
-            if (n == 1 && lights == &with_directional) continue;  // one light: the point one above
-            Scene s = many_objects ? three_quads() : test::quad_scene(16);
-            if (albedo) {
-              s.objects[0].material.albedo_path = png;  // one textured object, the others plain
-              s.albedo = {load_albedo_texture(png)};
-            }
-            const std::vector<Light> used(lights->begin(), lights->begin() + static_cast<long>(n));
-            SCOPED_TRACE(std::string(variant) + (many_objects ? ", 3 objects" : ", 1 object") + (albedo ? ", albedo" : "") + ", " +
-                         std::to_string(n) + (lights == &with_directional ? " lights with a directional one" : " point lights"));
-            const ImageRgbaF u = test::render_variant(variant, s, used, kSize, Specialization::Uniform);
-            const ImageRgbaF c = test::render_variant(variant, s, used, kSize, Specialization::Constant);
-            EXPECT_LE(max_abs_difference(u, c), 1e-5f);
-            double lit = 0.0;
-            for (size_t i = 0; i < u.pixels.size(); i += 4) lit += u.pixels[i];
-            EXPECT_GT(lit, 10.0);  // the comparison saw a lit image, not two black ones
-            ++renders;
-          }
-        }
-  EXPECT_EQ(renders, 3 * 2 * 2 * 3);
+  const std::vector<Light> one(all.begin(), all.begin() + 1), points(all.begin(), all.begin() + 8),
+      with_directional(all.end() - 8, all.end());
+  struct Row {
+    const char* variant;
+    const std::vector<Light>* lights;
+    bool many_objects, albedo;
+  };
+  const Row rows[] = {
+      {"simple", &one, false, false}, {"simple", &points, false, false}, {"simple", &with_directional, true, true},
+      {"vertex", &one, false, false}, {"vertex", &points, false, true},  {"vertex", &with_directional, true, false},
+      {"pixel", &one, true, true},    {"pixel", &points, true, false},   {"pixel", &with_directional, false, false},
+  };
+  std::set<std::pair<bool, bool>> objects_and_albedo;
+  for (const Row& r : rows) {
+    objects_and_albedo.insert({r.many_objects, r.albedo});
+    Scene s = r.many_objects ? three_quads() : test::quad_scene(16);
+    if (r.albedo) {
+      s.objects[0].material.albedo_path = png;  // one textured object, the others plain
+      s.albedo = {load_albedo_texture(png)};
+    }
+    SCOPED_TRACE(std::string(r.variant) + (r.many_objects ? ", 3 objects" : ", 1 object") + (r.albedo ? ", albedo" : "") + ", " +
+                 std::to_string(r.lights->size()) + (r.lights == &with_directional ? " lights with a directional one" : " point lights"));
+    const ImageRgbaF u = test::render_variant(r.variant, s, *r.lights, kSize, Specialization::Uniform);
+    const ImageRgbaF c = test::render_variant(r.variant, s, *r.lights, kSize, Specialization::Constant);
+    EXPECT_LE(max_abs_difference(u, c), 1e-5f);
+    double lit = 0.0;
+    for (size_t i = 0; i < u.pixels.size(); i += 4) lit += u.pixels[i];
+    EXPECT_GT(lit, 10.0);  // the comparison saw a lit image, not two black ones
+  }
+  EXPECT_EQ(objects_and_albedo.size(), 4u);  // every pair of those two settings, too
 }
 
 }  // namespace

@@ -102,15 +102,23 @@ void ProgramVariant::plan_draws(const SceneGpu& scene, const ShaderDefines& defi
   note_draws(visible, objects, can_cull, stats);
 }
 
+// The timed and the scored program (the latter also writes object ids); only the scored one where the
+// case is never timed (SceneGpu::timed_pass), whose compile time then is the case's.
 ProgramVariant::Batch ProgramVariant::build_batch(const SceneGpu& scene, const ShaderDefines& defines, PrepareStats& stats) const {
   Batch b;
-  ProgramCache::Lookup timed = build_program(scene.programs, spec_.vert, spec_.frag, defines);
   ShaderDefines scored_defines = defines;
   scored_defines.push_back({"WRITE_OBJECT_ID", "1"});
-  ProgramCache::Lookup scored = build_program(scene.programs, spec_.vert, spec_.frag, scored_defines);
-  b.timed = timed.program, b.scored = scored.program;
+  const ProgramCache::Lookup scored = build_program(scene.programs, spec_.vert, spec_.frag, scored_defines);
+  b.scored = scored.program;
+  stats.programs += 1, stats.programs_from_cache += size_t(scored.hit);
+  if (!scene.timed_pass) {
+    stats.compile_ms += scored.compile_ms;
+    return b;
+  }
+  const ProgramCache::Lookup timed = build_program(scene.programs, spec_.vert, spec_.frag, defines);
+  b.timed = timed.program;
   stats.compile_ms += timed.compile_ms;  // the timed programs'; 0 for what the cache had
-  stats.programs += 2, stats.programs_from_cache += size_t(timed.hit) + size_t(scored.hit);
+  stats.programs += 1, stats.programs_from_cache += size_t(timed.hit);
   return b;
 }
 

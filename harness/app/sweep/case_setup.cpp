@@ -33,6 +33,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   if (c.lightmap_density > 0) choices.lightmap_density = c.lightmap_density;
   p.scene_gpu = std::make_unique<SceneGpu>(scene, p.lights, *p.geometry, *p.gpu_lights, c.size, plan_.switches, choices);
   p.scene_gpu->programs = plan_.switches.program_cache ? &programs_ : nullptr;
+  p.scene_gpu->timed_pass = plan_.timed;
   p.scene_gpu->bakes = &bakes_;
   p.variant = find_variant(c.variant)->make();
   p.variant->prepare(*p.scene_gpu, p.stats);

@@ -73,6 +73,7 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
   plan.switches = c.switches;
+  plan.timed = c.time;
   if (!c.ref_cache_dir.empty())
     plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
   for (const auto& name : c.scenes) {

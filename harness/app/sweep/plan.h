@@ -32,6 +32,7 @@ struct SweepPlan {
   // holds (exact_siblings); the runner, the scorer and the writer read it from here.
   std::vector<std::optional<size_t>> siblings;
   RenderSwitches switches;
+  bool timed = true;           // --no-timing: no case is timed, so none builds a timed program
   std::string bake_cache_dir;  // beside the reference cache (results/.cache/lightmap); empty: memory only
 };
 
