@@ -86,6 +86,10 @@ target_link_libraries(shadebench_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(shadebench_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(shadebench_oiio PRIVATE ${WARNINGS})
 add_dependencies(shadebench_core shadebench_oiio)
+# Where an installed binary finds the module: relative to its own folder, as installed below.
+file(RELATIVE_PATH SHADEBENCH_MODULE_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/shadebench)
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/harness/core/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SHADEBENCH_INSTALLED_MODULE_DIR="${SHADEBENCH_MODULE_FROM_BIN}")
 
 # Layer 1, GL: contexts, render targets, frame timing, the calibration workload, the variants.
 file(GLOB_RECURSE GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/gl/*.cpp ${CMAKE_SOURCE_DIR}/variants/*.cpp)
@@ -133,7 +137,7 @@ if(BUILD_TESTING)
   shadebench_test_binary(app_tests app app ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp ${CMAKE_SOURCE_DIR}/tests/support/process.cpp)
   # Cross-checks against OpenImageIO linked directly (the harness itself loads it as a module).
   shadebench_test_binary(oiio_tests oiio core ${CMAKE_SOURCE_DIR}/tests/support/scenes.cpp)
-  target_link_libraries(oiio_tests PRIVATE PkgConfig::OIIO)
+  target_link_libraries(oiio_tests PRIVATE PkgConfig::OIIO PkgConfig::PNG)
   # CTest entries: one per source file, whose tests share one process and its start-up (a GL context and
   # llvmpipe: about 0.17 s; OpenImageIO's libraries: 0.4 s; the application's libraries: 0.07 s), except
   # the files named after EACH, whose tests are heavy enough to deserve an entry each (ctest -j spreads

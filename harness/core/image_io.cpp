@@ -30,8 +30,12 @@ namespace shadebench {
 namespace fs = std::filesystem;
 namespace {
 
-// Reading goes through OpenImageIO (any format), loaded on first use: the module sits beside the
-// executable (the build folder) or in ../lib/shadebench (an installed prefix).
+// Formats other than PNG and EXR are read through OpenImageIO, loaded on first use: the module sits
+// beside the executable (the build folder) or where the install put it relative to the executable's
+// folder (CMakeLists.txt: ../lib/shadebench, or the packager's CMAKE_INSTALL_LIBDIR).
+#ifndef SHADEBENCH_INSTALLED_MODULE_DIR
+#define SHADEBENCH_INSTALLED_MODULE_DIR "../lib/shadebench"
+#endif
 const ShadebenchImageIo& module() {
   static const ShadebenchImageIo* api = nullptr;
   static std::string failure;
@@ -41,7 +45,7 @@ const ShadebenchImageIo& module() {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec)
-      for (const fs::path& dir : {exe.parent_path(), exe.parent_path().parent_path() / "lib" / "shadebench"})
+      for (const fs::path& dir : {exe.parent_path(), (exe.parent_path() / SHADEBENCH_INSTALLED_MODULE_DIR).lexically_normal()})
         candidates.push_back(dir / "libshadebench_oiio.so");
     for (const auto& c : candidates) {
       void* handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -63,49 +67,86 @@ const ShadebenchImageIo& module() {
 
 constexpr size_t kErrorSize = 512;
 
-// libpng reports errors through longjmp: the message is kept here and thrown once back in C++.
-struct PngSink {
-  std::string bytes;
+// libpng reports an error by longjmp. Every libpng call runs in a small frame of its own that calls
+// setjmp and holds no C++ object (png_call), so that a jump back skips no destructor; the message is
+// kept in the session and thrown once back in C++. The structures are freed by the session's
+// destructor, whatever happens.
+struct PngSession {
+  enum class Mode { Read, Write };
+  explicit PngSession(Mode m) : mode(m) {
+    png = m == Mode::Read ? png_create_read_struct(PNG_LIBPNG_VER_STRING, this, fail, warn)
+                          : png_create_write_struct(PNG_LIBPNG_VER_STRING, this, fail, warn);
+    info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) throw std::bad_alloc();
+  }
+  ~PngSession() {
+    if (mode == Mode::Read)
+      png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+    else
+      png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (file) std::fclose(file);
+  }
+  PngSession(const PngSession&) = delete;
+  PngSession& operator=(const PngSession&) = delete;
+  static void fail(png_structp png, png_const_charp message) {
+    PngSession* self = static_cast<PngSession*>(png_get_error_ptr(png));
+    std::snprintf(self->error, sizeof self->error, "%s", message);
+    png_longjmp(png, 1);
+  }
+  static void warn(png_structp, png_const_charp) {}
+  Mode mode;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  FILE* file = nullptr;
   char error[kErrorSize] = "";
+  std::string* bytes = nullptr;  // where a write goes
+  bool out_of_memory = false;
 };
+
+// Runs `f(png, info)` (C calls only, no C++ object of its own) under setjmp; false when libpng failed.
+template <class F>
+bool png_call(PngSession& s, F f) {
+  if (setjmp(png_jmpbuf(s.png))) return false;
+  f(s.png, s.info);
+  return true;
+}
+void png_check(PngSession& s, bool ok, const std::string& what) {
+  if (s.out_of_memory) throw std::bad_alloc();
+  if (!ok) throw std::runtime_error(what + ": " + s.error);
+}
+
 void png_write_bytes(png_structp png, png_bytep data, png_size_t n) {
-  static_cast<PngSink*>(png_get_io_ptr(png))->bytes.append(reinterpret_cast<const char*>(data), n);
+  PngSession* s = static_cast<PngSession*>(png_get_io_ptr(png));
+  try {  // no exception may cross libpng's C frames: a failure becomes libpng's own error
+    s->bytes->append(reinterpret_cast<const char*>(data), n);
+  } catch (...) {
+    s->out_of_memory = true;
+  }
+  if (s->out_of_memory) png_error(png, "out of memory");
 }
 void png_flush_bytes(png_structp) {}
-void png_fail(png_structp png, png_const_charp message) {
-  PngSink* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->error, sizeof sink->error, "%s", message);
-  png_longjmp(png, 1);
-}
-void png_warn(png_structp, png_const_charp) {}
 
 // 8-bit RGB, row 0 first: an sRGB chunk where the values are sRGB-encoded, a Description text otherwise.
 std::string encode_png(int width, int height, const unsigned char* rgb, bool srgb, const std::string& description) {
-  PngSink sink;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_fail, png_warn);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw std::bad_alloc();
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(std::string("cannot encode PNG: ") + sink.error);
-  }
-  png_set_write_fn(png, &sink, png_write_bytes, png_flush_bytes);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  std::string bytes;
+  PngSession s(PngSession::Mode::Write);
+  s.bytes = &bytes;
   png_text text{};
   text.compression = PNG_TEXT_COMPRESSION_NONE;
   text.key = const_cast<char*>("Description");
   text.text = const_cast<char*>(description.c_str());
-  if (!description.empty()) png_set_text(png, info, &text, 1);
-  png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, rgb + static_cast<size_t>(y) * width * 3);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return std::move(sink.bytes);
+  const bool ok = png_call(s, [&](png_structp png, png_infop info) {
+    png_set_write_fn(png, &s, png_write_bytes, png_flush_bytes);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    if (text.text[0] != '\0') png_set_text(png, info, &text, 1);
+    png_write_info(png, info);
+    for (int y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgb) + static_cast<size_t>(y) * width * 3);
+    png_write_end(png, info);
+  });
+  png_check(s, ok, "cannot encode PNG");
+  return bytes;
 }
 
 // OpenEXR writes through a stream: into memory, so that the file is written (and its failure reported)
@@ -229,7 +270,8 @@ Image8 load_image_rgb8_oiio(const std::string& path) {
 
 namespace {
 // The formats a run writes are read here too, through libpng (8-bit files) and OpenEXR; anything else
-// (and a 16-bit PNG) through OpenImageIO. Values as stored: no gamma or colour conversion.
+// (and a 16-bit PNG) through OpenImageIO. Values as stored: no gamma or colour conversion, and an alpha
+// channel is not multiplied into the colours.
 enum class Codec { Png, Exr, Other };
 Codec codec_of(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -237,57 +279,61 @@ Codec codec_of(const std::string& path) {
   return ext == ".png" ? Codec::Png : ext == ".exr" ? Codec::Exr : Codec::Other;
 }
 
-// An 8-bit PNG expanded to RGB or RGBA (palette, low bit depths, gray, tRNS), or nothing for a
-// 16-bit one. `header_only`: the size, no pixels.
+// An 8-bit PNG expanded to RGB or RGBA (palette, low bit depths, gray, tRNS, interlaced), or nothing
+// for a 16-bit one. `header_only`: its size and channels, no pixels.
 struct PngPixels {
-  int width = 0, height = 0, channels = 0;
+  int width = 0, height = 0, channels = 0;  // as expanded: 3 or 4
+  int file_channels = 0;                    // as OpenImageIO counts them: gray 1 (2 with alpha), palette 3 (4 with tRNS)
   std::vector<unsigned char> bytes;
 };
 std::optional<PngPixels> read_png(const std::string& path, bool header_only) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw std::runtime_error(path + ": cannot read image: " + std::strerror(errno));
-  PngSink sink;  // its error message
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, png_fail, png_warn);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  PngSession s(PngSession::Mode::Read);
+  s.file = std::fopen(path.c_str(), "rb");
+  if (!s.file) throw std::runtime_error(path + ": cannot read image: " + std::strerror(errno));
+  png_check(s,
+            png_call(s,
+                     [&](png_structp png, png_infop info) {
+                       png_init_io(png, s.file);
+                       png_read_info(png, info);
+                     }),
+            path + ": cannot read image");
+  if (png_get_bit_depth(s.png, s.info) == 16) return std::nullopt;
+  const bool palette = png_get_color_type(s.png, s.info) & PNG_COLOR_MASK_PALETTE;
+  const bool alpha = png_get_color_type(s.png, s.info) & PNG_COLOR_MASK_ALPHA;
+  const int file_channels =
+      (palette ? 3 : png_get_channels(s.png, s.info)) + (!alpha && png_get_valid(s.png, s.info, PNG_INFO_tRNS) ? 1 : 0);
+  png_check(s,
+            png_call(s,
+                     [](png_structp png, png_infop info) {
+                       png_set_expand(png);
+                       png_set_gray_to_rgb(png);
+                       png_set_interlace_handling(png);
+                       png_read_update_info(png, info);
+                     }),
+            path + ": cannot read image");
   PngPixels out;
-  std::vector<png_bytep> rows;
-  bool sixteen = false;
-  if (!info || setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
-    std::fclose(file);
-    throw std::runtime_error(path + ": cannot read image: " + (info ? sink.error : "out of memory"));
-  }
-  png_init_io(png, file);
-  png_read_info(png, info);
-  out.width = static_cast<int>(png_get_image_width(png, info));
-  out.height = static_cast<int>(png_get_image_height(png, info));
-  sixteen = png_get_bit_depth(png, info) == 16;
-  if (!header_only && !sixteen) {
-    png_set_expand(png);
-    png_set_gray_to_rgb(png);
-    png_read_update_info(png, info);
-    out.channels = png_get_channels(png, info);
-    out.bytes.resize(static_cast<size_t>(out.width) * out.height * out.channels);
-    rows.resize(static_cast<size_t>(out.height));
-    for (int y = 0; y < out.height; ++y)
-      rows[static_cast<size_t>(y)] = out.bytes.data() + static_cast<size_t>(y) * out.width * out.channels;
-    png_read_image(png, rows.data());
-  }
-  png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(file);
-  if (sixteen) return std::nullopt;
-  if (header_only) out.channels = 3;
+  out.width = static_cast<int>(png_get_image_width(s.png, s.info));
+  out.height = static_cast<int>(png_get_image_height(s.png, s.info));
+  out.channels = png_get_channels(s.png, s.info);
+  out.file_channels = file_channels;
+  if (header_only) return out;
+  out.bytes.resize(static_cast<size_t>(out.width) * out.height * out.channels);
+  std::vector<png_bytep> rows(static_cast<size_t>(out.height));
+  for (int y = 0; y < out.height; ++y) rows[static_cast<size_t>(y)] = out.bytes.data() + static_cast<size_t>(y) * out.width * out.channels;
+  png_bytepp row_pointers = rows.data();
+  png_check(s, png_call(s, [row_pointers](png_structp png, png_infop) { png_read_image(png, row_pointers); }),
+            path + ": cannot read image");
   return out;
 }
 
 // An EXR's R, G, B (and A, else 1), or its first channel as gray.
-ImageRgbaF read_exr(const std::string& path, bool header_only) {
+ImageRgbaF read_exr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
     ImageRgbaF img;
     img.width = window.max.x - window.min.x + 1, img.height = window.max.y - window.min.y + 1;
-    if (header_only || img.width < 1 || img.height < 1) return img;
+    if (img.width < 1 || img.height < 1) return img;
     img.pixels.assign(static_cast<size_t>(img.width) * img.height * 4, 1.0f);
     const Imf::ChannelList& channels = file.header().channels();
     const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
@@ -312,18 +358,23 @@ ImageRgbaF read_exr(const std::string& path, bool header_only) {
 }  // namespace
 
 ImageSpecification read_image_specification(const std::string& path) {
-  if (codec_of(path) == Codec::Exr) {
-    const ImageRgbaF header = read_exr(path, true);
-    if (header.width < 1 || header.height < 1) throw std::runtime_error(path + ": image has no pixels");
-    return ImageSpecification{header.width, header.height, 4};
-  }
+  if (codec_of(path) == Codec::Exr) try {
+      const Imf::InputFile file(path.c_str());
+      const Imath::Box2i window = file.header().dataWindow();
+      ImageSpecification spec{window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, 0};
+      for (auto c = file.header().channels().begin(); c != file.header().channels().end(); ++c) ++spec.channels;
+      if (spec.width < 1 || spec.height < 1 || spec.channels < 1) throw std::runtime_error("image has no pixels");
+      return spec;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": cannot read image: " + e.what());
+    }
   if (codec_of(path) == Codec::Png)
-    if (const auto png = read_png(path, true)) return ImageSpecification{png->width, png->height, png->channels};
+    if (const auto png = read_png(path, true)) return ImageSpecification{png->width, png->height, png->file_channels};
   return read_image_specification_oiio(path);
 }
 
 ImageRgbaF load_image_rgba(const std::string& path) {
-  if (codec_of(path) == Codec::Exr) return read_exr(path, false);
+  if (codec_of(path) == Codec::Exr) return read_exr(path);
   if (codec_of(path) == Codec::Png)
     if (const auto png = read_png(path, false)) {
       ImageRgbaF img;

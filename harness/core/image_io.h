@@ -1,8 +1,8 @@
 #pragma once
 // Image files: PNG for eyes (sRGB-encoded, clamped), EXR for numbers (linear floats), object ids as a
-// one-channel EXR, written through libpng and OpenEXR; and reading any format OpenImageIO knows,
-// loaded on the first read (image_io_module.h). Every writer goes through a temporary file that is
-// renamed into place.
+// one-channel EXR, written and read through libpng and OpenEXR; any other format (and a 16-bit PNG)
+// read through OpenImageIO, loaded on the first such read (image_io_module.h). Every writer goes through
+// a temporary file that is renamed into place.
 #include <string>
 #include <vector>
 

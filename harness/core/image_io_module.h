@@ -1,8 +1,8 @@
 #pragma once
 // The C interface between harness/core/image_io.cpp and the OpenImageIO module it loads to read an
-// image (image_io_oiio.cpp, built as libshadebench_oiio.so beside the executable). Why a module:
-// OpenImageIO's 260 libraries take 0.3 to 0.4 s to load (docs/machine.md), and a run never reads an
-// image file: it writes its PNGs and EXRs through libpng and OpenEXR, which load in milliseconds.
+// image of a format other than PNG and EXR (image_io_oiio.cpp, built as libshadebench_oiio.so). Why a
+// module: OpenImageIO's 260 libraries take 0.3 to 0.4 s to load (docs/machine.md), and what a run reads
+// and writes (its PNGs and EXRs) goes through libpng and OpenEXR, which load in milliseconds.
 #include <cstddef>
 
 extern "C" {

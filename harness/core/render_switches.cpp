@@ -23,6 +23,11 @@ nlohmann::json to_json(const RenderSwitches& switches) {
   return out;
 }
 
+std::string switch_usage(const RenderSwitchInfo& s) {
+  if (!s.flag()) return std::string("--") + s.option + " " + s.off_value + "|" + s.on_value;
+  return std::string(s.on_by_default ? "--no-" : "--") + s.option;
+}
+
 std::vector<std::string> render_switch_identity_keys() {
   std::vector<std::string> keys;
   for (const RenderSwitchInfo& s : render_switch_table())

@@ -14,7 +14,8 @@
 //   A choice: `--OPTION OFF|ON`; meta.json holds the value's name.
 //   identity: whether it changes what a case computes or draws, so that compare refuses runs that differ
 //   in it (a switch that only changes what set-up costs is not).
-//   help: for a flag, what `--no-OPTION` does; for a choice, what it chooses.
+//   help: for a flag, what its other spelling does (`--no-OPTION` for one on by default, `--OPTION` for
+//   one off by default); for a choice, what it chooses.
 #define SHADEBENCH_RENDER_SWITCHES(X)                                                                                                  \
   X(camera_relative, true, "camera-relative", "", "", "camera_relative", true,                                                         \
     "world positions on the GPU (the old path; a scene far from the origin breaks)")                                                   \
@@ -52,6 +53,9 @@ const std::vector<RenderSwitchInfo>& render_switch_table();
 
 // {json_key: value} for every switch: meta.json's config holds them beside the sweep's other settings.
 nlohmann::json to_json(const RenderSwitches& switches);
+// How `run --help` names it: `--no-OPTION` (a flag on by default), `--OPTION` (a flag off by default) or
+// `--OPTION OFF|ON` (a choice).
+std::string switch_usage(const RenderSwitchInfo& s);
 // The meta.json keys of the switches that change what a case computes: compare's identity keys.
 std::vector<std::string> render_switch_identity_keys();
 // When args[i] is a switch's option (--no-OPTION, --OPTION, or --OPTION VALUE for a choice), sets it,

@@ -58,6 +58,9 @@ TEST(Cli, OptionsTakeEitherSpellingAndEveryCommandSaysItsVersion) {
   const size_t at = version.out.find("(commit ");
   ASSERT_NE(at, std::string::npos) << version.out;
   const std::string commit = version.out.substr(at + 8, version.out.find_first_of(" ,", at + 8) - at - 8);
+  // The source tree's HEAD when it was built (scripts/test.sh builds, then tests), by git itself.
+  const test::CommandResult git = test::run_command("git -C " SHADEBENCH_SOURCE_DIR " rev-parse HEAD");
+  EXPECT_EQ(commit, git.exit_status == 0 ? git.out.substr(0, git.out.find('\n')) : "unknown");
   EXPECT_NE(meta.find("\"commit\": \"" + commit + "\""), std::string::npos) << commit << " not in meta.json";
   for (const char* c : {"info", "run", "ab", "compare", "merge", "diff", "stress", "phong-match"}) {
     auto v = test::run_shadebench(std::string(c) + " --version");

@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "harness/app/compare/comparison.h"
+#include "harness/app/run_folder/run_folder.h"
 #include "harness/core/input_error.h"
 #include "harness/core/render_switches.h"
 #include "tests/support/process.h"

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/app/cli/parse.h"
 #include "harness/app/cli/run_options.h"
@@ -119,14 +122,13 @@ TEST(RunOptions, EveryRenderSwitchIsParsedRecordedAndDescribedFromItsRow) {
   for (const RenderSwitchInfo& s : render_switch_table()) {
     EXPECT_EQ(defaults.at(s.json_key), s.json_value(s.on_by_default)) << s.json_key;
     std::vector<std::string> flipped, spelled;
+    EXPECT_NE(help.find("  " + switch_usage(s) + " "), std::string::npos) << s.option;
     if (s.flag()) {
       flipped = {std::string("--no-") + s.option};
       spelled = {std::string("--") + s.option};
-      EXPECT_NE(help.find(std::string("  --no-") + s.option + " "), std::string::npos) << s.option;
     } else {
       flipped = {std::string("--") + s.option + "=" + (s.on_by_default ? s.off_value : s.on_value)};
       spelled = {std::string("--") + s.option, s.on_by_default ? s.on_value : s.off_value};
-      EXPECT_NE(help.find(std::string("  --") + s.option + " " + s.off_value + "|" + s.on_value), std::string::npos) << s.option;
     }
     EXPECT_EQ(parse_run_options(split_option_values(flipped)).to_json().at(s.json_key), s.json_value(!s.on_by_default)) << s.option;
     EXPECT_EQ(parse_run_options(spelled).to_json().at(s.json_key), s.json_value(s.on_by_default)) << s.option;
@@ -140,6 +142,20 @@ TEST(RunOptions, EveryRenderSwitchIsParsedRecordedAndDescribedFromItsRow) {
   }
 }
 
+// What meta.json records of the switches, pinned: a renamed key, a changed default or a switch that
+// leaves compare's identity would stop runs of this version comparing with those before it.
+TEST(RunOptions, TheRenderSwitchesKeysDefaultsAndIdentityArePinned) {
+  EXPECT_EQ(to_json(RenderSwitches{}), nlohmann::json::parse(R"({"camera_relative": true, "guards": "auto", "lightmap_format": "rgba16f",
+      "program_cache": true, "light_culling": true, "frustum_culling": true})"));
+  EXPECT_EQ(render_switch_identity_keys(),
+            (std::vector<std::string>{"camera_relative", "guards", "lightmap_format", "light_culling", "frustum_culling"}));
+  // A flag off by default is named by the spelling that turns it on.
+  const RenderSwitchInfo opt_in{&RenderSwitches::camera_relative, false, "opt-in", "", "", "opt_in", true, "turns it on"};
+  EXPECT_EQ(switch_usage(opt_in), "--opt-in");
+  const RenderSwitchInfo opt_out{&RenderSwitches::camera_relative, true, "opt-out", "", "", "opt_out", true, "turns it off"};
+  EXPECT_EQ(switch_usage(opt_out), "--no-opt-out");
+}
+
 // The help names every built-in scene and every variant (from the embedded files and the registry).
 TEST(RunOptions, TheHelpNamesEveryBuiltInSceneAndVariant) {
   const std::string help = run_usage();
@@ -148,29 +164,49 @@ TEST(RunOptions, TheHelpNamesEveryBuiltInSceneAndVariant) {
   EXPECT_GE(builtin_scene_names().size(), 7u);
 }
 
-// An approximation and its exact sibling are one unit of --shard: whatever the slice, every
-// approximation lands beside its sibling, and the slices still partition the cases.
+// An approximation and its exact sibling are one unit of --shard: the cases go in groups (a case with
+// the approximations of it), the groups dealt round the shards. Whatever N, the shards are disjoint,
+// cover the sweep, each hold floor or ceil of the groups / N (so none is empty), and every approximation
+// lands beside its sibling; more shards than groups is refused in one line.
 TEST(RunOptions, AShardKeepsAnApproximationWithItsSibling) {
   const std::vector<std::string> base = {"--triangles", "1e3,1e4", "--lights",   "1,8",
                                          "--size",      "64x36",   "--variants", "approximations,simple"};
   const SweepPlan whole = plan_sweep(parse_run_options(base));
-  for (size_t i = 0; i < whole.cases.size(); ++i)
+  ASSERT_EQ(whole.cases.size(), 4u * 13u);  // 4 configurations of 13 variants
+  size_t groups = 0;
+  for (size_t i = 0; i < whole.cases.size(); ++i) {
+    groups += !whole.siblings[i].has_value();
     if (find_variant(whole.cases[i].variant)->approximation()) {
       EXPECT_TRUE(whole.siblings[i].has_value()) << whole.cases[i].id;
     }
-  for (size_t n : {2u, 3u, 5u, 7u}) {
-    size_t total = 0;
+  }
+  ASSERT_EQ(groups, 4u * 3u);  // simple; vertex and its 2 approximations; pixel and its 8
+  for (size_t n : {2u, 3u, 5u, 7u, 12u}) {
+    std::set<std::string> seen;
     for (size_t k = 1; k <= n; ++k) {
       std::vector<std::string> args = base;
       args.insert(args.end(), {"--shard", std::to_string(k) + "/" + std::to_string(n)});
       const SweepPlan shard = plan_sweep(parse_run_options(args));
-      total += shard.cases.size();
-      for (size_t i = 0; i < shard.cases.size(); ++i)
+      size_t leaders = 0;
+      for (size_t i = 0; i < shard.cases.size(); ++i) {
+        EXPECT_TRUE(seen.insert(shard.cases[i].id).second) << shard.cases[i].id << " in two shards";
+        leaders += !shard.siblings[i].has_value();
         if (find_variant(shard.cases[i].variant)->approximation()) {
           EXPECT_TRUE(shard.siblings[i].has_value()) << shard.cases[i].id << " in shard " << k << "/" << n;
         }
+      }
+      EXPECT_GE(leaders, groups / n) << k << "/" << n;
+      EXPECT_LE(leaders, (groups + n - 1) / n) << k << "/" << n;
     }
-    EXPECT_EQ(total, whole.cases.size()) << n;
+    EXPECT_EQ(seen.size(), whole.cases.size()) << n;
+  }
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {"--shard", "13/13"});
+  try {
+    plan_sweep(parse_run_options(args));
+    ADD_FAILURE() << "an empty shard was planned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--shard: 13/13: the sweep has 12 groups of cases"), std::string::npos) << e.what();
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "harness/app/compare/sibling_timing.h"
+#include "harness/app/run_folder/run_folder.h"
 
 namespace shadebench {
 namespace {

@@ -193,6 +193,35 @@ TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
   EXPECT_NE(empty.err.find("holds no run yet"), std::string::npos) << empty.err;
 }
 
+// An approximation set up by a later process than its sibling (here: its row lost after process 1,
+// as a failure or an interruption leaves it) is scored against the sibling's frame that the run folder
+// holds (images/CASE.exr): the same shares as when both were scored in one process.
+TEST(Resume, AnApproximationIsScoredAgainstASiblingAnEarlierProcessScored) {
+  const std::string d = test::temp_dir("resume-sibling"), out = d + "/run";
+  const std::string sweep =
+      "run --scene spheres --triangles 1e3 --lights 8 --size 64x36 --variants pixel-phong,pixel --frames 1 --min-time 0 --rounds 1 "
+      "--draw arrays --processes 2 --quiet --ref-cache none ";
+  ASSERT_EQ(test::run_shadebench(sweep + "--process 1 --out " + out).exit_status, 0);
+  RunFolder first = read_run_folder(out);
+  ASSERT_EQ(first.cases.size(), 2u);
+  const CaseResult phong = first.cases[0];
+  ASSERT_EQ(phong.variant, "pixel-phong");
+  ASSERT_GT(phong.sibling_differ_share.value_or(0), 0.0);
+  first.cases.erase(first.cases.begin());
+  first.frames.erase(phong.id);
+  write_tables(first);
+  fs::remove(out + "/images/" + phong.id + ".sibling.heat.png");
+  auto resumed = test::run_shadebench(sweep + "--resume --out " + out);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  const RunFolder run = read_run_folder(out);
+  const CaseResult* again = run.find(phong.id);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->sibling_differ_share, phong.sibling_differ_share);
+  EXPECT_EQ(again->sibling_error_grew_share, phong.sibling_error_grew_share);
+  EXPECT_TRUE(fs::exists(out + "/images/" + phong.id + ".sibling.heat.png"));
+  EXPECT_EQ(again->note.find("no sibling comparison"), std::string::npos) << again->note;
+}
+
 TEST(Resume, AFolderInterruptedAtAnyPointCanBeContinued) {
   // Killed a little later each time, from before its first file into its set-up and rounds: the folder
   // either holds no run yet or one that --resume completes.

@@ -28,9 +28,9 @@ add_custom_command(
 
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/core/*.cpp ${ROOT}/scenes/*.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${ROOT}/harness/core/image_io_oiio.cpp)
-# The run folder's reader and compare, which judges what it read (neither knows GL).
-file(GLOB COMPARE_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/app/compare/*.cpp)
-add_library(readers STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${ROOT}/harness/app/run_folder/run_folder.cpp ${COMPARE_SOURCES})
+# The run folder's reader, the records it fills and compare, which judges them (none knows GL).
+file(GLOB RECORD_SOURCES CONFIGURE_DEPENDS ${ROOT}/harness/app/records/*.cpp ${ROOT}/harness/app/compare/*.cpp)
+add_library(readers STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${ROOT}/harness/app/run_folder/run_folder.cpp ${RECORD_SOURCES})
 target_include_directories(readers PUBLIC ${ROOT})
 target_link_libraries(readers PUBLIC nlohmann_json::nlohmann_json glm::glm embree Threads::Threads ${CMAKE_DL_LIBS} PkgConfig::OPENEXR PkgConfig::PNG)
 target_compile_definitions(readers PUBLIC GLM_FORCE_CXX17)

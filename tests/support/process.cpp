@@ -39,7 +39,9 @@ const std::string& shared_sweep_run() {
   static const std::string dir = [] {
     namespace fs = std::filesystem;
     char key[20];
-    std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(hash_file(SHADEBENCH_BINARY)));
+    // The binary and the sweep's options: a change to either makes another folder.
+    std::snprintf(key, sizeof key, "%016llx",
+                  static_cast<unsigned long long>(ContentHash().add(hash_file(SHADEBENCH_BINARY)).add(kSweep).value()));
     const fs::path root = fs::path(SHADEBENCH_BUILD_DIR) / "test-runs", done = root / (std::string("sweep-") + key);
     fs::create_directories(root);
     const int lock = ::open((root / ".lock").c_str(), O_CREAT | O_RDWR, 0644);

@@ -12,6 +12,7 @@
 #include "variants/common/program_variant.h"
 #include "variants/lightmap/bake_cache.h"
 #include "variants/lightmap/lightmap_baker.h"
+#include "variants/lightmap/lightmap_variant.h"
 
 namespace shadebench {
 namespace {

@@ -3,12 +3,10 @@
 // own. An approximation is its exact sibling's shaders plus one define (docs/design.md, Approximations).
 #include "variants/common/matched_phong.h"
 #include "variants/common/program_variant.h"
+#include "variants/lightmap/lightmap_variant.h"
 #include "variants/variant.h"
 
 namespace shadebench {
-
-std::unique_ptr<Variant> make_lightmap_variant();
-std::unique_ptr<Variant> make_lightmap_spec_variant();
 
 namespace {
 using Factory = std::function<std::unique_ptr<Variant>()>;

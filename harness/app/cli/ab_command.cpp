@@ -13,6 +13,7 @@
 #include "harness/app/cli/run_options.h"
 #include "harness/app/compare/samples.h"
 #include "harness/app/run_folder/meta.h"
+#include "harness/app/run_folder/run_folder.h"
 #include "harness/app/run_folder/run_lock.h"
 #include "harness/app/sweep/processes.h"
 #include "harness/core/atomic_file.h"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "harness/app/cli/parse.h"
+#include "harness/app/run_folder/run_folder.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/csv.h"
 #include "harness/core/input_error.h"

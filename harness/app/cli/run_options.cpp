@@ -5,6 +5,7 @@
 
 #include "harness/app/cli/parse.h"
 #include "harness/core/cpu_affinity.h"
+#include "harness/core/csv.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/gpu_scene.h"
 #include "scenes/scene_spec.h"
@@ -12,9 +13,10 @@
 
 namespace shadebench {
 namespace {
-// A preset is a configuration to start from: its fields are SweepConfig's, named where it is declared.
+// A preset is a configuration to start from: its fields are SweepConfig's, named where it is declared;
+// the help describes what it sets (describe()), so that the text cannot drift from the values.
 struct Preset {
-  std::string name, summary;
+  std::string name, purpose;
   std::function<void(SweepConfig&)> apply;
 };
 // The lecture's four variants, named so that a new variant joins a preset only when it is added here.
@@ -35,18 +37,18 @@ void default_cases(SweepConfig& c) {
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> table = {
-      {"quick", "spheres at 1e3, 1e4, 1e5 triangles, 1 and 8 lights, 640x360 (24 cases)", quick_cases},
-      {"default", "1e3 to 1e6 triangles, 1, 8 and 64 lights, 1280x720 (48 cases)", default_cases},
+      {"quick", "", quick_cases},
+      {"default", "", default_cases},
       // The gate's workload (docs/ci.md): one CPU, the draw path pinned so that a gate compares like
       // with like, 20 processes (the samples compare tests) of 3 rounds, 9 frames a case each.
-      {"ci", "the quick cases as the regression gate's workload: 20 processes of 3 rounds, 9 frames a case each, one CPU, indexed draws",
+      {"ci", "the regression gate's workload",
        [](SweepConfig& c) {
          quick_cases(c);
          c.draw = DrawChoice::Elements;
          c.processes = 20, c.rounds = 3, c.frames = 9, c.warmup = 2, c.min_time_s = 0.0;
          c.cpus = "last";
        }},
-      {"full", "default over spheres and bunny",
+      {"full", "",
        [](SweepConfig& c) {
          default_cases(c);
          c.scenes = {"spheres", "bunny"};
@@ -59,6 +61,48 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : separator) + n;
   return out;
+}
+
+// 1000000 as 1e6, 2000 as 2000: the spelling the options take.
+std::string count_text(size_t v) {
+  int e = 0;
+  size_t m = v;
+  while (m >= 10 && m % 10 == 0) m /= 10, ++e;
+  return e >= 3 && m < 10 ? std::to_string(m) + "e" + std::to_string(e) : std::to_string(v);
+}
+
+template <class T, class F>
+std::string listed(const std::vector<T>& values, F text) {
+  std::vector<std::string> out;
+  for (const T& v : values) out.push_back(text(v));
+  return joined(out, ", ");
+}
+
+// What a configuration sweeps, from its fields: "spheres at 1000, 10000 triangles, 1, 8 lights, 640x360,
+// simple, vertex (8 cases)", and how it measures where that is not the default's.
+std::string describe(const SweepConfig& c) {
+  const SweepConfig d;
+  const size_t cases = c.scenes.size() * c.triangles.size() * c.lights.size() * c.sizes.size() * c.variants.size();
+  std::string text = joined(c.scenes, ", ") + " at " + listed(c.triangles, count_text) + " triangles, " + listed(c.lights, count_text) +
+                     " lights, " + listed(c.sizes, [](Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }) + ", " +
+                     joined(c.variants, ", ") + " (" + std::to_string(cases) + " cases)";
+  if (c.processes != d.processes)
+    text += ", " + std::to_string(c.processes) + " processes of " + std::to_string(c.rounds) + " rounds, " + std::to_string(c.frames) +
+            " frames a case each";
+  if (c.cpus != d.cpus) text += ", CPUs " + c.cpus;
+  if (c.draw != d.draw) text += ", " + to_string(c.draw) + " draws";
+  return text;
+}
+
+std::string preset_help() {
+  std::vector<std::string> lines;
+  for (const Preset& p : presets()) {
+    SweepConfig c;
+    c.variants = kLectureVariants;
+    p.apply(c);
+    lines.push_back(p.name + ": " + (p.purpose.empty() ? "" : p.purpose + ", ") + describe(c));
+  }
+  return joined(lines, "; ");
 }
 
 // One option of `run`: its name, its value's placeholder (empty: a flag), its help line, and what it sets.
@@ -100,14 +144,16 @@ void parse_shard(SweepConfig& c, const std::string& option, const std::string& v
     throw InputError(option + ": '" + v + "': needs 1 <= I <= N");
 }
 
-std::vector<RunOption> make_run_options() {
+// run's options, in the help's order: a data table.
+std::vector<RunOption> make_run_options() {  // NOLINT(readability-function-size)
   using C = SweepConfig;
   using S = const std::string&;
-  std::vector<std::string> preset_lines, variant_names;
-  for (const Preset& p : presets()) preset_lines.push_back(p.name + ": " + p.summary);
+  std::vector<std::string> variant_names;
   for (const auto& v : variant_registry()) variant_names.push_back(v.name);
+  const SweepConfig d;  // the defaults each help line states
+  auto number = [](double v) { return format_number(v); };
   return {
-      {"--preset", "NAME", joined(preset_lines, "; "), [](C&, S, S) {}},  // applied first, before the others
+      {"--preset", "NAME", preset_help() + " (default: default)", [](C&, S, S) {}},  // applied first, before the others
       {"--scene", "LIST", "built-in scenes (" + joined(builtin_scene_names(), ", ") + "), scene files (.json) or OBJ files",
        [](C& c, S o, S v) { c.scenes = parse_name_list(o, v); }},
       {"--variants", "LIST",
@@ -120,17 +166,20 @@ std::vector<RunOption> make_run_options() {
       {"--lights", "LIST", "point lights, 1 to 1024, e.g. 1,8,64 or 1..1024x4 (default: a scene file's `lights.count`, else the preset's)",
        [](C& c, S o, S v) { c.lights = parse_count_list(o, v), c.lights_given = true; }},
       {"--size", "LIST", "WIDTHxHEIGHT, e.g. 640x360,1280x720", [](C& c, S o, S v) { c.sizes = parse_size_list(o, v); }},
-      {"--frames", "N", "measured frames per case and process, at least (default 20)",
+      {"--frames", "N", "measured frames per case and process, at least (default " + std::to_string(d.frames) + ")",
        [](C& c, S o, S v) { c.frames = parse_count(o, v); }},
-      {"--min-time", "S", "measured seconds per case and process, at least (default 0.5)",
+      {"--min-time", "S", "measured seconds per case and process, at least (default " + number(d.min_time_s) + ")",
        [](C& c, S o, S v) { c.min_time_s = parse_number(o, v); }},
-      {"--max-time", "S", "cap on measured seconds per case and process (default 10)",
+      {"--max-time", "S", "cap on measured seconds per case and process (default " + number(d.max_time_s) + ")",
        [](C& c, S o, S v) { c.max_time_s = parse_number(o, v); }},
-      {"--warmup", "N", "unmeasured frames per case and round (default 3)", [](C& c, S o, S v) { c.warmup = parse_count(o, v); }},
-      {"--rounds", "N", "interleaved rounds per process (default 3)", [](C& c, S o, S v) { c.rounds = parse_count(o, v); }},
+      {"--warmup", "N", "unmeasured frames per case and round (default " + std::to_string(d.warmup) + ")",
+       [](C& c, S o, S v) { c.warmup = parse_count(o, v); }},
+      {"--rounds", "N", "interleaved rounds per process (default " + std::to_string(d.rounds) + ")",
+       [](C& c, S o, S v) { c.rounds = parse_count(o, v); }},
       {"--processes", "N",
        "fresh processes, one after the other, each measuring every case in its rounds: the independent samples compare tests "
-       "(default 1; ci: 20)",
+       "(default " +
+           std::to_string(d.processes) + "; the presets' counts are under --preset)",
        [](C& c, S o, S v) { c.processes = parse_count(o, v), c.processes_given = true; }},
       {"--cpus", "LIST",
        "all (default), last (the highest-numbered CPU this process may use; ci) or a list such as 1 or 0,2-3. llvmpipe sizes its "
@@ -154,11 +203,13 @@ std::vector<RunOption> make_run_options() {
        [](C& c, S, S) { c.resume = true; }},
       {"--process", "K", "measure only process K of --processes into --out (what --processes and shadebench ab run)",
        [](C& c, S o, S v) { c.only_process = parse_count(o, v), c.only_process_given = true; }},
-      {"--shard", "I/N", "run a deterministic 1/N of the cases (an approximation with its exact sibling); join the shards with merge",
+      {"--shard", "I/N",
+       "run a deterministic 1/N of the cases, in groups (a case with the approximations of it, which are measured against it); join "
+       "the shards with merge",
        parse_shard},
-      {"--ref-spp", "N", "reference supersampling: N x N stratified samples per pixel (default 1)",
+      {"--ref-spp", "N", "reference supersampling: N x N stratified samples per pixel (default " + std::to_string(d.ref_spp) + ")",
        [](C& c, S o, S v) { c.ref_spp = parse_count(o, v); }},
-      {"--ref-cache", "DIR", "where references are cached (default results/.cache/reference; none: off)",
+      {"--ref-cache", "DIR", "where references are cached (default " + d.ref_cache_dir + "; none: off)",
        [](C& c, S, S v) { c.ref_cache_dir = v == "none" ? "" : v; }},
       {"--no-error", "", "no reference and no image metrics (the scored frame is still saved)", [](C& c, S, S) { c.score = false; }},
       {"--no-timing", "", "no timed frames", [](C& c, S, S) { c.time = false; }},
@@ -170,7 +221,8 @@ std::vector<RunOption> make_run_options() {
          for (const auto& name : parse_name_list(o, v)) c.specializations.push_back(parse_specialization(name));
        }},
       {"--lightmap-density", "LIST",
-       "texels per world unit of the lightmap's atlas (default 16); a sweep axis of the variants that bake (lightmap_density column)",
+       "texels per world unit of the lightmap's atlas (default " + listed(d.lightmap_densities, number) +
+           "); a sweep axis of the variants that bake (lightmap_density column)",
        [](C& c, S o, S v) { c.lightmap_densities = density_list(o, v); }},
       {"--quiet", "", "no progress line", [](C& c, S, S) { c.quiet = true; }},
   };
@@ -293,13 +345,9 @@ std::string run_usage() {
   };
   for (const RunOption& o : run_options()) text += line(std::string(o.name) + (*o.value ? std::string(" ") + o.value : ""), o.help);
   text += "The render switches (run-wide; meta.json's config records them):\n";
-  for (const RenderSwitchInfo& s : render_switch_table()) {
-    if (s.flag())
-      text += line(std::string("--no-") + s.option, s.help);
-    else
-      text += line(std::string("--") + s.option + " " + s.off_value + "|" + s.on_value,
-                   std::string(s.help) + " (default " + (s.on_by_default ? s.on_value : s.off_value) + ")");
-  }
+  for (const RenderSwitchInfo& s : render_switch_table())
+    text += line(switch_usage(s),
+                 s.flag() ? std::string(s.help) : std::string(s.help) + " (default " + (s.on_by_default ? s.on_value : s.off_value) + ")");
   return text + "Lists are comma-separated; explicit options override the preset's values; --option=value works too.\n";
 }
 

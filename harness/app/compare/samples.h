@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/app/run_folder/run_folder.h"
+#include "harness/app/records/run.h"
 
 namespace shadebench {
 

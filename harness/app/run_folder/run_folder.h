@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/app/run_folder/case_result.h"
+#include "harness/app/records/run.h"
 
 namespace shadebench {
 
@@ -26,27 +26,6 @@ constexpr const char* kFramesFile = "frames.csv";
 constexpr const char* kCalibrationFile = "calibration.csv";
 constexpr const char* kImagesDir = "images";
 constexpr const char* kScenesDir = "scenes";
-
-struct RunFolder {
-  std::string dir;
-  nlohmann::json meta = nlohmann::json::object();
-  std::vector<CaseResult> cases;                           // in the order of the sweep
-  std::map<std::string, std::vector<FrameRecord>> frames;  // by case id
-  std::vector<FrameRecord> calibration;
-
-  const CaseResult* find(const std::string& id) const;
-  std::string renderer() const;  // GL_RENDERER / GL_VERSION
-  // How many CPUs the run could use (meta.json cpu.affinity): llvmpipe sizes its threads by it, so runs
-  // with different counts measured different work. 0 when unknown.
-  int cpu_count() const;
-  // The processes that finished (meta.json processes[].end, and their frames written), and how many
-  // the run has in all.
-  std::set<uint32_t> finished_processes() const;
-  size_t planned_processes() const;
-  // Drops the frames (of the cases and the calibration) of process `p`: an interrupted process is
-  // measured again from its start.
-  void drop_process(uint32_t p);
-};
 
 bool holds_run(const std::string& dir);  // a meta.json is there
 // Throws InputError naming the file, row and column: a missing or malformed file, or a folder of

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "harness/app/run_folder/case_result.h"
+#include "harness/app/records/case_result.h"
 #include "harness/app/sweep/geometry_cache.h"
 #include "harness/core/blob_cache.h"
 #include "harness/gl/shader_program.h"

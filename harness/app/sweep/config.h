@@ -40,7 +40,7 @@ struct SweepConfig {
   Backend backend = Backend::Egl;
   DrawChoice draw = DrawChoice::Auto;
   bool score = true, time = true;           // --no-error, --no-timing
-  size_t shard_index = 1, shard_count = 1;  // --shard I/N: the cases with index % N == I - 1
+  size_t shard_index = 1, shard_count = 1;  // --shard I/N: the groups of cases with number % N == I - 1 (plan.cpp)
   std::string cpus = "all";
   std::vector<int> pinned_cpus;  // what `cpus` resolved to here (empty: the mask is left alone)
   size_t ref_spp = 1;            // N x N stratified samples per reference pixel

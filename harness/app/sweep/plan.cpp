@@ -27,13 +27,24 @@ size_t available_memory_bytes() {
   return 0;
 }
 
-// A deterministic slice, the same on every machine: case i goes to shard i % count, an approximation to
-// its exact sibling's, so that each shard measures the pairs its ratios need.
+// A deterministic slice, the same on every machine: the cases in groups (a case, and every
+// approximation whose exact sibling it is), numbered in plan order, group g to shard g % count, so that
+// each shard measures the pairs its ratios need and the shards stay about equal.
 std::vector<PlannedCase> shard_of(const std::vector<PlannedCase>& cases, size_t index, size_t count) {
   const std::vector<std::optional<size_t>> siblings = exact_siblings(cases);
+  std::vector<size_t> group(cases.size());
+  size_t groups = 0;
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (!siblings[i]) group[i] = groups++;
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (siblings[i]) group[i] = group[*siblings[i]];
   std::vector<PlannedCase> kept;
   for (size_t i = 0; i < cases.size(); ++i)
-    if (siblings[i].value_or(i) % count == index - 1) kept.push_back(cases[i]);
+    if (group[i] % count == index - 1) kept.push_back(cases[i]);
+  if (kept.empty())
+    throw InputError("--shard: " + std::to_string(index) + "/" + std::to_string(count) + ": the sweep has " + std::to_string(groups) +
+                     " groups of cases (a case with the approximations of it), too few for shard " + std::to_string(index) +
+                     " to hold one (use at most " + std::to_string(groups) + " shards)");
   return kept;
 }
 

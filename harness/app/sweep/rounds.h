@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/app/run_folder/case_result.h"
+#include "harness/app/records/case_result.h"
 #include "harness/app/sweep/case_setup.h"
 #include "harness/app/sweep/config.h"
 #include "harness/gl/calibration.h"

@@ -235,12 +235,10 @@ class ProcessRun {
     rows_.assign(n, std::nullopt), on_disk_.assign(n, std::nullopt), prepared_.resize(n);
     for (size_t i = 0; i < n; ++i)
       if (const CaseResult* kept = run_.find(plan_.cases[i].id)) rows_[i] = on_disk_[i] = *kept;
-    for (size_t i = 0; i < n; ++i)
-      if (plan_.siblings[i] && !rows_[i]) ++waited_for_[*plan_.siblings[i]];
+    for (size_t i = 0; i < n; ++i)  // without references (--no-error) there is no comparison to wait for
+      if (plan_.siblings[i] && !rows_[i] && config_.score) ++waited_for_[*plan_.siblings[i]];
     progress_ = std::make_unique<Progress>(n * (1 + (config_.time ? config_.rounds : 0)), !config_.quiet);
     for (size_t i = 0; i < n; ++i) set_up_case(i);
-    for (auto& [i, images] : waiting_) written(i);  // their siblings never scored: no share to give
-    waiting_.clear();
     run_.cases = collect(rows_);  // every planned case has its row now, in plan order
   }
 
@@ -284,7 +282,7 @@ class ProcessRun {
   // An approximation waits for its sibling's frame (in whatever order --variants gave them), and a
   // sibling's frame is kept only while an approximation still waits for it.
   void after_scoring(size_t i, std::optional<ScoredImages> scored) {
-    const std::optional<size_t> sibling = plan_.siblings[i];
+    const std::optional<size_t> sibling = config_.score ? plan_.siblings[i] : std::nullopt;
     if (scored && sibling) {
       waiting_.emplace(i, std::move(*scored));
       if (rows_[*sibling]) sibling_ready(i);
@@ -306,16 +304,18 @@ class ProcessRun {
     if (rows_[sibling]->status == CaseStatus::Ok && rows_[i]->status == CaseStatus::Ok) compare_with_sibling(i, sibling, images->second);
     waiting_.erase(images);
     release(sibling);
-    written(i);
+    // A failed sibling is set up again by the next process if this one is interrupted: its
+    // approximation's row waits for this process's end too, so that it is then scored beside it.
+    if (rows_[sibling]->status != CaseStatus::Failed) written(i);
   }
 
   // The sibling's frame from memory, or from the run folder where an earlier process scored it.
   void compare_with_sibling(size_t i, size_t sibling, const ScoredImages& images) {
     try {
       auto frame = sibling_frames_.find(sibling);
-      const ImageRgbaF color =
-          frame != sibling_frames_.end() ? frame->second : load_image_rgba(path_inside(images_dir(), plan_.cases[sibling].id + ".exr"));
-      score_against_sibling(plan_.cases[i].id, images, color, images_dir(), *rows_[i]);
+      ImageRgbaF from_disk;
+      if (frame == sibling_frames_.end()) from_disk = load_image_rgba(path_inside(images_dir(), plan_.cases[sibling].id + ".exr"));
+      score_against_sibling(plan_.cases[i].id, images, frame != sibling_frames_.end() ? frame->second : from_disk, images_dir(), *rows_[i]);
     } catch (const WriteError&) {
       throw;
     } catch (const std::exception& e) {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "harness/app/run_folder/case_result.h"
+#include "harness/app/records/case_result.h"
 #include "harness/app/sweep/case_setup.h"
 #include "harness/core/reference/reference_cache.h"
 
