@@ -123,5 +123,20 @@ TEST(Layout, NoModuleCycles) {
     if (state[m] == 0) visit(m);
 }
 
+// Writers write, the gate judges: the run folder (its files) and compare (its judgement) each read a
+// run's records (harness/app/records) and neither includes the other.
+TEST(Layout, TheStoreAndTheGateKnowOnlyTheRecords) {
+  const std::pair<std::string, std::string> apart[] = {{"harness/app/run_folder", "harness/app/compare"},
+                                                       {"harness/app/compare", "harness/app/run_folder"}};
+  size_t checked = 0;
+  for (const auto& [file, s] : sources())
+    for (const auto& [from, to] : apart)
+      if (fs::path(file).parent_path().generic_string() == from) {
+        ++checked;
+        for (const auto& inc : s.project) EXPECT_NE(fs::path(inc).parent_path().generic_string(), to) << file << " includes " << inc;
+      }
+  EXPECT_GE(checked, 6u);
+}
+
 }  // namespace
 }  // namespace shadebench
