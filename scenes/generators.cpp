@@ -9,6 +9,13 @@
 #include "scenes/mesh_charts.h"
 
 namespace shadebench {
+
+// Each in its own file (scenes/NAME.cpp).
+Generator make_spheres_generator();
+Generator make_field_generator();
+Generator make_room_generator();
+Generator make_mesh_generator();
+
 namespace {
 const std::vector<Generator>& registry() {
   static const std::vector<Generator> generators = {

@@ -1,6 +1,6 @@
 #pragma once
 // Scene generators: each turns a SceneSpec and a triangle budget into objects and a camera.
-// Adding a generator is one .cpp file with a make_*_generator() function and one line in generators.cpp.
+// Adding a generator is one .cpp file with a make_*_generator() function, declared and listed in generators.cpp.
 #include <string>
 #include <vector>
 
@@ -28,11 +28,6 @@ struct Generator {
 
 const Generator* find_generator(const std::string& name);
 std::vector<std::string> generator_names();
-
-Generator make_spheres_generator();
-Generator make_field_generator();
-Generator make_room_generator();
-Generator make_mesh_generator();
 
 // A plain material: Ma = Md = `colour`, Ms = `specular` grey, shininess `s` (no albedo).
 Material plain_material(glm::vec3 colour, float specular, float shininess);

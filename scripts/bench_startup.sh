@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What a process pays before its first case, and what the tests cost (docs/benchmarks.md, "What a
 # process pays before its first case"): loading each image library (dlopen in 5 fresh processes each,
-# interleaved), a one-case run (hyperfine, 10 runs), and the test suite (ctest -j2, 3 times, each from a
-# fresh shared run folder).
+# interleaved), a one-case run (hyperfine, 10 runs), and the test suite (ctest -j2, each from a fresh
+# shared run folder: 3 times from an empty Mesa shader cache, as on a new machine, then 3 times warm).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh >/dev/null
@@ -24,8 +24,12 @@ hyperfine --style basic --warmup 1 --runs 10 --prepare "rm -rf $out/run" \
   "build/shadebench run --scene spheres --triangles 1e3 --lights 1 --size 64x36 --variants pixel --no-timing --quiet --ref-cache none --out $out/run" \
   2>&1 | grep -E "Time|Range"
 rm -rf "$out"
-echo "ctest -j2, 3 runs:"
-for i in 1 2 3; do
-  rm -rf build/test-runs
-  (cd build && /usr/bin/time -f "  %e s wall, %U s user, %S s system" ctest -j2 2>&1 >/dev/null | tail -1)
+for cache in fresh warm; do
+  echo "ctest -j2, 3 runs, Mesa's shader cache $cache:"
+  for i in 1 2 3; do
+    rm -rf build/test-runs
+    env=()
+    [ "$cache" = fresh ] && env=(env "MESA_SHADER_CACHE_DIR=$(mktemp -d)")
+    (cd build && "${env[@]}" /usr/bin/time -f "  %e s wall, %U s user, %S s system" ctest -j2 2>&1 >/dev/null | tail -1)
+  done
 done
