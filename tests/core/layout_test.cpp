@@ -69,58 +69,49 @@ TEST(Layout, TheCoreKnowsNoGl) {
           if (inc.rfind(gl, 0) == 0 && file != "harness/core/image_io_oiio.cpp") ADD_FAILURE() << file << " includes <" << inc << ">";
 }
 
-TEST(Layout, NoIncludeCycles) {
-  const auto all = sources();
+using Graph = std::map<std::string, std::set<std::string>>;  // a node -> the nodes it needs
+
+// Every cycle a depth-first walk of `g` meets, each as "a -> b -> a".
+std::vector<std::string> cycles(const Graph& g) {
   std::map<std::string, int> state;  // 1 on the path, 2 done
-  std::vector<std::string> path;
-  std::function<void(const std::string&)> visit = [&](const std::string& f) {
-    state[f] = 1;
-    path.push_back(f);
-    for (const auto& inc : all.at(f).project) {
-      if (!all.count(inc)) continue;
-      if (state[inc] == 1) {
-        std::string cycle;
-        for (auto it = std::find(path.begin(), path.end(), inc); it != path.end(); ++it) cycle += *it + " -> ";
-        ADD_FAILURE() << "include cycle: " << cycle << inc;
-      } else if (state[inc] == 0) {
-        visit(inc);
+  std::vector<std::string> path, found;
+  std::function<void(const std::string&)> visit = [&](const std::string& n) {
+    state[n] = 1;
+    path.push_back(n);
+    if (auto it = g.find(n); it != g.end())
+      for (const auto& next : it->second) {
+        if (state[next] == 1) {
+          std::string cycle;
+          for (auto p = std::find(path.begin(), path.end(), next); p != path.end(); ++p) cycle += *p + " -> ";
+          found.push_back(cycle + next);
+        } else if (state[next] == 0) {
+          visit(next);
+        }
       }
-    }
     path.pop_back();
-    state[f] = 2;
+    state[n] = 2;
   };
-  for (const auto& [f, s] : all)
-    if (state[f] == 0) visit(f);
+  for (const auto& [n, needs] : g)
+    if (state[n] == 0) visit(n);
+  return found;
+}
+
+TEST(Layout, NoIncludeCycles) {
+  Graph includes;
+  for (const auto& [file, s] : sources()) includes[file].insert(s.project.begin(), s.project.end());
+  for (const auto& c : cycles(includes)) ADD_FAILURE() << "include cycle: " << c;
 }
 
 // A module is a folder (harness/app/compare, variants/common, ...): the folders, too, depend one way, so
 // that no two modules need each other (file by file, such a cycle can pass the test above unseen).
 TEST(Layout, NoModuleCycles) {
-  std::map<std::string, std::set<std::string>> needs;  // module -> the other modules it includes from
+  Graph needs;  // module -> the other modules it includes from
   auto module_of = [](const std::string& path) { return fs::path(path).parent_path().generic_string(); };
   for (const auto& [file, s] : sources())
     for (const auto& inc : s.project)
       if (module_of(inc) != module_of(file)) needs[module_of(file)].insert(module_of(inc));
   ASSERT_GT(needs.size(), 8u);
-  std::map<std::string, int> state;  // 1 on the path, 2 done
-  std::vector<std::string> path;
-  std::function<void(const std::string&)> visit = [&](const std::string& m) {
-    state[m] = 1;
-    path.push_back(m);
-    for (const auto& next : needs[m]) {
-      if (state[next] == 1) {
-        std::string cycle;
-        for (auto it = std::find(path.begin(), path.end(), next); it != path.end(); ++it) cycle += *it + " -> ";
-        ADD_FAILURE() << "module cycle: " << cycle << next;
-      } else if (state[next] == 0) {
-        visit(next);
-      }
-    }
-    path.pop_back();
-    state[m] = 2;
-  };
-  for (const auto& [m, s] : needs)
-    if (state[m] == 0) visit(m);
+  for (const auto& c : cycles(needs)) ADD_FAILURE() << "module cycle: " << c;
 }
 
 // Writers write, the gate judges: the run folder (its files) and compare (its judgement) each read a
