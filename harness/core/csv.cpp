@@ -101,4 +101,14 @@ std::string format_number(double v) {
   return std::string(buf, res.ptr);
 }
 
+std::string short_number(double v) {
+  char buf[32];
+  const double e = v > 0 ? std::floor(std::log10(v) + 1e-9) : 0.0, m = v > 0 ? std::round(v / std::pow(10.0, e)) : 0.0;
+  if (v > 0 && std::abs(e) >= 3 && m >= 1 && m <= 9 && v == m * std::pow(10.0, e))
+    std::snprintf(buf, sizeof buf, "%de%d", static_cast<int>(m), static_cast<int>(e));
+  else
+    std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace shadebench

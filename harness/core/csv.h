@@ -38,5 +38,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source);
 
 // Number formatting for CSV cells: shortest round-trip form for doubles, `inf`/`-inf`/`nan` spelled out.
 std::string format_number(double v);
+// For people: m x 10^e with a one-digit m and |e| >= 3 as "me" + e (1e6, 2e3, 1e-6), as the options take
+// counts; anything else as %g.
+std::string short_number(double v);
 
 }  // namespace shadebench

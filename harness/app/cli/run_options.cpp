@@ -63,14 +63,6 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
   return out;
 }
 
-// 1000000 as 1e6, 2000 as 2000: the spelling the options take.
-std::string count_text(size_t v) {
-  int e = 0;
-  size_t m = v;
-  while (m >= 10 && m % 10 == 0) m /= 10, ++e;
-  return e >= 3 && m < 10 ? std::to_string(m) + "e" + std::to_string(e) : std::to_string(v);
-}
-
 template <class T, class F>
 std::string listed(const std::vector<T>& values, F text) {
   std::vector<std::string> out;
@@ -82,8 +74,9 @@ std::string listed(const std::vector<T>& values, F text) {
 // simple, vertex (8 cases)", and how it measures where that is not the default's.
 std::string describe(const SweepConfig& c) {
   const SweepConfig d;
+  auto short_count = [](size_t v) { return short_number(static_cast<double>(v)); };
   const size_t cases = c.scenes.size() * c.triangles.size() * c.lights.size() * c.sizes.size() * c.variants.size();
-  std::string text = joined(c.scenes, ", ") + " at " + listed(c.triangles, count_text) + " triangles, " + listed(c.lights, count_text) +
+  std::string text = joined(c.scenes, ", ") + " at " + listed(c.triangles, short_count) + " triangles, " + listed(c.lights, short_count) +
                      " lights, " + listed(c.sizes, [](Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }) + ", " +
                      joined(c.variants, ", ") + " (" + std::to_string(cases) + " cases)";
   if (c.processes != d.processes)

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "harness/core/csv.h"
+
 namespace shadebench {
 namespace {
 using nlohmann::json;
@@ -44,17 +46,6 @@ json placed(json s, double offset, double scale) {
     l["attenuation"][2] = l["attenuation"][2].get<double>() / (scale * scale);
   }
   return s;
-}
-
-// 1e-06 as "1e-6", 1000 as "1e3", 0.001 as "1e-3"; others as %g.
-std::string number_text(double v) {
-  char buf[32];
-  const double e = v > 0 ? std::round(std::log10(v)) : 0.0;
-  if (v > 0 && std::abs(e) >= 3 && v == std::pow(10.0, e))
-    std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(e));
-  else
-    std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 // A gently curved 24 x 24 grid (y = 0.3 sin x cos z) whose every fifth vertex has a zero normal, plus
@@ -142,14 +133,14 @@ void add_shininess(SettingList& settings, const json& base) {
     json x = base;
     x["params"]["sphere_material"]["shininess"] = s;
     x["params"]["ground_material"] = {{"specular", 0.5}, {"shininess", s}};
-    settings.add("shininess-" + number_text(s), "shininess", number_text(s), x);
+    settings.add("shininess-" + short_number(s), "shininess", short_number(s), x);
   }
   for (double s : {1e-3, 1e4}) {  // specular alone, so that diffuse light does not dilute its error
     json x = base;
     x["params"]["sphere_material"] = {{"ambient", 0}, {"diffuse", 0}, {"specular", 1}, {"shininess", s}};
     x["params"]["ground_material"] = {{"ambient", 0}, {"diffuse", 0}, {"specular", 1}, {"shininess", s}};
     x["global_ambient"] = 0;
-    settings.add("specular-only-shininess-" + number_text(s), "shininess (specular only)", number_text(s), x);
+    settings.add("specular-only-shininess-" + short_number(s), "shininess (specular only)", short_number(s), x);
   }
   {
     StressSetting* st =
@@ -188,7 +179,7 @@ void add_light_positions(SettingList& settings, const json& base) {
     json x = base;
     first_light(x) = point_light({2.5, 5.0, 4.5}, {1.0, 0.05, 0.01}, intensity);
     x["global_ambient"] = 0;
-    settings.add("intensity-" + number_text(intensity), "light intensity", number_text(intensity), x);
+    settings.add("intensity-" + short_number(intensity), "light intensity", short_number(intensity), x);
   }
   for (int which = 0; which < 3; ++which)
     for (double k : {1e-30, 1e30}) {
@@ -197,8 +188,8 @@ void add_light_positions(SettingList& settings, const json& base) {
       att[which] = k;
       first_light(x)["attenuation"] = att;
       x["global_ambient"] = 0;
-      settings.add("k" + std::to_string(which) + "-" + number_text(k), "attenuation constant",
-                   "k" + std::to_string(which) + " = " + number_text(k), x);
+      settings.add("k" + std::to_string(which) + "-" + short_number(k), "attenuation constant",
+                   "k" + std::to_string(which) + " = " + short_number(k), x);
     }
 }
 
@@ -252,12 +243,12 @@ void add_normals(SettingList& settings, const json& base) {
 void add_placement(SettingList& settings, const json& base) {
   // The whole scene far from the origin and scaled; each far setting also without camera-relative positions.
   for (double d : {1e3, 1e5, 1e7}) {
-    settings.add("offset-" + number_text(d), "distance from the origin", number_text(d), placed(base, d, 1.0));
-    StressSetting* twin = settings.add("offset-" + number_text(d) + "-world", "distance from the origin (--no-camera-relative)",
-                                       number_text(d), placed(base, d, 1.0));
+    settings.add("offset-" + short_number(d), "distance from the origin", short_number(d), placed(base, d, 1.0));
+    StressSetting* twin = settings.add("offset-" + short_number(d) + "-world", "distance from the origin (--no-camera-relative)",
+                                       short_number(d), placed(base, d, 1.0));
     twin->camera_relative = false;
   }
-  for (double s : {1e-4, 1e4}) settings.add("scale-" + number_text(s), "scene scale", number_text(s), placed(base, 0.0, s));
+  for (double s : {1e-4, 1e4}) settings.add("scale-" + short_number(s), "scene scale", short_number(s), placed(base, 0.0, s));
   settings.add("offset-1e7-scale-1e-4", "distance from the origin", "1e7, scaled 1e-4", placed(base, 1e7, 1e-4));
 }
 
