@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_folder import RunFolder, num, write_text_atomic  # noqa: E402
+from run_folder import Folder, RunFolder, num  # noqa: E402
 import stress_report  # noqa: E402
 
 # Colours and markers by the variant's place in the registry (meta.json), so that plots of runs of one
@@ -55,8 +55,7 @@ def series_style(r):
 
 class Plots:
     def __init__(self, run, meta):
-        self.dir = os.path.join(run, "plots")
-        os.makedirs(self.dir, exist_ok=True)
+        self.folder = Folder(run).sub("plots", create=True)
         self.caption = f'{meta.get("gl", {}).get("renderer", "?")}, {meta.get("date", "?")}'
         self.files = []  # (title, png name, what it shows)
 
@@ -64,9 +63,7 @@ class Plots:
         fig.text(0.5, 0.005, self.caption, ha="center", fontsize=8, color="#555555")
         fig.tight_layout(rect=(0, 0.03, 1, 1))
         for ext in ("png", "svg"):
-            tmp = os.path.join(self.dir, f"{name}.tmp.{ext}")
-            fig.savefig(tmp, dpi=100)
-            os.replace(tmp, os.path.join(self.dir, f"{name}.{ext}"))
+            self.folder.write_figure(fig, f"{name}.{ext}", dpi=100)
         plt.close(fig)
         self.files.append((title, f"plots/{name}.png", text))
 
@@ -371,9 +368,8 @@ over R, G, B, viridis from 0 to 0.1.</p>
 <pre>{html.escape(json.dumps(env, indent=2))}</pre>
 </body></html>
 """
-    out = os.path.join(run, "report.html")
-    write_text_atomic(out, body)
-    print(out)
+    Folder(run).write_text("report.html", body)
+    print(os.path.join(run, "report.html"))
 
 
 if __name__ == "__main__":

@@ -2,42 +2,111 @@
 checked against the schema this version writes (docs/results.md; harness/app/run_folder/run_folder.h
 is the writer). Cells stay strings; num() reads a number or None."""
 import csv
+import io
 import json
 import math
 import os
+import secrets
 import sys
 from collections import defaultdict
 
 SCHEMA = 8  # harness/app/run_folder/run_folder.h, kRunSchema
 
 
+def refuse(message):
+    """Bad input: one line on stderr, exit status 2 (as the harness does)."""
+    print(message, file=sys.stderr)
+    sys.exit(2)
+
+
+class Folder:
+    """A folder held open by descriptor, as harness/core/folder.h holds one: every entry is opened
+    relative to it without following a link (dir_fd, O_NOFOLLOW), a write goes to an exclusive temporary
+    renamed over its target, so a link planted inside never leads a read or a write outside."""
+
+    def __init__(self, path, create=False, parent=None):
+        self.path = path if parent is None else os.path.join(parent.path, path)
+        flags = os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC
+        try:
+            if parent is None:
+                if create:
+                    os.makedirs(path, exist_ok=True)
+                self.fd = os.open(path, flags)
+            else:
+                if create:
+                    try:
+                        os.mkdir(path, dir_fd=parent.fd)
+                    except FileExistsError:
+                        pass
+                self.fd = os.open(path, flags | os.O_NOFOLLOW, dir_fd=parent.fd)
+        except OSError as e:
+            if parent is not None and os.path.islink(self.path):
+                refuse(f"{self.path}: is a symbolic link (a run folder holds data, never a path to follow)")
+            refuse(f"{self.path}: cannot open the folder ({e.strerror})")
+
+    def sub(self, name, create=False):
+        return Folder(name, create, self)
+
+    def refuse_links(self):
+        for name in os.listdir(self.fd):
+            if os.path.islink(os.path.join(self.path, name)):
+                refuse(f"{os.path.join(self.path, name)}: is a symbolic link (a run folder holds data, never a path to follow)")
+
+    def open_text(self, name):
+        try:
+            fd = os.open(name, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC, dir_fd=self.fd)
+        except OSError as e:
+            raise OSError(e.errno, f"{os.path.join(self.path, name)}: {e.strerror}") from None
+        return os.fdopen(fd, newline="")
+
+    def write_bytes(self, name, data):
+        tmp = f".{name}.tmp-{secrets.token_hex(6)}{os.path.splitext(name)[1]}"
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC, 0o666, dir_fd=self.fd)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+            os.replace(tmp, name, src_dir_fd=self.fd, dst_dir_fd=self.fd)
+        except BaseException:
+            try:
+                os.unlink(tmp, dir_fd=self.fd)
+            except OSError:
+                pass
+            raise
+
+    def write_text(self, name, text):
+        self.write_bytes(name, text.encode())
+
+    def write_figure(self, fig, name, **kwargs):
+        buf = io.BytesIO()
+        fig.savefig(buf, format=os.path.splitext(name)[1][1:], **kwargs)
+        self.write_bytes(name, buf.getvalue())
+
+
 class RunFolder:
     def __init__(self, path):
         self.path = path
+        folder = Folder(path)
+        folder.refuse_links()
+        for sub in ("images", "scenes", "plots"):
+            if os.path.isdir(os.path.join(path, sub)) and not os.path.islink(os.path.join(path, sub)):
+                folder.sub(sub).refuse_links()
         try:
-            self.meta = json.load(open(os.path.join(path, "meta.json")))
+            self.meta = json.load(folder.open_text("meta.json"))
             if self.meta.get("schema") != SCHEMA:
-                sys.exit(f"{path}: run folder schema {self.meta.get('schema', 'none (older)')}, "
+                refuse(f"{path}: run folder schema {self.meta.get('schema', 'none (older)')}, "
                          f"these scripts read schema {SCHEMA}: run it again with this version")
-            self.cases = list(csv.DictReader(open(os.path.join(path, "results.csv"))))
+            self.cases = list(csv.DictReader(folder.open_text("results.csv")))
             self.frames = defaultdict(list)  # case -> frame rows
-            for f in csv.DictReader(open(os.path.join(path, "frames.csv"))):
+            for f in csv.DictReader(folder.open_text("frames.csv")):
                 self.frames[f["case"]].append(f)
-            self.calibration = list(csv.DictReader(open(os.path.join(path, "calibration.csv"))))
+            self.calibration = list(csv.DictReader(folder.open_text("calibration.csv")))
         except (OSError, json.JSONDecodeError, csv.Error, KeyError) as e:
-            sys.exit(f"{path}: not a readable run folder ({e})")
+            refuse(f"{path}: not a readable run folder ({e})")
 
     def variants(self):
         """The variants in the registry's order (meta.json), then any others the cases name."""
         names = [v["name"] for v in self.meta.get("variants", [])]
         return names + [c["variant"] for c in self.cases if c["variant"] not in names]
-
-
-def write_text_atomic(path, text):
-    """Writes text under a temporary name beside path, then renames it into place."""
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
 
 
 def num(row, col):

@@ -11,7 +11,7 @@ from collections import OrderedDict
 import matplotlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_folder import write_text_atomic  # noqa: E402
+from run_folder import Folder, refuse  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -20,12 +20,14 @@ from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
 
 def read(stress_dir):
     try:
-        rows = list(csv.DictReader(open(os.path.join(stress_dir, "stress.csv"))))
-        meta = json.load(open(os.path.join(stress_dir, "meta.json")))
+        folder = Folder(stress_dir)
+        folder.refuse_links()
+        rows = list(csv.DictReader(folder.open_text("stress.csv")))
+        meta = json.load(folder.open_text("meta.json"))
     except (OSError, json.JSONDecodeError, csv.Error) as e:
-        sys.exit(f"{stress_dir}: not a readable stress folder ({e})")
+        refuse(f"{stress_dir}: not a readable stress folder ({e})")
     if not rows or "ratio" not in rows[0]:
-        sys.exit(f"{stress_dir}: stress.csv has no ratio column (written by another version?)")
+        refuse(f"{stress_dir}: stress.csv has no ratio column (written by another version?)")
     return rows, meta
 
 
@@ -37,7 +39,7 @@ def ratio(row):
     return v if math.isfinite(v) else float("inf")
 
 
-def plot_grid(rows, meta, path):
+def plot_grid(rows, meta, folder, name):
     """Rows: settings; columns: variants; colour: log10(error / bound), green below 1, red above."""
     settings = list(OrderedDict.fromkeys(r["setting"] for r in rows))
     variants = list(OrderedDict.fromkeys(r["variant"] for r in rows))
@@ -67,17 +69,14 @@ def plot_grid(rows, meta, path):
     fig.text(0.5, 0.003, f'{meta.get("gl", {}).get("renderer", "?")}, {meta.get("date", "?")}', ha="center", fontsize=7, color="#555555")
     fig.tight_layout(rect=(0, 0.02, 1, 1))
     for ext in ("png", "svg"):
-        tmp = f"{path}.tmp.{ext}"
-        fig.savefig(tmp, dpi=100)
-        os.replace(tmp, f"{path}.{ext}")
+        folder.write_figure(fig, f"{name}.{ext}", dpi=100)
     plt.close(fig)
 
 
 def section(stress_dir, report_dir):
     """HTML for the report in report_dir; its plot goes to report_dir/plots/stress_grid.{png,svg}."""
     rows, meta = read(stress_dir)
-    os.makedirs(os.path.join(report_dir, "plots"), exist_ok=True)
-    plot_grid(rows, meta, os.path.join(report_dir, "plots", "stress_grid"))
+    plot_grid(rows, meta, Folder(report_dir).sub("plots", create=True), "stress_grid")
     gated = [r for r in rows if r["camera_relative"] == "1" and r["status"] != "skipped"]
     failed = [r for r in gated if r["status"] == "fail"]
     worst = max((r for r in gated if ratio(r) is not None), key=ratio, default=None)
@@ -121,9 +120,8 @@ td, th {{ border: 1px solid #ccc; padding: 2px 6px; text-align: right; }} figure
 {section(d, d)}
 </body></html>
 """
-    out = os.path.join(d, "report.html")
-    write_text_atomic(out, body)
-    print(out)
+    Folder(d).write_text("report.html", body)
+    print(os.path.join(d, "report.html"))
 
 
 if __name__ == "__main__":

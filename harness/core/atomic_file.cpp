@@ -5,11 +5,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <new>
 #include <stdexcept>
+
+#include "harness/core/folder.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
@@ -21,7 +24,12 @@ int create_temporary(const fs::path& p, std::string& tmp) {
   const std::string ext = p.extension().string();
   tmp = (p.parent_path() / ("." + p.filename().string() + kTemporaryMark + "XXXXXX" + ext)).string();
   const int fd = mkostemps(tmp.data(), static_cast<int>(ext.size()), O_CLOEXEC);
-  if (fd < 0) throw WriteError(p.string() + ": cannot create a temporary file beside it (" + std::strerror(errno) + ")");
+  if (fd < 0) {
+    const int error = errno;
+    struct stat st {};
+    if (stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw WriteError(shown_path(p.string()) + ": cannot write (a folder is there)");
+    throw WriteError(shown_path(p.string()) + ": cannot create a temporary file beside it (" + std::strerror(error) + ")");
+  }
   const mode_t mask = umask(0);
   umask(mask);
   fchmod(fd, 0666 & ~mask);  // mkstemps makes 0600; the result should read like any other output file
@@ -34,20 +42,13 @@ bool is_temporary_name(const std::string& name) {
   return !name.empty() && name[0] == '.' && at != std::string::npos && name.size() >= at + 5 + 6;
 }
 
-size_t remove_temporaries(const std::string& dir) {
-  size_t removed = 0;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (is_temporary_name(entry.path().filename().string()) && fs::remove(entry.path(), ec)) ++removed;
-  return removed;
-}
-
 void write_via_temporary(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
   std::string tmp;
   close(create_temporary(fs::path(path), tmp));
   try {
     write(tmp);
-    fs::rename(tmp, path);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw WriteError(shown_path(path) + ": cannot write (" + (errno == EISDIR ? std::string("a folder is there") : std::strerror(errno)) + ")");
   } catch (const WriteError&) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -59,7 +60,7 @@ void write_via_temporary(const std::string& path, const std::function<void(const
   } catch (const std::exception& e) {
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw WriteError(e.what());
+    throw WriteError(shown_path(e.what()));
   }
 }
 
@@ -81,12 +82,12 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   std::error_code ec;
   if (error) {
     fs::remove(tmp, ec);
-    throw WriteError(path + ": cannot write (" + std::strerror(error) + ")");
+    throw WriteError(shown_path(path) + ": cannot write (" + std::strerror(error) + ")");
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = errno;
     fs::remove(tmp, ec);
-    throw WriteError(path + ": cannot write (" + ec.message() + ")");
+    throw WriteError(shown_path(path) + ": cannot write (" + (error == EISDIR ? std::string("a folder is there") : std::strerror(error)) + ")");
   }
 }
 

@@ -21,6 +21,4 @@ void write_file_atomic(const std::string& path, const std::string& content);
 void write_via_temporary(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 // Whether `name` (a file name, no folder) is one of these temporaries: ".NAME.tmp-XXXXXX.EXT".
 bool is_temporary_name(const std::string& name);
-// Removes the temporaries an interrupted writer left in `dir` (not recursive); how many.
-size_t remove_temporaries(const std::string& dir);
 }  // namespace shadebench

@@ -33,7 +33,9 @@ std::shared_ptr<const Blob> BlobCache::load(uint64_t key, const std::string& kin
   if (dir_.empty()) return nullptr;
   std::error_code ec;
   const std::string path = path_for(key, kind);
-  if (!std::filesystem::is_regular_file(path, ec)) return nullptr;  // a FIFO would block: a miss
+  // A regular file only, never through a link: a FIFO would block, a link leads outside. Either is a miss
+  // (and the entry stored after the bake replaces it, link and all).
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) return nullptr;
   std::ifstream in(path, std::ios::binary);
   Header h{};
   if (!in || !in.read(reinterpret_cast<char*>(&h), sizeof h)) return nullptr;

@@ -36,32 +36,36 @@ void require_regular_file(const std::string& path, uintmax_t max_bytes, const st
   check(path, st, max_bytes, what);
 }
 
+std::string read_open_file(int fd, const std::string& path, uintmax_t max_bytes, const std::string& what) {
+  struct stat st {};
+  if (fstat(fd, &st) != 0) throw InputError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
+  check(path, st, max_bytes, what);
+  std::string text(static_cast<size_t>(st.st_size), '\0');
+  size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
+    if (n == 0) break;  // shrank while read
+    got += static_cast<size_t>(n);
+  }
+  text.resize(got);
+  return text;
+}
+
 std::string read_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what) {
   require_regular_file(path, max_bytes, what);
   // O_NONBLOCK: if the path became a FIFO since the check, open returns at once and fstat refuses it.
   const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw InputError(path + ": cannot open the " + what + " (" + std::strerror(errno) + ")");
-  std::string text;
   try {
-    struct stat st {};
-    if (fstat(fd, &st) != 0) throw InputError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
-    check(path, st, max_bytes, what);
-    text.resize(static_cast<size_t>(st.st_size));
-    size_t got = 0;
-    while (got < text.size()) {
-      const ssize_t n = read(fd, text.data() + got, text.size() - got);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw InputError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
-      if (n == 0) break;  // shrank while read
-      got += static_cast<size_t>(n);
-    }
-    text.resize(got);
+    std::string text = read_open_file(fd, path, max_bytes, what);
+    close(fd);
+    return text;
   } catch (...) {
     close(fd);
     throw;
   }
-  close(fd);
-  return text;
 }
 
 }  // namespace shadebench

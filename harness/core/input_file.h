@@ -13,5 +13,7 @@ constexpr uintmax_t kMiB = uintmax_t{1} << 20;
 void require_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what);
 // Reads the whole file after the same checks, opened without blocking and checked again once open.
 std::string read_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what);
+// The whole of an open descriptor's file, after the same checks by fstat; `path` is the name to show.
+std::string read_open_file(int fd, const std::string& path, uintmax_t max_bytes, const std::string& what);
 
 }  // namespace shadebench

@@ -17,6 +17,7 @@
 #include "harness/app/run_folder/run_lock.h"
 #include "harness/app/sweep/processes.h"
 #include "harness/core/atomic_file.h"
+#include "harness/core/folder.h"
 #include "harness/core/input_error.h"
 
 namespace shadebench {
@@ -90,8 +91,11 @@ int run_ab(const std::vector<std::string>& args) {
   fs::create_directories(out, ec);
   if (ec) throw InputError("--out: cannot create '" + out + "': " + ec.message());
   lock_run_folder(out);  // one ab at a time in this folder
+  const auto folder = Folder::open(out);
+  folder->refuse_links();
   for (const auto& s : side)
-    if (fs::exists(fs::path(out) / s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
+    if (folder->has(s)) throw InputError("--out: '" + out + "' already holds an ab comparison (choose another --out)");
+  claim_run_folder(out);
 
   nlohmann::json ab = {{"a", side[0]},
                        {"b", side[1]},
@@ -100,8 +104,7 @@ int run_ab(const std::vector<std::string>& args) {
                        {"processes", config.processes},
                        {"date", utc_timestamp_iso()},
                        {"order", nlohmann::json::array()}};
-  const std::string ab_path = (fs::path(out) / kAbFile).string();
-  write_file_atomic(ab_path, ab.dump(2) + "\n");
+  folder->write(kAbFile, ab.dump(2) + "\n");
   const auto start = std::chrono::steady_clock::now();
   for (size_t k = 1; k <= config.processes; ++k) {
     const int order[2] = {k % 2 ? 0 : 1, k % 2 ? 1 : 0};  // A B, B A, A B, ...: neither build always runs second
@@ -115,7 +118,7 @@ int run_ab(const std::vector<std::string>& args) {
         throw InputError("ab: process " + std::to_string(k) + " of build " + side[s] + " (" + binary[s] + ") " +
                          (status > 128 ? "ended by signal " + std::to_string(status - 128) : "refused to run (exit 2, its message above)"));
       ab["order"].push_back(side[s] + std::to_string(k));
-      write_file_atomic(ab_path, ab.dump(2) + "\n");
+      folder->write(kAbFile, ab.dump(2) + "\n");
       if (!config.quiet)
         std::cerr << "ab: process " << k << "/" << config.processes << " " << side[s] << ": "
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
@@ -131,8 +134,8 @@ int run_ab(const std::vector<std::string>& args) {
   std::cout << text.str();
   std::cout << "ab: " << config.processes << " processes of each build in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; folder " << out << "\n";
-  write_file_atomic((fs::path(out) / "compare.txt").string(), text.str());
-  write_file_atomic((fs::path(out) / "compare.json").string(), comparison_json(c, a, b, o).dump(2) + "\n");
+  folder->write("compare.txt", text.str());
+  folder->write("compare.json", comparison_json(c, a, b, o).dump(2) + "\n");
   return c.exit_status();
 }
 

@@ -1,6 +1,8 @@
 #include "harness/app/cli/merge_command.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -11,29 +13,59 @@
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/atomic_file.h"
+#include "harness/core/folder.h"
 #include "harness/core/input_error.h"
 
 namespace shadebench {
 namespace fs = std::filesystem;
 
 std::string merge_usage() {
-  return "usage: shadebench merge OUT_DIR RUN_DIR...\n"
+  return "usage: shadebench merge [--partial] OUT_DIR RUN_DIR...\n"
          "  Joins shard run folders (shadebench run --shard I/N) into OUT_DIR. Every run must have the same\n"
          "  configuration (but its shard), renderer and calibration, every process finished, and no case may\n"
          "  appear twice. Shard j's processes are renumbered (j - 1) P + k, P the processes of each, so that\n"
-         "  every process stays one sample.\n";
+         "  every process stays one sample. The shards must be all of one --shard I/N split, each once;\n"
+         "  --partial merges some of them (the merged run says which).\n";
 }
 
 namespace {
+constexpr uintmax_t kMaxCopiedBytes = uintmax_t{4} << 30;
+
 nlohmann::json config_of(const RunFolder& r) {
   nlohmann::json c = r.meta.value("config", nlohmann::json::object());
   c.erase("shard");
   return c;
 }
 
+// The shard a run measured, "I/N" (meta.json config.shard); {1, 1} for an unsharded run.
+std::pair<size_t, size_t> shard_of(const RunFolder& r) {
+  const nlohmann::json s = r.meta.value("config", nlohmann::json::object()).value("shard", nlohmann::json("1/1"));
+  size_t i = 0, n = 0;
+  char tail = 0;
+  if (!s.is_string() || std::sscanf(s.get<std::string>().c_str(), "%zu/%zu%c", &i, &n, &tail) != 2 || i < 1 || i > n)
+    throw InputError(r.dir + "/meta.json: field 'config.shard': " + s.dump() + " is not a shard I/N");
+  return {i, n};
+}
+
+// All shards of one split, each once (unless `partial`).
+void check_shards(const std::vector<RunFolder>& runs, bool partial) {
+  std::set<size_t> present;
+  const size_t n = shard_of(runs[0]).second;
+  for (const auto& r : runs) {
+    const auto [i, count] = shard_of(r);
+    if (count != n) throw InputError("merge: " + r.dir + " is a shard of " + std::to_string(count) + ", " + runs[0].dir + " of " + std::to_string(n));
+    if (!present.insert(i).second) throw InputError("merge: shard " + std::to_string(i) + "/" + std::to_string(n) + " is given twice (" + r.dir + ")");
+  }
+  if (partial || present.size() == n) return;
+  std::string missing;
+  for (size_t i = 1; i <= n; ++i)
+    if (!present.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(n);
+  throw InputError("merge: shard " + missing + " is missing (merge every shard, or --partial to merge these alone)");
+}
+
 // Every run of the same configuration (but its shard), renderer and calibration, finished, given once,
 // and no case in two.
-void check_mergeable(const std::vector<RunFolder>& runs) {
+void check_mergeable(const std::vector<RunFolder>& runs, bool partial) {
   const nlohmann::json config = config_of(runs[0]);
   const size_t per_run = runs[0].planned_processes();
   for (const auto& r : runs) {
@@ -56,6 +88,7 @@ void check_mergeable(const std::vector<RunFolder>& runs) {
     for (const auto& c : r.cases)
       if (!seen.insert(c.id).second) throw InputError("merge: case '" + c.id + "' appears in more than one run (" + r.dir + ")");
   }
+  check_shards(runs, partial);
 }
 
 // Shard j's processes renumbered (j - 1) P + k, so that every process stays one sample.
@@ -91,9 +124,7 @@ RunFolder merged_run(const std::vector<RunFolder>& runs) {
 }
 
 // Built beside OUT and renamed into place, so that a refusal or a crash leaves no half-merged OUT.
-void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const std::string& out) {
-  fs::path target = fs::absolute(out).lexically_normal();
-  if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
+void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const fs::path& target, const std::string& out) {
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   std::string stage = (target.parent_path() / ("." + target.filename().string() + ".merge-XXXXXX")).string();
@@ -103,16 +134,15 @@ void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const s
                   ec);  // mkdtemp makes 0700; a run folder reads like any other
   try {
     merged.dir = stage;
+    const auto staged = Folder::open(stage);
     for (const char* sub : {kImagesDir, kScenesDir}) {
-      fs::create_directory(fs::path(stage) / sub);
+      const auto into = staged->sub(sub, Folder::Create::Yes);
       for (const auto& r : runs) {
-        if (!fs::is_directory(fs::path(r.dir) / sub)) continue;
-        for (const auto& e : fs::directory_iterator(fs::path(r.dir) / sub)) {
-          const std::string name = e.path().filename().string();
-          // Regular files only (a planted link is not followed), and no writer's leftovers.
-          if (!e.is_regular_file() || e.is_symlink() || is_temporary_name(name)) continue;
-          fs::copy_file(e.path(), fs::path(stage) / sub / name, fs::copy_options::overwrite_existing);
-        }
+        const auto from = open_run_folder(r.dir);  // by descriptor, links refused (harness/core/folder.h)
+        if (!from->has_folder(sub)) continue;
+        const auto files = from->sub(sub);
+        for (const std::string& name : files->names())
+          if (files->has_file(name) && !is_temporary_name(name)) into->write(name, files->read(name, kMaxCopiedBytes, "run folder's image"));
       }
     }
     write_tables(merged);
@@ -123,19 +153,49 @@ void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const s
     throw;
   }
 }
+
+// OUT as an absolute path, refused where replacing it would pull a folder from under someone: the
+// current folder or one above it, or an input or a folder inside one.
+fs::path merge_target(const std::string& out, const std::vector<std::string>& inputs) {
+  if (out.empty()) throw InputError("merge: OUT_DIR is empty (name a new folder)");
+  std::error_code ec;
+  fs::path target = fs::absolute(out, ec).lexically_normal();
+  if (ec) throw InputError("merge: '" + out + "': " + ec.message());
+  if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
+  auto real = [](const fs::path& p) {
+    std::error_code e;
+    fs::path r = fs::weakly_canonical(fs::absolute(p, e), e);
+    return r.has_filename() ? r : r.parent_path();
+  };
+  auto within = [&](const fs::path& inner, const fs::path& outer) {
+    const fs::path i = real(inner), o = real(outer);
+    return std::mismatch(o.begin(), o.end(), i.begin(), i.end()).first == o.end();
+  };
+  if (within(fs::current_path(ec), target))
+    throw InputError("merge: OUT_DIR '" + out + "' is the current folder or holds it (name a new folder beside it)");
+  for (const auto& in : inputs)
+    if (within(target, in) || within(in, target))
+      throw InputError("merge: OUT_DIR '" + out + "' is or holds the run folder '" + in + "' (name a new folder)");
+  if (fs::exists(fs::symlink_status(target, ec)) && !(fs::is_directory(fs::symlink_status(target, ec)) && fs::is_empty(target, ec)))
+    throw InputError("merge: '" + out + "' exists and is not an empty folder");
+  return target;
+}
 }  // namespace
 
-int run_merge(const std::vector<std::string>& args) {
+int run_merge(const std::vector<std::string>& given) {
+  std::vector<std::string> args = given;
+  const bool partial = !args.empty() && args[0] == "--partial";
+  if (partial) args.erase(args.begin());
   if (args.size() < 2) throw InputError("merge: needs OUT_DIR and at least one RUN_DIR (see shadebench merge --help)");
   const std::string out = args[0];
-  if (fs::exists(out) && !fs::is_empty(out)) throw InputError("merge: '" + out + "' exists and is not empty");
+  const fs::path target = merge_target(out, std::vector<std::string>(args.begin() + 1, args.end()));
   std::vector<RunFolder> runs;
   for (size_t i = 1; i < args.size(); ++i) runs.push_back(read_run_folder(args[i]));
-  check_mergeable(runs);  // everything before anything is written
+  check_mergeable(runs, partial);  // everything before anything is written
   RunFolder merged = merged_run(runs);
-  write_merged(merged, runs, out);
-  std::cout << "merged " << runs.size() << " runs, " << merged.cases.size()
-            << " cases\nrun folder: " << fs::absolute(out).lexically_normal().string() << "\n";
+  if (partial) merged.meta["merged_partial"] = true;
+  write_merged(merged, runs, target, out);
+  std::cout << "merged " << runs.size() << " runs, " << merged.cases.size() << " cases\nrun folder: " << target.string() << "\n";
   return 0;
 }
 

@@ -9,6 +9,7 @@
 
 #include "harness/core/atomic_file.h"
 #include "harness/core/csv.h"
+#include "harness/core/folder.h"
 #include "harness/core/input_error.h"
 #include "harness/core/input_file.h"
 #include "harness/core/json_text.h"
@@ -205,9 +206,9 @@ const std::vector<std::string> kCalibrationColumns = {"process", "round", "frame
 
 constexpr uintmax_t kMaxMetaBytes = uintmax_t{64} << 20, kMaxTableBytes = uintmax_t{4} << 30;
 
-std::string slurp(const std::string& path, uintmax_t max_bytes) {
-  if (!fs::exists(path)) throw InputError(path + ": cannot read (missing, or not a run folder)");
-  return read_regular_file(path, max_bytes, "run folder's " + fs::path(path).filename().string());
+std::string slurp(const Folder& folder, const char* name, uintmax_t max_bytes) {
+  if (!folder.has(name)) throw InputError(folder.path(name) + ": cannot read (missing, or not a run folder)");
+  return folder.read(name, max_bytes, std::string("run folder's ") + name);
 }
 
 // The fields of meta.json that readers use, with their types, so that a malformed one is named in one
@@ -252,10 +253,11 @@ void validate_meta(const nlohmann::json& meta, const std::string& path) {
   }
 }
 
-CsvTable read_table(const std::string& path, const std::vector<std::string>& expected) {
+CsvTable read_table(const Folder& folder, const char* name, const std::vector<std::string>& expected) {
+  const std::string path = folder.path(name);
   CsvTable t;
   try {
-    const std::string text = slurp(path, kMaxTableBytes);
+    const std::string text = slurp(folder, name, kMaxTableBytes);
     // Every table this writer makes ends with a newline: without one, the file was cut short mid-row.
     if (!text.empty() && text.back() != '\n') throw InputError(path + ": ends mid-line (the file was cut short)");
     t = parse_csv(text, path);
@@ -301,14 +303,27 @@ const std::vector<std::string>& results_columns() {
   return names;
 }
 
-bool holds_run(const std::string& dir) { return fs::exists(fs::path(dir) / kMetaFile); }
+bool holds_run(const std::string& dir) {
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(fs::path(dir) / kMetaFile, ec));
+}
+
+std::shared_ptr<const Folder> open_run_folder(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such run folder");
+  auto folder = Folder::open(dir);
+  folder->refuse_links();
+  for (const char* sub : {kImagesDir, kScenesDir})
+    if (folder->has_folder(sub)) folder->sub(sub)->refuse_links();
+  return folder;
+}
 
 RunFolder read_run_folder(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw InputError(dir + ": no such run folder");
+  const auto folder = open_run_folder(dir);
   RunFolder run;
   run.dir = dir;
   const std::string meta_path = path_in(dir, kMetaFile);
-  run.meta = parse_json_text(slurp(meta_path, kMaxMetaBytes), meta_path);
+  run.meta = parse_json_text(slurp(*folder, kMetaFile, kMaxMetaBytes), meta_path);
   if (!run.meta.is_object() || !run.meta.contains("schema") || !run.meta["schema"].is_number_integer())
     throw InputError(dir + ": a run folder of an older shadebench (meta.json has no schema; this version reads schema " +
                      std::to_string(kRunSchema) + "): run it again with this version");
@@ -326,7 +341,7 @@ RunFolder read_run_folder(const std::string& dir) {
   validate_meta(run.meta, meta_path);
 
   const std::string results_path = path_in(dir, kResultsFile);
-  const CsvTable results = read_table(results_path, results_columns());
+  const CsvTable results = read_table(*folder, kResultsFile, results_columns());
   for (size_t i = 0; i < results.rows.size(); ++i) {
     CaseResult r;
     for (size_t k = 0; k < columns().size(); ++k)
@@ -335,14 +350,14 @@ RunFolder read_run_folder(const std::string& dir) {
     run.cases.push_back(std::move(r));
   }
   const std::string frames_path = path_in(dir, kFramesFile);
-  const CsvTable frames = read_table(frames_path, kFrameColumns);
+  const CsvTable frames = read_table(*folder, kFramesFile, kFrameColumns);
   for (size_t i = 0; i < frames.rows.size(); ++i) {
     const std::string& id = frames.rows[i][0];
     if (!run.find(id)) throw InputError(frames_path + ": row " + std::to_string(i + 2) + ": case '" + id + "' is not in results.csv");
     run.frames[id].push_back(read_frame(frames.rows[i], 1, frames_path, i + 2, frames.header));
   }
   const std::string calibration_path = path_in(dir, kCalibrationFile);
-  const CsvTable calibration = read_table(calibration_path, kCalibrationColumns);
+  const CsvTable calibration = read_table(*folder, kCalibrationFile, kCalibrationColumns);
   for (size_t i = 0; i < calibration.rows.size(); ++i)
     run.calibration.push_back(read_frame(calibration.rows[i], 0, calibration_path, i + 2, calibration.header));
   return run;
@@ -370,15 +385,16 @@ void write_tables(const RunFolder& run) {
   CsvTable calibration;
   calibration.header = kCalibrationColumns;
   for (const auto& f : run.calibration) calibration.rows.push_back(frame_cells(f));
-  write_file_atomic(path_in(run.dir, kResultsFile), to_csv(results));
-  write_file_atomic(path_in(run.dir, kFramesFile), to_csv(frames));
-  write_file_atomic(path_in(run.dir, kCalibrationFile), to_csv(calibration));
+  const auto folder = Folder::open(run.dir);
+  folder->write(kResultsFile, to_csv(results));
+  folder->write(kFramesFile, to_csv(frames));
+  folder->write(kCalibrationFile, to_csv(calibration));
 }
 
 void write_meta(const RunFolder& run) {
   nlohmann::json meta = run.meta;
   meta["schema"] = kRunSchema;
-  write_file_atomic(path_in(run.dir, kMetaFile), meta.dump(2) + "\n");
+  Folder::open(run.dir)->write(kMetaFile, meta.dump(2) + "\n");
 }
 
 }  // namespace shadebench

@@ -9,6 +9,7 @@
 //   images/          each case's scored frame, its reference and heatmap
 //   scenes/          each scene configuration as the scene file that reproduces it (results.csv scene_file)
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "harness/app/records/run.h"
 
 namespace shadebench {
+class Folder;
 
 constexpr int kRunSchema = 8;  // bumped whenever a file's columns or meaning change
 constexpr const char* kMetaFile = "meta.json";
@@ -28,6 +30,9 @@ constexpr const char* kImagesDir = "images";
 constexpr const char* kScenesDir = "scenes";
 
 bool holds_run(const std::string& dir);  // a meta.json is there
+// The folder by descriptor, after refusing (InputError, one line) any entry of it, of images/ or of
+// scenes/ that is a symbolic link: a run folder holds data, never a path to follow (harness/core/folder.h).
+std::shared_ptr<const Folder> open_run_folder(const std::string& dir);
 // Throws InputError naming the file, row and column: a missing or malformed file, or a folder of
 // another schema (one line that says which).
 RunFolder read_run_folder(const std::string& dir);

@@ -12,6 +12,7 @@
 #include "harness/app/run_folder/run_lock.h"
 #include "harness/app/stress/settings.h"
 #include "harness/core/atomic_file.h"
+#include "harness/core/folder.h"
 #include "harness/core/csv.h"
 #include "harness/core/file_names.h"
 #include "harness/core/image_io.h"
@@ -158,13 +159,23 @@ Score score(const ScoredFrame& gpu, const StressReference& ref) {
   return s;
 }
 
-void prepare_out_dir(const std::string& dir) {
-  if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir)))
-    throw InputError("--out: '" + dir + "' exists and is not an empty folder (choose a new one)");
+// The stress folder, new or empty, locked, with its three sub-folders (each by descriptor: folder.h).
+struct StressFolder {
+  std::shared_ptr<const Folder> top, scenes, meshes, images;
+};
+StressFolder prepare_out_dir(const std::string& dir) {
   std::error_code ec;
-  for (const char* sub : {"scenes", "meshes", "images"}) fs::create_directories(fs::path(dir) / sub, ec);
-  if (ec) throw InputError("--out: cannot create '" + dir + "': " + ec.message());
+  if (fs::exists(fs::symlink_status(dir, ec)) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
+    throw InputError("--out: '" + dir + "' exists and is not an empty folder (choose a new one)");
+  StressFolder f;
+  f.top = Folder::open(dir, Folder::Create::Yes);
   lock_run_folder(dir);
+  if (f.top->names() != std::vector<std::string>{kLockFile}) throw InputError("--out: '" + dir + "' is not empty (choose a new one)");
+  claim_run_folder(dir);
+  f.scenes = f.top->sub("scenes", Folder::Create::Yes);
+  f.meshes = f.top->sub("meshes", Folder::Create::Yes);
+  f.images = f.top->sub("images", Folder::Create::Yes);
+  return f;
 }
 
 // One row of stress.csv: a setting through one variant.
@@ -257,7 +268,7 @@ class StressRun {
     }
     context_ = create_context(Backend::Egl);  // ContextError: exit 2, nothing written
     info_ = query_gl_info();
-    prepare_out_dir(out_);
+    folder_ = prepare_out_dir(out_);
     set_precision();
     const auto t0 = std::chrono::steady_clock::now();
     std::printf("%-28s %-9s %5s %5s %10s %10s %7s  %s\n", "setting", "variant", "nan", "inf", "rel_error", "bound", "ratio", "status");
@@ -298,10 +309,10 @@ class StressRun {
   void run_setting(StressSetting& st) {
     const std::string scene_file = (fs::path(out_) / "scenes" / (st.name + ".json")).string();
     if (!st.obj_name.empty()) {
-      write_file_atomic(path_inside((fs::path(out_) / "meshes").string(), st.obj_name), st.obj_text);
+      folder_.meshes->write(st.obj_name, st.obj_text);
       st.scene["params"]["file"] = "../meshes/" + st.obj_name;  // relative to the scene file: the folder can move
     }
-    write_file_atomic(path_inside((fs::path(out_) / "scenes").string(), st.name + ".json"), st.scene.dump(2) + "\n");
+    folder_.scenes->write(st.name + ".json", st.scene.dump(2) + "\n");
     const SceneSpec spec = load_scene_spec(scene_file);
     const Scene scene = build_scene(spec, spec.triangles.value_or(0));
     const std::vector<Light> lights = scene_lights(spec, static_cast<int>(spec.lights.value_or(1)), scene);
@@ -330,7 +341,7 @@ class StressRun {
     options.switches.camera_relative = row.setting->camera_relative;
     options.switches.cull_lights = false;  // culling drops what is below 1/255 in absolute terms; the suite measures relative error
     const ScoredFrame gpu = render_scored_frame(v, scene, lights, opt_.size, opt_.size, options);
-    save_png_srgb(gpu.color, path_inside((fs::path(out_) / "images").string(), row.setting->name + "-" + v.name + ".png"));
+    save_png_srgb(gpu.color, folder_.images->fd_path(row.setting->name + "-" + v.name + ".png"));
     row.score = score(gpu, ref->second);
     const NonFiniteCount census = count_non_finite(gpu.color);  // as run counts them
     row.nan = census.nan_pixels, row.inf = census.inf_pixels, row.reference_non_finite = ref->second.non_finite;
@@ -352,7 +363,7 @@ class StressRun {
     CsvTable table;
     table.header = csv_header(stress_columns());
     for (const StressRow& r : rows_) table.rows.push_back(csv_row(stress_columns(), r));
-    write_file_atomic(path_inside(out_, "stress.csv"), to_csv(table));
+    folder_.top->write("stress.csv", to_csv(table));
     nlohmann::json meta = environment_json(info_);
     meta["date"] = utc_timestamp_iso();
     meta["command"] = "stress";
@@ -363,7 +374,7 @@ class StressRun {
                          {"raster_option", opt_.raster},
                          {"sample_shift_px", precision_.sample_shift_px(opt_.size, opt_.size)}};
     meta["seconds"] = seconds_;
-    write_file_atomic(path_inside(out_, "meta.json"), meta.dump(2) + "\n");
+    folder_.top->write("meta.json", meta.dump(2) + "\n");
   }
 
   void summarize() {
@@ -381,6 +392,7 @@ class StressRun {
   std::vector<StressSetting> settings_;
   std::vector<const VariantInfo*> variants_;
   std::string out_;
+  StressFolder folder_;
   std::unique_ptr<GlContext> context_;
   GlInfo info_;
   PrecisionModel precision_;

@@ -16,6 +16,8 @@ int run_processes(const std::vector<std::string>& argv, const std::string& out_d
 
 // Runs `program` with `args` and waits: its exit status, or 128 + the signal that ended it. A child
 // whose parent dies is stopped too (a cancelled CI job leaves nothing writing into its folder).
-int run_child(const std::string& program, const std::vector<std::string>& args);
+// `lock_fd` (>= 0): this process's run lock, kept open in the child and named to it by the
+// environment (harness/app/run_folder/run_lock.h), so that the child works under its parent's lock.
+int run_child(const std::string& program, const std::vector<std::string>& args, int lock_fd = -1);
 
 }  // namespace shadebench

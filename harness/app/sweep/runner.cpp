@@ -21,6 +21,7 @@
 #include "harness/core/atomic_file.h"
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/file_names.h"
+#include "harness/core/folder.h"
 #include "harness/core/image_io.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/calibration.h"
@@ -59,16 +60,12 @@ CaseResult base_result(size_t index, const SweepPlan& plan, const SweepConfig& c
 
 // The case's scene configuration as the scene file that reproduces it, written once per configuration
 // (scenes/NAME-tT-lL.json); returns its path relative to the run folder.
-std::string write_resolved_scene(const PlannedCase& c, const SweepPlan& plan, const Scene& scene, const std::string& run_dir) {
+std::string write_resolved_scene(const PlannedCase& c, const SweepPlan& plan, const Scene& scene, const Folder& scenes) {
   const SceneSpec& spec = plan.scenes[c.scene];
   const std::string name = resolved_scene_file_name(spec.name, c.triangles, c.lights);
-  const fs::path path = fs::path(run_dir) / kScenesDir / name;
-  if (!fs::exists(path)) {
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
+  if (!scenes.has_file(name)) {
     const auto lights = scene_lights(spec, static_cast<int>(c.lights), scene);
-    write_file_atomic(path_inside(path.parent_path().string(), name),
-                      resolved_scene_json(spec, scene, c.requested_triangles, lights).dump(2) + "\n");
+    write_file_atomic(path_inside(scenes.fd_dir(), name), resolved_scene_json(spec, scene, c.requested_triangles, lights).dump(2) + "\n");
   }
   return std::string(kScenesDir) + "/" + name;
 }
@@ -201,6 +198,10 @@ class ProcessRun {
     } else {
       create_folder();
     }
+    claim_run_folder(config_.out_dir);  // the checks passed: now the pid, and the stale temporaries go
+    const auto top = open_run_folder(config_.out_dir);
+    images_ = top->sub(kImagesDir, Folder::Create::Yes);
+    scenes_ = top->sub(kScenesDir, Folder::Create::Yes);
     nlohmann::json& record = process_record(run_, process_);
     record["start"] = utc_timestamp_iso();
     record["pid"] = getpid();
@@ -211,9 +212,7 @@ class ProcessRun {
   void create_folder() {
     if (process_ != 1)
       throw InputError("--process: " + std::to_string(process_) + ": '" + config_.out_dir + "' holds no run yet (process 1 creates it)");
-    std::error_code ec;
-    fs::create_directories(fs::path(config_.out_dir) / kImagesDir, ec);
-    if (ec) throw InputError("--out: cannot create '" + config_.out_dir + "': " + ec.message());
+    Folder::open(config_.out_dir, Folder::Create::Yes);
     lock_run_folder(config_.out_dir);
     if (!holds_only_run_leftovers(config_.out_dir))
       throw InputError("--out: '" + config_.out_dir + "' is not empty and holds no run (choose an empty or new folder)");
@@ -267,7 +266,7 @@ class ProcessRun {
   }
 
   std::optional<ScoredImages> prepare_and_score(const PlannedCase& c, CaseResult& r, std::unique_ptr<PreparedCase>& prepared) {
-    r.scene_file = write_resolved_scene(c, plan_, geometry_->scene(c), run_.dir);
+    r.scene_file = write_resolved_scene(c, plan_, geometry_->scene(c), *scenes_);
     if (std::string why = setup_->unsupported_reason(c); !why.empty()) {
       r.status = CaseStatus::Skipped;
       r.note = why;
@@ -358,7 +357,7 @@ class ProcessRun {
     write_tables(run_);
   }
 
-  std::string images_dir() const { return (fs::path(run_.dir) / kImagesDir).string(); }
+  std::string images_dir() const { return images_->fd_dir(); }  // by descriptor: harness/core/folder.h
   static std::vector<CaseResult> collect(const std::vector<std::optional<CaseResult>>& from) {
     std::vector<CaseResult> out;
     for (const auto& r : from)
@@ -373,6 +372,7 @@ class ProcessRun {
   const GlInfo info_;
   const ClockKind clock_;
   RunFolder run_;
+  std::shared_ptr<const Folder> images_, scenes_;
   const Calibration calibration_;
   std::unique_ptr<RenderTargets> targets_;
   std::unique_ptr<GeometryCache> geometry_;
@@ -413,7 +413,7 @@ int run_sweep(const SweepConfig& input) {
   std::error_code ec;
   fs::create_directories(config.out_dir, ec);
   if (ec) throw InputError("--out: cannot create '" + config.out_dir + "': " + ec.message());
-  lock_run_folder(config.out_dir);  // every process of this run works under it
+  lock_run_folder(config.out_dir);  // every process of this run works under it; claimed once the checks pass
   // A start refused before meta.json (no GL context, a size the driver refuses) leaves no folder behind.
   struct RemoveIfUnstarted {
     const std::string& dir;
@@ -439,6 +439,7 @@ int run_sweep(const SweepConfig& input) {
       throw InputError("--out: '" + config.out_dir + "' already holds a run (--resume continues it; or choose another --out)");
     for (uint32_t k = 1; k <= config.processes; ++k) missing.push_back(k);
   }
+  claim_run_folder(config.out_dir);
   int status = 0;
   if (config.processes == 1 && !missing.empty())
     status = run_process(config, 1);

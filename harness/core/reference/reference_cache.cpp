@@ -41,7 +41,7 @@ std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int 
   // A regular file only: a FIFO in the cache would block the run for ever, so anything else is a miss
   // (and the entry written after the reference is rendered replaces it).
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path_for(key), ec)) return std::nullopt;
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path_for(key), ec))) return std::nullopt;  // nor a link
   std::ifstream in(path_for(key), std::ios::binary);
   if (!in) return std::nullopt;
   Header h{};
