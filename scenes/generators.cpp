@@ -101,7 +101,13 @@ void place(const Placement& pl, bool own_camera, Scene& scene) {
 std::vector<Light> scene_lights(const SceneSpec& spec, int count, const Scene& scene) {
   if (spec.light_list) return *spec.light_list;
   const Generator* gen = find_generator(spec.generator);
-  return gen && gen->layout_lights ? gen->layout_lights(spec.light_rig, count, scene) : layout_lights(spec.light_rig, count, scene);
+  std::vector<Light> lights =
+      gen && gen->layout_lights ? gen->layout_lights(spec.light_rig, count, scene) : layout_lights(spec.light_rig, count, scene);
+  for (size_t i = 0; i < lights.size(); ++i)  // as the layout scaled them to the scene: the one rule again
+    if (const std::string why = json_fields::light_problem(lights[i]); !why.empty())
+      throw InputError(spec.source + ": field 'lights." + why + " (seeded light " + std::to_string(i) + " of " + std::to_string(count) +
+                       ", as scaled to the scene's size)");
+  return lights;
 }
 
 Material plain_material(glm::vec3 colour, float specular, float shininess) {

@@ -63,6 +63,21 @@ double number(const nlohmann::json& j, const char* field, const std::string& sou
   return x;
 }
 
+uint64_t count(const nlohmann::json& j, const char* field, const std::string& source, uint64_t lo, uint64_t hi) {
+  const auto& v = j.at(field);
+  if (v.is_number_unsigned()) {
+    const uint64_t n = v.get<uint64_t>();
+    if (n >= lo && n <= hi) return n;
+  } else if (v.is_number()) {
+    const double x = v.get<double>();
+    if (x != std::floor(x) || !std::isfinite(x)) fail(source, field, "expected a whole number, got " + show(v));
+    if (x >= static_cast<double>(lo) && x <= static_cast<double>(hi)) return static_cast<uint64_t>(x);
+  } else {
+    fail(source, field, "expected a whole number, got " + show(v));
+  }
+  fail(source, field, "value " + show(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
 glm::vec3 vec3(const nlohmann::json& j, const char* field, const std::string& source, float lo, float hi) {
   return glm::vec3(dvec3(j, field, source, lo, hi));
 }
@@ -153,13 +168,7 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
       if (j.contains("direction")) fail(source, "direction", "a point light has a position, not a direction");
       l.type = Light::Type::Point;
       l.position = dvec3(j, "position", source, -kMaxCoordinate, kMaxCoordinate);
-      if (j.contains("attenuation")) {
-        l.attenuation = vec3(j, "attenuation", source, 0.0f, kMaxAttenuation);
-        if (l.attenuation == glm::vec3(0.0f)) fail(source, "attenuation", "k0 = k1 = k2 = 0 (the light would be infinitely bright)");
-        for (int i = 0; i < 3; ++i)
-          if (l.attenuation[i] != 0.0f && std::abs(l.attenuation[i]) < kMinAttenuation)
-            fail(source, "attenuation", "component " + std::to_string(i) + " is below float's smallest normal, 1.2e-38 (use 0)");
-      }
+      if (j.contains("attenuation")) l.attenuation = vec3(j, "attenuation", source, 0.0f, kMaxAttenuation);
       if (j.contains("range")) {
         l.range = number(j, "range", source, 0.0, kMaxCoordinate);
         if (!(l.range > 0.0)) fail(source, "range", "must be positive (leave it out for a light without a range)");
@@ -184,7 +193,30 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
   } catch (const InputError& e) {
     rethrow_under(e, where + ".");
   }
+  if (const std::string why = light_problem(l); !why.empty()) throw InputError(source + ": field '" + where + "." + why);
   return l;
+}
+
+std::string light_problem(const Light& l) {
+  auto colour = [](const char* field, const glm::vec3& c) -> std::string {
+    for (int i = 0; i < 3; ++i)
+      if (!(c[i] >= 0.0f && c[i] <= kMaxLightColor)) return std::string(field) + "': component " + std::to_string(i) + " is outside [0, 1e8]";
+    return "";
+  };
+  for (const auto& [field, c] : {std::pair{"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular}})
+    if (std::string why = colour(field, c); !why.empty()) return why;
+  if (l.type != Light::Type::Point) return "";
+  const glm::vec3& k = l.attenuation;
+  if (k == glm::vec3(0.0f)) return "attenuation': k0 = k1 = k2 = 0 (the light would be infinitely bright)";
+  for (int i = 0; i < 3; ++i) {
+    if (!(k[i] >= 0.0f && k[i] <= kMaxAttenuation)) return "attenuation': component " + std::to_string(i) + " is outside [0, 1e30]";
+    if (k[i] != 0.0f && k[i] < kMinAttenuation)
+      return "attenuation': component " + std::to_string(i) + " is below float's smallest normal, 1.2e-38 (use 0)";
+  }
+  // The shader reads 1 / R^2 (variants/common/lighting.glsl): it must be a finite float.
+  if (l.range > 0.0 && !(1.0 / (l.range * l.range) <= static_cast<double>(std::numeric_limits<float>::max())))
+    return "range': " + show(nlohmann::json(l.range)) + " is so small that 1 / range^2 overflows float (at least 1e-19)";
+  return "";
 }
 
 Placement placement(const nlohmann::json& j, const std::string& source) {

@@ -105,17 +105,17 @@ void read_lights(const json& l, SceneSpec& spec) {
       rethrow_under(e, "lights.");
     }
   };
-  if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(number(l, "count", source, 1, kMaxLights)); });
-  if (l.contains("seed")) spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(number(l, "seed", source, 0, 4294967295.0)); });
-  if (l.contains("attenuation")) {
-    glm::vec3 k = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
-    if (k.x == 0.0f && k.y == 0.0f && k.z == 0.0f)
-      throw InputError(source + ": field 'lights.attenuation': k0 = k1 = k2 = 0 (the light would be infinitely bright)");
-    spec.light_rig.attenuation = k;
-  }
+  if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(count(l, "count", source, 1, kMaxLights)); });
+  if (l.contains("seed")) spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(count(l, "seed", source, 0, 4294967295u)); });
+  if (l.contains("attenuation")) spec.light_rig.attenuation = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
   if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return vec3(l, "ambient", source, 0.0f, 1e4f); });
   if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return vec3(l, "diffuse", source, 0.0f, 1e4f); });
   if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
+  // The rig's values under the rule every light meets (each seeded light is checked again as laid out).
+  Light rig;
+  rig.attenuation = spec.light_rig.attenuation;
+  rig.ambient = spec.light_rig.ambient, rig.diffuse = spec.light_rig.diffuse, rig.specular = spec.light_rig.specular;
+  if (const std::string why = light_problem(rig); !why.empty()) throw InputError(source + ": field 'lights." + why);
 }
 
 void read_params_and_materials(const json& j, SceneSpec& spec) {
@@ -143,7 +143,7 @@ SceneSpec parse_scene_spec(const std::string& text, const std::string& source, c
   SceneSpec spec;
   spec.source = source;
   const Generator& gen = read_identity(j, spec);
-  if (j.contains("triangles")) spec.triangles = static_cast<size_t>(number(j, "triangles", source, 2, 1e9));
+  if (j.contains("triangles")) spec.triangles = static_cast<size_t>(json_fields::count(j, "triangles", source, 2, 1000000000));
   if (j.contains("global_ambient")) spec.global_ambient = vec3(j, "global_ambient", source, 0.0f, 1e3f);
   if (j.contains("shadows")) {
     if (!j.at("shadows").is_boolean())

@@ -364,10 +364,9 @@ TEST_F(BadRun, FramesCutMidLineOrTimesThatAreNoTimesAreRefused) {
                  "frames.csv: row 3, column 'ms': 'inf' is not a frame time");
   expect_refused(damaged("cpu", "frames.csv", [](std::string t) { return set_cell(t, 2, "cpu_ms", "-inf"); }),
                  "column 'cpu_ms': '-inf' is not a CPU time");
-  // NaN is what a lost GPU timer query records: read, left out of the statistics, and never a hang.
-  const std::string lost = damaged("nan", "frames.csv", [](std::string t) { return set_cell(t, 1, "ms", "nan"); });
-  auto r = test::run_shadebench("compare " + *dir_ + "/good " + lost, "timeout 20");
-  EXPECT_EQ(r.exit_status, 3) << r.out << r.err;  // one process a side: cannot judge, and says so
+  // NaN is what a lost GPU timer query records: in a wall-clock run it is no sample but a refusal.
+  expect_refused(damaged("nan", "frames.csv", [](std::string t) { return set_cell(t, 1, "ms", "nan"); }),
+                 "frames.csv: row 2, column 'ms': 'nan' is not a frame time");
 }
 
 TEST_F(BadRun, AMalformedMetaJsonNamesTheFieldNotTheLibrary) {

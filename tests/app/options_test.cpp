@@ -53,7 +53,7 @@ TEST(Parse, BadValuesNameTheOptionAndTheValue) {
   expect_bad([] { parse_count_list("--triangles", "1e6..1e3x10"); }, "ends below its start");
   expect_bad([] { parse_count_list("--triangles", "1e3..1e6x1"); }, "factor must exceed 1");
   expect_bad([] { parse_count_list("--triangles", "1,,2"); }, "empty list item");
-  expect_bad([] { parse_size_list("--size", "0x0"); }, "at least 1");
+  expect_bad([] { parse_size_list("--size", "0x0"); }, "smaller than 11 a side");
   expect_bad([] { parse_size_list("--size", "640"); }, "WIDTHxHEIGHT");
 }
 
@@ -349,7 +349,43 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"non_numeric", {"--triangles", "lots"}, "", "--triangles: 'lots': not a number"},
         BadInput{"too_few_triangles", {"--triangles", "1"}, "", "--triangles: 1 is below the minimum of 2"},
         BadInput{"too_many_lights", {"--lights", "1025"}, "", "--lights: 1025 is out of range [1, 1024]"},
-        BadInput{"size_zero", {"--size", "0x0"}, "", "--size: '0x0': width and height must be at least 1"},
+        BadInput{"size_zero", {"--size", "0x0"}, "", "--size: '0x0': smaller than 11 a side"},
+        // Issue 26: what a case would fail on for reasons of its input is refused while planning.
+        BadInput{"size_below_ssim", {"--size", "10x10"}, "", "--size: '10x10': smaller than 11 a side (the 11x11 window of SSIM"},
+        BadInput{"size_one", {"--size", "1x1"}, "", "--size: '1x1': smaller than 11"},
+        BadInput{"size_thin", {"--size", "64x5"}, "", "--size: '64x5': smaller than 11"},
+        BadInput{"size_line", {"--size", "4096x1"}, "", "--size: '4096x1': smaller than 11"},
+        BadInput{"out_empty", {"--out", ""}, "", "--out: '' is not a folder"},
+        BadInput{"material_for_no_object",
+                 {},
+                 R"({"generator": "spheres", "materials": {"nosuch": {"shininess": 3}}})",
+                 "field 'materials.nosuch': the scene has no object of that name"},
+        BadInput{"range_overflows_float",
+                 {"--specialize", "constant"},
+                 R"({"generator": "spheres", "lights": {"list": [{"position": [0, 2, 0], "range": 1e-20}]}})",
+                 "field 'lights.list[0].range': 1e-20 is so small that 1 / range^2 overflows float"},
+        BadInput{"seeded_subnormal_attenuation",
+                 {},
+                 R"({"generator": "spheres", "lights": {"attenuation": [1e-40, 0, 0]}})",
+                 "field 'lights.attenuation': component 0 is below float's smallest normal"},
+        BadInput{"seeded_colour_overflow",
+                 {},
+                 R"({"generator": "spheres", "lights": {"diffuse": [1e5, 0, 0]}})",
+                 "field 'lights.diffuse': component 0 = 100000.0 is out of range"},
+        BadInput{"count_fraction", {}, R"({"generator": "spheres", "lights": {"count": 1.5}})", "field 'lights.count': expected a whole number, got 1.5"},
+        BadInput{"triangles_fraction", {}, R"({"generator": "spheres", "triangles": 2.5})", "field 'triangles': expected a whole number, got 2.5"},
+        BadInput{"seed_fraction", {}, R"({"generator": "spheres", "lights": {"seed": 1.5}})", "field 'lights.seed': expected a whole number, got 1.5"},
+        BadInput{"count_string", {}, R"({"generator": "spheres", "lights": {"count": "4"}})", "field 'lights.count': expected a whole number"},
+        // Work bounded before it starts (harness/app/sweep/work_bounds.h).
+        BadInput{"constant_many_lights", {"--specialize", "constant", "--lights", "1024"}, "", "--specialize: constant on scene 'spheres' folds 1024 lights and 10 objects"},
+        BadInput{"constant_many_objects", {"--specialize", "constant", "--lights", "16", "--scene", "field"}, "", "folds 16 lights and 512 objects"},
+        BadInput{"lightmap_density", {"--lightmap-density", "1024", "--variants", "lightmap"}, "", "--lightmap-density: 1.02e+03 on scene 'spheres'"},
+        BadInput{"lightmap_placement",
+                 {"--variants", "lightmap-spec"},
+                 R"({"generator": "spheres", "placement": {"scale": 1e6}})",
+                 "lightmap texels, more than the 1.68e+07 (one 4096^2 page)"},
+        BadInput{"bake_texel_lights", {"--lightmap-density", "160", "--lights", "1024", "--variants", "lightmap"}, "", "texel-lights a bake may take"},
+        BadInput{"reference_samples", {"--size", "7680x4320", "--ref-spp", "16"}, "", "--ref-spp: 16 (256 samples a pixel) at 7680x4320"},
         BadInput{"zero_frames", {"--frames", "0"}, "", "--frames: 0 is out of range [1, 20000]"},
         BadInput{"zero_rounds", {"--rounds", "0"}, "", "--rounds: 0 is out of range [1, 100]"},
         BadInput{"ref_spp", {"--ref-spp", "0"}, "", "--ref-spp: 0 is out of range [1, 16]"},

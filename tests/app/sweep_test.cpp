@@ -184,6 +184,8 @@ TEST(Resume, MeasuresWhatIsMissingAndAnInterruptedProcessAgain) {
   RunFolder moved = read_run_folder(out);  // one folder holds one machine's and one binary's processes
   moved.meta["build"]["binary_hash"] = "another";
   moved.meta["processes"].erase(2);
+  moved.drop_process(3);  // its frames too: a folder's frames belong to the processes meta.json lists
+  write_tables(moved);
   write_meta(moved);
   auto other_binary = test::run_shadebench(kSweep + "--processes 3 --resume --out " + out);
   EXPECT_EQ(other_binary.exit_status, 2);

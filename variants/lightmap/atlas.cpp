@@ -27,6 +27,16 @@ std::vector<ChartBox> object_charts(const SceneObject& o) {
   return out;
 }
 
+}  // namespace
+
+double atlas_texels_lower_bound(const Scene& scene, double density) {
+  double area = 0.0;
+  for (const SceneObject& o : scene.objects)
+    for (const ChartBox& c : object_charts(o)) area += c.world.x * c.world.y;
+  return area * density * density;
+}
+
+namespace {
 double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
 
 // The point of triangle (a, b, c) nearest p, as barycentrics.

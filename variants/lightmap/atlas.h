@@ -62,6 +62,10 @@ Atlas build_atlas(const Scene& scene, double density);
 // At exactly `density`, in as many pages as it takes (every chart must fit a page).
 Atlas build_atlas_at(const Scene& scene, double density);
 
+// The texels an atlas at `density` needs at least: its charts' boxes (world area x density^2), before
+// rings, padding and packing. Cheap (no rasterisation), so that a plan can bound a bake before it starts.
+double atlas_texels_lower_bound(const Scene& scene, double density);
+
 // Each chart's triangles (indices into the object's triangles), for `charts` charts.
 std::vector<std::vector<uint32_t>> triangles_by_chart(const SceneObject& o, size_t charts);
 

@@ -90,7 +90,8 @@ std::vector<Size> parse_size_list(const std::string& option, const std::string& 
     auto x = item.find('x');
     if (x == std::string::npos) bad(option, item, "expected WIDTHxHEIGHT, e.g. 640x360");
     size_t w = parse_count(option, item.substr(0, x)), h = parse_count(option, item.substr(x + 1));
-    if (w == 0 || h == 0) bad(option, item, "width and height must be at least 1");
+    if (w < kMinSide || h < kMinSide)
+      bad(option, item, "smaller than " + std::to_string(kMinSide) + " a side (the 11x11 window of SSIM, which scores every case)");
     if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels)
       bad(option, item, "larger than " + std::to_string(kMaxSide) + " a side or " + std::to_string(kMaxPixels) + " pixels (7680x4320)");
     out.push_back(Size{static_cast<int>(w), static_cast<int>(h)});

@@ -11,6 +11,7 @@ namespace shadebench {
 
 constexpr size_t kMaxListValues = 1000;             // values in one list option, ranges expanded
 constexpr size_t kMaxSide = 16384;                  // --size, a side
+constexpr size_t kMinSide = 11;                     // --size, a side: SSIM's 11x11 window (harness/core/metrics/ssim.cpp)
 constexpr size_t kMaxPixels = size_t{7680} * 4320;  // --size, pixels: 8K UHD (about 2 GiB of targets and reference)
 
 // `--option=value` as the two arguments `--option` `value`, so that every command's parser takes both

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include "harness/core/atomic_file.h"
 #include "harness/core/csv.h"
@@ -58,7 +60,27 @@ struct Cell {
   }
   std::optional<double> opt_number() const { return text.empty() ? std::nullopt : std::optional<double>(number()); }
   std::optional<size_t> opt_count() const { return text.empty() ? std::nullopt : std::optional<size_t>(count()); }
+  // A value the writer can produce: within [lo, hi] (finite unless a bound is infinite; never NaN).
+  double within(double lo, double hi) const {
+    const double v = number();
+    if (!(v >= lo && v <= hi)) bad("is outside this column's values [" + format_number(lo) + ", " + format_number(hi) + "]");
+    return v;
+  }
+  std::optional<double> opt_within(double lo, double hi) const { return text.empty() ? std::nullopt : std::optional<double>(within(lo, hi)); }
+  uint32_t index(uint64_t max) const {
+    const size_t v = count();
+    if (v > max) bad("is past the largest index this writer makes (" + std::to_string(max) + ")");
+    return static_cast<uint32_t>(v);
+  }
 };
+
+// The ranges a results.csv column may hold (what the writer makes), by kind of quantity.
+constexpr double kHuge = 1.7976931348623157e308;
+struct Range {
+  double lo, hi;
+};
+constexpr Range kTime{0.0, kHuge}, kShare{0.0, 1.0}, kPositive{5e-324, kHuge}, kNonNegative{0.0, kHuge}, kDecibels{-kHuge, INFINITY},
+    kSsim{-1.0, 1.0};
 
 // The frame statistics a row shows, from the case's frames.
 struct FrameStats {
@@ -135,43 +157,43 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
       {"frame_ms_ci_hi", timed([](const S& s) { return s.summary.ci_coverage > 0 ? num(s.summary.ci_hi) : ""; }), nullptr},
       {"outliers", timed([](const S& s) { return std::to_string(s.summary.outliers); }), nullptr},
       {"gpu_ms_median", timed([](const S& s) { return std::isfinite(s.gpu_median) ? num(s.gpu_median) : ""; }), nullptr},
-      {"compile_ms", [](const R& r, const S&) { return opt(r.compile_ms); }, [](R& r, const C& c) { r.compile_ms = c.opt_number(); }},
-      {"upload_ms", [](const R& r, const S&) { return opt(r.upload_ms); }, [](R& r, const C& c) { r.upload_ms = c.opt_number(); }},
-      {"bake_ms", [](const R& r, const S&) { return opt(r.bake_ms); }, [](R& r, const C& c) { r.bake_ms = c.opt_number(); }},
+      {"compile_ms", [](const R& r, const S&) { return opt(r.compile_ms); }, [](R& r, const C& c) { r.compile_ms = c.opt_within(kTime.lo, kTime.hi); }},
+      {"upload_ms", [](const R& r, const S&) { return opt(r.upload_ms); }, [](R& r, const C& c) { r.upload_ms = c.opt_within(kTime.lo, kTime.hi); }},
+      {"bake_ms", [](const R& r, const S&) { return opt(r.bake_ms); }, [](R& r, const C& c) { r.bake_ms = c.opt_within(kTime.lo, kTime.hi); }},
       {"bake_cache", [](const R& r, const S&) { return r.bake_cache; }, [](R& r, const C& c) { r.bake_cache = c.text; }},
       {"texture_bytes", [](const R& r, const S&) { return opt(r.texture_bytes); }, [](R& r, const C& c) { r.texture_bytes = c.opt_count(); }},
       {"geometry_bytes", [](const R& r, const S&) { return opt(r.geometry_bytes); }, [](R& r, const C& c) { r.geometry_bytes = c.opt_count(); }},
-      {"lightmap_density", [](const R& r, const S&) { return opt(r.lightmap_density); }, [](R& r, const C& c) { r.lightmap_density = c.opt_number(); }},
+      {"lightmap_density", [](const R& r, const S&) { return opt(r.lightmap_density); }, [](R& r, const C& c) { r.lightmap_density = c.opt_within(kPositive.lo, kPositive.hi); }},
       {"lightmap_texels", [](const R& r, const S&) { return opt(r.lightmap_texels); }, [](R& r, const C& c) { r.lightmap_texels = c.opt_count(); }},
-      {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_number(); }},
-      {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_number(); }},
-      {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_number(); }},
+      {"atlas_utilization", [](const R& r, const S&) { return opt(r.atlas_utilization); }, [](R& r, const C& c) { r.atlas_utilization = c.opt_within(kShare.lo, kShare.hi); }},
+      {"sibling_differ_share", [](const R& r, const S&) { return opt(r.sibling_differ_share); }, [](R& r, const C& c) { r.sibling_differ_share = c.opt_within(kShare.lo, kShare.hi); }},
+      {"sibling_error_grew_share", [](const R& r, const S&) { return opt(r.sibling_error_grew_share); }, [](R& r, const C& c) { r.sibling_error_grew_share = c.opt_within(kShare.lo, kShare.hi); }},
       {"sibling_case", [](const R& r, const S&) { return r.sibling_case; }, [](R& r, const C& c) { r.sibling_case = c.text; }},
       {"sibling_time_ratio", [](const R& r, const S&) { return opt(r.sibling_time_ratio); },
-       [](R& r, const C& c) { r.sibling_time_ratio = c.opt_number(); }},
+       [](R& r, const C& c) { r.sibling_time_ratio = c.opt_within(kPositive.lo, kPositive.hi); }},
       {"sibling_time_ratio_lo", [](const R& r, const S&) { return opt(r.sibling_time_ratio_lo); },
-       [](R& r, const C& c) { r.sibling_time_ratio_lo = c.opt_number(); }},
+       [](R& r, const C& c) { r.sibling_time_ratio_lo = c.opt_within(kPositive.lo, kPositive.hi); }},
       {"sibling_time_ratio_hi", [](const R& r, const S&) { return opt(r.sibling_time_ratio_hi); },
-       [](R& r, const C& c) { r.sibling_time_ratio_hi = c.opt_number(); }},
+       [](R& r, const C& c) { r.sibling_time_ratio_hi = c.opt_within(kPositive.lo, kPositive.hi); }},
       {"sibling_time_processes", [](const R& r, const S&) { return opt(r.sibling_time_processes); },
        [](R& r, const C& c) { r.sibling_time_processes = c.opt_count(); }},
-      {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_number(); }},
-      {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_number(); }},
+      {"lights_shaded_avg", [](const R& r, const S&) { return opt(r.lights_shaded_avg); }, [](R& r, const C& c) { r.lights_shaded_avg = c.opt_within(kNonNegative.lo, kNonNegative.hi); }},
+      {"coverage", [](const R& r, const S&) { return opt(r.coverage); }, [](R& r, const C& c) { r.coverage = c.opt_within(kShare.lo, kShare.hi); }},
       {"rmse", scored([](const ErrorMetrics& e) { return num(e.rmse); }),
-       [](R& r, const C& c) { if (!c.text.empty()) r.error.emplace().rmse = c.number(); }},
-      {"psnr_db", scored([](const ErrorMetrics& e) { return num(e.psnr_db); }), [](R& r, const C& c) { if (r.error) r.error->psnr_db = c.number(); }},
-      {"mae", scored([](const ErrorMetrics& e) { return num(e.mae); }), [](R& r, const C& c) { if (r.error) r.error->mae = c.number(); }},
-      {"ssim", scored([](const ErrorMetrics& e) { return num(e.ssim); }), [](R& r, const C& c) { if (r.error) r.error->ssim = c.number(); }},
-      {"flip_mean", scored([](const ErrorMetrics& e) { return num(e.flip_mean); }), [](R& r, const C& c) { if (r.error) r.error->flip_mean = c.number(); }},
-      {"max_abs_err", scored([](const ErrorMetrics& e) { return num(e.max_abs_err); }), [](R& r, const C& c) { if (r.error) r.error->max_abs_err = c.number(); }},
+       [](R& r, const C& c) { if (!c.text.empty()) r.error.emplace().rmse = c.within(kNonNegative.lo, kNonNegative.hi); }},
+      {"psnr_db", scored([](const ErrorMetrics& e) { return num(e.psnr_db); }), [](R& r, const C& c) { if (r.error) r.error->psnr_db = c.within(kDecibels.lo, kDecibels.hi); }},
+      {"mae", scored([](const ErrorMetrics& e) { return num(e.mae); }), [](R& r, const C& c) { if (r.error) r.error->mae = c.within(kNonNegative.lo, kNonNegative.hi); }},
+      {"ssim", scored([](const ErrorMetrics& e) { return num(e.ssim); }), [](R& r, const C& c) { if (r.error) r.error->ssim = c.within(kSsim.lo, kSsim.hi); }},
+      {"flip_mean", scored([](const ErrorMetrics& e) { return num(e.flip_mean); }), [](R& r, const C& c) { if (r.error) r.error->flip_mean = c.within(kShare.lo, kShare.hi); }},
+      {"max_abs_err", scored([](const ErrorMetrics& e) { return num(e.max_abs_err); }), [](R& r, const C& c) { if (r.error) r.error->max_abs_err = c.within(kNonNegative.lo, kNonNegative.hi); }},
       {"max_abs_err_x", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_x); }),
        [](R& r, const C& c) { if (r.error) r.error->max_abs_err_x = static_cast<int>(c.count()); }},
       {"max_abs_err_y", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_y); }),
        [](R& r, const C& c) { if (r.error) r.error->max_abs_err_y = static_cast<int>(c.count()); }},
       {"interior_rmse", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_rmse) : ""; }),
-       [](R& r, const C& c) { if (r.error) r.error->interior_rmse = c.opt_number().value_or(NAN); }},
+       [](R& r, const C& c) { if (r.error) r.error->interior_rmse = c.opt_within(kNonNegative.lo, kNonNegative.hi).value_or(NAN); }},
       {"interior_psnr_db", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_psnr_db) : ""; }),
-       [](R& r, const C& c) { if (r.error) r.error->interior_psnr_db = c.opt_number().value_or(NAN); }},
+       [](R& r, const C& c) { if (r.error) r.error->interior_psnr_db = c.opt_within(kDecibels.lo, kDecibels.hi).value_or(NAN); }},
       {"coverage_mismatch_pixels", scored([](const ErrorMetrics& e) { return std::to_string(e.coverage_mismatch_pixels); }),
        [](R& r, const C& c) { if (r.error) r.error->coverage_mismatch_pixels = c.count(); }},
       {"nan_pixels", [](const R& r, const S&) { return opt(r.nan_pixels); }, [](R& r, const C& c) { r.nan_pixels = c.opt_count(); }},
@@ -194,7 +216,7 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
        [](R& r, const C& c) { if (r.error) r.error->interior_pixels = c.count(); }},
       {"ref_spp", [](const R& r, const S&) { return r.error ? std::to_string(r.ref_spp) : ""; },
        [](R& r, const C& c) { r.ref_spp = c.text.empty() ? 0 : c.count(); }},
-      {"reference_ms", [](const R& r, const S&) { return opt(r.reference_ms); }, [](R& r, const C& c) { r.reference_ms = c.opt_number(); }},
+      {"reference_ms", [](const R& r, const S&) { return opt(r.reference_ms); }, [](R& r, const C& c) { r.reference_ms = c.opt_within(kTime.lo, kTime.hi); }},
       {"reference_cached", [](const R& r, const S&) { return opt(r.reference_cached); },
        [](R& r, const C& c) { if (!c.text.empty()) r.reference_cached = c.count() != 0; }},
   };
@@ -204,6 +226,7 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
 const std::vector<std::string> kFrameColumns = {"case", "process", "round", "frame", "ms", "cpu_ms", "t_s"};
 const std::vector<std::string> kCalibrationColumns = {"process", "round", "frame", "ms", "cpu_ms", "t_s"};
 
+constexpr uint64_t kMaxProcessIndex = 1000000;
 constexpr uintmax_t kMaxMetaBytes = uintmax_t{64} << 20, kMaxTableBytes = uintmax_t{4} << 30;
 
 std::string slurp(const Folder& folder, const char* name, uintmax_t max_bytes) {
@@ -246,7 +269,7 @@ void validate_meta(const nlohmann::json& meta, const std::string& path) {
     const nlohmann::json& p = meta["processes"][i];
     const std::string prefix = "processes[" + std::to_string(i) + "].";
     if (!p.is_object()) bad("processes[" + std::to_string(i) + "]", "an object", p);
-    if (!p.contains("index") || !p["index"].is_number_unsigned() || p["index"].get<uint64_t>() < 1 || p["index"].get<uint64_t>() > 1000000)
+    if (!p.contains("index") || !p["index"].is_number_unsigned() || p["index"].get<uint64_t>() < 1 || p["index"].get<uint64_t>() > kMaxProcessIndex)
       bad(prefix + "index", "a process number (1 or more)", p.value("index", nlohmann::json()));
     for (const char* key : {"start", "end", "cpus"}) check(p, prefix, key, is_string, "a string");
     check(p, prefix, "pid", is_integer, "an integer");
@@ -275,15 +298,17 @@ CsvTable read_table(const Folder& folder, const char* name, const std::vector<st
 }
 
 FrameRecord read_frame(const std::vector<std::string>& row, size_t offset, const std::string& file, size_t line,
-                       const std::vector<std::string>& header) {
+                       const std::vector<std::string>& header, bool gpu_clock) {
   auto cell = [&](size_t k) { return Cell{row[offset + k], file, line, header[offset + k]}; };
   FrameRecord f;
-  f.process = static_cast<uint32_t>(cell(0).count());
-  f.round = static_cast<uint32_t>(cell(1).count());
-  f.frame = static_cast<uint32_t>(cell(2).count());
-  // ms is "nan" where a GPU timer query was lost; otherwise every time is finite and not negative.
+  f.process = cell(0).index(kMaxProcessIndex);
+  f.round = cell(1).index(UINT32_MAX);
+  f.frame = cell(2).index(UINT32_MAX);
+  // ms is "nan" where a GPU timer query was lost (a GPU-clock run only); otherwise every time is finite
+  // and not negative.
   f.ms = cell(3).number();
-  if (!(f.ms >= 0 && std::isfinite(f.ms)) && !std::isnan(f.ms)) cell(3).bad("is not a frame time (a finite number of ms, 0 or more)");
+  if (!(f.ms >= 0 && std::isfinite(f.ms)) && !(std::isnan(f.ms) && gpu_clock))
+    cell(3).bad(std::string("is not a frame time (a finite number of ms, 0 or more") + (gpu_clock ? ", or nan)" : ")"));
   f.cpu_ms = cell(4).opt_number().value_or(NAN);
   if (!cell(4).text.empty() && !(f.cpu_ms >= 0 && std::isfinite(f.cpu_ms)))
     cell(4).bad("is not a CPU time (a finite number of ms, 0 or more)");
@@ -295,6 +320,32 @@ FrameRecord read_frame(const std::vector<std::string>& row, size_t offset, const
 std::vector<std::string> frame_cells(const FrameRecord& f) {
   auto maybe = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
   return {std::to_string(f.process), std::to_string(f.round), std::to_string(f.frame), num(f.ms), maybe(f.cpu_ms), maybe(f.t_s)};
+}
+
+// A frame's process must be one meta.json lists (when it lists any: a start holds none yet).
+void check_process(const RunFolder& run, const FrameRecord& f, const std::string& file, size_t line) {
+  const nlohmann::json& processes = run.meta.contains("processes") ? run.meta["processes"] : nlohmann::json::array();
+  if (processes.empty()) throw InputError(file + ": row " + std::to_string(line) + ": a frame of process " + std::to_string(f.process) +
+                                          ", but meta.json lists no process");
+  for (const auto& p : processes)
+    if (p["index"].get<uint64_t>() == f.process) return;
+  throw InputError(file + ": row " + std::to_string(line) + ": process " + std::to_string(f.process) + " is not in meta.json's processes");
+}
+
+void read_frames(const CsvTable& frames, const std::string& frames_path, RunFolder& run) {
+  std::set<std::tuple<std::string, uint32_t, uint32_t, uint32_t>> seen;
+  for (size_t i = 0; i < frames.rows.size(); ++i) {
+    const std::string& id = frames.rows[i][0];
+    const std::string row = frames_path + ": row " + std::to_string(i + 2);
+    const CaseResult* c = run.find(id);
+    if (!c) throw InputError(row + ": case '" + id + "' is not in results.csv");
+    const FrameRecord f = read_frame(frames.rows[i], 1, frames_path, i + 2, frames.header, c->clock == "gpu");
+    check_process(run, f, frames_path, i + 2);
+    if (!seen.insert({id, f.process, f.round, f.frame}).second)
+      throw InputError(row + ": frame " + std::to_string(f.frame) + " of round " + std::to_string(f.round) + ", process " +
+                       std::to_string(f.process) + " of case '" + id + "' appears twice");
+    run.frames[id].push_back(f);
+  }
 }
 }  // namespace
 
@@ -351,15 +402,19 @@ RunFolder read_run_folder(const std::string& dir) {
   }
   const std::string frames_path = path_in(dir, kFramesFile);
   const CsvTable frames = read_table(*folder, kFramesFile, kFrameColumns);
-  for (size_t i = 0; i < frames.rows.size(); ++i) {
-    const std::string& id = frames.rows[i][0];
-    if (!run.find(id)) throw InputError(frames_path + ": row " + std::to_string(i + 2) + ": case '" + id + "' is not in results.csv");
-    run.frames[id].push_back(read_frame(frames.rows[i], 1, frames_path, i + 2, frames.header));
-  }
+  read_frames(frames, frames_path, run);
   const std::string calibration_path = path_in(dir, kCalibrationFile);
   const CsvTable calibration = read_table(*folder, kCalibrationFile, kCalibrationColumns);
-  for (size_t i = 0; i < calibration.rows.size(); ++i)
-    run.calibration.push_back(read_frame(calibration.rows[i], 0, calibration_path, i + 2, calibration.header));
+  const bool gpu_run = run.meta.value("clock", "") == "gpu";
+  std::set<std::tuple<uint32_t, uint32_t, uint32_t>> seen;
+  for (size_t i = 0; i < calibration.rows.size(); ++i) {
+    const FrameRecord f = read_frame(calibration.rows[i], 0, calibration_path, i + 2, calibration.header, gpu_run);
+    check_process(run, f, calibration_path, i + 2);
+    if (!seen.insert({f.process, f.round, f.frame}).second)
+      throw InputError(calibration_path + ": row " + std::to_string(i + 2) + ": frame " + std::to_string(f.frame) + " of round " +
+                       std::to_string(f.round) + ", process " + std::to_string(f.process) + " appears twice");
+    run.calibration.push_back(f);
+  }
   return run;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <tuple>
 
+#include "harness/app/sweep/work_bounds.h"
 #include "harness/core/csv.h"
 #include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
@@ -95,6 +96,8 @@ SweepPlan plan_sweep(const SweepConfig& c) {
                          plan.scenes.back().name + "' (case ids must differ: give a scene file its own \"name\", or rename an OBJ file)");
   }
   const size_t available = available_memory_bytes();
+  std::vector<Scene> probe_scenes(plan.scenes.size());
+  std::vector<SceneProbe> probes(plan.scenes.size());
   for (size_t s = 0; s < plan.scenes.size(); ++s) {
     const SceneSpec& spec = plan.scenes[s];
     const Generator* gen = find_generator(spec.generator);
@@ -118,6 +121,11 @@ SweepPlan plan_sweep(const SweepConfig& c) {
                     spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
       throw InputError("--triangles: " + list_text(requests) + msg);
     }
+    // One build at the smallest count, before any case is set up: the materials meet the objects, each
+    // seeded light the one light rule, and the bounds learn the objects and charts (work_bounds.h).
+    probe_scenes[s] = build_scene(spec, *std::min_element(requests.begin(), requests.end()));
+    probes[s] = SceneProbe{probe_scenes[s].objects.size(), &probe_scenes[s]};
+    for (size_t l : lights) (void)scene_lights(spec, static_cast<int>(l), probe_scenes[s]);
     std::vector<size_t> exact_seen;
     for (size_t t : requests) {
       const size_t exact = gen->exact_triangles(spec, t);
@@ -154,6 +162,7 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   for (const auto& pc : plan.cases)
     if (!is_plain_name(pc.id))  // names are checked where they are read; this is the last guard
       throw InputError("case id '" + pc.id + "' " + plain_name_problem(pc.id) + " (it names the case's image files)");
+  check_work_bounds(c, plan, probes);
   if (c.shard_count > 1) plan.cases = shard_of(plan.cases, c.shard_index, c.shard_count);
   plan.siblings = exact_siblings(plan.cases);
   return plan;
