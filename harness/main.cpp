@@ -104,16 +104,16 @@ int main(int argc, char** argv) {
     throw InputError("unknown command '" + command +
                      "' (known: info, run, ab, compare, merge, diff, stress, phong-match; see shadebench --help)");
   } catch (const InputError& e) {
-    std::cerr << "shadebench: " << e.what() << "\n";
+    std::cerr << "shadebench: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const ContextError& e) {
-    std::cerr << "shadebench: no GL context: " << e.what() << "\n";
+    std::cerr << "shadebench: no GL context: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const WriteError& e) {
-    std::cerr << "shadebench: " << e.what() << "; what was written is kept (free space, then --resume continues a run)\n";
+    std::cerr << "shadebench: " << one_line(e.what()) << "; what was written is kept (free space, then --resume continues a run)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "shadebench: error: " << e.what() << "\n";
+    std::cerr << "shadebench: error: " << one_line(e.what()) << "\n";
     return 2;
   }
 }

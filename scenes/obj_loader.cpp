@@ -54,28 +54,44 @@ struct ObjReader {
   bool any_missing_normal = false;
   size_t line_no = 0;
 
-  void statement(const std::string& text) {
-    ++line_no;
+  // One logical line (continuations joined, the comment cut off by parse_obj).
+  void statement(const std::string& text, size_t first_line) {
+    line_no = first_line;
     std::istringstream ls(text);
-    std::string tag;
-    if (!(ls >> tag) || tag[0] == '#') return;
-    auto read_floats = [&](int count, float* out) {
-      for (int i = 0; i < count; ++i)
-        if (!(ls >> out[i]) || !std::isfinite(out[i])) fail(path, line_no, "malformed or non-finite '" + tag + "' statement");
+    std::vector<std::string> tokens;
+    for (std::string t; ls >> t;) tokens.push_back(t);
+    if (tokens.empty()) return;
+    const std::string& tag = tokens[0];
+    // Each number whole ("1.5x" is junk, not 1.5); `needed` of them, up to `extra` more that a triangle
+    // renderer ignores (v's w or its r g b, as exporters write them; vt's w).
+    auto read_floats = [&](size_t needed, size_t extra, float* out) {
+      if (tokens.size() < 1 + needed || tokens.size() > 1 + needed + extra)
+        fail(path, line_no, "'" + tag + "' takes " + std::to_string(needed) + (extra ? " to " + std::to_string(needed + extra) : "") +
+                                " numbers, not " + std::to_string(tokens.size() - 1));
+      for (size_t i = 1; i < tokens.size(); ++i) {
+        char* end = nullptr;
+        const double x = std::strtod(tokens[i].c_str(), &end);
+        if (*end != '\0' || !std::isfinite(static_cast<float>(x)))
+          fail(path, line_no, "malformed or non-finite '" + tag + "' statement ('" + tokens[i] + "')");
+        if (i <= needed) out[i - 1] = static_cast<float>(x);
+      }
     };
     if (tag == "v") {
-      read_floats(3, &vs.emplace_back().x);
+      read_floats(3, 4, &vs.emplace_back().x);
     } else if (tag == "vn") {
-      read_floats(3, &vns.emplace_back().x);
+      read_floats(3, 0, &vns.emplace_back().x);
     } else if (tag == "vt") {
-      read_floats(2, &vts.emplace_back().x);
+      glm::vec3 uvw(0.0f);
+      read_floats(1, 2, &uvw.x);
+      vts.emplace_back(uvw.x, uvw.y);
     } else if (tag == "f") {
       std::vector<uint32_t> poly;
-      for (std::string c; ls >> c;) poly.push_back(corner(c));
+      for (size_t i = 1; i < tokens.size(); ++i) poly.push_back(corner(tokens[i]));
       if (poly.size() < 3) fail(path, line_no, "face with fewer than 3 corners");
       for (size_t k = 1; k + 1 < poly.size(); ++k) mesh.indices.insert(mesh.indices.end(), {poly[0], poly[k], poly[k + 1]});
     }
-    // Other statements (o, g, s, usemtl, mtllib, l) do not change the geometry.
+    // Other statements (o, g, s, usemtl, mtllib, l, p, curves) do not change a triangle mesh: skipped, as
+    // tinyobjloader and Blender's importer skip what they do not draw.
   }
 
   // "v", "v/t", "v//n" or "v/t/n": the mesh's vertex for that combination.
@@ -93,6 +109,7 @@ struct ObjReader {
         end = const_cast<char*>(s);
       if (*end == '/') ni = std::strtol(end + 1, &end, 10);
     }
+    if (*end != '\0') fail(path, line_no, "malformed face corner '" + text + "'");
     const int v = resolve(vi, vs.size(), path, line_no, "vertex");
     const int t = ti ? resolve(ti, vts.size(), path, line_no, "texture coordinate") : -1;
     const int n = ni ? resolve(ni, vns.size(), path, line_no, "normal") : -1;
@@ -135,7 +152,25 @@ Mesh load_obj(const std::string& path) {
 
 Mesh parse_obj(std::istream& in, const std::string& path) {
   ObjReader reader(path);
-  for (std::string text; std::getline(in, text);) reader.statement(text);
+  // Logical lines: a UTF-8 byte-order mark dropped, a comment cut from its '#' to the line's end, a
+  // line ending in '\\' joined with the next (as exporters write long faces).
+  std::string logical;
+  size_t line = 0, first = 1;
+  for (std::string text; std::getline(in, text);) {
+    ++line;
+    if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (const size_t hash = text.find('#'); hash != std::string::npos) text.erase(hash);
+    if (logical.empty()) first = line;
+    if (!text.empty() && text.back() == '\\') {
+      text.back() = ' ';
+      logical += text;
+      continue;
+    }
+    reader.statement(logical + text, first);
+    logical.clear();
+  }
+  if (!logical.empty()) reader.statement(logical, first);
   Mesh& mesh = reader.mesh;
   if (mesh.indices.empty()) throw InputError(path + ": OBJ file has no faces");
   if (mesh.indices.size() / 3 > kMaxObjTriangles)

@@ -13,7 +13,7 @@ ScoredFrame render_scored_frame(const VariantInfo& info, const Scene& scene, con
   GpuLights gpu_lights(lights, geometry.frame_origin());
   SceneGpu gpu(scene, lights, geometry, gpu_lights, Size{width, height}, options.switches, options.choices);
   gpu.timed_pass = false;  // the scored frame alone: no timed program to compile
-  auto variant = info.make();
+  auto variant = make_variant(info);
   ScoredFrame out;
   variant->prepare(gpu, out.stats);
   RenderTarget target(width, height, ColorFormat::Rgba32f, true);

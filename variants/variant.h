@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness/gl/gpu_scene.h"
+#include "variants/catalog.h"
 
 namespace shadebench {
 
@@ -46,29 +47,7 @@ class Variant {
   virtual void draw(Pass pass, int frame_index) = 0;
 };
 
-// Which model a variant evaluates on the GPU, so that the stress suite can score it against the same
-// model in double precision (docs/robustness.md). Baked: the GPU only filters what the CPU computed.
-// BakedPlusSpecular: the bake plus per-pixel Blinn-Phong specular (lightmap-spec).
-enum class VariantModel { PerVertexLambert, PerVertexBlinnPhong, PerPixelBlinnPhong, Baked, BakedPlusSpecular };
-
-struct VariantInfo {
-  std::string name;
-  std::string summary;
-  std::function<std::unique_ptr<Variant>()> make;
-  VariantModel model = VariantModel::PerPixelBlinnPhong;
-  // An approximation's exact sibling (`pixel`, `vertex`): the same variant with one of the lecture's
-  // simplifications (docs/design.md, Approximations); empty for the exact variants.
-  std::string exact_sibling;
-  bool approximation() const { return !exact_sibling.empty(); }
-  // Whether the program reads lights, so that --specialize means something for it (else `n/a`).
-  bool reads_lights() const { return model != VariantModel::Baked; }
-  // Whether it bakes a lightmap, so that --lightmap-density means something for it.
-  bool bakes() const { return model == VariantModel::Baked || model == VariantModel::BakedPlusSpecular; }
-};
-const std::vector<VariantInfo>& variant_registry();
-// `--variants approximations`: every approximation beside its exact siblings (vertex, pixel).
-constexpr const char* kApproximationsGroup = "approximations";
-std::vector<std::string> approximations_group();
-const VariantInfo* find_variant(const std::string& name);
+// Builds the variant a catalogue row describes (variants/registry/make_variant.cpp).
+std::unique_ptr<Variant> make_variant(const VariantInfo& info);
 
 }  // namespace shadebench

@@ -6,12 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "harness/core/gl_choices.h"
+
 namespace shadebench {
 
-enum class Backend { Egl, OsMesa, Glfw };
-std::string to_string(Backend b);
-// Throws InputError for an unknown name.
-Backend parse_backend(const std::string& name);
 
 // A backend that cannot start: the message says why and what to try.
 class ContextError : public std::runtime_error {

@@ -4,20 +4,6 @@
 
 namespace shadebench {
 
-ClockMode parse_clock_mode(const std::string& name) {
-  if (name == "auto") return ClockMode::Auto;
-  if (name == "wall") return ClockMode::Wall;
-  if (name == "gpu") return ClockMode::Gpu;
-  throw InputError("--clock: unknown clock '" + name + "' (known: auto, wall, gpu)");
-}
-
-std::string to_string(ClockKind k) { return k == ClockKind::Wall ? "wall" : "gpu"; }
-
-ClockKind resolve_clock(ClockMode mode, bool software_rasteriser) {
-  if (mode == ClockMode::Wall) return ClockKind::Wall;
-  if (mode == ClockMode::Gpu) return ClockKind::Gpu;
-  return software_rasteriser ? ClockKind::Wall : ClockKind::Gpu;
-}
 
 GpuTimerRing::GpuTimerRing() { glGenQueries(kDepth, queries_.data()); }
 GpuTimerRing::~GpuTimerRing() { glDeleteQueries(kDepth, queries_.data()); }

@@ -7,13 +7,10 @@
 
 #include <glad/gl.h>
 
+#include "harness/core/gl_choices.h"
+
 namespace shadebench {
 
-enum class ClockMode { Auto, Wall, Gpu };
-enum class ClockKind { Wall, Gpu };
-ClockMode parse_clock_mode(const std::string& name);  // throws InputError
-std::string to_string(ClockKind k);
-ClockKind resolve_clock(ClockMode mode, bool software_rasteriser);
 
 // GL_TIME_ELAPSED queries in a ring, read back kDepth frames after they were issued, so that reading a
 // result never waits on the frame just submitted (on real GPUs, where frames are not glFinish'ed

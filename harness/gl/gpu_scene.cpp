@@ -38,22 +38,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::string to_string(DrawPath p) { return p == DrawPath::Arrays ? "arrays" : "elements"; }
-
-DrawPath parse_draw_path(const std::string& name) {
-  if (name == "arrays") return DrawPath::Arrays;
-  if (name == "elements") return DrawPath::Elements;
-  throw InputError("--draw: unknown draw path '" + name + "' (known: auto, arrays, elements)");
-}
-
-std::string to_string(Specialization s) { return s == Specialization::Uniform ? "uniform" : "constant"; }
-
-Specialization parse_specialization(const std::string& name) {
-  if (name == "uniform") return Specialization::Uniform;
-  if (name == "constant") return Specialization::Constant;
-  throw InputError("--specialize: unknown specialisation '" + name + "' (known: uniform, constant)");
-}
-
 std::vector<float> material_block(const Scene& scene, const std::vector<float>& shininess) {
   std::vector<float> block;
   block.reserve(scene.objects.size() * 12);

@@ -9,35 +9,17 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
+#include "harness/core/gl_choices.h"
 #include "harness/core/image.h"
 #include "harness/core/render_switches.h"
 #include "scenes/scene.h"
 
 namespace shadebench {
 
-enum class DrawPath { Arrays, Elements };
-std::string to_string(DrawPath p);
-DrawPath parse_draw_path(const std::string& name);  // throws InputError
-
-// How a program gets the scene's static values (docs/design.md, Specialisation): `uniform` reads lights
-// and materials from buffers, its defines carrying counts and feature flags only; `constant` folds
-// their values into the program as constants (glmark2's way), one program per light set.
-enum class Specialization { Uniform, Constant };
-std::string to_string(Specialization s);
-Specialization parse_specialization(const std::string& name);  // throws InputError
 
 class ProgramCache;
 class BlobCache;
 
-// Vertex attribute locations, as the vertex shaders declare them.
-enum Attribute : unsigned { kPosition = 0, kNormal = 1, kUv = 2, kChartUv = 3, kObject = 4 };
-enum AttributeMask : unsigned {
-  kUsePosition = 1u << kPosition,
-  kUseNormal = 1u << kNormal,
-  kUseUv = 1u << kUv,
-  kUseChartUv = 1u << kChartUv,
-  kUseObject = 1u << kObject,
-};
 // Uniform block binding points: the lights, the materials, the case's camera and constants.
 constexpr GLuint kLightsBinding = 0, kMaterialsBinding = 1, kFrameBinding = 2;
 constexpr GLuint kAlbedoUnit = 1;  // texture unit of the albedo (unit 0 is the lightmap's)
@@ -116,8 +98,6 @@ class GpuLights {
   double upload_ms_ = 0.0;
 };
 
-// The lightmap's texel density where --lightmap-density gives none (texels per world unit).
-constexpr double kDefaultLightmapDensity = 16.0;
 
 // What a case chooses on its sweep axes beyond scene, triangles, lights and size.
 struct CaseChoices {

@@ -7,22 +7,6 @@
 
 namespace shadebench {
 
-std::string to_string(ColorFormat f) {
-  switch (f) {
-    case ColorFormat::Rgba8: return "rgba8";
-    case ColorFormat::Rgba16f: return "rgba16f";
-    case ColorFormat::Rgba32f: return "rgba32f";
-  }
-  return "?";
-}
-
-ColorFormat parse_color_format(const std::string& name) {
-  if (name == "rgba8") return ColorFormat::Rgba8;
-  if (name == "rgba16f") return ColorFormat::Rgba16f;
-  if (name == "rgba32f") return ColorFormat::Rgba32f;
-  throw InputError("--color-format: unknown format '" + name + "' (known: rgba8, rgba16f, rgba32f)");
-}
-
 namespace {
 GLenum internal_format(ColorFormat f) {
   switch (f) {

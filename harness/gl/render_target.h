@@ -7,13 +7,11 @@
 
 #include <glad/gl.h>
 
+#include "harness/core/gl_choices.h"
 #include "harness/core/image.h"
 
 namespace shadebench {
 
-enum class ColorFormat { Rgba8, Rgba16f, Rgba32f };
-std::string to_string(ColorFormat f);
-ColorFormat parse_color_format(const std::string& name);  // throws InputError
 
 class RenderTarget {
  public:

@@ -9,10 +9,9 @@
 
 #include <glad/gl.h>
 
+#include "harness/core/gl_choices.h"
+
 namespace shadebench {
-
-using ShaderDefines = std::vector<std::pair<std::string, std::string>>;
-
 // Source text of an embedded shader with its #includes expanded. Throws std::runtime_error.
 std::string load_shader_source(const std::string& path);
 

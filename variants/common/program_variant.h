@@ -16,17 +16,6 @@ namespace shadebench {
 // GL_MAX_VARYING_VECTORS under `lights` lights; else the one line that says it does not.
 std::string varying_budget_reason(size_t lights, double per_light, size_t fixed);
 
-// What a program variant draws with: its shader files, the attributes they read, its own defines (an
-// approximation's one change from its exact sibling) and, for shaders that pass varyings per light, how
-// many (a case past GL_MAX_VARYING_VECTORS is skipped).
-struct ProgramSpec {
-  std::string vert, frag;
-  unsigned attributes = kUsePosition | kUseNormal | kUseObject;
-  ShaderDefines defines = {};
-  double varyings_per_light = 0.0;  // 0: the shaders pass none per light
-  size_t fixed_varyings = 0;
-};
-
 class ProgramVariant : public Variant {
  public:
   explicit ProgramVariant(ProgramSpec spec) : spec_(std::move(spec)) {}

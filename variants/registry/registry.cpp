@@ -1,16 +1,11 @@
-// Every variant, one row each. A variant that is one program over the scene is a ProgramSpec here (its
-// shaders in variants/NAME/); one that needs more (a bake, its own material block) has a class of its
-// own. An approximation is its exact sibling's shaders plus one define (docs/design.md, Approximations).
-#include "variants/common/matched_phong.h"
-#include "variants/common/program_variant.h"
-#include "variants/lightmap/lightmap_variant.h"
-#include "variants/variant.h"
+// Every variant, one row each, as data (no GL: variants/catalog.h). A variant that is one program over
+// the scene is a ProgramSpec here (its shaders in variants/NAME/); one that needs more (a bake, its own
+// material block) is a kind with a class of its own (variants/registry/make_variant.cpp). An approximation is its exact sibling's shaders plus one define (docs/design.md, Approximations).
+#include "variants/catalog.h"
 
 namespace shadebench {
 
 namespace {
-using Factory = std::function<std::unique_ptr<Variant>()>;
-
 const ProgramSpec kSimple{"variants/simple/simple.vert", "variants/common/interpolated_color.frag"};
 const ProgramSpec kVertex{"variants/vertex/vertex.vert", "variants/common/interpolated_color.frag"};
 const ProgramSpec kPixel{"variants/pixel/pixel.vert", "variants/pixel/pixel.frag"};
@@ -18,24 +13,24 @@ const ProgramSpec kPixel{"variants/pixel/pixel.vert", "variants/pixel/pixel.frag
 const ProgramSpec kLecture{
     "variants/lecture/lecture.vert", "variants/lecture/lecture.frag", kUsePosition | kUseNormal | kUseObject, {}, 2.0, 4};
 
-Factory program(ProgramSpec spec) {
-  return [spec] { return std::make_unique<ProgramVariant>(spec); };
-}
+struct Make {  // how a row is made: its kind and, for a program, its spec
+  VariantKind kind;
+  ProgramSpec spec;
+};
+Make program(ProgramSpec spec) { return {VariantKind::Program, std::move(spec)}; }
 // `sibling` with one define: the lecture's simplification that the define names.
 ProgramSpec with_define(ProgramSpec sibling, const char* define) {
   sibling.defines.push_back({define, "1"});
   return sibling;
 }
-Factory matched_phong(const ProgramSpec& sibling) {
-  const ProgramSpec spec = with_define(sibling, "SPECULAR_PHONG");
-  return [spec] { return std::make_unique<MatchedPhongVariant>(spec); };
-}
-VariantInfo exact(const char* name, VariantModel model, Factory make, const char* summary) {
+Make matched_phong(const ProgramSpec& sibling) { return {VariantKind::MatchedPhong, with_define(sibling, "SPECULAR_PHONG")}; }
+const Make kLightmap{VariantKind::Lightmap, {}}, kLightmapSpec{VariantKind::LightmapSpec, {}};
+VariantInfo exact(const char* name, VariantModel model, Make make, const char* summary) {
   VariantInfo v;
-  v.name = name, v.summary = summary, v.make = std::move(make), v.model = model;
+  v.name = name, v.summary = summary, v.model = model, v.kind = make.kind, v.program = std::move(make.spec);
   return v;
 }
-VariantInfo approximation(const char* name, const char* sibling, VariantModel model, Factory make, const char* summary) {
+VariantInfo approximation(const char* name, const char* sibling, VariantModel model, Make make, const char* summary) {
   VariantInfo v = exact(name, model, std::move(make), summary);
   v.exact_sibling = sibling;
   return v;
@@ -55,8 +50,8 @@ const std::vector<VariantInfo>& variant_registry() {
       exact("vertex", M::PerVertexBlinnPhong, program(kVertex),
             "Blinn-Phong per vertex (Gouraud), exact local viewer and distance at each vertex"),
       exact("pixel", M::PerPixelBlinnPhong, program(kPixel), "Blinn-Phong per fragment, exact H and distance at each fragment"),
-      exact("lightmap", M::Baked, make_lightmap_variant, "baked ambient + attenuated diffuse, bilinear lookup times the albedo"),
-      exact("lightmap-spec", M::BakedPlusSpecular, make_lightmap_spec_variant,
+      exact("lightmap", M::Baked, kLightmap, "baked ambient + attenuated diffuse, bilinear lookup times the albedo"),
+      exact("lightmap-spec", M::BakedPlusSpecular, kLightmapSpec,
             "the lightmap plus per-pixel Blinn-Phong specular from the same lights, unshadowed"),
       // The lecture's approximations, one change each from an exact sibling.
       approximation("vertex-phong", "vertex", M::PerVertexBlinnPhong, program(with_define(kVertex, "SPECULAR_PHONG")),

@@ -7,9 +7,8 @@
 #include "harness/core/cpu_affinity.h"
 #include "harness/core/csv.h"
 #include "harness/core/input_error.h"
-#include "harness/gl/gpu_scene.h"
 #include "scenes/scene_spec.h"
-#include "variants/variant.h"
+#include "variants/catalog.h"
 
 namespace shadebench {
 namespace {

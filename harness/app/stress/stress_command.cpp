@@ -320,7 +320,7 @@ class StressRun {
     for (const VariantInfo* v : variants_) {
       StressRow row;
       row.setting = &st, row.variant = v, row.size = opt_.size, row.triangles = scene.triangle_count(), row.lights = lights.size();
-      const std::string why = v->make()->unsupported_reason(scene, lights.size());
+      const std::string why = make_variant(*v)->unsupported_reason(scene, lights.size());
       if (!why.empty())
         row.skipped = true, row.status = "skipped", row.note = why;
       else

@@ -18,7 +18,7 @@ RenderTargets::RenderTargets(const std::vector<Size>& sizes, ColorFormat timed_f
 }
 
 std::string CaseSetup::unsupported_reason(const PlannedCase& c) {
-  return find_variant(c.variant)->make()->unsupported_reason(geometry_.scene(c), c.lights);
+  return make_variant(*find_variant(c.variant))->unsupported_reason(geometry_.scene(c), c.lights);
 }
 
 std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPath path) {
@@ -35,7 +35,7 @@ std::unique_ptr<PreparedCase> CaseSetup::prepare_on(const PlannedCase& c, DrawPa
   p.scene_gpu->programs = plan_.switches.program_cache ? &programs_ : nullptr;
   p.scene_gpu->timed_pass = plan_.timed;
   p.scene_gpu->bakes = &bakes_;
-  p.variant = find_variant(c.variant)->make();
+  p.variant = make_variant(*find_variant(c.variant));
   p.variant->prepare(*p.scene_gpu, p.stats);
   const std::string err = gl_errors();
   if (!err.empty()) throw std::runtime_error("GL error while preparing: " + err);

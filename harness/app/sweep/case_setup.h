@@ -8,6 +8,7 @@
 #include "harness/app/records/case_result.h"
 #include "harness/app/sweep/geometry_cache.h"
 #include "harness/core/blob_cache.h"
+#include "harness/gl/render_target.h"
 #include "harness/gl/shader_program.h"
 #include "variants/variant.h"
 

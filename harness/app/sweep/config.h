@@ -6,12 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/core/gl_choices.h"
 #include "harness/core/image.h"
 #include "harness/core/render_switches.h"
-#include "harness/gl/context.h"
-#include "harness/gl/frame_clock.h"
-#include "harness/gl/gpu_scene.h"
-#include "harness/gl/render_target.h"
 
 namespace shadebench {
 

@@ -12,7 +12,7 @@
 #include "harness/core/file_names.h"
 #include "harness/core/input_error.h"
 #include "scenes/generators.h"
-#include "variants/variant.h"
+#include "variants/catalog.h"
 
 namespace shadebench {
 namespace {
