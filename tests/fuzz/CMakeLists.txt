@@ -1,6 +1,6 @@
-# libFuzzer targets for the readers of untrusted files: scene files, OBJ meshes, run folders. A project of
-# its own, built with clang under AddressSanitizer and UBSan (scripts/fuzz.sh): the harness's readers are
-# compiled from the same sources, without GL.
+# libFuzzer targets for the readers of untrusted input: scene files, OBJ meshes, run folders, argument
+# vectors. A project of its own, built with clang under AddressSanitizer and UBSan (scripts/fuzz.sh): the
+# harness's readers, options and plan are compiled from the same sources, without GL.
 cmake_minimum_required(VERSION 3.20)
 project(shadebench_fuzz LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -37,9 +37,16 @@ target_compile_definitions(readers PUBLIC GLM_FORCE_CXX17)
 target_compile_options(readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(readers PUBLIC ${SANITIZE})
 
-foreach(target scene_file obj run_folder)
+# The options and the plan of run, stress, compare, merge and diff, and the variants' catalogue (none knows GL).
+add_library(arguments STATIC
+  ${ROOT}/harness/app/cli/run_options.cpp ${ROOT}/harness/app/cli/parse.cpp ${ROOT}/harness/app/cli/command_args.cpp
+  ${ROOT}/harness/app/sweep/config.cpp ${ROOT}/harness/app/sweep/plan.cpp ${ROOT}/harness/app/sweep/work_bounds.cpp
+  ${ROOT}/harness/app/stress/stress_options.cpp ${ROOT}/variants/registry/registry.cpp ${ROOT}/variants/lightmap/atlas.cpp)
+target_link_libraries(arguments PUBLIC readers)
+
+foreach(target scene_file obj run_folder arguments)
   add_executable(fuzz_${target} ${CMAKE_SOURCE_DIR}/${target}_fuzz.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE readers)
+  target_link_libraries(fuzz_${target} PRIVATE readers $<$<STREQUAL:${target},arguments>:arguments>)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

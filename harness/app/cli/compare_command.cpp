@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "harness/app/cli/command_args.h"
 #include "harness/app/cli/parse.h"
 #include "harness/app/run_folder/run_folder.h"
 #include "harness/core/atomic_file.h"
@@ -178,49 +179,11 @@ nlohmann::json comparison_json(const Comparison& c, const RunFolder& base, const
 }
 
 int run_compare(const std::vector<std::string>& args) {
-  CompareOptions o;
-  bool allow = false;
-  std::string json_path;
-  std::vector<std::string> dirs;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
-      return args[++i];
-    };
-    auto percent = [&](double lo, double hi) {
-      const double v = parse_number(a, value());
-      if (!(v >= lo && v <= hi))
-        throw InputError(a + ": " + args[i] + " is out of range [" + format_number(lo) + ", " + format_number(hi) + "]");
-      return v / 100.0;
-    };
-    if (a == "--threshold")
-      o.threshold = percent(0, 100);
-    else if (a == "--calibration-tolerance")
-      o.calibration_tolerance = percent(0, 100);
-    else if (a == "--alpha") {
-      o.alpha = parse_number(a, value());
-      if (!(o.alpha > 0 && o.alpha < 1)) throw InputError("--alpha: " + args[i] + " must lie in (0, 1)");
-    } else if (a == "--samples") {
-      const std::string& v = value();
-      if (v == "auto")
-        o.samples = SampleChoice::Auto;
-      else if (v == "cpu")
-        o.samples = SampleChoice::Cpu;
-      else if (v == "frame")
-        o.samples = SampleChoice::Frame;
-      else
-        throw InputError("--samples: unknown value '" + v + "' (auto, cpu or frame)");
-    } else if (a == "--allow-machine-change")
-      allow = true;
-    else if (a == "--json")
-      json_path = value();
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("compare: unknown option '" + a + "' (see shadebench compare --help)");
-    else
-      dirs.push_back(a);
-  }
-  if (dirs.size() != 2) throw InputError("compare: needs BASELINE_DIR and NEW_DIR (see shadebench compare --help)");
+  const CompareArgs p = parse_compare_args(args);
+  const CompareOptions& o = p.options;
+  const std::vector<std::string>& dirs = p.dirs;
+  const bool allow = p.allow_machine_change;
+  const std::string& json_path = p.json_path;
   const RunFolder base = read_run_folder(dirs[0]), fresh = read_run_folder(dirs[1]);
   for (const RunFolder* r : {&base, &fresh})  // nothing to judge is bad input, never "0 regressions"
     if (r->cases.empty()) throw InputError(r->dir + "/results.csv: no cases (an empty or unfinished run)");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "harness/app/cli/command_args.h"
 #include "harness/app/cli/parse.h"
 #include "harness/core/image.h"
 #include "harness/core/image_io.h"
@@ -23,19 +24,9 @@ std::string diff_usage() {
 }
 
 int run_diff(const std::vector<std::string>& args) {
-  std::vector<std::string> files;
-  double ppd = kFlipDefaultPixelsPerDegree;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--ppd") {
-      if (i + 1 >= args.size()) throw InputError("--ppd: missing value");
-      ppd = parse_number("--ppd", args[++i]);
-      // FLIP's filters grow with P (at 1000 their radius is about 140 pixels); past that they only cost time.
-      if (ppd < 1 || ppd > 1000) throw InputError("--ppd: '" + args[i] + "' is out of range [1, 1000] pixels per degree");
-    } else {
-      files.push_back(args[i]);
-    }
-  }
-  if (files.size() != 2) throw InputError("diff: needs two image files (see shadebench diff --help)");
+  const DiffArgs p = parse_diff_args(args);
+  const std::vector<std::string>& files = p.files;
+  const double ppd = p.ppd;
   ImageRgbaF img[2];
   for (int k = 0; k < 2; ++k) {
     if (!std::filesystem::exists(files[k])) throw InputError(files[k] + ": no such file");

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <set>
 
+#include "harness/app/cli/command_args.h"
 #include "harness/app/compare/sibling_timing.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
@@ -154,43 +155,15 @@ void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const f
   }
 }
 
-// OUT as an absolute path, refused where replacing it would pull a folder from under someone: the
-// current folder or one above it, or an input or a folder inside one.
-fs::path merge_target(const std::string& out, const std::vector<std::string>& inputs) {
-  if (out.empty()) throw InputError("merge: OUT_DIR is empty (name a new folder)");
-  std::error_code ec;
-  fs::path target = fs::absolute(out, ec).lexically_normal();
-  if (ec) throw InputError("merge: '" + out + "': " + ec.message());
-  if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
-  auto real = [](const fs::path& p) {
-    std::error_code e;
-    fs::path r = fs::weakly_canonical(fs::absolute(p, e), e);
-    return r.has_filename() ? r : r.parent_path();
-  };
-  auto within = [&](const fs::path& inner, const fs::path& outer) {
-    const fs::path i = real(inner), o = real(outer);
-    return std::mismatch(o.begin(), o.end(), i.begin(), i.end()).first == o.end();
-  };
-  if (within(fs::current_path(ec), target))
-    throw InputError("merge: OUT_DIR '" + out + "' is the current folder or holds it (name a new folder beside it)");
-  for (const auto& in : inputs)
-    if (within(target, in) || within(in, target))
-      throw InputError("merge: OUT_DIR '" + out + "' is or holds the run folder '" + in + "' (name a new folder)");
-  if (fs::exists(fs::symlink_status(target, ec)) && !(fs::is_directory(fs::symlink_status(target, ec)) && fs::is_empty(target, ec)))
-    throw InputError("merge: '" + out + "' exists and is not an empty folder");
-  return target;
-}
 }  // namespace
 
 int run_merge(const std::vector<std::string>& given) {
-  std::vector<std::string> args = given;
-  const bool partial = !args.empty() && args[0] == "--partial";
-  if (partial) args.erase(args.begin());
-  if (args.size() < 2) throw InputError("merge: needs OUT_DIR and at least one RUN_DIR (see shadebench merge --help)");
-  const std::string out = args[0];
-  const fs::path target = merge_target(out, std::vector<std::string>(args.begin() + 1, args.end()));
+  const MergeArgs p = parse_merge_args(given);
+  const bool partial = p.partial;
+  const std::string& out = p.out;
+  const fs::path& target = p.target;
   std::vector<RunFolder> runs;
-  for (size_t i = 1; i < args.size(); ++i) runs.push_back(read_run_folder(args[i]));
+  for (const auto& in : p.inputs) runs.push_back(read_run_folder(in));
   check_mergeable(runs, partial);  // everything before anything is written
   RunFolder merged = merged_run(runs);
   if (partial) merged.meta["merged_partial"] = true;

@@ -82,6 +82,10 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
          density + "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
+// The probe's triangle budget: the objects, their names, charts and the scene's bounds do not depend on
+// the tessellation, and a coarse build costs milliseconds.
+constexpr size_t kProbeTriangles = 4096;
+
 SweepPlan plan_sweep(const SweepConfig& c) {
   SweepPlan plan;
   plan.switches = c.switches;
@@ -121,9 +125,10 @@ SweepPlan plan_sweep(const SweepConfig& c) {
                     spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
       throw InputError("--triangles: " + list_text(requests) + msg);
     }
-    // One build at the smallest count, before any case is set up: the materials meet the objects, each
+    // One coarse build (a mesh file: its own), before any case is set up: the materials meet the objects, each
     // seeded light the one light rule, and the bounds learn the objects and charts (work_bounds.h).
-    probe_scenes[s] = build_scene(spec, *std::min_element(requests.begin(), requests.end()));
+    const size_t smallest = *std::min_element(requests.begin(), requests.end());
+    probe_scenes[s] = build_scene(spec, gen->own_triangle_count ? smallest : std::min(smallest, kProbeTriangles));
     probes[s] = SceneProbe{probe_scenes[s].objects.size(), &probe_scenes[s]};
     for (size_t l : lights) (void)scene_lights(spec, static_cast<int>(l), probe_scenes[s]);
     std::vector<size_t> exact_seen;
