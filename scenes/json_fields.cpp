@@ -200,7 +200,8 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
 std::string light_problem(const Light& l) {
   auto colour = [](const char* field, const glm::vec3& c) -> std::string {
     for (int i = 0; i < 3; ++i)
-      if (!(c[i] >= 0.0f && c[i] <= kMaxLightColor)) return std::string(field) + "': component " + std::to_string(i) + " is outside [0, 1e8]";
+      if (!(c[i] >= 0.0f && c[i] <= kMaxLightColor))
+        return std::string(field) + "': component " + std::to_string(i) + " is outside [0, 1e8]";
     return "";
   };
   for (const auto& [field, c] : {std::pair{"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular}})

@@ -66,8 +66,9 @@ struct ObjReader {
     // renderer ignores (v's w or its r g b, as exporters write them; vt's w).
     auto read_floats = [&](size_t needed, size_t extra, float* out) {
       if (tokens.size() < 1 + needed || tokens.size() > 1 + needed + extra)
-        fail(path, line_no, "'" + tag + "' takes " + std::to_string(needed) + (extra ? " to " + std::to_string(needed + extra) : "") +
-                                " numbers, not " + std::to_string(tokens.size() - 1));
+        fail(path, line_no,
+             "'" + tag + "' takes " + std::to_string(needed) + (extra ? " to " + std::to_string(needed + extra) : "") + " numbers, not " +
+                 std::to_string(tokens.size() - 1));
       for (size_t i = 1; i < tokens.size(); ++i) {
         char* end = nullptr;
         const double x = std::strtod(tokens[i].c_str(), &end);

@@ -48,7 +48,8 @@ void write_via_temporary(const std::string& path, const std::function<void(const
   try {
     write(tmp);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw WriteError(shown_path(path) + ": cannot write (" + (errno == EISDIR ? std::string("a folder is there") : std::strerror(errno)) + ")");
+      throw WriteError(shown_path(path) + ": cannot write (" + (errno == EISDIR ? std::string("a folder is there") : std::strerror(errno)) +
+                       ")");
   } catch (const WriteError&) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -87,7 +88,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     error = errno;
     fs::remove(tmp, ec);
-    throw WriteError(shown_path(path) + ": cannot write (" + (error == EISDIR ? std::string("a folder is there") : std::strerror(error)) + ")");
+    throw WriteError(shown_path(path) + ": cannot write (" + (error == EISDIR ? std::string("a folder is there") : std::strerror(error)) +
+                     ")");
   }
 }
 

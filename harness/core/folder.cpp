@@ -39,10 +39,11 @@ void require_entry_name(const std::string& dir, const std::string& name) {
 
 bool stat_entry(int fd, const std::string& name, struct stat& st) { return fstatat(fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0; }
 
-[[noreturn]] void refuse_link(const std::string& path) {
+}  // namespace
+
+void refuse_link(const std::string& path) {
   throw InputError(path + ": is a symbolic link (a run folder holds data, never a path to follow: replace it with what it points to)");
 }
-}  // namespace
 
 Folder::Folder(int fd, std::string shown) : fd_(fd), shown_(std::move(shown)) {
   std::lock_guard<std::mutex> g(shown_mutex);

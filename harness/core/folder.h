@@ -24,9 +24,9 @@ class Folder {
 
   // A sub-folder, never a link: throws InputError "DIR/NAME: is a link ..." (or not a folder).
   std::shared_ptr<const Folder> sub(const std::string& name, Create create = Create::No) const;
-  bool has(const std::string& name) const;          // an entry of that name, of any kind (links not followed)
-  bool has_file(const std::string& name) const;     // a regular file (a link is not one)
-  bool has_folder(const std::string& name) const;   // a sub-folder (a link is not one)
+  bool has(const std::string& name) const;         // an entry of that name, of any kind (links not followed)
+  bool has_file(const std::string& name) const;    // a regular file (a link is not one)
+  bool has_folder(const std::string& name) const;  // a sub-folder (a link is not one)
   // The whole of a regular file of at most `max_bytes`; `what` names its role in the message.
   std::string read(const std::string& name, uintmax_t max_bytes, const std::string& what) const;
   // Atomically: an exclusive temporary beside it, renamed over `name` (which replaces a link, never
@@ -42,7 +42,7 @@ class Folder {
   // For a library that wants a file name: "/proc/self/fd/N/NAME", resolved through this descriptor.
   // Use it to write (through a temporary) or to name a file just checked with has_file.
   std::string fd_path(const std::string& name) const;
-  std::string fd_dir() const;  // "/proc/self/fd/N": the folder itself, for path_inside (file_names.h)
+  std::string fd_dir() const;                       // "/proc/self/fd/N": the folder itself, for path_inside (file_names.h)
   std::string path(const std::string& name) const;  // the name to show: "DIR/NAME"
   const std::string& shown() const { return shown_; }
   int fd() const { return fd_; }
@@ -52,6 +52,9 @@ class Folder {
   int fd_;
   std::string shown_;
 };
+
+// The one refusal of a link inside a folder the harness owns (InputError naming `path`).
+[[noreturn]] void refuse_link(const std::string& path);
 
 // `path` as a person would read it: a "/proc/self/fd/N/..." name of an open Folder becomes the folder's
 // own path (for messages from code that was given a descriptor's name).

@@ -10,7 +10,6 @@
 
 namespace shadebench {
 
-
 // A backend that cannot start: the message says why and what to try.
 class ContextError : public std::runtime_error {
  public:

@@ -4,7 +4,6 @@
 
 namespace shadebench {
 
-
 GpuTimerRing::GpuTimerRing() { glGenQueries(kDepth, queries_.data()); }
 GpuTimerRing::~GpuTimerRing() { glDeleteQueries(kDepth, queries_.data()); }
 

@@ -11,7 +11,6 @@
 
 namespace shadebench {
 
-
 // GL_TIME_ELAPSED queries in a ring, read back kDepth frames after they were issued, so that reading a
 // result never waits on the frame just submitted (on real GPUs, where frames are not glFinish'ed
 // before the result is needed).

@@ -16,7 +16,6 @@
 
 namespace shadebench {
 
-
 class ProgramCache;
 class BlobCache;
 
@@ -97,7 +96,6 @@ class GpuLights {
   bool any_directional_ = false, any_ranged_ = false;
   double upload_ms_ = 0.0;
 };
-
 
 // What a case chooses on its sweep axes beyond scene, triangles, lights and size.
 struct CaseChoices {

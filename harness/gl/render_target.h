@@ -12,7 +12,6 @@
 
 namespace shadebench {
 
-
 class RenderTarget {
  public:
   RenderTarget(int width, int height, ColorFormat format, bool with_object_ids);

@@ -49,7 +49,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!known) command = kCommands[static_cast<unsigned char>(text[0]) % 5];
   try {
     parse_and_plan(command, std::vector<std::string>(lines.begin() + 1, lines.end()));
-  } catch (const shadebench::InputError&) {
-  }
+  } catch (const shadebench::InputError&) {}
   return 0;
 }

@@ -1,6 +1,7 @@
 // Every variant, one row each, as data (no GL: variants/catalog.h). A variant that is one program over
 // the scene is a ProgramSpec here (its shaders in variants/NAME/); one that needs more (a bake, its own
-// material block) is a kind with a class of its own (variants/registry/make_variant.cpp). An approximation is its exact sibling's shaders plus one define (docs/design.md, Approximations).
+// material block) is a kind with a class of its own (variants/registry/make_variant.cpp). An approximation is its exact sibling's shaders
+// plus one define (docs/design.md, Approximations).
 #include "variants/catalog.h"
 
 namespace shadebench {

@@ -47,8 +47,7 @@ CompareArgs parse_compare_args(const std::vector<std::string>& args) {
     else if (a == "--json") {
       p.json_path = value();
       if (p.json_path.empty()) throw InputError("--json: '' is not a file name");
-    }
-    else if (!a.empty() && a[0] == '-')
+    } else if (!a.empty() && a[0] == '-')
       throw InputError("compare: unknown option '" + a + "' (see shadebench compare --help)");
     else
       p.dirs.push_back(a);

@@ -54,8 +54,10 @@ void check_shards(const std::vector<RunFolder>& runs, bool partial) {
   const size_t n = shard_of(runs[0]).second;
   for (const auto& r : runs) {
     const auto [i, count] = shard_of(r);
-    if (count != n) throw InputError("merge: " + r.dir + " is a shard of " + std::to_string(count) + ", " + runs[0].dir + " of " + std::to_string(n));
-    if (!present.insert(i).second) throw InputError("merge: shard " + std::to_string(i) + "/" + std::to_string(n) + " is given twice (" + r.dir + ")");
+    if (count != n)
+      throw InputError("merge: " + r.dir + " is a shard of " + std::to_string(count) + ", " + runs[0].dir + " of " + std::to_string(n));
+    if (!present.insert(i).second)
+      throw InputError("merge: shard " + std::to_string(i) + "/" + std::to_string(n) + " is given twice (" + r.dir + ")");
   }
   if (partial || present.size() == n) return;
   std::string missing;
@@ -143,7 +145,8 @@ void write_merged(RunFolder& merged, const std::vector<RunFolder>& runs, const f
         if (!from->has_folder(sub)) continue;
         const auto files = from->sub(sub);
         for (const std::string& name : files->names())
-          if (files->has_file(name) && !is_temporary_name(name)) into->write(name, files->read(name, kMaxCopiedBytes, "run folder's image"));
+          if (files->has_file(name) && !is_temporary_name(name))
+            into->write(name, files->read(name, kMaxCopiedBytes, "run folder's image"));
       }
     }
     write_tables(merged);

@@ -1,5 +1,6 @@
 #include "harness/app/cli/parse.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -39,7 +40,10 @@ double parse_number(const std::string& option, const std::string& text) {
   if (text.empty()) bad(option, text, "expected a number");
   char* end = nullptr;
   double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size()) bad(option, text, "not a number");
+  // strtod skips leading white space and reads hex floats: a number here is the plain decimal kind.
+  if (end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text[0])) ||
+      text.find_first_of("xX") != std::string::npos)
+    bad(option, text, "not a number");
   if (!std::isfinite(v)) bad(option, text, "not a finite number");
   return v;
 }

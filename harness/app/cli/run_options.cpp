@@ -189,7 +189,8 @@ std::vector<RunOption> make_run_options() {  // NOLINT(readability-function-size
        }},
       {"--backend", "B", "egl (default, no display), osmesa, glfw (needs an X display)",
        [](C& c, S, S v) { c.backend = parse_backend(v); }},
-      {"--out", "DIR", "the run folder (default results/<UTC time>-<id>)", [](C& c, S o, S v) {
+      {"--out", "DIR", "the run folder (default results/<UTC time>-<id>)",
+       [](C& c, S o, S v) {
          if (v.empty()) throw InputError(o + ": '' is not a folder (leave --out out for the default)");
          c.out_dir = v;
        }},

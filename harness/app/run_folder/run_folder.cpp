@@ -1,6 +1,7 @@
 #include "harness/app/run_folder/run_folder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -50,7 +51,7 @@ struct Cell {
     if (text == "nan") return NAN;
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size()) bad("is not a number");
+    if (text.empty() || end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text[0]))) bad("is not a number");
     return v;
   }
   size_t count() const {
@@ -66,7 +67,9 @@ struct Cell {
     if (!(v >= lo && v <= hi)) bad("is outside this column's values [" + format_number(lo) + ", " + format_number(hi) + "]");
     return v;
   }
-  std::optional<double> opt_within(double lo, double hi) const { return text.empty() ? std::nullopt : std::optional<double>(within(lo, hi)); }
+  std::optional<double> opt_within(double lo, double hi) const {
+    return text.empty() ? std::nullopt : std::optional<double>(within(lo, hi));
+  }
   uint32_t index(uint64_t max) const {
     const size_t v = count();
     if (v > max) bad("is past the largest index this writer makes (" + std::to_string(max) + ")");
@@ -269,7 +272,8 @@ void validate_meta(const nlohmann::json& meta, const std::string& path) {
     const nlohmann::json& p = meta["processes"][i];
     const std::string prefix = "processes[" + std::to_string(i) + "].";
     if (!p.is_object()) bad("processes[" + std::to_string(i) + "]", "an object", p);
-    if (!p.contains("index") || !p["index"].is_number_unsigned() || p["index"].get<uint64_t>() < 1 || p["index"].get<uint64_t>() > kMaxProcessIndex)
+    if (!p.contains("index") || !p["index"].is_number_unsigned() || p["index"].get<uint64_t>() < 1 ||
+        p["index"].get<uint64_t>() > kMaxProcessIndex)
       bad(prefix + "index", "a process number (1 or more)", p.value("index", nlohmann::json()));
     for (const char* key : {"start", "end", "cpus"}) check(p, prefix, key, is_string, "a string");
     check(p, prefix, "pid", is_integer, "an integer");
@@ -325,8 +329,9 @@ std::vector<std::string> frame_cells(const FrameRecord& f) {
 // A frame's process must be one meta.json lists (when it lists any: a start holds none yet).
 void check_process(const RunFolder& run, const FrameRecord& f, const std::string& file, size_t line) {
   const nlohmann::json& processes = run.meta.contains("processes") ? run.meta["processes"] : nlohmann::json::array();
-  if (processes.empty()) throw InputError(file + ": row " + std::to_string(line) + ": a frame of process " + std::to_string(f.process) +
-                                          ", but meta.json lists no process");
+  if (processes.empty())
+    throw InputError(file + ": row " + std::to_string(line) + ": a frame of process " + std::to_string(f.process) +
+                     ", but meta.json lists no process");
   for (const auto& p : processes)
     if (p["index"].get<uint64_t>() == f.process) return;
   throw InputError(file + ": row " + std::to_string(line) + ": process " + std::to_string(f.process) + " is not in meta.json's processes");

@@ -52,7 +52,8 @@ int inherited_lock(const Folder& folder) {
   char* end = nullptr;
   const long fd = std::strtol(token, &end, 10);
   struct stat lock_file {};
-  if (*end || fd < 3 || fd > 1 << 20 || fstatat(folder.fd(), kLockFile, &lock_file, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(lock_file.st_mode))
+  if (*end || fd < 3 || fd > 1 << 20 || fstatat(folder.fd(), kLockFile, &lock_file, AT_SYMLINK_NOFOLLOW) != 0 ||
+      !S_ISREG(lock_file.st_mode))
     return -1;
   const int d = static_cast<int>(fd);
   if (!same_file(d, lock_file) || flock(d, LOCK_EX | LOCK_NB) != 0) return -1;
@@ -72,6 +73,7 @@ void lock_run_folder(const std::string& dir) {
   }
   const std::string path = folder->path(kLockFile);
   const int fd = openat(folder->fd(), kLockFile, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == ELOOP) refuse_link(path);
   if (fd < 0) throw InputError("--out: cannot lock '" + dir + "' (" + path + ": " + std::strerror(errno) + ")");
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
@@ -93,7 +95,8 @@ void claim_run_folder(const std::string& dir) {
   it->second.claimed = true;
   const std::string pid = std::to_string(getpid()) + "\n";
   if (ftruncate(it->second.fd, 0) != 0 || pwrite(it->second.fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size()))
-    throw InputError("--out: cannot lock '" + dir + "' (writing " + (fs::path(dir) / kLockFile).string() + ": " + std::strerror(errno) + ")");
+    throw InputError("--out: cannot lock '" + dir + "' (writing " + (fs::path(dir) / kLockFile).string() + ": " + std::strerror(errno) +
+                     ")");
   const auto folder = Folder::open(dir);
   folder->remove_temporaries();
   for (const char* sub : {kImagesDir, kScenesDir})

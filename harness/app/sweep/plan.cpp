@@ -86,12 +86,8 @@ std::string case_id(const std::string& scene, size_t triangles, size_t lights, c
 // the tessellation, and a coarse build costs milliseconds.
 constexpr size_t kProbeTriangles = 4096;
 
-SweepPlan plan_sweep(const SweepConfig& c) {
-  SweepPlan plan;
-  plan.switches = c.switches;
-  plan.timed = c.time;
-  if (!c.ref_cache_dir.empty())
-    plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
+namespace {
+void load_scenes(const SweepConfig& c, SweepPlan& plan) {
   for (const auto& name : c.scenes) {
     plan.scenes.push_back(load_scene_spec(name));
     for (size_t k = 0; k + 1 < plan.scenes.size(); ++k)
@@ -99,62 +95,71 @@ SweepPlan plan_sweep(const SweepConfig& c) {
         throw InputError("--scene: " + plan.scenes[k].source + " and " + plan.scenes.back().source + " are both named '" +
                          plan.scenes.back().name + "' (case ids must differ: give a scene file its own \"name\", or rename an OBJ file)");
   }
-  const size_t available = available_memory_bytes();
-  std::vector<Scene> probe_scenes(plan.scenes.size());
-  std::vector<SceneProbe> probes(plan.scenes.size());
-  for (size_t s = 0; s < plan.scenes.size(); ++s) {
-    const SceneSpec& spec = plan.scenes[s];
-    const Generator* gen = find_generator(spec.generator);
-    // The command line's lists, else the scene file's own values, else a mesh's own count, else the preset's.
-    std::vector<size_t> requests = c.triangles;
-    if (!c.triangles_given && spec.triangles)
-      requests = {*spec.triangles};
-    else if (!c.triangles_given && gen->own_triangle_count)
-      requests = {0};
-    std::vector<size_t> lights = c.lights;
-    if (spec.light_list && c.lights_given)
-      throw InputError("--lights: scene '" + spec.name + "' (" + spec.source +
-                       ") lists its lights explicitly (lights.list); drop --lights, or use a scene without a list");
-    if (!c.lights_given && spec.lights) lights = {*spec.lights};
-    // Geometry stays resident for all rounds: the sum over triangle counts must fit.
-    double total = 0.0;
-    for (size_t t : requests) total += static_cast<double>(gen->estimate_bytes(spec, t));
-    if (available > 0 && total > 0.8 * static_cast<double>(available)) {
-      char msg[200];
-      std::snprintf(msg, sizeof msg, " needs about %.1f GiB for scene '%s', but only %.1f GiB of memory is available", total / 1073741824.0,
-                    spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
-      throw InputError("--triangles: " + list_text(requests) + msg);
-    }
-    // One coarse build (a mesh file: its own), before any case is set up: the materials meet the objects, each
-    // seeded light the one light rule, and the bounds learn the objects and charts (work_bounds.h).
-    const size_t smallest = *std::min_element(requests.begin(), requests.end());
-    probe_scenes[s] = build_scene(spec, gen->own_triangle_count ? smallest : std::min(smallest, kProbeTriangles));
-    probes[s] = SceneProbe{probe_scenes[s].objects.size(), &probe_scenes[s]};
-    for (size_t l : lights) (void)scene_lights(spec, static_cast<int>(l), probe_scenes[s]);
-    std::vector<size_t> exact_seen;
-    for (size_t t : requests) {
-      const size_t exact = gen->exact_triangles(spec, t);
-      if (std::find(exact_seen.begin(), exact_seen.end(), exact) != exact_seen.end()) {
-        std::fprintf(stderr, "shadebench: scene '%s': %zu triangles give the same %zu-triangle mesh as an earlier value; dropped\n",
-                     spec.name.c_str(), t, exact);
-        continue;
-      }
-      exact_seen.push_back(exact);
-      for (size_t l : lights)
-        for (const Size& size : c.sizes)
-          for (const auto& v : c.variants)
-            for (Specialization sp : c.specializations) {
-              // A program that reads no lights has nothing to fold: one n/a case, not one per path.
-              const bool applies = find_variant(v)->reads_lights();
-              if (!applies && sp != c.specializations.front()) continue;
-              const std::string name = applies ? to_string(sp) : "n/a";
-              // A variant that bakes nothing has no density: one case, not one per density.
-              const bool bakes = find_variant(v)->bakes();
-              for (double d : bakes ? c.lightmap_densities : std::vector<double>{0.0})
-                plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, name, d, case_id(spec.name, t ? t : exact, l, v, size, name, d)});
-            }
-    }
+}
+
+// A scene's triangle requests and light counts: the command line's lists, else the scene file's own
+// values, else a mesh's own count, else the preset's.
+struct SceneAxes {
+  std::vector<size_t> requests, lights;
+};
+SceneAxes scene_axes(const SweepConfig& c, const SceneSpec& spec, const Generator& gen, size_t available) {
+  SceneAxes a{c.triangles, c.lights};
+  if (!c.triangles_given && spec.triangles)
+    a.requests = {*spec.triangles};
+  else if (!c.triangles_given && gen.own_triangle_count)
+    a.requests = {0};
+  if (spec.light_list && c.lights_given)
+    throw InputError("--lights: scene '" + spec.name + "' (" + spec.source +
+                     ") lists its lights explicitly (lights.list); drop --lights, or use a scene without a list");
+  if (!c.lights_given && spec.lights) a.lights = {*spec.lights};
+  // Geometry stays resident for all rounds: the sum over triangle counts must fit.
+  double total = 0.0;
+  for (size_t t : a.requests) total += static_cast<double>(gen.estimate_bytes(spec, t));
+  if (available > 0 && total > 0.8 * static_cast<double>(available)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, " needs about %.1f GiB for scene '%s', but only %.1f GiB of memory is available", total / 1073741824.0,
+                  spec.name.c_str(), static_cast<double>(available) / 1073741824.0);
+    throw InputError("--triangles: " + list_text(a.requests) + msg);
   }
+  return a;
+}
+
+// One coarse build (a mesh file: its own), before any case is set up: the materials meet the objects,
+// each seeded light the one light rule, and the bounds learn the objects and charts (work_bounds.h).
+Scene probe_scene(const SceneSpec& spec, const Generator& gen, const SceneAxes& a) {
+  const size_t smallest = *std::min_element(a.requests.begin(), a.requests.end());
+  Scene probe = build_scene(spec, gen.own_triangle_count ? smallest : std::min(smallest, kProbeTriangles));
+  for (size_t l : a.lights) (void)scene_lights(spec, static_cast<int>(l), probe);
+  return probe;
+}
+
+void add_scene_cases(const SweepConfig& c, size_t s, const SceneSpec& spec, const Generator& gen, const SceneAxes& a, SweepPlan& plan) {
+  std::vector<size_t> exact_seen;
+  for (size_t t : a.requests) {
+    const size_t exact = gen.exact_triangles(spec, t);
+    if (std::find(exact_seen.begin(), exact_seen.end(), exact) != exact_seen.end()) {
+      std::fprintf(stderr, "shadebench: scene '%s': %zu triangles give the same %zu-triangle mesh as an earlier value; dropped\n",
+                   spec.name.c_str(), t, exact);
+      continue;
+    }
+    exact_seen.push_back(exact);
+    for (size_t l : a.lights)
+      for (const Size& size : c.sizes)
+        for (const auto& v : c.variants)
+          for (Specialization sp : c.specializations) {
+            // A program that reads no lights has nothing to fold: one n/a case, not one per path.
+            const bool applies = find_variant(v)->reads_lights();
+            if (!applies && sp != c.specializations.front()) continue;
+            const std::string name = applies ? to_string(sp) : "n/a";
+            // A variant that bakes nothing has no density: one case, not one per density.
+            const bool bakes = find_variant(v)->bakes();
+            for (double d : bakes ? c.lightmap_densities : std::vector<double>{0.0})
+              plan.cases.push_back(PlannedCase{s, t, exact, l, size, v, name, d, case_id(spec.name, t ? t : exact, l, v, size, name, d)});
+          }
+  }
+}
+
+void check_run_size(const SweepConfig& c, const SweepPlan& plan) {
   if (plan.cases.size() > kMaxCases)
     throw InputError("the options make " + std::to_string(plan.cases.size()) + " cases, more than the " + std::to_string(kMaxCases) +
                      " a run may hold (shorten --triangles, --lights, --size or --variants)");
@@ -167,6 +172,27 @@ SweepPlan plan_sweep(const SweepConfig& c) {
   for (const auto& pc : plan.cases)
     if (!is_plain_name(pc.id))  // names are checked where they are read; this is the last guard
       throw InputError("case id '" + pc.id + "' " + plain_name_problem(pc.id) + " (it names the case's image files)");
+}
+}  // namespace
+
+SweepPlan plan_sweep(const SweepConfig& c) {
+  SweepPlan plan;
+  plan.switches = c.switches;
+  plan.timed = c.time;
+  if (!c.ref_cache_dir.empty())
+    plan.bake_cache_dir = (std::filesystem::path(c.ref_cache_dir).lexically_normal().parent_path() / "lightmap").string();
+  load_scenes(c, plan);
+  const size_t available = available_memory_bytes();
+  std::vector<Scene> probe_scenes(plan.scenes.size());
+  std::vector<SceneProbe> probes(plan.scenes.size());
+  for (size_t s = 0; s < plan.scenes.size(); ++s) {
+    const Generator& gen = *find_generator(plan.scenes[s].generator);
+    const SceneAxes axes = scene_axes(c, plan.scenes[s], gen, available);
+    probe_scenes[s] = probe_scene(plan.scenes[s], gen, axes);
+    probes[s] = SceneProbe{probe_scenes[s].objects.size(), &probe_scenes[s]};
+    add_scene_cases(c, s, plan.scenes[s], gen, axes, plan);
+  }
+  check_run_size(c, plan);
   check_work_bounds(c, plan, probes);
   if (c.shard_count > 1) plan.cases = shard_of(plan.cases, c.shard_index, c.shard_count);
   plan.siblings = exact_siblings(plan.cases);
