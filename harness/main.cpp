@@ -1,12 +1,12 @@
 // shadebench: how much image quality each shading technique buys, and at what cost.
 #include <csignal>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "harness/app/cli/ab_command.h"
+#include "harness/app/cli/check_command.h"
 #include "harness/app/cli/compare_command.h"
 #include "harness/app/cli/diff_command.h"
 #include "harness/app/cli/info_command.h"
@@ -22,20 +22,64 @@
 #include "harness/gl/context.h"
 
 namespace {
-const char* kUsage = R"(usage: shadebench COMMAND [options]
-  info [--backend egl|osmesa|glfw]   GL vendor, renderer, version, limits, and which clock times frames
-  run  [options]                     a sweep of cases into a run folder (shadebench run --help)
-  ab A_BINARY B_BINARY [run options] two builds in alternating processes, then compared as pairs
-  compare BASELINE_DIR NEW_DIR       the regression gate: timing and quality between two run folders
-  merge OUT_DIR RUN_DIR...           joins shard runs (run --shard I/N) into one run folder
-  diff REFERENCE TEST [--ppd P]      RMSE, PSNR, SSIM, FLIP of two images, with their times
-  stress [--variants L] [--out DIR]  numerical stability: every stress setting against its bound
-  phong-match [S ...]                the Phong exponent matched to each Blinn-Phong exponent S, and its search
-  --version                          the version and the commit it was built from (also after any command)
-Options take their value as `--option VALUE` or `--option=VALUE`; `COMMAND --help` says more.
-Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on
-stderr), 3 (compare, ab) inconclusive.
-)";
+using namespace shadebench;
+
+// One row per command: its synopsis (the top-level usage is written from these rows), its own usage
+// text and how it runs.
+struct Command {
+  const char* name;
+  const char* synopsis;  // after the name, as the usage shows it
+  const char* purpose;
+  std::string (*usage)();
+  int (*run)(const std::vector<std::string>& args, const std::vector<std::string>& argv);
+};
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"info", "[--backend egl|osmesa|glfw]", "GL vendor, renderer, version, limits, and which clock times frames", info_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_info(a); }},
+      {"run", "[options]", "a sweep of cases into a run folder (shadebench run --help)", run_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>& argv) {
+         SweepConfig config = parse_run_options(a);
+         config.command_line = argv;  // recorded: its processes run it again
+         return run_sweep(config);
+       }},
+      {"ab", "A_BINARY B_BINARY [run options]", "two builds in alternating processes, then compared as pairs", ab_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_ab(a); }},
+      {"compare", "BASELINE_DIR NEW_DIR", "the regression gate: timing and quality between two run folders", compare_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_compare(a); }},
+      {"merge", "OUT_DIR RUN_DIR...", "joins shard runs (run --shard I/N) into one run folder", merge_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_merge(a); }},
+      {"check", "RUN_DIR", "a run folder against its schema, as every reader reads it", check_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_check(a); }},
+      {"diff", "REFERENCE TEST [--ppd P]", "RMSE, PSNR, SSIM, FLIP of two images, with their times", diff_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_diff(a); }},
+      {"stress", "[--variants L] [--out DIR]", "numerical stability: every stress setting against its bound", stress_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_stress(a); }},
+      {"phong-match", "[S ...]", "the Phong exponent matched to each Blinn-Phong exponent S, and its search", phong_match_usage,
+       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_phong_match(a); }},
+  };
+  return table;
+}
+
+std::string usage() {
+  std::string text = "usage: shadebench COMMAND [options]\n";
+  auto line = [&](const std::string& left, const char* right) {
+    text += "  " + left + std::string(left.size() < 35 ? 35 - left.size() : 1, ' ') + right + "\n";
+  };
+  for (const Command& c : commands()) line(std::string(c.name) + " " + c.synopsis, c.purpose);
+  line("--version", "the version and the commit it was built from (also after any command)");
+  return text +
+         "Options take their value as `--option VALUE` or `--option=VALUE`; `COMMAND --help` says more.\n"
+         "Exit status: 0 ok, 1 a case failed, rendered NaN/Inf or regressed, 2 bad usage or input (one line on\n"
+         "stderr), 3 (compare, ab) inconclusive.\n";
+}
+
+std::string command_names() {
+  std::string names;
+  for (const Command& c : commands()) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  return names;
+}
 
 bool has(const std::vector<std::string>& args, std::initializer_list<const char*> names) {
   for (const auto& a : args)
@@ -61,48 +105,26 @@ int main(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "";
   try {
     if (command.empty()) {  // a usage error: the usage goes where errors go
-      std::cerr << kUsage;
+      std::cerr << usage();
       return 2;
     }
     if (command == "--help" || command == "-h" || command == "help") {
-      std::cout << kUsage;
+      std::cout << usage();
       return 0;
     }
     if (command == "--version" || has(args, {"--version"})) {
       std::cout << version_line();
       return 0;
     }
-    // One row per command: its usage text and how it runs (the run command also records its argv).
-    struct Command {
-      const char* name;
-      std::string (*usage)();
-      std::function<int(const std::vector<std::string>&)> run;
-    };
-    const Command commands[] = {
-        {"info", info_usage, run_info},
-        {"run", run_usage,
-         [&](const std::vector<std::string>& a) {
-           SweepConfig config = parse_run_options(a);
-           config.command_line = all;
-           return run_sweep(config);
-         }},
-        {"ab", ab_usage, run_ab},
-        {"compare", compare_usage, run_compare},
-        {"merge", merge_usage, run_merge},
-        {"diff", diff_usage, run_diff},
-        {"stress", stress_usage, run_stress},
-        {"phong-match", phong_match_usage, run_phong_match},
-    };
-    for (const auto& c : commands)
+    for (const Command& c : commands())
       if (command == c.name) {
         if (has(args, {"--help", "-h"})) {
           std::cout << c.usage();
           return 0;
         }
-        return c.run(args);
+        return c.run(args, all);
       }
-    throw InputError("unknown command '" + command +
-                     "' (known: info, run, ab, compare, merge, diff, stress, phong-match; see shadebench --help)");
+    throw InputError("unknown command '" + command + "' (known: " + command_names() + "; see shadebench --help)");
   } catch (const InputError& e) {
     std::cerr << "shadebench: " << one_line(e.what()) << "\n";
     return 2;

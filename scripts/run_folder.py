@@ -7,6 +7,8 @@ import json
 import math
 import os
 import secrets
+import shutil
+import subprocess
 import sys
 from collections import defaultdict
 
@@ -82,9 +84,29 @@ class Folder:
         self.write_bytes(name, buf.getvalue())
 
 
+def shadebench_binary():
+    """The harness that wrote these scripts' folders: $SHADEBENCH, else the build or the installed binary
+    beside these scripts, else shadebench on PATH."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for candidate in (os.environ.get("SHADEBENCH"), os.path.join(here, "..", "build", "shadebench"),
+                      os.path.join(here, "..", "..", "..", "bin", "shadebench"), shutil.which("shadebench")):
+        if candidate and os.path.isfile(candidate) and os.access(candidate, os.X_OK):
+            return candidate
+    refuse("cannot check the run folder against its schema: no shadebench binary (set SHADEBENCH=PATH)")
+
+
+def check_with_harness(path):
+    """The folder read by the harness's own reader (shadebench check) first: one rule for what a run folder
+    may hold, whichever language reads it. Its refusal is passed on as it is, exit 2."""
+    r = subprocess.run([shadebench_binary(), "check", path], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        refuse(r.stderr.strip() or f"{path}: shadebench check failed (exit {r.returncode})")
+
+
 class RunFolder:
     def __init__(self, path):
         self.path = path
+        check_with_harness(path)
         folder = Folder(path)
         folder.refuse_links()
         for sub in ("images", "scenes", "plots"):

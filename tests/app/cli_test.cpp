@@ -32,7 +32,7 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNothingWritten) {
 }
 
 TEST(Cli, EveryCommandHasHelpAndAnUnknownOneIsRefused) {
-  for (const char* c : {"info", "run", "ab", "compare", "merge", "diff", "stress", "phong-match"}) {
+  for (const char* c : {"info", "run", "ab", "compare", "merge", "check", "diff", "stress", "phong-match"}) {
     auto r = test::run_shadebench(std::string(c) + " --help");
     EXPECT_EQ(r.exit_status, 0) << c;
     EXPECT_NE(r.out.find("usage: shadebench " + std::string(c)), std::string::npos) << c << ": " << r.out;
@@ -62,7 +62,7 @@ TEST(Cli, OptionsTakeEitherSpellingAndEveryCommandSaysItsVersion) {
   const test::CommandResult git = test::run_command("git -C " SHADEBENCH_SOURCE_DIR " rev-parse HEAD");
   EXPECT_EQ(commit, git.exit_status == 0 ? git.out.substr(0, git.out.find('\n')) : "unknown");
   EXPECT_NE(meta.find("\"commit\": \"" + commit + "\""), std::string::npos) << commit << " not in meta.json";
-  for (const char* c : {"info", "run", "ab", "compare", "merge", "diff", "stress", "phong-match"}) {
+  for (const char* c : {"info", "run", "ab", "compare", "merge", "check", "diff", "stress", "phong-match"}) {
     auto v = test::run_shadebench(std::string(c) + " --version");
     EXPECT_EQ(v.exit_status, 0) << c << ": " << v.err;
     EXPECT_EQ(v.out, version.out) << c;

@@ -99,7 +99,8 @@ TEST(RunFolderLinks, EveryEntryReplacedByALinkIsRefusedAndNothingOutsideChanges)
     fs::copy(good, run, fs::copy_options::recursive);
     fs::remove_all(fs::path(run) / entry);
     fs::create_symlink(entry == "results.csv" ? fs::path(outside) / entry : fs::path(outside), fs::path(run) / entry);
-    const auto r = test::run_command("/usr/bin/python3 " SHADEBENCH_SOURCE_DIR "/scripts/report.py " + run);
+    const auto r =
+        test::run_command("SHADEBENCH=" SHADEBENCH_BINARY " /usr/bin/python3 " SHADEBENCH_SOURCE_DIR "/scripts/report.py " + run);
     expect_one_line_refusal(r, "is a symbolic link", entry + " (report.py)");
     EXPECT_EQ(snapshot(outside), before) << "report.py through a link at " << entry;
   }
@@ -214,7 +215,8 @@ TEST(RunFolderReader, EveryColumnTakesOnlyWhatTheWriterMakes) {
       fs::remove_all(dir);
     }
   }
-  // The gate itself: an impossible error in the new run is bad input (2), never a verdict.
+  // The gate itself: an impossible error in the new run is bad input (2), never a verdict; the report
+  // refuses it too (through shadebench check, the one reader).
   for (const char* value : {"nan", "inf", "-1"}) {
     const std::string dir = root + "/gate-" + value;
     fs::copy(good, dir, fs::copy_options::recursive);
@@ -222,7 +224,11 @@ TEST(RunFolderReader, EveryColumnTakesOnlyWhatTheWriterMakes) {
     t.rows[0][static_cast<size_t>(t.column("interior_rmse"))] = value;
     write(dir + "/results.csv", to_csv(t));
     expect_one_line_refusal(test::run_shadebench("compare " + good + " " + dir), "column 'interior_rmse'", value);
+    expect_one_line_refusal(test::run_shadebench("check " + dir), "column 'interior_rmse'", value);
   }
+  const auto report = test::run_command("SHADEBENCH=" SHADEBENCH_BINARY " /usr/bin/python3 " SHADEBENCH_SOURCE_DIR "/scripts/report.py " +
+                                        root + "/gate-nan");
+  expect_one_line_refusal(report, "column 'interior_rmse'", "report.py");
 }
 
 // Frames: a process meta.json does not list, an index past its type, a duplicate row: refused by every

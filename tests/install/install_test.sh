@@ -22,6 +22,9 @@ shadebench run --scene spheres --triangles 1e3 --lights 1 --size 64x36 --variant
   --quiet --out run >/dev/null
 [ -f run/results.csv ] && [ -f run/images/spheres-t1000-l1-pixel-64x36.exr ] || { echo "FAIL: the sweep wrote no run folder" >&2; exit 1; }
 grep -q ",ok," run/results.csv || { echo "FAIL: the case is not ok" >&2; exit 1; }
+# The installed report script finds the installed binary (its schema check) beside it.
+/usr/bin/python3 "$work/moved/share/shadebench/scripts/report.py" run >/dev/null || { echo "FAIL: the installed report" >&2; exit 1; }
+[ -f run/report.html ] || { echo "FAIL: the installed report wrote no report.html" >&2; exit 1; }
 # A 16-bit PNG is read through OpenImageIO's module.
 oiiotool --pattern constant:color=0.25,0.5,0.75 16x16 3 -d uint16 -o a16.png
 shadebench diff a16.png a16.png | grep -q -i "rmse" || { echo "FAIL: diff through the module" >&2; exit 1; }
