@@ -34,30 +34,32 @@ struct Command {
   int (*run)(const std::vector<std::string>& args, const std::vector<std::string>& argv);
 };
 
+// A command that needs its arguments alone (run also records the whole argv).
+template <int (*F)(const std::vector<std::string>&)>
+int args_only(const std::vector<std::string>& args, const std::vector<std::string>&) {
+  return F(args);
+}
+
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", "[--backend egl|osmesa|glfw]", "GL vendor, renderer, version, limits, and which clock times frames", info_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_info(a); }},
+       args_only<run_info>},
       {"run", "[options]", "a sweep of cases into a run folder (shadebench run --help)", run_usage,
        [](const std::vector<std::string>& a, const std::vector<std::string>& argv) {
          SweepConfig config = parse_run_options(a);
          config.command_line = argv;  // recorded: its processes run it again
          return run_sweep(config);
        }},
-      {"ab", "A_BINARY B_BINARY [run options]", "two builds in alternating processes, then compared as pairs", ab_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_ab(a); }},
+      {"ab", "A_BINARY B_BINARY [run options]", "two builds in alternating processes, then compared as pairs", ab_usage, args_only<run_ab>},
       {"compare", "BASELINE_DIR NEW_DIR", "the regression gate: timing and quality between two run folders", compare_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_compare(a); }},
-      {"merge", "OUT_DIR RUN_DIR...", "joins shard runs (run --shard I/N) into one run folder", merge_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_merge(a); }},
-      {"check", "RUN_DIR", "a run folder against its schema, as every reader reads it", check_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_check(a); }},
-      {"diff", "REFERENCE TEST [--ppd P]", "RMSE, PSNR, SSIM, FLIP of two images, with their times", diff_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_diff(a); }},
+       args_only<run_compare>},
+      {"merge", "OUT_DIR RUN_DIR...", "joins shard runs (run --shard I/N) into one run folder", merge_usage, args_only<run_merge>},
+      {"check", "RUN_DIR", "a run folder against its schema, as every reader reads it", check_usage, args_only<run_check>},
+      {"diff", "REFERENCE TEST [--ppd P]", "RMSE, PSNR, SSIM, FLIP of two images, with their times", diff_usage, args_only<run_diff>},
       {"stress", "[--variants L] [--out DIR]", "numerical stability: every stress setting against its bound", stress_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_stress(a); }},
+       args_only<run_stress>},
       {"phong-match", "[S ...]", "the Phong exponent matched to each Blinn-Phong exponent S, and its search", phong_match_usage,
-       [](const std::vector<std::string>& a, const std::vector<std::string>&) { return run_phong_match(a); }},
+       args_only<run_phong_match>},
   };
   return table;
 }
