@@ -18,6 +18,7 @@
 #include "harness/app/sweep/runner.h"
 #include "harness/core/atomic_file.h"
 #include "harness/core/build_info.h"
+#include "harness/core/folder.h"
 #include "harness/core/input_error.h"
 #include "harness/gl/context.h"
 
@@ -128,16 +129,17 @@ int main(int argc, char** argv) {
       }
     throw InputError("unknown command '" + command + "' (known: " + command_names() + "; see shadebench --help)");
   } catch (const InputError& e) {
-    std::cerr << "shadebench: " << one_line(e.what()) << "\n";
+    std::cerr << "shadebench: " << one_line(shown_path(e.what())) << "\n";
     return 2;
   } catch (const ContextError& e) {
-    std::cerr << "shadebench: no GL context: " << one_line(e.what()) << "\n";
+    std::cerr << "shadebench: no GL context: " << one_line(shown_path(e.what())) << "\n";
     return 2;
   } catch (const WriteError& e) {
-    std::cerr << "shadebench: " << one_line(e.what()) << "; what was written is kept (free space, then --resume continues a run)\n";
+    std::cerr << "shadebench: " << one_line(shown_path(e.what()))
+              << "; what was written is kept (free space, then --resume continues a run)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "shadebench: error: " << one_line(e.what()) << "\n";
+    std::cerr << "shadebench: error: " << one_line(shown_path(e.what())) << "\n";
     return 2;
   }
 }

@@ -168,7 +168,7 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
       if (j.contains("direction")) fail(source, "direction", "a point light has a position, not a direction");
       l.type = Light::Type::Point;
       l.position = dvec3(j, "position", source, -kMaxCoordinate, kMaxCoordinate);
-      if (j.contains("attenuation")) l.attenuation = vec3(j, "attenuation", source, 0.0f, kMaxAttenuation);
+      if (j.contains("attenuation")) l.attenuation = attenuation(j, "attenuation", source);
       if (j.contains("range")) {
         l.range = number(j, "range", source, 0.0, kMaxCoordinate);
         if (!(l.range > 0.0)) fail(source, "range", "must be positive (leave it out for a light without a range)");
@@ -184,17 +184,27 @@ Light light(const nlohmann::json& j, const std::string& source, const std::strin
     } else {
       fail(source, "type", "unknown light type " + show(j.at("type")) + " (known: point, directional)");
     }
-    if (j.contains("ambient"))
-      l.ambient = vec3(j, "ambient", source, 0.0f, kMaxLightColor);
-    else
-      l.ambient = glm::vec3(0.0f);
-    if (j.contains("diffuse")) l.diffuse = vec3(j, "diffuse", source, 0.0f, kMaxLightColor);
-    if (j.contains("specular")) l.specular = vec3(j, "specular", source, 0.0f, kMaxLightColor);
+    l.ambient = j.contains("ambient") ? light_colour(j, "ambient", source) : glm::vec3(0.0f);
+    if (j.contains("diffuse")) l.diffuse = light_colour(j, "diffuse", source);
+    if (j.contains("specular")) l.specular = light_colour(j, "specular", source);
   } catch (const InputError& e) {
     rethrow_under(e, where + ".");
   }
   if (const std::string why = light_problem(l); !why.empty()) throw InputError(source + ": field '" + where + "." + why);
   return l;
+}
+
+glm::vec3 attenuation(const nlohmann::json& j, const char* field, const std::string& source) {
+  const glm::dvec3 k = dvec3(j, field, source, 0.0, kMaxAttenuation);
+  if (k == glm::dvec3(0.0)) fail(source, field, "k0 = k1 = k2 = 0 (the light would be infinitely bright)");
+  for (int i = 0; i < 3; ++i)
+    if (k[i] != 0.0 && k[i] < static_cast<double>(kMinAttenuation))
+      fail(source, field, "component " + std::to_string(i) + " is below float's smallest normal, 1.2e-38 (use 0)");
+  return glm::vec3(k);
+}
+
+glm::vec3 light_colour(const nlohmann::json& j, const char* field, const std::string& source) {
+  return vec3(j, field, source, 0.0f, kMaxLightColor);
 }
 
 std::string light_problem(const Light& l) {

@@ -38,6 +38,11 @@ std::string camera_problem(const Camera& c);
 // 1 / R^2 is a finite float, colours up to 1e8. The one rule for every path that makes a light: an
 // entry of lights.list, the seeded rig's values, each seeded light a layout makes.
 std::string light_problem(const Light& l);
+// A point light's attenuation k0, k1, k2 (list entries and the seeded rig alike): each 0 or in [1.2e-38,
+// 1e30] (checked in double, before float could round a tiny constant to 0), not all 0.
+glm::vec3 attenuation(const nlohmann::json& j, const char* field, const std::string& source);
+// A light's colour (ambient, diffuse, specular), list entries and the seeded rig alike: each in [0, 1e8].
+glm::vec3 light_colour(const nlohmann::json& j, const char* field, const std::string& source);
 // One entry of `lights.list`; `where` is its field path ("lights.list[3]").
 Light light(const nlohmann::json& j, const std::string& source, const std::string& where);
 Placement placement(const nlohmann::json& j, const std::string& source);

@@ -162,6 +162,7 @@ Mesh parse_obj(std::istream& in, const std::string& path) {
     if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (const size_t hash = text.find('#'); hash != std::string::npos) text.erase(hash);
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.pop_back();
     if (logical.empty()) first = line;
     if (!text.empty() && text.back() == '\\') {
       text.back() = ' ';

@@ -107,10 +107,11 @@ void read_lights(const json& l, SceneSpec& spec) {
   };
   if (l.contains("count")) spec.lights = prefixed([&] { return static_cast<size_t>(count(l, "count", source, 1, kMaxLights)); });
   if (l.contains("seed")) spec.light_rig.seed = prefixed([&] { return static_cast<unsigned>(count(l, "seed", source, 0, 4294967295u)); });
-  if (l.contains("attenuation")) spec.light_rig.attenuation = prefixed([&] { return vec3(l, "attenuation", source, 0.0f, 1e6f); });
-  if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return vec3(l, "ambient", source, 0.0f, 1e4f); });
-  if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return vec3(l, "diffuse", source, 0.0f, 1e4f); });
-  if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return vec3(l, "specular", source, 0.0f, 1e4f); });
+  // The same readers as an entry of lights.list: one range per quantity, whichever path sets it.
+  if (l.contains("attenuation")) spec.light_rig.attenuation = prefixed([&] { return attenuation(l, "attenuation", source); });
+  if (l.contains("ambient")) spec.light_rig.ambient = prefixed([&] { return light_colour(l, "ambient", source); });
+  if (l.contains("diffuse")) spec.light_rig.diffuse = prefixed([&] { return light_colour(l, "diffuse", source); });
+  if (l.contains("specular")) spec.light_rig.specular = prefixed([&] { return light_colour(l, "specular", source); });
   // The rig's values under the rule every light meets (each seeded light is checked again as laid out).
   Light rig;
   rig.attenuation = spec.light_rig.attenuation;

@@ -98,7 +98,7 @@ def shadebench_binary():
 def check_with_harness(path):
     """The folder read by the harness's own reader (shadebench check) first: one rule for what a run folder
     may hold, whichever language reads it. Its refusal is passed on as it is, exit 2."""
-    r = subprocess.run([shadebench_binary(), "check", path], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    r = subprocess.run([shadebench_binary(), "check", os.path.abspath(path)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if r.returncode != 0:
         refuse(r.stderr.strip() or f"{path}: shadebench check failed (exit {r.returncode})")
 

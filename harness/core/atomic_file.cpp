@@ -42,42 +42,23 @@ bool is_temporary_name(const std::string& name) {
   return !name.empty() && name[0] == '.' && at != std::string::npos && name.size() >= at + 5 + 6;
 }
 
-void write_via_temporary(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
-  std::string tmp;
-  close(create_temporary(fs::path(path), tmp));
-  try {
-    write(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw WriteError(shown_path(path) + ": cannot write (" + (errno == EISDIR ? std::string("a folder is there") : std::strerror(errno)) +
-                       ")");
-  } catch (const WriteError&) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  } catch (const std::bad_alloc&) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw WriteError(shown_path(e.what()));
-  }
-}
+void write_file_atomic(const std::string& path, const std::string& content) { write_file_atomic(path, {std::string_view(content)}); }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+void write_file_atomic(const std::string& path, std::initializer_list<std::string_view> parts) {
   std::string tmp;
   const int fd = create_temporary(fs::path(path), tmp);
-  size_t done = 0;
   int error = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = n < 0 ? errno : ENOSPC;
-      break;
+  for (const std::string_view content : parts) {
+    size_t done = 0;
+    while (!error && done < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        error = n < 0 ? errno : ENOSPC;
+        break;
+      }
+      done += static_cast<size_t>(n);
     }
-    done += static_cast<size_t>(n);
   }
   if (close(fd) != 0 && !error) error = errno;
   std::error_code ec;

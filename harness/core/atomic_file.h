@@ -3,8 +3,10 @@
 // never leaves a half-written CSV or image behind. The temporary is created exclusively (mkstemps:
 // O_CREAT|O_EXCL), so that a planted symlink of that name can never redirect the write.
 #include <functional>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace shadebench {
 // A file could not be written (a full disk, a file-size limit, no permission): the run cannot go on,
@@ -16,9 +18,8 @@ class WriteError : public std::runtime_error {
 
 // Writes `content` to `path` atomically. Throws WriteError naming the path and the reason.
 void write_file_atomic(const std::string& path, const std::string& content);
-// For writers that need a file name (images): `write(tmp_path)` writes the file, then it is renamed.
-// The temporary name keeps the extension, since image libraries choose the format by it.
-void write_via_temporary(const std::string& path, const std::function<void(const std::string& tmp)>& write);
+// The same for content in parts, written in order to the one exclusive temporary (no copy joins them).
+void write_file_atomic(const std::string& path, std::initializer_list<std::string_view> parts);
 // Whether `name` (a file name, no folder) is one of these temporaries: ".NAME.tmp-XXXXXX.EXT".
 bool is_temporary_name(const std::string& name);
 }  // namespace shadebench

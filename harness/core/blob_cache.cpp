@@ -8,6 +8,7 @@
 
 #include "harness/core/atomic_file.h"
 #include "harness/core/content_hash.h"
+#include "harness/core/folder.h"
 
 namespace shadebench {
 namespace {
@@ -31,17 +32,15 @@ std::shared_ptr<const Blob> BlobCache::load(uint64_t key, const std::string& kin
   auto it = memory_.find({key, kind});
   if (it != memory_.end()) return it->second;
   if (dir_.empty()) return nullptr;
-  std::error_code ec;
-  const std::string path = path_for(key, kind);
-  // A regular file only, never through a link: a FIFO would block, a link leads outside. Either is a miss
-  // (and the entry stored after the bake replaces it, link and all).
-  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) return nullptr;
-  std::ifstream in(path, std::ios::binary);
+  // A regular file only, opened without following a link: a FIFO would block, a link leads outside.
+  // Either is a miss (and the entry stored after the bake replaces it, link and all).
+  const auto file = OpenFile::open(path_for(key, kind));
+  if (!file) return nullptr;
+  std::ifstream in(file->path(), std::ios::binary);
   Header h{};
   if (!in || !in.read(reinterpret_cast<char*>(&h), sizeof h)) return nullptr;
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key) return nullptr;
-  const uintmax_t on_disk = std::filesystem::file_size(path, ec);
-  if (ec || on_disk != sizeof h + h.size) return nullptr;  // truncated, or trailing bytes
+  if (file->size() != sizeof h + h.size) return nullptr;  // truncated, or trailing bytes
   auto bytes = std::make_shared<Blob>(static_cast<size_t>(h.size));
   if (!in.read(bytes->data(), static_cast<std::streamsize>(bytes->size()))) return nullptr;
   if (ContentHash().add_words(bytes->data(), bytes->size()).value() != h.checksum) return nullptr;
@@ -70,14 +69,9 @@ void BlobCache::store(uint64_t key, const std::string& kind, std::shared_ptr<con
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
   h.key = key, h.size = shared->size(), h.checksum = ContentHash().add_words(shared->data(), shared->size()).value();
-  const std::string path = path_for(key, kind);
-  write_via_temporary(path, [&](const std::string& tmp) {  // the header, then the payload: no copy of it
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(&h), sizeof h);
-    out.write(shared->data(), static_cast<std::streamsize>(shared->size()));
-    out.close();
-    if (!out) throw WriteError(path + ": cannot write");
-  });
+  // The header, then the payload, through one exclusive temporary (no copy of the payload).
+  write_file_atomic(path_for(key, kind),
+                    {std::string_view(reinterpret_cast<const char*>(&h), sizeof h), std::string_view(shared->data(), shared->size())});
 }
 
 }  // namespace shadebench

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -26,6 +27,19 @@ std::map<int, std::string>& shown_by_fd() {
   return m;
 }
 
+// A descriptor's path to show while it is open, and its end.
+void remember_shown(int fd, const std::string& shown) {
+  std::lock_guard<std::mutex> g(shown_mutex);
+  shown_by_fd()[fd] = shown;
+}
+void close_shown(int fd) {
+  {
+    std::lock_guard<std::mutex> g(shown_mutex);
+    shown_by_fd().erase(fd);
+  }
+  close(fd);
+}
+
 std::string join(const std::string& dir, const std::string& name) {
   if (name.empty()) return dir;
   return dir.empty() || dir.back() == '/' ? dir + name : dir + "/" + name;
@@ -45,18 +59,8 @@ void refuse_link(const std::string& path) {
   throw InputError(path + ": is a symbolic link (a run folder holds data, never a path to follow: replace it with what it points to)");
 }
 
-Folder::Folder(int fd, std::string shown) : fd_(fd), shown_(std::move(shown)) {
-  std::lock_guard<std::mutex> g(shown_mutex);
-  shown_by_fd()[fd_] = shown_;
-}
-
-Folder::~Folder() {
-  {
-    std::lock_guard<std::mutex> g(shown_mutex);
-    shown_by_fd().erase(fd_);
-  }
-  close(fd_);
-}
+Folder::Folder(int fd, std::string shown) : fd_(fd), shown_(std::move(shown)) { remember_shown(fd_, shown_); }
+Folder::~Folder() { close_shown(fd_); }
 
 std::shared_ptr<const Folder> Folder::open(const std::string& path, Create create) {
   if (path.empty()) throw InputError("'': not a folder name (an empty path)");
@@ -173,15 +177,37 @@ std::string Folder::fd_dir() const { return kFdPrefix + std::to_string(fd_); }
 
 std::string Folder::path(const std::string& name) const { return join(shown_, name); }
 
-std::string shown_path(const std::string& path) {
+OpenFile::OpenFile(int fd, uintmax_t size, const std::string& shown) : fd_(fd), size_(size), path_(kFdPrefix + std::to_string(fd)) {
+  remember_shown(fd_, shown);
+}
+OpenFile::~OpenFile() { close_shown(fd_); }
+
+std::unique_ptr<OpenFile> OpenFile::open(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return nullptr;
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    close(fd);
+    return nullptr;
+  }
+  return std::unique_ptr<OpenFile>(new OpenFile(fd, static_cast<uintmax_t>(st.st_size), shown_path(path)));
+}
+
+std::string shown_path(const std::string& text) {
   const std::string prefix = kFdPrefix;
-  if (path.compare(0, prefix.size(), prefix) != 0) return path;
-  const size_t slash = path.find('/', prefix.size());
-  const std::string number = path.substr(prefix.size(), slash == std::string::npos ? std::string::npos : slash - prefix.size());
+  std::string out;
+  size_t from = 0;
   std::lock_guard<std::mutex> g(shown_mutex);
-  for (const auto& [fd, shown] : shown_by_fd())
-    if (std::to_string(fd) == number) return slash == std::string::npos ? shown : join(shown, path.substr(slash + 1));
-  return path;
+  for (size_t at; (at = text.find(prefix, from)) != std::string::npos;) {
+    size_t end = at + prefix.size();
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+    out += text.substr(from, at - from);
+    const auto it = end > at + prefix.size() ? shown_by_fd().find(std::stoi(text.substr(at + prefix.size(), end - at - prefix.size())))
+                                             : shown_by_fd().end();
+    out += it == shown_by_fd().end() ? text.substr(at, end - at) : it->second;
+    from = end;
+  }
+  return out + text.substr(from);
 }
 
 }  // namespace shadebench

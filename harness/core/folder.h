@@ -53,11 +53,30 @@ class Folder {
   std::string shown_;
 };
 
+// A regular file opened without following a link (O_NOFOLLOW | O_NONBLOCK, then fstat) and held open,
+// so that what was checked is what is read: a library reads it through path(), "/proc/self/fd/N".
+class OpenFile {
+ public:
+  // Null where `path` is missing, a link, or not a regular file (a FIFO, a folder): a cache's miss.
+  static std::unique_ptr<OpenFile> open(const std::string& path);
+  ~OpenFile();
+  OpenFile(const OpenFile&) = delete;
+  OpenFile& operator=(const OpenFile&) = delete;
+  const std::string& path() const { return path_; }
+  uintmax_t size() const { return size_; }
+
+ private:
+  OpenFile(int fd, uintmax_t size, const std::string& shown);
+  int fd_;
+  uintmax_t size_;
+  std::string path_;
+};
+
 // The one refusal of a link inside a folder the harness owns (InputError naming `path`).
 [[noreturn]] void refuse_link(const std::string& path);
 
-// `path` as a person would read it: a "/proc/self/fd/N/..." name of an open Folder becomes the folder's
-// own path (for messages from code that was given a descriptor's name).
-std::string shown_path(const std::string& path);
+// `text` (a path, or a message holding one) as a person would read it: every "/proc/self/fd/N" of an
+// open Folder becomes the folder's own path (for messages from code that was given a descriptor's name).
+std::string shown_path(const std::string& text);
 
 }  // namespace shadebench

@@ -143,7 +143,8 @@ TEST(RunLock, APidInTheLockFileAdmitsNoOneAndARefusedStartChangesNothing) {
   const auto holder = test::run_command("flock " + run +
                                         "/.lock sleep 4 >/dev/null 2>&1 & sleep 0.3; "
                                         "sh -c 'echo $$ > " +
-                                        run + "/.lock; " SHADEBENCH_BINARY " " + test::kSweep + "--resume --out " + run + "'");
+                                        run + "/.lock; " SHADEBENCH_BINARY " " + test::kSweep + "--resume --out " + run +
+                                        "; exit $?'");  // exit: the shell stays shadebench's parent, as a forger's would
   expect_one_line_refusal(holder, "is in use by another shadebench run", "a forged pid");
   test::run_command("sleep 4");  // the holder's flock ends
   write(run + "/.lock", "12345\n");
@@ -152,6 +153,23 @@ TEST(RunLock, APidInTheLockFileAdmitsNoOneAndARefusedStartChangesNothing) {
   expect_one_line_refusal(other, "holds a run of another configuration", "another configuration");
   EXPECT_EQ(test::read_file(run + "/.lock"), "12345\n") << "a refused start rewrote the lock";
   EXPECT_TRUE(fs::exists(run + "/images/.x.png.tmp-abcdef.png")) << "a refused start removed a temporary";
+  // Refused by the process's own checks (the machine and binary a folder holds), after the run's: a
+  // two-process run whose second process is missing, its first measured by "another" binary.
+  const std::string two = root + "/two";
+  ASSERT_EQ(test::run_shadebench(test::kSweep + "--processes 2 --out " + two).exit_status, 0);
+  RunFolder moved = read_run_folder(two);
+  moved.meta["build"]["binary_hash"] = "another";
+  moved.meta["processes"].erase(1);
+  moved.drop_process(2);
+  write_tables(moved);
+  write_meta(moved);
+  write(two + "/.lock", "12345\n");
+  write(two + "/images/.x.png.tmp-abcdef.png", "a stale temporary\n");
+  const auto refused = test::run_shadebench(test::kSweep + "--processes 2 --resume --out " + two);  // after its "resuming" line
+  EXPECT_EQ(refused.exit_status, 2) << refused.err;
+  EXPECT_CONTAINS(refused.err, "was measured with another binary");
+  EXPECT_EQ(test::read_file(two + "/.lock"), "12345\n") << "a start refused by its process rewrote the lock";
+  EXPECT_TRUE(fs::exists(two + "/images/.x.png.tmp-abcdef.png")) << "a start refused by its process removed a temporary";
   // The processes a run starts still work under its lock (handed down as a descriptor).
   const std::string three = root + "/three";
   const auto r = test::run_shadebench(test::kSweep + "--processes 3 --out " + three);
@@ -176,8 +194,8 @@ TEST(RunFolderReader, EveryColumnTakesOnlyWhatTheWriterMakes) {
       {"mae", {"inf", "-0.5"}, {"0"}},
       {"max_abs_err", {"inf", "-1"}, {"3"}},
       {"interior_rmse", {"inf", "-1"}, {"0", "0.1"}},
-      {"psnr_db", {}, {"inf", "-3", "120"}},
-      {"interior_psnr_db", {}, {"inf", "40"}},
+      {"psnr_db", {"-3"}, {"inf", "0", "120"}},
+      {"interior_psnr_db", {"-0.5"}, {"inf", "40"}},
       {"ssim", {"inf", "1.5", "-2"}, {"-1", "1", "0.9"}},
       {"flip_mean", {"inf", "1.01", "-0.1"}, {"0", "1"}},
       {"coverage", {"inf", "2", "-0.1"}, {"0", "0.5"}},
@@ -185,7 +203,15 @@ TEST(RunFolderReader, EveryColumnTakesOnlyWhatTheWriterMakes) {
       {"reference_ms", {"inf", "-1"}, {"3"}},
       {"lights_shaded_avg", {"inf", "-1"}, {"0", "4"}},
       {"triangles", {"inf", "-1", "1.5"}, {"2000"}},
-      {"width", {"inf", "-1", "2.5"}, {"64"}},
+      {"width", {"inf", "-1", "2.5", "0", "16385", "4294967360"}, {"64"}},
+      {"height", {"16385"}, {"36"}},
+      {"lights", {"1025"}, {"1", "1024"}},
+      {"ref_spp", {"17", "1e3"}, {"1", "16"}},
+      {"max_abs_err_x", {"16385", "4294967296"}, {"0"}},
+      {"clock", {"gpu", "sometimes"}, {"wall"}},
+      {"draw_path", {"sideways"}, {"arrays", "elements"}},
+      {"specialization", {"folded"}, {"uniform", "n/a"}},
+      {"color_format", {"rgba64"}, {"rgba8"}},
   };
   size_t k = 0;
   for (const auto& e : expects) {
@@ -263,6 +289,16 @@ TEST(RunFolderReader, FramesOfUnlistedProcessesDuplicatesAndMissingShardsAreRefu
   ASSERT_EQ(test::run_shadebench(test::kSweep + "--shard 3/3 --out " + root + "/s3").exit_status, 0);
   expect_one_line_refusal(test::run_shadebench("merge " + root + "/m " + root + "/s1 " + root + "/s3"), "shard 2/3 is missing", "a shard");
   EXPECT_FALSE(fs::exists(root + "/m"));
+  // A shard count the writer never makes (it stops at 10000): refused, not counted up to.
+  for (const char* shard : {"1/1000000000000000", "1/-1", " 1/3", "1/3x"}) {
+    const std::string forged = root + "/forged";
+    fs::remove_all(forged);
+    fs::copy(root + "/s1", forged, fs::copy_options::recursive);
+    RunFolder r = read_run_folder(forged);
+    r.meta["config"]["shard"] = shard;
+    write_meta(r);
+    expect_one_line_refusal(test::run_shadebench("merge " + root + "/mf " + forged), "field 'config.shard'", shard);
+  }
   const auto partial = test::run_shadebench("merge --partial " + root + "/m " + root + "/s1 " + root + "/s3");
   ASSERT_EQ(partial.exit_status, 0) << partial.err;
   EXPECT_TRUE(read_run_folder(root + "/m").meta.value("merged_partial", false));
@@ -311,11 +347,20 @@ TEST(BadInputEarly, RefusedBeforeAnyFolderExists) {
     expect_one_line_refusal(test::run_shadebench(test::kSweep + "--specialize constant --scene " + scene + " --out " + out), needle, text);
     EXPECT_FALSE(fs::exists(out)) << text;
   }
-  for (const std::string args : {"--size 10x10", "--size 1x1", "--specialize constant --lights 1024", "--lightmap-density 1024"}) {
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"--size 10x10", "--size: '10x10': smaller than 11 a side"},
+           {"--size 1x1", "--size: '1x1': smaller than 11 a side"},
+           {"--specialize constant --lights 1024", "--specialize: constant on scene 'spheres' folds 1024 lights and 10 objects"},
+           {"--lightmap-density 1024",
+            "--lightmap-density: 1.02e+03 on scene 'spheres' (built-in scene 'spheres') needs at least 3.37e+08"},
+           {"--shard 1/100000", "--shard: '1/100000': more than 10000 shards"}}) {
     const std::string out = root + "/out" + std::to_string(k++);
-    const auto r = test::run_shadebench("run --variants pixel,lightmap --quiet " + args + " --out " + out);
-    EXPECT_EQ(r.exit_status, 2) << args << ": " << r.err;
+    expect_one_line_refusal(test::run_shadebench("run --variants pixel,lightmap --quiet " + args + " --out " + out), needle, args);
     EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  for (const std::string command : {"stress --out ''", "ab " SHADEBENCH_BINARY " " SHADEBENCH_BINARY " --out ''"}) {
+    const auto r = test::run_command("cd " + root + " && " SHADEBENCH_BINARY " " + command);
+    expect_one_line_refusal(r, "--out: '' is not a folder", command);
   }
   const auto empty = test::run_command("cd " + root + " && " SHADEBENCH_BINARY " run --out '' --quiet");
   expect_one_line_refusal(empty, "--out: '' is not a folder", "--out ''");

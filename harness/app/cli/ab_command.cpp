@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "harness/app/cli/compare_command.h"
+#include "harness/app/cli/parse.h"
 #include "harness/app/cli/run_options.h"
 #include "harness/app/compare/samples.h"
 #include "harness/app/run_folder/meta.h"
@@ -71,7 +72,7 @@ int run_ab(const std::vector<std::string>& args) {
   for (size_t i = 2; i < args.size(); ++i) {
     if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw InputError("--out: missing value");
-      out = args[++i];
+      out = parse_folder("--out", args[++i]);
     } else if (args[i] == "--process" || args[i] == "--resume") {
       throw InputError("ab: " + args[i] + " is ab's own to set");
     } else {

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "harness/app/cli/command_args.h"
+#include "harness/app/cli/parse.h"
 #include "harness/app/compare/sibling_timing.h"
 #include "harness/app/run_folder/meta.h"
 #include "harness/app/run_folder/run_folder.h"
@@ -41,11 +42,8 @@ nlohmann::json config_of(const RunFolder& r) {
 // The shard a run measured, "I/N" (meta.json config.shard); {1, 1} for an unsharded run.
 std::pair<size_t, size_t> shard_of(const RunFolder& r) {
   const nlohmann::json s = r.meta.value("config", nlohmann::json::object()).value("shard", nlohmann::json("1/1"));
-  size_t i = 0, n = 0;
-  char tail = 0;
-  if (!s.is_string() || std::sscanf(s.get<std::string>().c_str(), "%zu/%zu%c", &i, &n, &tail) != 2 || i < 1 || i > n)
-    throw InputError(r.dir + "/meta.json: field 'config.shard': " + s.dump() + " is not a shard I/N");
-  return {i, n};
+  if (!s.is_string()) throw InputError(r.dir + "/meta.json: field 'config.shard': " + s.dump() + " is not a shard I/N");
+  return parse_shard(r.dir + "/meta.json: field 'config.shard'", s.get<std::string>());
 }
 
 // All shards of one split, each once (unless `partial`).

@@ -103,6 +103,20 @@ std::vector<Size> parse_size_list(const std::string& option, const std::string& 
   return out;
 }
 
+std::pair<size_t, size_t> parse_shard(const std::string& option, const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) bad(option, text, "expected I/N, e.g. 2/4");
+  const size_t i = parse_count(option, text.substr(0, slash)), n = parse_count(option, text.substr(slash + 1));
+  if (n < 1 || i < 1 || i > n) bad(option, text, "needs 1 <= I <= N");
+  if (n > kMaxShards) bad(option, text, "more than " + std::to_string(kMaxShards) + " shards (a run holds at most that many cases)");
+  return {i, n};
+}
+
+std::string parse_folder(const std::string& option, const std::string& text) {
+  if (text.empty()) throw InputError(option + ": '' is not a folder (leave " + option + " out for the default)");
+  return text;
+}
+
 std::vector<std::string> parse_name_list(const std::string& option, const std::string& text) {
   std::vector<std::string> out = split(text, ',');
   if (out.size() > kMaxListValues) bad(option, text.substr(0, 40) + "...", "more than " + std::to_string(kMaxListValues) + " items");

@@ -24,6 +24,11 @@ double parse_number(const std::string& option, const std::string& text);  // fin
 // "1,8,64", "1e3..1e6x10" (from 1e3, times 10, up to 1e6), or mixtures "1,2..16x2".
 std::vector<size_t> parse_count_list(const std::string& option, const std::string& text);
 std::vector<Size> parse_size_list(const std::string& option, const std::string& text);
+// "I/N", 1 <= I <= N <= kMaxShards: the one reading of a shard, on the command line and in meta.json.
+constexpr size_t kMaxShards = 10000;  // a run's cases at most: more shards would all be empty
+std::pair<size_t, size_t> parse_shard(const std::string& option, const std::string& text);
+// A folder option's value: never empty (an empty --out would fall back to the default folder).
+std::string parse_folder(const std::string& option, const std::string& text);
 std::vector<std::string> parse_name_list(const std::string& option, const std::string& text);
 
 }  // namespace shadebench

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <tuple>
 
 #include "harness/app/cli/parse.h"
 #include "harness/core/cpu_affinity.h"
@@ -127,13 +128,8 @@ std::vector<double> density_list(const std::string& option, const std::string& t
   return out;
 }
 
-void parse_shard(SweepConfig& c, const std::string& option, const std::string& v) {
-  const auto slash = v.find('/');
-  if (slash == std::string::npos) throw InputError(option + ": '" + v + "': expected I/N, e.g. 2/4");
-  c.shard_index = parse_count(option, v.substr(0, slash));
-  c.shard_count = parse_count(option, v.substr(slash + 1));
-  if (c.shard_count < 1 || c.shard_index < 1 || c.shard_index > c.shard_count)
-    throw InputError(option + ": '" + v + "': needs 1 <= I <= N");
+void set_shard(SweepConfig& c, const std::string& option, const std::string& v) {
+  std::tie(c.shard_index, c.shard_count) = parse_shard(option, v);
 }
 
 // run's options, in the help's order: a data table.
@@ -189,11 +185,7 @@ std::vector<RunOption> make_run_options() {  // NOLINT(readability-function-size
        }},
       {"--backend", "B", "egl (default, no display), osmesa, glfw (needs an X display)",
        [](C& c, S, S v) { c.backend = parse_backend(v); }},
-      {"--out", "DIR", "the run folder (default results/<UTC time>-<id>)",
-       [](C& c, S o, S v) {
-         if (v.empty()) throw InputError(o + ": '' is not a folder (leave --out out for the default)");
-         c.out_dir = v;
-       }},
+      {"--out", "DIR", "the run folder (default results/<UTC time>-<id>)", [](C& c, S o, S v) { c.out_dir = parse_folder(o, v); }},
       {"--resume", "",
        "continue the run in --out: every process it lacks (an interrupted one again from its start); set-up and scored cases are kept",
        [](C& c, S, S) { c.resume = true; }},
@@ -202,7 +194,7 @@ std::vector<RunOption> make_run_options() {  // NOLINT(readability-function-size
       {"--shard", "I/N",
        "run a deterministic 1/N of the cases, in groups (a case with the approximations of it, which are measured against it); join "
        "the shards with merge",
-       parse_shard},
+       set_shard},
       {"--ref-spp", "N", "reference supersampling: N x N stratified samples per pixel (default " + std::to_string(d.ref_spp) + ")",
        [](C& c, S o, S v) { c.ref_spp = parse_count(o, v); }},
       {"--ref-cache", "DIR", "where references are cached (default " + d.ref_cache_dir + "; none: off)",

@@ -13,6 +13,7 @@
 #include "harness/core/atomic_file.h"
 #include "harness/core/csv.h"
 #include "harness/core/folder.h"
+#include "harness/core/gl_choices.h"
 #include "harness/core/input_error.h"
 #include "harness/core/input_file.h"
 #include "harness/core/json_text.h"
@@ -22,6 +23,10 @@ namespace shadebench {
 namespace fs = std::filesystem;
 
 namespace {
+constexpr uint64_t kMaxProcessIndex = 1000000;
+// What the writer's options allow (harness/app/cli/parse.h, run_options.cpp): a reader takes no more.
+constexpr size_t kMaxImageSide = 16384, kMaxLights = 1024, kMaxRefSpp = 16;
+
 std::string path_in(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
 
 std::string num(double v) { return format_number(v); }
@@ -70,6 +75,25 @@ struct Cell {
   std::optional<double> opt_within(double lo, double hi) const {
     return text.empty() ? std::nullopt : std::optional<double>(within(lo, hi));
   }
+  size_t count_within(size_t lo, size_t hi) const {
+    const size_t v = count();
+    if (v < lo || v > hi) bad("is outside this column's values [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  // One of the names a GL choice takes (harness/core/gl_choices.h), one of `extra`, or empty (a row
+  // the writer left unset: a case that failed or was skipped before it had one).
+  template <class Parse>
+  std::string choice(Parse parse, std::initializer_list<const char*> extra = {}) const {
+    if (text.empty()) return text;
+    for (const char* e : extra)
+      if (text == e) return text;
+    try {
+      (void)parse(text);
+    } catch (const InputError&) {
+      bad("is not a value this column takes");
+    }
+    return text;
+  }
   uint32_t index(uint64_t max) const {
     const size_t v = count();
     if (v > max) bad("is past the largest index this writer makes (" + std::to_string(max) + ")");
@@ -77,12 +101,13 @@ struct Cell {
   }
 };
 
-// The ranges a results.csv column may hold (what the writer makes), by kind of quantity.
+// The ranges a results.csv column may hold (what the writer makes), by kind of quantity. PSNR's peak is
+// 1 and the images are clamped to [0, 1] before it, so its MSE is at most 1: 0 dB or more (+inf: exact).
 constexpr double kHuge = 1.7976931348623157e308;
 struct Range {
   double lo, hi;
 };
-constexpr Range kTime{0.0, kHuge}, kShare{0.0, 1.0}, kPositive{5e-324, kHuge}, kNonNegative{0.0, kHuge}, kDecibels{-kHuge, INFINITY},
+constexpr Range kTime{0.0, kHuge}, kShare{0.0, 1.0}, kPositive{5e-324, kHuge}, kNonNegative{0.0, kHuge}, kDecibels{0.0, INFINITY},
     kSsim{-1.0, 1.0};
 
 // The frame statistics a row shows, from the case's frames.
@@ -137,16 +162,16 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
       {"scene", [](const R& r, const S&) { return r.scene; }, [](R& r, const C& c) { r.scene = c.text; }},
       {"scene_file", [](const R& r, const S&) { return r.scene_file; }, [](R& r, const C& c) { r.scene_file = c.text; }},
       {"guards", [](const R& r, const S&) { return r.guards; }, [](R& r, const C& c) { r.guards = c.text; }},
-      {"specialization", [](const R& r, const S&) { return r.specialization; }, [](R& r, const C& c) { r.specialization = c.text; }},
+      {"specialization", [](const R& r, const S&) { return r.specialization; }, [](R& r, const C& c) { r.specialization = c.choice(parse_specialization, {"n/a"}); }},
       {"triangles", [](const R& r, const S&) { return std::to_string(r.triangles); }, [](R& r, const C& c) { r.triangles = c.count(); }},
-      {"lights", [](const R& r, const S&) { return std::to_string(r.lights); }, [](R& r, const C& c) { r.lights = c.count(); }},
+      {"lights", [](const R& r, const S&) { return std::to_string(r.lights); }, [](R& r, const C& c) { r.lights = c.count_within(0, kMaxLights); }},
       {"variant", [](const R& r, const S&) { return r.variant; }, [](R& r, const C& c) { r.variant = c.text; }},
-      {"width", [](const R& r, const S&) { return std::to_string(r.width); }, [](R& r, const C& c) { r.width = static_cast<int>(c.count()); }},
-      {"height", [](const R& r, const S&) { return std::to_string(r.height); }, [](R& r, const C& c) { r.height = static_cast<int>(c.count()); }},
-      {"backend", [](const R& r, const S&) { return r.backend; }, [](R& r, const C& c) { r.backend = c.text; }},
+      {"width", [](const R& r, const S&) { return std::to_string(r.width); }, [](R& r, const C& c) { r.width = static_cast<int>(c.count_within(1, kMaxImageSide)); }},
+      {"height", [](const R& r, const S&) { return std::to_string(r.height); }, [](R& r, const C& c) { r.height = static_cast<int>(c.count_within(1, kMaxImageSide)); }},
+      {"backend", [](const R& r, const S&) { return r.backend; }, [](R& r, const C& c) { r.backend = c.choice(parse_backend); }},
       {"renderer", [](const R& r, const S&) { return r.renderer; }, [](R& r, const C& c) { r.renderer = c.text; }},
-      {"clock", [](const R& r, const S&) { return r.clock; }, [](R& r, const C& c) { r.clock = c.text; }},
-      {"color_format", [](const R& r, const S&) { return r.color_format; }, [](R& r, const C& c) { r.color_format = c.text; }},
+      {"clock", [](const R& r, const S&) { return r.clock; }, [](R& r, const C& c) { r.clock = c.choice(parse_clock_mode); }},
+      {"color_format", [](const R& r, const S&) { return r.color_format; }, [](R& r, const C& c) { r.color_format = c.choice(parse_color_format); }},
       {"frames", [](const R&, const S& s) { return std::to_string(s.summary.n); }, nullptr},
       {"frame_ms_median", timed([](const S& s) { return num(s.summary.median); }), nullptr},
       {"frame_ms_mean", timed([](const S& s) { return num(s.summary.mean); }), nullptr},
@@ -190,9 +215,9 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
       {"flip_mean", scored([](const ErrorMetrics& e) { return num(e.flip_mean); }), [](R& r, const C& c) { if (r.error) r.error->flip_mean = c.within(kShare.lo, kShare.hi); }},
       {"max_abs_err", scored([](const ErrorMetrics& e) { return num(e.max_abs_err); }), [](R& r, const C& c) { if (r.error) r.error->max_abs_err = c.within(kNonNegative.lo, kNonNegative.hi); }},
       {"max_abs_err_x", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_x); }),
-       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_x = static_cast<int>(c.count()); }},
+       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_x = static_cast<int>(c.count_within(0, kMaxImageSide)); }},
       {"max_abs_err_y", scored([](const ErrorMetrics& e) { return std::to_string(e.max_abs_err_y); }),
-       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_y = static_cast<int>(c.count()); }},
+       [](R& r, const C& c) { if (r.error) r.error->max_abs_err_y = static_cast<int>(c.count_within(0, kMaxImageSide)); }},
       {"interior_rmse", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_rmse) : ""; }),
        [](R& r, const C& c) { if (r.error) r.error->interior_rmse = c.opt_within(kNonNegative.lo, kNonNegative.hi).value_or(NAN); }},
       {"interior_psnr_db", scored([](const ErrorMetrics& e) { return e.interior_pixels ? num(e.interior_psnr_db) : ""; }),
@@ -209,7 +234,7 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
          else c.bad("is not a status (ok, skipped, failed)");
        }},
       {"note", [](const R& r, const S&) { return r.note; }, [](R& r, const C& c) { r.note = c.text; }},
-      {"draw_path", [](const R& r, const S&) { return r.draw_path; }, [](R& r, const C& c) { r.draw_path = c.text; }},
+      {"draw_path", [](const R& r, const S&) { return r.draw_path; }, [](R& r, const C& c) { r.draw_path = c.choice(parse_draw_path, {"auto"}); }},
       {"requested_triangles", [](const R& r, const S&) { return std::to_string(r.requested_triangles); },
        [](R& r, const C& c) { r.requested_triangles = c.count(); }},
       {"processes_measured", [](const R&, const S& s) { return s.summary.n ? std::to_string(s.processes) : ""; }, nullptr},
@@ -218,7 +243,7 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
       {"interior_pixels", scored([](const ErrorMetrics& e) { return std::to_string(e.interior_pixels); }),
        [](R& r, const C& c) { if (r.error) r.error->interior_pixels = c.count(); }},
       {"ref_spp", [](const R& r, const S&) { return r.error ? std::to_string(r.ref_spp) : ""; },
-       [](R& r, const C& c) { r.ref_spp = c.text.empty() ? 0 : c.count(); }},
+       [](R& r, const C& c) { r.ref_spp = c.text.empty() ? 0 : c.count_within(0, kMaxRefSpp); }},
       {"reference_ms", [](const R& r, const S&) { return opt(r.reference_ms); }, [](R& r, const C& c) { r.reference_ms = c.opt_within(kTime.lo, kTime.hi); }},
       {"reference_cached", [](const R& r, const S&) { return opt(r.reference_cached); },
        [](R& r, const C& c) { if (!c.text.empty()) r.reference_cached = c.count() != 0; }},
@@ -229,7 +254,6 @@ const std::vector<Column>& columns() {  // NOLINT(readability-function-size)
 const std::vector<std::string> kFrameColumns = {"case", "process", "round", "frame", "ms", "cpu_ms", "t_s"};
 const std::vector<std::string> kCalibrationColumns = {"process", "round", "frame", "ms", "cpu_ms", "t_s"};
 
-constexpr uint64_t kMaxProcessIndex = 1000000;
 constexpr uintmax_t kMaxMetaBytes = uintmax_t{64} << 20, kMaxTableBytes = uintmax_t{4} << 30;
 
 std::string slurp(const Folder& folder, const char* name, uintmax_t max_bytes) {
@@ -277,6 +301,10 @@ void validate_meta(const nlohmann::json& meta, const std::string& path) {
       bad(prefix + "index", "a process number (1 or more)", p.value("index", nlohmann::json()));
     for (const char* key : {"start", "end", "cpus"}) check(p, prefix, key, is_string, "a string");
     check(p, prefix, "pid", is_integer, "an integer");
+    const nlohmann::json& config = meta.contains("config") ? meta["config"] : nlohmann::json::object();
+    const uint64_t planned = config.contains("processes") ? config["processes"].get<uint64_t>() : kMaxProcessIndex;
+    if (p["index"].get<uint64_t>() > planned)
+      bad(prefix + "index", "a process of this run (config.processes is " + std::to_string(planned) + ")", p["index"]);
   }
 }
 
@@ -326,7 +354,7 @@ std::vector<std::string> frame_cells(const FrameRecord& f) {
   return {std::to_string(f.process), std::to_string(f.round), std::to_string(f.frame), num(f.ms), maybe(f.cpu_ms), maybe(f.t_s)};
 }
 
-// A frame's process must be one meta.json lists (when it lists any: a start holds none yet).
+// A frame's process must be one meta.json lists (a start, which lists none yet, has no frames).
 void check_process(const RunFolder& run, const FrameRecord& f, const std::string& file, size_t line) {
   const nlohmann::json& processes = run.meta.contains("processes") ? run.meta["processes"] : nlohmann::json::array();
   if (processes.empty())
@@ -403,6 +431,9 @@ RunFolder read_run_folder(const std::string& dir) {
     for (size_t k = 0; k < columns().size(); ++k)
       if (columns()[k].read) columns()[k].read(r, Cell{results.rows[i][k], results_path, i + 2, results.header[k]});
     if (run.find(r.id)) throw InputError(results_path + ": row " + std::to_string(i + 2) + ": case '" + r.id + "' appears twice");
+    if (!r.clock.empty() && run.meta.contains("clock") && r.clock != run.meta["clock"].get<std::string>())  // "": not timed
+      throw InputError(results_path + ": row " + std::to_string(i + 2) + ", column 'clock': '" + r.clock + "' is not the run's clock ('" +
+                       run.meta["clock"].get<std::string>() + "' in meta.json)");
     run.cases.push_back(std::move(r));
   }
   const std::string frames_path = path_in(dir, kFramesFile);

@@ -27,7 +27,7 @@ constexpr const char* kTokenVariable = "SHADEBENCH_RUN_LOCK";  // "FD": the pare
 
 struct Held {
   int fd = -1;
-  bool inherited = false;  // the parent's lock: the parent records its pid and cleans up
+  bool inherited = false;  // the parent's lock, worked under (its pid is the one .lock shows)
   bool claimed = false;
 };
 std::mutex held_mutex;
@@ -68,7 +68,7 @@ void lock_run_folder(const std::string& dir) {
   if (held.count(key)) return;
   const auto folder = Folder::open(dir);
   if (const int fd = inherited_lock(*folder); fd >= 0) {
-    held[key] = Held{fd, true, true};
+    held[key] = Held{fd, true, false};
     return;
   }
   const std::string path = folder->path(kLockFile);
@@ -93,7 +93,8 @@ void claim_run_folder(const std::string& dir) {
   auto it = held.find(key);
   if (it == held.end() || it->second.claimed) return;
   it->second.claimed = true;
-  const std::string pid = std::to_string(getpid()) + "\n";
+  // The holder's pid: this process's, or its parent's, whose lock it works under.
+  const std::string pid = std::to_string(it->second.inherited ? getppid() : getpid()) + "\n";
   if (ftruncate(it->second.fd, 0) != 0 || pwrite(it->second.fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size()))
     throw InputError("--out: cannot lock '" + dir + "' (writing " + (fs::path(dir) / kLockFile).string() + ": " + std::strerror(errno) +
                      ")");

@@ -15,7 +15,8 @@ constexpr const char* kLockFile = ".lock";
 void lock_run_folder(const std::string& dir);
 // Once the run's checks have passed: writes this process's pid to DIR/.lock (for the message a second
 // run gets) and removes the temporaries an interrupted writer left in DIR, images/ and scenes/. So a
-// refused start changes nothing in the folder. A no-op in a process that inherited its parent's lock.
+// refused start changes nothing in the folder. Called by the process that works in the folder, once
+// its own checks (its context, machine and binary) have passed; a second call is a no-op.
 void claim_run_folder(const std::string& dir);
 // The descriptor of this process's lock on `dir` (-1: none), and the environment variable through
 // which a child is told its number (harness/app/sweep/processes.cpp keeps it open across exec).

@@ -17,7 +17,7 @@ StressOptions parse_stress_options(const std::vector<std::string>& args) {
     if (a == "--variants")
       o.variants = parse_name_list(a, value());
     else if (a == "--out")
-      o.out = value();
+      o.out = parse_folder(a, value());
     else if (a == "--size") {
       const size_t n = parse_count(a, value());
       if (n < 16 || n > 4096) throw InputError("--size: " + std::to_string(n) + " is out of range [16, 4096]");

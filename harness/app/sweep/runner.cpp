@@ -313,12 +313,16 @@ class ProcessRun {
     try {
       auto frame = sibling_frames_.find(sibling);
       ImageRgbaF from_disk;
-      if (frame == sibling_frames_.end()) from_disk = load_image_rgba(path_inside(images_dir(), plan_.cases[sibling].id + ".exr"));
+      if (frame == sibling_frames_.end()) {  // opened without following a link, then read through its descriptor
+        const auto file = OpenFile::open(path_inside(images_dir(), plan_.cases[sibling].id + ".exr"));
+        if (!file) throw std::runtime_error(images_->path(plan_.cases[sibling].id + ".exr") + ": missing, a link, or not a file");
+        from_disk = load_image_rgba(file->path());
+      }
       score_against_sibling(plan_.cases[i].id, images, frame != sibling_frames_.end() ? frame->second : from_disk, images_dir(), *rows_[i]);
     } catch (const WriteError&) {
       throw;
     } catch (const std::exception& e) {
-      rows_[i]->note += (rows_[i]->note.empty() ? "" : "; ") + std::string("no sibling comparison: ") + e.what();
+      rows_[i]->note += (rows_[i]->note.empty() ? "" : "; ") + std::string("no sibling comparison: ") + shown_path(e.what());
     }
   }
 
@@ -439,8 +443,7 @@ int run_sweep(const SweepConfig& input) {
       throw InputError("--out: '" + config.out_dir + "' already holds a run (--resume continues it; or choose another --out)");
     for (uint32_t k = 1; k <= config.processes; ++k) missing.push_back(k);
   }
-  claim_run_folder(config.out_dir);
-  int status = 0;
+  int status = 0;  // each process claims the folder once its own checks (context, machine, binary) pass
   if (config.processes == 1 && !missing.empty())
     status = run_process(config, 1);
   else if (!missing.empty())

@@ -8,6 +8,7 @@
 
 #include "harness/core/atomic_file.h"
 #include "harness/core/content_hash.h"
+#include "harness/core/folder.h"
 
 namespace shadebench {
 namespace {
@@ -40,9 +41,9 @@ std::optional<ReferenceImage> ReferenceCache::load(uint64_t key, int width, int 
   if (dir_.empty()) return std::nullopt;
   // A regular file only: a FIFO in the cache would block the run for ever, so anything else is a miss
   // (and the entry written after the reference is rendered replaces it).
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path_for(key), ec))) return std::nullopt;  // nor a link
-  std::ifstream in(path_for(key), std::ios::binary);
+  const auto file = OpenFile::open(path_for(key));  // nor a link: opened without following one
+  if (!file) return std::nullopt;
+  std::ifstream in(file->path(), std::ios::binary);
   if (!in) return std::nullopt;
   Header h{};
   if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return std::nullopt;
