@@ -91,7 +91,7 @@ std::shared_ptr<const AlbedoTexture> load_albedo_texture(const std::string& path
     linearise(*tex);
     return tex;
   }
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such albedo texture");
+  if (!input_exists(path, "albedo texture")) throw InputError(path + ": no such albedo texture");
   require_regular_file(path, kMaxAlbedoBytes, "albedo texture");
   Image8 img;
   try {

@@ -32,8 +32,8 @@ void validate(SceneSpec& spec, const std::string& base_dir) {
   if (!p.at("file").is_string()) throw InputError(spec.source + ": field 'params.file': expected a string, got " + p.at("file").dump());
   fs::path file = p.at("file").get<std::string>();
   if (file.is_relative()) file = fs::path(base_dir) / file;
-  if (!fs::exists(file)) throw InputError(spec.source + ": field 'params.file': no such file '" + file.string() + "'");
   try {
+    if (!input_exists(file.string(), "OBJ file")) throw InputError("no such file '" + file.string() + "'");
     require_regular_file(file.string(), kMaxObjFileBytes, "OBJ file");
   } catch (const InputError& e) {
     throw InputError(spec.source + ": field 'params.file': " + e.what());
@@ -55,7 +55,9 @@ int subdivision_level(size_t base, size_t target) {
 
 size_t estimate_bytes(const SceneSpec& spec, size_t triangles) {
   // The file's size bounds its triangle count from above (a face line is at least 6 bytes).
-  size_t base = static_cast<size_t>(fs::file_size(spec.generator_params.at("file").get<std::string>()) / 6 + 1);
+  std::error_code ec;  // validate() found a regular file; one that went since counts as empty here
+  const uintmax_t bytes = fs::file_size(spec.generator_params.at("file").get<std::string>(), ec);
+  size_t base = static_cast<size_t>((ec ? 0 : bytes) / 6 + 1);
   size_t t = std::max(base, triangles) * 2;  // subdivision rounds to the nearest level: at most 2x
   return t * (20 + 12 + 2 * (3 * 44 + 34)) + (1u << 20);
 }

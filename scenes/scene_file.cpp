@@ -43,7 +43,7 @@ void check_albedo_textures(json& params, const std::string& source, const std::s
         } else {
           fs::path p = name;
           if (p.is_relative()) p = fs::path(base_dir) / p;
-          if (!fs::exists(p)) throw InputError("no such file '" + p.string() + "'");
+          if (!input_exists(p.string(), "albedo texture")) throw InputError("no such file '" + p.string() + "'");
           tex = load_albedo_texture(p.string());
           it.value() = p.lexically_normal().string();
         }
@@ -167,13 +167,13 @@ SceneSpec load_scene_spec(const std::string& name_or_path) {
   fs::path p(name_or_path);
   std::string ext = p.extension().string();
   if (ext == ".obj" || ext == ".OBJ") {
-    if (!fs::exists(p)) throw InputError(name_or_path + ": no such file");
+    if (!input_exists(name_or_path, "OBJ file")) throw InputError(name_or_path + ": no such file");
     json params = {{"file", fs::absolute(p).string()}};
     std::string text = json{{"name", to_plain_name(p.stem().string())}, {"generator", "mesh"}, {"params", params}}.dump();
     return parse_scene_spec(text, name_or_path, fs::absolute(p).parent_path().string());
   }
   if (ext == ".json" || name_or_path.find('/') != std::string::npos) {
-    if (!fs::exists(p)) throw InputError(name_or_path + ": cannot open scene file (no such file)");
+    if (!input_exists(name_or_path, "scene file")) throw InputError(name_or_path + ": cannot open scene file (no such file)");
     return parse_scene_spec(read_regular_file(name_or_path, kMaxSceneFileBytes, "scene file"), name_or_path,
                             fs::absolute(p).parent_path().string());
   }

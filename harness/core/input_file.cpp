@@ -30,6 +30,13 @@ void check(const std::string& path, const struct stat& st, uintmax_t max_bytes, 
 }
 }  // namespace
 
+bool input_exists(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0) return true;
+  if (errno == ENOENT || errno == ENOTDIR) return false;
+  throw InputError(path + ": cannot look up the " + what + " (" + std::strerror(errno) + ")");
+}
+
 void require_regular_file(const std::string& path, uintmax_t max_bytes, const std::string& what) {
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot read the " + what + " (" + std::strerror(errno) + ")");

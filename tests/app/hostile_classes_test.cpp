@@ -367,6 +367,33 @@ TEST(BadInputEarly, RefusedBeforeAnyFolderExists) {
   EXPECT_FALSE(fs::exists(root + "/results")) << "--out '' wrote the default folder";
 }
 
+// A path the system cannot look up (a name past NAME_MAX, a loop of links), wherever a user names one:
+// one line naming it and the system's reason, never another exception (the argument fuzzer found the
+// first: `--scene /sp<300 bytes>`, which std::filesystem::exists threw on).
+TEST(BadInputEarly, PathsTheSystemCannotLookUpAreOneLine) {
+  const std::string root = test::temp_dir("lookup");
+  const std::string longname = root + "/" + std::string(300, 'n');
+  fs::create_symlink(root + "/loop-b", root + "/loop-a");
+  fs::create_symlink(root + "/loop-a", root + "/loop-b");
+  const std::string loop = root + "/loop-a/x";
+  for (const std::string& bad : {longname, loop}) {
+    const std::string why = bad == loop ? "Too many levels of symbolic links" : "File name too long";
+    write(root + "/obj.json", nlohmann::json({{"generator", "mesh"}, {"params", {{"file", bad + ".obj"}}}}).dump());
+    write(root + "/tex.json",
+          nlohmann::json({{"generator", "spheres"}, {"params", {{"ground_material", {{"albedo_texture", bad + ".png"}}}}}}).dump());
+    for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+             {"run --scene " + bad + ".json", "cannot look up the scene file (" + why + ")"},
+             {"run --scene " + bad + ".obj", "cannot look up the OBJ file (" + why + ")"},
+             {"run --scene " + root + "/obj.json", "field 'params.file': " + bad + ".obj: cannot look up the OBJ file (" + why + ")"},
+             {"run --scene " + root + "/tex.json", "cannot look up the albedo texture (" + why + ")"},
+             {"diff " + bad + ".png " + bad + ".png", "cannot look up the image (" + why + ")"},
+         })
+      expect_one_line_refusal(test::run_shadebench(args), needle, args);
+  }
+  for (const std::string& args : {"run --quiet --out " + longname, "stress --out " + longname, "merge " + longname + " " + root})
+    expect_one_line_refusal(test::run_shadebench(args), "a path longer than the system allows", args);
+}
+
 // Class 6: numbers parse exactly; OBJ as exporters write it. Each form of one cube loads to the same
 // triangles; junk after a number is refused, naming the line.
 TEST(ObjForms, WhatExportersWriteLoadsAndJunkIsRefused) {

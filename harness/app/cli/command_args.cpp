@@ -60,14 +60,16 @@ namespace {
 // OUT as an absolute path, refused where replacing it would pull a folder from under someone: the
 // current folder or one above it, or an input or a folder inside one.
 fs::path merge_target(const std::string& out, const std::vector<std::string>& inputs) {
-  if (out.empty()) throw InputError("merge: OUT_DIR is empty (name a new folder)");
+  (void)parse_folder("merge: OUT_DIR", out);  // not empty, and a path the system can look up
   std::error_code ec;
   fs::path target = fs::absolute(out, ec).lexically_normal();
   if (ec) throw InputError("merge: '" + out + "': " + ec.message());
   if (!target.has_filename()) target = target.parent_path();  // "OUT/" names OUT
-  auto real = [](const fs::path& p) {
+  auto real = [](const fs::path& p) {                         // as the system resolves it; where it cannot, as written
     std::error_code e;
-    fs::path r = fs::weakly_canonical(fs::absolute(p, e), e);
+    const fs::path absolute = fs::absolute(p, e).lexically_normal();
+    fs::path r = fs::weakly_canonical(absolute, e);
+    if (e || r.empty()) r = absolute;
     return r.has_filename() ? r : r.parent_path();
   };
   auto within = [&](const fs::path& inner, const fs::path& outer) {

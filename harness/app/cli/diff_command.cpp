@@ -29,7 +29,7 @@ int run_diff(const std::vector<std::string>& args) {
   const double ppd = p.ppd;
   ImageRgbaF img[2];
   for (int k = 0; k < 2; ++k) {
-    if (!std::filesystem::exists(files[k])) throw InputError(files[k] + ": no such file");
+    if (!input_exists(files[k], "image")) throw InputError(files[k] + ": no such file");
     require_regular_file(files[k], kMaxImageFileBytes, "image");
     try {
       const ImageSpecification spec = read_image_specification(files[k]);  // the header: its size before any pixel

@@ -1,6 +1,7 @@
 #include "harness/app/cli/parse.h"
 
 #include <cctype>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -113,7 +114,18 @@ std::pair<size_t, size_t> parse_shard(const std::string& option, const std::stri
 }
 
 std::string parse_folder(const std::string& option, const std::string& text) {
-  if (text.empty()) throw InputError(option + ": '' is not a folder (leave " + option + " out for the default)");
+  if (text.empty()) throw InputError(option + ": '' is not a folder (an empty path)");
+  // A path the system cannot look up (a name past NAME_MAX, the whole past PATH_MAX) is refused here,
+  // not by the first call that touches it.
+  bool too_long = text.size() >= PATH_MAX;
+  size_t component = 0;
+  for (char c : text) {
+    component = c == '/' ? 0 : component + 1;
+    too_long = too_long || component > NAME_MAX;
+  }
+  if (too_long)
+    bad(option, text.substr(0, 40) + "...",
+        "a path longer than the system allows (" + std::to_string(NAME_MAX) + " a name, " + std::to_string(PATH_MAX) + " in all)");
   return text;
 }
 
