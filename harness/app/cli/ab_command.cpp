@@ -56,29 +56,40 @@ void same_configuration(const std::string& a, const std::string& b) {
       throw InputError("ab: the two builds expand the run options differently (" + it.key() + ": " + it.value().dump() + " in a, " +
                        cb[it.key()].dump() + " in b): give that option explicitly");
 }
-}  // namespace
-
-int run_ab(const std::vector<std::string>& args) {
+// ab's own arguments: the two builds (as canonical executables), --out, and the run options it passes on.
+struct AbArgs {
+  std::string binary[2];
+  std::vector<std::string> run_args;
+  std::string out;
+};
+AbArgs parse_ab_args(const std::vector<std::string>& args) {
   if (args.size() < 2) throw InputError("ab: needs A_BINARY and B_BINARY (see shadebench ab --help)");
-  std::string binary[2] = {args[0], args[1]};
-  for (auto& b : binary) {
+  AbArgs a{{args[0], args[1]}, {}, {}};
+  for (auto& b : a.binary) {
     std::error_code ec;
     const fs::path p = fs::canonical(b, ec);
     if (ec || !fs::is_regular_file(p) || access(p.c_str(), X_OK) != 0) throw InputError("ab: '" + b + "' is not an executable file");
     b = p.string();
   }
-  std::vector<std::string> run_args;
-  std::string out;
   for (size_t i = 2; i < args.size(); ++i) {
     if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw InputError("--out: missing value");
-      out = parse_folder("--out", args[++i]);
+      a.out = parse_folder("--out", args[++i]);
     } else if (args[i] == "--process" || args[i] == "--resume") {
       throw InputError("ab: " + args[i] + " is ab's own to set");
     } else {
-      run_args.push_back(args[i]);
+      a.run_args.push_back(args[i]);
     }
   }
+  return a;
+}
+}  // namespace
+
+int run_ab(const std::vector<std::string>& given) {
+  AbArgs parsed = parse_ab_args(given);
+  const std::string* binary = parsed.binary;
+  std::vector<std::string>& run_args = parsed.run_args;
+  std::string& out = parsed.out;
   if (std::find(run_args.begin(), run_args.end(), "--preset") == run_args.end()) run_args.insert(run_args.begin(), {"--preset", "ci"});
   const SweepConfig config = parse_run_options(run_args);  // this build's check; each binary checks again
   if (!config.time) throw InputError("ab: --no-timing leaves nothing to compare");
